@@ -1,0 +1,82 @@
+"""Scenario loading: overrides, kind shorthands, and one-line errors with exit code 2."""
+
+import pytest
+
+from twin.cli import main
+from twin.errors import ScenarioError
+from twin.scenario import builtin_names, load_scenario, parse_override
+
+
+def test_paper_is_table_i():
+    s = load_scenario("paper")
+    c = s.controller
+    assert (c.ts, c.horizon, c.v_max, c.omega_max) == (0.05, 5, 10.0, 4.0)
+    assert s.plant.noise_variance == 0.0011 and s.reference.points == 800
+    assert c.lmpc.q == (1e3, 1e3, 1e3) and c.lmpc.r == (0.1, 1e-3)
+    assert c.nmpc.q == (100.0, 100.0, 80.0) and c.nmpc.r == (1.0, 1.0)
+    assert "paper" in builtin_names()
+
+
+def test_override_values_are_toml_else_strings():
+    assert parse_override("plant.noise_variance=0") == (["plant", "noise_variance"], 0)
+    assert parse_override("controller.q=[1, 2, 3]") == (["controller", "q"], [1, 2, 3])
+    assert parse_override("reference.path=data/route.csv") == (["reference", "path"], "data/route.csv")
+    assert parse_override('name="x y"') == (["name"], "x y")
+
+
+def test_shorthand_sets_the_selected_controller_table():
+    s = load_scenario("paper", ["controller.kind=nmpc", "controller.q=[1,2,3]", "controller.solver=ipopt"])
+    assert s.controller.nmpc.q == (1.0, 2.0, 3.0) and s.controller.nmpc.solver == "ipopt"
+    assert s.controller.lmpc.q == (1e3, 1e3, 1e3)
+
+
+def test_csv_paths_from_the_command_line_resolve_against_cwd(tmp_path, monkeypatch):
+    (tmp_path / "data").mkdir()
+    (tmp_path / "data" / "route.csv").write_text("t,x,y\n0,0,0\n1,1,0\n2,2,1\n")
+    monkeypatch.chdir(tmp_path)
+    s = load_scenario("paper", ["reference.kind=csv", "reference.path=data/route.csv"])
+    assert s.reference.path == str(tmp_path / "data" / "route.csv")
+
+
+BAD = [
+    (["controller.horizonn=5"], "controller.horizonn: unknown key"),
+    (["controller.horizon=-1"], "controller.horizon = -1: out of range; allowed: integer with 1 ≤ value ≤ 200"),
+    (["controller.horizon=2.5"], "controller.horizon = 2.5: wrong type"),
+    (['controller.ts="fast"'], "controller.ts = 'fast': wrong type"),
+    (["controller.lmpc.q=[1,nan,1]"], "controller.lmpc.q[1] = nan: not finite"),
+    (["controller.nmpc.r=[1]"], "controller.nmpc.r = [1]: wrong length"),
+    (["plant.noise_variance=-1"], "plant.noise_variance = -1.0: out of range"),
+    (["reference.kind=spiral"], "reference.kind = 'spiral': allowed: one of figure8|circle|route|csv"),
+    (["reference.kind=csv", "reference.path=missing.csv"], "file not found"),
+    (["controller.lmpc.solver=nosuch"], "not an installed qpsolvers backend"),
+    (["bogus=1"], "bogus: unknown key"),
+]
+
+
+@pytest.mark.parametrize(("overrides", "message"), BAD)
+def test_bad_values_give_one_line_errors(overrides, message, tmp_path, capsys):
+    with pytest.raises(ScenarioError) as info:
+        load_scenario("paper", overrides)
+    assert message in str(info.value)
+    args = ["run", "--quiet", "--out", str(tmp_path)]
+    for o in overrides:
+        args += ["--set", o]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error:") and message.split(":")[0] in err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+
+
+def test_bad_toml_files(tmp_path, capsys):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[controller\nkind = 1")
+    assert main(["run", str(bad), "--quiet"]) == 2
+    assert "invalid TOML" in capsys.readouterr().err
+    csv = tmp_path / "back.csv"
+    csv.write_text("t,x,y\n0,0,0\n2,1,1\n1,2,2\n")
+    scen = tmp_path / "csv.toml"
+    scen.write_text('[reference]\nkind = "csv"\npath = "back.csv"\n')
+    assert main(["run", str(scen), "--quiet"]) == 2
+    assert "time must strictly increase" in capsys.readouterr().err
+    assert main(["run", "nosuch", "--quiet"]) == 2
+    assert "neither a built-in" in capsys.readouterr().err

@@ -1,0 +1,52 @@
+"""The controller protocol shared by LMPC and NMPC, and the factory that picks one."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from twin.scenario import ControllerConfig
+from twin.unicycle import wrap_angle
+
+
+@dataclass(frozen=True)
+class ControlResult:
+    """One solve: the input to apply (2,), the predicted states (H+1, 3), and how the solve went."""
+
+    u: np.ndarray
+    predicted: np.ndarray
+    ok: bool
+    solver_ms: float
+    status: str
+
+
+class Controller(Protocol):
+    """Maps the measured pose and a reference window to the next input (v, ω)."""
+
+    horizon: int
+
+    def reset(self) -> None:
+        """Forget warm starts and the previous input (a new run starts with u = 0)."""
+
+    def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
+        """x (3,) measured pose; ref_states (H+1, 3) from now on; ref_inputs (H, 2)."""
+
+
+def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:
+    """The pose with θ moved by whole turns next to θ_ref, so unwrapped references compare directly."""
+    out = np.array(x, dtype=float)
+    out[2] = theta_ref + wrap_angle(out[2] - theta_ref)
+    return out
+
+
+def make_controller(cfg: ControllerConfig) -> Controller:
+    """The controller `cfg.kind` names, built once (its per-step work is only the solve)."""
+    if cfg.kind == "lmpc":
+        from twin.control.lmpc import LinearMPC
+
+        return LinearMPC(cfg)
+    from twin.control.nmpc import NonlinearMPC
+
+    return NonlinearMPC(cfg)

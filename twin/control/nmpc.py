@@ -1,0 +1,165 @@
+"""Nonlinear MPC (paper Eq. 6) in CasADi: RK4 multiple shooting, built once, warm-started.
+
+Decision variables are interleaved per stage, w = (x_0, u_0, x_1, u_1, …, x_H), the layout the
+structure-exploiting solvers (fatrop) expect. The integral cost of Eq. 6 is evaluated with the
+trapezoidal rule on the shooting grid for the state error,
+
+    Ts · Σ_{i=0..H} c_i e_iᵀ Q e_i,   c_0 = c_H = ½, else 1,
+
+and exactly for the input term, since u is held constant over each interval: Ts · Σ u_iᵀ R u_i.
+As in the paper, R weighs u itself, not its deviation from the reference.
+"""
+
+from __future__ import annotations
+
+import time
+
+import casadi as ca
+import numpy as np
+
+from twin.control.base import ControlResult, align_heading
+from twin.scenario import ControllerConfig
+from twin.unicycle import NU, NX
+
+_SQP_OPTIONS = {
+    "qpsol": "qrqp",
+    "qpsol_options": {"print_iter": False, "print_header": False, "print_info": False, "error_on_fail": False},
+    "print_header": False,
+    "print_iteration": False,
+    "print_status": False,
+    "print_time": False,
+    "tol_pr": 1e-10,
+    "tol_du": 1e-10,
+    "min_step_size": 1e-14,
+    "error_on_fail": False,
+}
+_IPOPT_OPTIONS = {
+    "ipopt.print_level": 0,
+    "ipopt.sb": "yes",
+    "ipopt.tol": 1e-10,
+    "ipopt.warm_start_init_point": "yes",
+    "print_time": False,
+    "error_on_fail": False,
+}
+_FATROP_OPTIONS = {
+    "structure_detection": "auto",
+    "fatrop.print_level": 0,
+    "fatrop.tol": 1e-10,
+    "print_time": False,
+    "error_on_fail": False,
+}
+
+
+def unicycle_rk4(ts: float, steps: int) -> ca.Function:
+    """F(x, u): `steps` classic RK4 steps of Eq. 1 over one interval of `ts` [s]."""
+    x = ca.SX.sym("x", NX)
+    u = ca.SX.sym("u", NU)
+    f = ca.Function("f", [x, u], [ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])])
+    h = ts / steps
+    xk = x
+    for _ in range(steps):
+        k1 = f(xk, u)
+        k2 = f(xk + h / 2 * k1, u)
+        k3 = f(xk + h / 2 * k2, u)
+        k4 = f(xk + h * k3, u)
+        xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return ca.Function("F", [x, u], [xk])
+
+
+class NonlinearMPC:
+    """Paper Eq. 6 solved by `cfg.nmpc.solver`; the NLP and its derivatives are generated once."""
+
+    def __init__(self, cfg: ControllerConfig) -> None:
+        self.horizon = h = cfg.horizon
+        self.solver_name = cfg.nmpc.solver
+        step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
+        q = ca.diag(ca.DM(cfg.nmpc.q))
+        r = ca.diag(ca.DM(cfg.nmpc.r))
+        xs = [ca.SX.sym(f"x{i}", NX) for i in range(h + 1)]
+        us = [ca.SX.sym(f"u{i}", NU) for i in range(h)]
+        x_init = ca.SX.sym("x_init", NX)
+        x_ref = ca.SX.sym("x_ref", NX, h + 1)
+        cost = 0
+        for i in range(h + 1):
+            e = x_ref[:, i] - xs[i]
+            weight = 0.5 if i in (0, h) else 1.0
+            cost += cfg.ts * weight * ca.bilin(q, e, e)
+        g = [xs[0] - x_init]
+        for i in range(h):
+            cost += cfg.ts * ca.bilin(r, us[i], us[i])
+            g.append(xs[i + 1] - step(xs[i], us[i]))  # gap-closing form fatrop detects
+        w = []
+        for i in range(h):
+            w += [xs[i], us[i]]
+        w.append(xs[h])
+        nlp = {"x": ca.vertcat(*w), "p": ca.vertcat(x_init, ca.vec(x_ref)), "f": cost, "g": ca.vertcat(*g)}
+        opts = {
+            "sqpmethod": {**_SQP_OPTIONS, "max_iter": cfg.nmpc.max_iter},
+            "ipopt": {**_IPOPT_OPTIONS, "ipopt.max_iter": cfg.nmpc.max_iter},
+            "fatrop": {**_FATROP_OPTIONS, "fatrop.max_iter": cfg.nmpc.max_iter, "equality": [True] * (NX * (h + 1))},
+        }[self.solver_name]
+        self._solver = ca.nlpsol("nmpc", self.solver_name, nlp, opts)
+        stage = NX + NU
+        self._n_w = stage * h + NX
+        self._u_index = np.concatenate([np.arange(stage * i + NX, stage * i + stage) for i in range(h)])
+        self._x_index = np.concatenate([np.arange(stage * i, stage * i + NX) for i in range(h + 1)])
+        lbw = np.full(self._n_w, -np.inf)
+        ubw = np.full(self._n_w, np.inf)
+        lbw[self._u_index] = np.tile([-cfg.v_max, -cfg.omega_max], h)
+        ubw[self._u_index] = np.tile([cfg.v_max, cfg.omega_max], h)
+        self._lbw, self._ubw = lbw, ubw
+        self._n_g = NX * (h + 1)
+        self.reset()
+
+    def reset(self) -> None:
+        self._w: np.ndarray | None = None
+        self._lam_g = np.zeros(self._n_g)
+        self._lam_x = np.zeros(self._n_w)
+
+    def solve(self, x: np.ndarray, ref_states: np.ndarray) -> tuple[np.ndarray, float, bool, float]:
+        """Solve once from pose `x` (3,) against ref_states (H+1, 3): (w*, cost, success, solve ms)."""
+        x0 = align_heading(x, ref_states[0, 2])
+        if self._w is None:
+            w0 = np.zeros(self._n_w)
+            w0[self._x_index] = ref_states.reshape(-1)
+            w0[:NX] = x0
+        else:
+            w0 = self._shifted(self._w)
+        p = np.concatenate([x0, ref_states.reshape(-1)])
+        start = time.perf_counter()
+        try:
+            sol = self._solver(
+                x0=w0, p=p, lbx=self._lbw, ubx=self._ubw, lbg=0.0, ubg=0.0, lam_g0=self._lam_g, lam_x0=self._lam_x
+            )
+        except RuntimeError:  # a backend exception is a failed solve, never a crash
+            return w0, float("inf"), False, 1e3 * (time.perf_counter() - start)
+        elapsed = 1e3 * (time.perf_counter() - start)
+        success = bool(self._solver.stats()["success"])
+        w = np.asarray(sol["x"]).reshape(-1)
+        if success and np.all(np.isfinite(w)):
+            self._lam_g = np.asarray(sol["lam_g"]).reshape(-1)
+            self._lam_x = np.asarray(sol["lam_x"]).reshape(-1)
+        else:
+            success = False
+        return w, float(sol["f"]), success, elapsed
+
+    @staticmethod
+    def _shifted(w: np.ndarray) -> np.ndarray:
+        """Drop the first stage and repeat the last input and state: the usual MPC warm start."""
+        stage = NX + NU
+        return np.concatenate([w[stage:], w[-stage:]])
+
+    def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
+        w, _, ok, solver_ms = self.solve(x, ref_states)
+        if ok:
+            status = "solved"
+        elif self._w is not None:
+            status = "fallback: shifted previous plan"
+            w = self._shifted(self._w)
+        else:
+            status = "fallback: stop"
+            w = np.zeros(self._n_w)
+            w[self._x_index] = np.tile(x, self.horizon + 1)
+        self._w = w
+        u = w[self._u_index[:NU]].copy()
+        return ControlResult(u=u, predicted=w[self._x_index].reshape(-1, NX), ok=ok, solver_ms=solver_ms, status=status)

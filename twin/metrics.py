@@ -1,0 +1,67 @@
+"""Run metrics: the paper's Table II indices and the figures a control engineer asks for next.
+
+Table II reports "the 2-norm" of each signal over the run; here that is the plain Euclidean norm
+over all control steps, ‖s‖₂ = sqrt(Σ_k s_k²), with e = x_ref − x and e_θ wrapped to (−π, π].
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from twin.trace import Trace
+
+_AT_BOUND = 1e-6  # relative tolerance for counting a step as saturated
+
+
+def _summary(samples: np.ndarray) -> dict[str, float]:
+    if samples.size == 0:
+        return {"median": 0.0, "p95": 0.0, "max": 0.0}
+    return {
+        "median": float(np.median(samples)),
+        "p95": float(np.percentile(samples, 95)),
+        "max": float(np.max(samples)),
+    }
+
+
+def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: int | None = None) -> dict[str, Any]:
+    """Indices over all parcels (or one): norms, RMS/max errors, saturation shares, total variation."""
+    sel = slice(None) if parcel is None else slice(parcel, parcel + 1)
+    err = trace.errors[:, sel].reshape(-1, 3)
+    u = trace.u[:, sel]
+    v, omega = u[..., 0].reshape(-1), u[..., 1].reshape(-1)
+    pos = np.hypot(err[:, 0], err[:, 1])
+    # total variation counts the first move from the initial input u = 0 (paper Sec. IV-A)
+    du = np.abs(np.diff(u, axis=0, prepend=np.zeros_like(u[:1])))
+    n = max(len(v), 1)
+    return {
+        "norm_v": float(np.linalg.norm(v)),
+        "norm_omega": float(np.linalg.norm(omega)),
+        "norm_ex": float(np.linalg.norm(err[:, 0])),
+        "norm_ey": float(np.linalg.norm(err[:, 1])),
+        "norm_etheta": float(np.linalg.norm(err[:, 2])),
+        "rms_pos": float(np.sqrt(np.mean(pos**2))) if pos.size else 0.0,
+        "max_pos": float(np.max(pos)) if pos.size else 0.0,
+        "rms_theta": float(np.sqrt(np.mean(err[:, 2] ** 2))) if pos.size else 0.0,
+        "max_abs_v": float(np.max(np.abs(v))) if v.size else 0.0,
+        "max_abs_omega": float(np.max(np.abs(omega))) if v.size else 0.0,
+        "sat_v": float(np.sum(np.abs(v) >= v_max * (1 - _AT_BOUND)) / n),
+        "sat_omega": float(np.sum(np.abs(omega) >= omega_max * (1 - _AT_BOUND)) / n),
+        "tv_v": float(du[..., 0].sum()),
+        "tv_omega": float(du[..., 1].sum()),
+    }
+
+
+def run_metrics(trace: Trace, *, v_max: float, omega_max: float) -> dict[str, Any]:
+    """Tracking indices plus controller timing and failures; per-parcel entries when N > 1."""
+    out = tracking_metrics(trace, v_max=v_max, omega_max=omega_max)
+    out["steps"] = trace.steps
+    out["step_ms"] = _summary(trace.step_ms.reshape(-1))
+    out["solver_ms"] = _summary(trace.solver_ms.reshape(-1))
+    out["solver_failures"] = int(np.sum(~trace.ok))
+    if trace.n_parcels > 1:
+        out["parcels"] = [
+            tracking_metrics(trace, v_max=v_max, omega_max=omega_max, parcel=j) for j in range(trace.n_parcels)
+        ]
+    return out

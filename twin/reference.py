@@ -1,0 +1,196 @@
+"""Reference trajectories on the control grid, with the heading and (v, ω) feed-forward they imply.
+
+Every reference is a sequence of positions sampled every Ts; θ_ref is the unwrapped tangent and
+(v_ref, ω_ref) follow from second-order finite differences, so built-in shapes and imported CSV
+paths are treated identically. Past its last point a reference holds its final pose with zero
+velocity: the MPC horizon then asks the parcel to stop there, which is what a conveyor does at the
+end of a route.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from twin.errors import ScenarioError
+from twin.scenario import ReferenceConfig
+
+MIN_CSV_ROWS = 2
+_STILL_SPEED = 1e-9  # below this speed [m/s] the tangent is undefined and the heading is held
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A sampled reference: `states` (n, 3) = (x, y, θ) and `inputs` (n, 2) = (v, ω) every `ts` s."""
+
+    ts: float
+    states: np.ndarray
+    inputs: np.ndarray
+
+    @property
+    def steps(self) -> int:
+        return len(self.states)
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.ts * np.arange(self.steps)
+
+    def window(self, k: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+        """States k … k+H (H+1, 3) and inputs k … k+H−1 (H, 2), held at the last pose past the end."""
+        idx = np.minimum(np.arange(k, k + horizon + 1), self.steps - 1)
+        states = self.states[idx]
+        inputs = self.inputs[idx[:-1]].copy()
+        inputs[np.arange(k, k + horizon) >= self.steps] = 0.0
+        return states, inputs
+
+    def peak_speed(self) -> tuple[float, float]:
+        """Largest |v_ref| [m/s] and |ω_ref| [rad/s] along the reference."""
+        return float(np.max(np.abs(self.inputs[:, 0]))), float(np.max(np.abs(self.inputs[:, 1])))
+
+
+def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | None = None) -> Reference:
+    """Derive θ (unwrapped tangent unless given), v and ω from positions `xy` (n, 2) sampled every `ts`."""
+    xy = np.asarray(xy, dtype=float)
+    edge = 2 if len(xy) >= 3 else 1
+    vel = np.gradient(xy, ts, axis=0, edge_order=edge)
+    speed = np.hypot(vel[:, 0], vel[:, 1])
+    if theta is None:
+        heading = np.arctan2(vel[:, 1], vel[:, 0])
+        moving = speed > _STILL_SPEED
+        if not moving.any():
+            heading[:] = 0.0
+        else:
+            # hold the last defined tangent through stops (and the first one before the start)
+            idx = np.where(moving, np.arange(len(xy)), 0)
+            np.maximum.accumulate(idx, out=idx)
+            idx[: np.argmax(moving)] = np.argmax(moving)
+            heading = heading[idx]
+        theta = np.unwrap(heading)
+    else:
+        theta = np.unwrap(np.asarray(theta, dtype=float))
+    omega = np.gradient(theta, ts, edge_order=edge)
+    # signed speed along the heading, so a reference driven backwards keeps its sign
+    v = vel[:, 0] * np.cos(theta) + vel[:, 1] * np.sin(theta)
+    return Reference(ts=ts, states=np.column_stack([xy, theta]), inputs=np.column_stack([v, omega]))
+
+
+def figure8(n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float) -> Reference:
+    """Lemniscate of Gerono spanning `size` (width, height), one crossing at `center`."""
+    phase = 2.0 * np.pi * laps * np.arange(n) / (n - 1)
+    x = center[0] + 0.5 * size[0] * np.sin(phase)
+    y = center[1] + 0.5 * size[1] * np.sin(2.0 * phase)
+    return from_positions(np.column_stack([x, y]), ts)
+
+
+def circle(n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float) -> Reference:
+    """Counter-clockwise ellipse of diameters `size`, starting at its lowest point."""
+    phase = -0.5 * np.pi + 2.0 * np.pi * laps * np.arange(n) / (n - 1)
+    x = center[0] + 0.5 * size[0] * np.cos(phase)
+    y = center[1] + 0.5 * size[1] * np.sin(phase)
+    return from_positions(np.column_stack([x, y]), ts)
+
+
+def default_route(center: tuple[float, float], size: tuple[float, float]) -> np.ndarray:
+    """A U-shaped warehouse route: along the bottom edge, up the right side, back along the top."""
+    cx, cy = center
+    hw, hh = 0.5 * size[0], 0.5 * size[1]
+    return np.array([[cx - hw, cy - hh], [cx + hw, cy - hh], [cx + hw, cy + hh], [cx - hw, cy + hh]])
+
+
+def route(n: int, ts: float, *, waypoints: np.ndarray, turn_radius: float) -> Reference:
+    """Straight segments through `waypoints` joined by circular fillets of `turn_radius`, at constant speed."""
+    pts = np.asarray(waypoints, dtype=float)
+    corners = _fillet_polyline(pts, turn_radius)
+    seg = np.hypot(*np.diff(corners, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    target = np.linspace(0.0, s[-1], n)
+    xy = np.column_stack([np.interp(target, s, corners[:, 0]), np.interp(target, s, corners[:, 1])])
+    return from_positions(xy, ts)
+
+
+def _fillet_polyline(pts: np.ndarray, radius: float) -> np.ndarray:
+    """Dense polyline of `pts` with each interior corner replaced by a tangent arc of `radius`."""
+    out = [pts[0]]
+    for i in range(1, len(pts) - 1):
+        d_in = pts[i] - pts[i - 1]
+        d_out = pts[i + 1] - pts[i]
+        l_in, l_out = np.hypot(*d_in), np.hypot(*d_out)
+        d_in, d_out = d_in / l_in, d_out / l_out
+        turn = math.atan2(d_in[0] * d_out[1] - d_in[1] * d_out[0], float(d_in @ d_out))
+        if abs(turn) < 1e-9:
+            out.append(pts[i])
+            continue
+        cut = radius * math.tan(abs(turn) / 2.0)
+        if cut > min(l_in, l_out) / 2.0 + 1e-12:
+            raise ScenarioError(
+                f"reference.turn_radius = {radius}: too large for the turn at waypoint {i} "
+                f"(allowed ≤ {min(l_in, l_out) / 2.0 / math.tan(abs(turn) / 2.0):.4g})"
+            )
+        start = pts[i] - cut * d_in
+        normal = np.array([-d_in[1], d_in[0]]) * math.copysign(1.0, turn)
+        centre = start + radius * normal
+        a0 = math.atan2(start[1] - centre[1], start[0] - centre[0])
+        for a in a0 + np.linspace(0.0, turn, math.ceil(abs(turn) * 40) + 2):
+            out.append(centre + radius * np.array([math.cos(a), math.sin(a)]))
+    out.append(pts[-1])
+    dense = [out[0]]
+    for p in out[1:]:
+        # subdivide long straight pieces so the arc-length interpolation stays uniform
+        k = max(1, math.ceil(np.hypot(*(p - dense[-1])) / max(radius, 1e-3) * 8))
+        dense.extend(dense[-1] + (p - dense[-1]) * np.arange(1, k + 1)[:, None] / k)
+    return np.array(dense)
+
+
+def from_csv(path: Path, ts: float) -> Reference:
+    """Read `t,x,y[,theta]` rows at any spacing and resample them linearly onto the Ts grid."""
+    where = "reference.path"
+    if not path.is_file():
+        raise ScenarioError(f"{where} = {str(path)!r}: file not found")
+    try:
+        with path.open(newline="") as fh:
+            reader = csv.DictReader(fh)
+            header = [h.strip() for h in (reader.fieldnames or [])]
+            missing = {"t", "x", "y"} - set(header)
+            if missing:
+                raise ScenarioError(
+                    f"{where} = {str(path)!r}: header needs t,x,y (optional theta); missing {','.join(sorted(missing))}"
+                )
+            cols = ["t", "x", "y"] + (["theta"] if "theta" in header else [])
+            rows = [[float(row[c]) for c in cols] for row in ({k.strip(): v for k, v in r.items()} for r in reader)]
+    except (ValueError, TypeError) as exc:
+        raise ScenarioError(f"{where} = {str(path)!r}: unreadable number ({exc})") from None
+    data = np.array(rows, dtype=float).reshape(-1, len(cols))
+    if len(data) < MIN_CSV_ROWS:
+        raise ScenarioError(f"{where} = {str(path)!r}: {len(data)} data rows, needs at least {MIN_CSV_ROWS}")
+    if not np.isfinite(data).all():
+        bad = int(np.argmax(~np.isfinite(data).all(axis=1))) + 2
+        raise ScenarioError(f"{where} = {str(path)!r}: non-finite value on line {bad}")
+    t = data[:, 0]
+    if np.any(np.diff(t) <= 0.0):
+        bad = int(np.argmax(np.diff(t) <= 0.0)) + 3
+        raise ScenarioError(f"{where} = {str(path)!r}: time must strictly increase (line {bad})")
+    n = math.floor((t[-1] - t[0]) / ts + 1e-9) + 1
+    if n < MIN_CSV_ROWS:
+        raise ScenarioError(
+            f"{where} = {str(path)!r}: spans {t[-1] - t[0]:.4g} s, shorter than one control step ({ts} s)"
+        )
+    grid = t[0] + ts * np.arange(n)
+    xy = np.column_stack([np.interp(grid, t, data[:, 1]), np.interp(grid, t, data[:, 2])])
+    theta = np.interp(grid, t, np.unwrap(data[:, 3])) if len(cols) == 4 else None
+    return from_positions(xy, ts, theta)
+
+
+def build_reference(cfg: ReferenceConfig, ts: float, base_dir: Path) -> Reference:
+    """The reference a scenario describes, on the control grid of period `ts` [s]."""
+    if cfg.kind == "csv":
+        path = Path(cfg.path)
+        return from_csv(path if path.is_absolute() else base_dir / path, ts)
+    if cfg.kind == "route":
+        waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(cfg.center, cfg.size)
+        return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius)
+    shape = figure8 if cfg.kind == "figure8" else circle
+    return shape(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)

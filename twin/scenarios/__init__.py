@@ -1,0 +1,1 @@
+"""Built-in scenarios, shipped as TOML files beside this module."""

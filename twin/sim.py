@@ -1,0 +1,91 @@
+"""The closed loop: scenario → references, controllers and plant → Result(trace, metrics)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from twin.control import make_controller
+from twin.control.base import align_heading
+from twin.metrics import run_metrics
+from twin.plant import KinematicPlant, Plant
+from twin.reference import Reference, build_reference
+from twin.scenario import Scenario
+from twin.trace import Trace
+
+ProgressFn = Callable[[int, int], None]
+
+
+@dataclass
+class Result:
+    """What a run leaves: its scenario, the full trace, the metrics and the plant's final status."""
+
+    scenario: Scenario
+    trace: Trace
+    metrics: dict[str, Any]
+    references: list[Reference]
+
+
+def scenario_references(scenario: Scenario) -> list[Reference]:
+    """One reference per parcel on the control grid."""
+    ctrl = scenario.controller
+    return [build_reference(scenario.reference, ctrl.ts, Path(scenario.base_dir))]
+
+
+def make_plant(scenario: Scenario, references: list[Reference]) -> Plant:
+    """The plant the scenario names, with every parcel at its reference's first pose (paper Sec. IV-A)."""
+    start = np.array([ref.states[0] for ref in references])
+    return KinematicPlant(
+        start, ts=scenario.controller.ts, noise_variance=scenario.plant.noise_variance, seed=scenario.seed
+    )
+
+
+def run(scenario: Scenario, *, progress: ProgressFn | None = None) -> Result:
+    """Run the scenario to the end of its longest reference, or until the plant reports a fault."""
+    references = scenario_references(scenario)
+    controllers = [make_controller(scenario.controller) for _ in references]
+    plant = make_plant(scenario, references)
+    steps = max(ref.steps for ref in references)
+    horizon = scenario.controller.horizon
+    trace = Trace.allocate(steps, len(references), horizon, scenario.controller.ts)
+    u = np.zeros((len(references), 2))
+    started = time.perf_counter()
+    done = 0
+    for k in range(steps):
+        poses = plant.observe()
+        predicted = []
+        for j, (ref, ctrl) in enumerate(zip(references, controllers, strict=True)):
+            ref_states, ref_inputs = ref.window(k, horizon)
+            t0 = time.perf_counter()
+            res = ctrl.step(poses[j], ref_states, ref_inputs)
+            trace.step_ms[k, j] = 1e3 * (time.perf_counter() - t0)
+            trace.solver_ms[k, j] = res.solver_ms
+            trace.ok[k, j] = res.ok
+            trace.x[k, j] = align_heading(poses[j], ref_states[0, 2])
+            trace.x_ref[k, j] = ref_states[0]
+            trace.u[k, j] = u[j] = res.u
+            trace.predicted[k, j] = res.predicted
+            predicted.append(res.predicted)
+        plant.step(u, predicted)
+        done = k + 1
+        if progress is not None:
+            progress(done, steps)
+        if plant.status != "ok":
+            break
+    wall = time.perf_counter() - started
+    trace = trace.truncated(done)
+    metrics = {
+        "scenario": scenario.name,
+        "controller": scenario.controller.kind,
+        "plant": scenario.plant.kind,
+        "status": plant.status,
+        **run_metrics(trace, v_max=scenario.controller.v_max, omega_max=scenario.controller.omega_max),
+        "wall_s": wall,
+        **plant.metrics(),
+    }
+    return Result(scenario=scenario, trace=trace, metrics=metrics, references=references)
