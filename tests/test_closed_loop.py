@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from twin.cli import main
+from twin.metrics import TIMING_KEYS
 from twin.scenario import load_scenario
 from twin.sim import run
 
@@ -61,10 +62,9 @@ def test_noise_is_a_variance_along_E():
 
 
 def test_same_seed_same_run_and_other_seed_differs():
-    timing = {"step_ms", "solver_ms", "wall_s"}
     a, b = (run(load_scenario("paper", ["reference.points=200", "seed=5"])) for _ in range(2))
     c = run(load_scenario("paper", ["reference.points=200", "seed=6"]))
-    strip = lambda m: {k: v for k, v in m.items() if k not in timing}  # noqa: E731
+    strip = lambda m: {k: v for k, v in m.items() if k not in TIMING_KEYS}  # noqa: E731
     assert strip(a.metrics) == strip(b.metrics)
     np.testing.assert_array_equal(a.trace.x, b.trace.x)
     assert strip(a.metrics) != strip(c.metrics)
@@ -125,8 +125,10 @@ def test_run_writes_contract_files(tmp_path):
 
 
 def test_compare_prints_table_ii(tmp_path, capsys):
-    assert main(["compare", "--out", str(tmp_path), "--set", "reference.points=80"]) == 0
+    assert (
+        main(["compare", "paper", "--plant", "kinematic", "--out", str(tmp_path), "--set", "reference.points=80"]) == 0
+    )
     text = capsys.readouterr().out
     assert "LMPC" in text and "NMPC" in text and "‖e_θ‖₂" in text
     both = json.loads((tmp_path / "compare.json").read_text())
-    assert set(both) == {"LMPC", "NMPC"}
+    assert set(both) == {"LMPC kinematic", "NMPC kinematic"}

@@ -58,7 +58,7 @@ def test_bad_values_give_one_line_errors(overrides, message, tmp_path, capsys):
     with pytest.raises(ScenarioError) as info:
         load_scenario("paper", overrides)
     assert message in str(info.value)
-    args = ["run", "--quiet", "--out", str(tmp_path)]
+    args = ["run", "paper", "--quiet", "--out", str(tmp_path)]
     for o in overrides:
         args += ["--set", o]
     assert main(args) == 2

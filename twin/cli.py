@@ -7,16 +7,17 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
 from twin.errors import TwinError
-from twin.output import write_json, write_result
+from twin.output import write_atomic, write_json, write_result
 from twin.scenario import Scenario, load_scenario
 from twin.sim import Result, run
 
-DEFAULT_SCENARIO = "paper"
+DEFAULT_SCENARIO = "conveyor"
 console = Console()
 err_console = Console(stderr=True)
 
@@ -36,6 +37,13 @@ EXTRA_ROWS = (
     ("share of steps at ω bound", "sat_omega"),
     ("solver failures", "solver_failures"),
 )
+CONTACT_ROWS = (
+    ("slip RMS (m/s)", "slip_rms"),
+    ("slip max (m/s)", "slip_max"),
+    ("roller speed error RMS (m/s)", "roller_speed_error_rms"),
+    ("max tilt (deg)", "tilt_max_deg"),
+    ("physics step (µs)", "physics_us_per_step"),
+)
 
 
 def _add_scenario_args(p: argparse.ArgumentParser) -> None:
@@ -51,7 +59,7 @@ def _add_scenario_args(p: argparse.ArgumentParser) -> None:
         metavar="KEY=VALUE",
         help="override a scenario value, e.g. --set plant.noise_variance=0 (repeatable)",
     )
-    p.add_argument("--plant", choices=("kinematic",), help="plant to drive (default: the scenario's)")
+    p.add_argument("--plant", choices=("kinematic", "contact"), help="plant to drive (default: the scenario's)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -62,16 +70,23 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("--controller", choices=("lmpc", "nmpc"), help="controller (default: the scenario's)")
     p_run.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-<controller>-<plant>)")
     p_run.add_argument("--quiet", action="store_true", help="no progress bar or table")
-    p_cmp = sub.add_parser("compare", help="run LMPC and NMPC on one scenario; print Table II side by side")
+    p_cmp = sub.add_parser(
+        "compare", help="run LMPC and NMPC on the kinematic and the contact plant; print Table II side by side"
+    )
     _add_scenario_args(p_cmp)
     p_cmp.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-compare)")
+    p_model = sub.add_parser("model", help="export the scenario's generated MJCF")
+    _add_scenario_args(p_model)
+    p_model.add_argument("-o", "--output", type=Path, required=True, help="MJCF file to write")
     return parser
 
 
+def _seed(args: argparse.Namespace) -> list[str]:
+    return [f"seed={args.seed}"] if args.seed is not None else []
+
+
 def _scenario_overrides(args: argparse.Namespace, *extra: str) -> list[str]:
-    overrides = list(args.overrides)
-    if args.seed is not None:
-        overrides.append(f"seed={args.seed}")
+    overrides = [*args.overrides, *_seed(args)]
     if args.plant:
         overrides.append(f'plant.kind="{args.plant}"')
     overrides.extend(extra)
@@ -108,6 +123,10 @@ def _metrics_table(title: str, results: dict[str, Result]) -> Table:
         "step time median / p95 (ms)",
         *(f"{r.metrics['step_ms']['median']:.3f} / {r.metrics['step_ms']['p95']:.3f}" for r in results.values()),
     )
+    for label, key in CONTACT_ROWS:
+        if any(key in r.metrics for r in results.values()):
+            table.add_row(label, *(_fmt(r.metrics[key]) if key in r.metrics else "—" for r in results.values()))
+    table.add_row("real-time factor", *(f"{r.metrics['rtf']:.1f}" for r in results.values()))
     table.add_row("status", *(r.metrics["status"] for r in results.values()))
     return table
 
@@ -126,25 +145,44 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
+    """Both controllers on both plants (or on the one `--plant` names), each run in its own folder."""
+    plants = (args.plant,) if args.plant else ("kinematic", "contact")
     results: dict[str, Result] = {}
-    scenario = None
-    for kind in ("lmpc", "nmpc"):
-        scenario = load_scenario(args.scenario, _scenario_overrides(args, f'controller.kind="{kind}"'))
-        results[kind.upper()] = _run_with_progress(scenario, quiet=False, label=f"{scenario.name}: {kind}")
-    assert scenario is not None
-    out = args.out or Path("runs") / f"{scenario.name}-compare"
-    for name, result in results.items():
-        write_result(out / f"{name.lower()}-{result.scenario.plant.kind}", result)
-    write_json(out / "compare.json", {name: r.metrics for name, r in results.items()})
-    console.print(_metrics_table(f"{scenario.name} on the {scenario.plant.kind} plant (Table II layout)", results))
+    name = args.scenario
+    for plant in plants:
+        for kind in ("lmpc", "nmpc"):
+            extra = (f'controller.kind="{kind}"', f'plant.kind="{plant}"')
+            scenario = load_scenario(args.scenario, [*args.overrides, *_seed(args), *extra])
+            name = scenario.name
+            label = f"{kind.upper()} {plant}"
+            results[label] = _run_with_progress(scenario, quiet=False, label=f"{scenario.name}: {label}")
+    out = args.out or Path("runs") / f"{name}-compare"
+    for label, result in results.items():
+        write_result(out / label.lower().replace(" ", "-"), result)
+    write_json(out / "compare.json", {label: r.metrics for label, r in results.items()})
+    console.print(_metrics_table(f"{name}: Table II layout, kinematic vs contact", results))
     console.print(f"wrote {out}/compare.json and one folder per run")
+    return 0
+
+
+def cmd_model(args: argparse.Namespace) -> int:
+    """Write the MJCF that a contact run of this scenario simulates."""
+    from twin.conveyor.mjcf import build_spec
+    from twin.sim import scenario_references
+
+    scenario = load_scenario(args.scenario, _scenario_overrides(args))
+    start = [ref.states[0] for ref in scenario_references(scenario)]
+    spec, layout, _ = build_spec(scenario, np.array(start))
+    spec.compile()  # the exported file must be a model MuJoCo accepts
+    write_atomic(args.output, lambda tmp: tmp.write_text(spec.to_xml()))
+    console.print(f"wrote {args.output}: {layout.rows} x {layout.cols} rollers, {len(start)} parcel(s)")
     return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"run": cmd_run, "compare": cmd_compare}[args.command](args)
+        return {"run": cmd_run, "compare": cmd_compare, "model": cmd_model}[args.command](args)
     except TwinError as exc:
         err_console.print(f"[red]error:[/red] {exc}", highlight=False, soft_wrap=True)
         return 2

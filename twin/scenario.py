@@ -26,7 +26,12 @@ class ReferenceConfig:
     """Which path the parcel must follow; shapes are scaled into `size` around `center` [m]."""
 
     kind: str = spec("figure8", choices=("figure8", "circle", "route", "csv"), doc="reference shape")
-    points: int = spec(800, lo=2, hi=1_000_000, doc="run length in control steps (csv: set by the file)")
+    points: int = spec(
+        800,
+        lo=2,
+        hi=1_000_000,
+        doc="run length in control steps; shape keys (points, center, size, laps) do not apply to csv, whose time span sets the length",
+    )
     path: str = spec("", doc="CSV file with header t,x,y[,theta] (kind = csv)")
     center: tuple[float, ...] = spec((0.0, 0.0), length=2, doc="shape centre [m]")
     size: tuple[float, ...] = spec((20.0, 10.0), length=2, lo=0.0, lo_open=True, doc="shape extent (width, height) [m]")
@@ -91,10 +96,60 @@ class ControllerConfig:
 
 @dataclass(frozen=True)
 class PlantConfig:
-    """What the controller drives: the paper's kinematic model with noise (Eq. 7)."""
+    """What the controller drives: the kinematic model with noise (Eq. 7) or the MuJoCo contact twin."""
 
-    kind: str = spec("kinematic", choices=("kinematic",), doc="plant")
-    noise_variance: float = spec(0.0011, lo=0.0, hi=1e3, doc="σ² of the scalar disturbance w (Eq. 7); 0 disables")
+    kind: str = spec("kinematic", choices=("kinematic", "contact"), doc="plant")
+    noise_variance: float = spec(
+        0.0011, lo=0.0, hi=1e3, doc="σ² of the scalar disturbance w (Eq. 7, kinematic plant); 0 disables"
+    )
+
+
+@dataclass(frozen=True)
+class ConveyorConfig:
+    """The roller grid and its physics; defaults are a 2 m × 2 m surface of 50 mm rollers at 0.1 m pitch."""
+
+    rows: int = spec(20, lo=1, hi=400, doc="roller rows (along y)")
+    cols: int = spec(20, lo=1, hi=400, doc="roller columns (along x)")
+    pitch: float = spec(0.1, lo=0.0, lo_open=True, hi=10.0, doc="distance between roller centres [m]")
+    roller_radius: float = spec(0.025, lo=0.0, lo_open=True, hi=1.0, doc="roller radius [m]")
+    roller_length: float = spec(0.06, lo=0.0, lo_open=True, hi=10.0, doc="roller length along its axis [m] (≤ pitch)")
+    roller_shape: str = spec("capsule", choices=("capsule", "cylinder"), doc="roller collision shape")
+    roller_mass: float = spec(0.3, lo=0.0, lo_open=True, hi=100.0, doc="mass of one roller [kg]")
+    friction: float = spec(1.0, lo=0.0, lo_open=True, hi=10.0, doc="roller sliding friction coefficient")
+    timestep: float = spec(0.002, lo=1e-5, hi=0.05, doc="physics step dt [s]; must divide Ts exactly")
+    armature: float = spec(1e-3, lo=0.0, hi=10.0, doc="reflected motor inertia on each joint [kg m²]")
+    damping: float = spec(1e-3, lo=0.0, hi=100.0, doc="joint viscous damping [N m s/rad]")
+    spin_kv: float = spec(0.2, lo=0.0, lo_open=True, hi=1e4, doc="spin speed-loop gain [N m s/rad]")
+    spin_torque: float = spec(1.0, lo=0.0, lo_open=True, hi=1e4, doc="spin motor torque limit [N m]")
+    steer_kp: float = spec(2.0, lo=0.0, lo_open=True, hi=1e4, doc="steering angle gain [N m/rad]")
+    steer_kv: float = spec(0.1, lo=0.0, hi=1e4, doc="steering damping gain [N m s/rad]")
+    steer_ki: float = spec(1.0, lo=0.0, hi=1e4, doc="steering integral gain [N m/(rad s)]")
+    steer_imax: float = spec(
+        0.2, lo=0.0, hi=1e4, doc="steering anti-windup limit on the integral state [rad s]; 0: none"
+    )
+    steer_slewmax: float = spec(20.0, lo=0.0, hi=1e4, doc="steering setpoint rate limit [rad/s]; 0: none")
+    steer_torque: float = spec(0.5, lo=0.0, lo_open=True, hi=1e4, doc="steering motor torque limit [N m]")
+    drive_margin: float = spec(0.05, lo=0.0, hi=10.0, doc="rollers this far outside a footprint are driven too [m]")
+    lookahead: bool = spec(True, doc="also drive rollers under the MPC's predicted footprints")
+    sleep: bool = spec(True, doc="let idle rollers sleep (MuJoCo island sleeping)")
+
+    def __post_init__(self) -> None:
+        if self.roller_length > self.pitch:
+            raise ScenarioError(
+                f"conveyor.roller_length = {self.roller_length}: longer than the pitch; allowed: ≤ pitch ({self.pitch})"
+            )
+
+
+@dataclass(frozen=True)
+class ParcelConfig:
+    """A free body moved only by friction: a box, or a mesh whose mass properties trimesh computes."""
+
+    size: tuple[float, ...] = spec((0.3, 0.2, 0.15), length=3, lo=0.0, lo_open=True, doc="box edges (x, y, z) [m]")
+    mass: float = spec(5.0, lo=0.0, lo_open=True, hi=1e4, doc="mass [kg]")
+    friction: float = spec(1.0, lo=0.0, lo_open=True, hi=10.0, doc="sliding friction coefficient")
+    mesh: str = spec("", doc="STL/OBJ file; when set it replaces the box (size is then unused)")
+    mesh_scale: float = spec(1.0, lo=0.0, lo_open=True, doc="factor from mesh units to metres")
+    reference: ReferenceConfig = spec(ReferenceConfig(), doc="this parcel's own path ([[parcels]] only)")
 
 
 @dataclass(frozen=True)
@@ -107,7 +162,17 @@ class Scenario:
     reference: ReferenceConfig = spec(ReferenceConfig())
     controller: ControllerConfig = spec(ControllerConfig())
     plant: PlantConfig = spec(PlantConfig())
+    conveyor: ConveyorConfig = spec(ConveyorConfig())
+    parcel: ParcelConfig = spec(ParcelConfig())
+    parcels: tuple[ParcelConfig, ...] = spec((), doc="several parcels, each with its own [parcels.reference]")
     base_dir: str = dataclasses.field(default=".", init=False, compare=False)
+
+    @property
+    def parcel_list(self) -> tuple[ParcelConfig, ...]:
+        """Every parcel with its reference: the [[parcels]] entries, or [parcel] following [reference]."""
+        if self.parcels:
+            return self.parcels
+        return (dataclasses.replace(self.parcel, reference=self.reference),)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain nested tables (JSON-ready), as stored with every run."""
@@ -207,9 +272,7 @@ def from_dict(raw: dict[str, Any], base_dir: Path = Path(".")) -> Scenario:
     """Validate raw tables into a Scenario."""
     raw = _deep_copy(raw)
     _hoist_controller_shorthands(raw)
-    ref = raw.get("reference")
-    if isinstance(ref, dict) and ref.get("kind") == "csv" and "points" in ref:
-        raise ScenarioError("reference.points: not used with kind = csv; the CSV's time span sets the run length")
+    _check_parcel_tables(raw)
     scenario = build(Scenario, raw)
     _check_solver(scenario.controller)
     object.__setattr__(scenario, "base_dir", str(base_dir))
@@ -217,11 +280,25 @@ def from_dict(raw: dict[str, Any], base_dir: Path = Path(".")) -> Scenario:
     return scenario
 
 
+def _check_parcel_tables(raw: dict[str, Any]) -> None:
+    """[parcel] follows [reference]; each [[parcels]] entry carries its own reference."""
+    if isinstance(raw.get("parcel"), dict) and "reference" in raw["parcel"]:
+        raise ScenarioError("parcel.reference: unknown key; the single [parcel] follows the top-level [reference]")
+    parcels = raw.get("parcels")
+    if isinstance(parcels, list):
+        if "parcel" in raw:
+            raise ScenarioError("parcels: given together with [parcel]; use [[parcels]] alone for several parcels")
+        for i, entry in enumerate(parcels):
+            if isinstance(entry, dict) and "reference" not in entry:
+                raise ScenarioError(f"parcels[{i}].reference: missing; each [[parcels]] entry needs its own reference")
+
+
 def _check_reference(scenario: Scenario) -> None:
-    """Build the reference once so a missing CSV or an impossible route fails before any run starts."""
+    """Build the references once so a missing CSV or an impossible route fails before any run starts."""
     from twin.reference import build_reference  # reference.py imports this module's dataclasses
 
-    build_reference(scenario.reference, scenario.controller.ts, Path(scenario.base_dir))
+    for parcel in scenario.parcel_list:
+        build_reference(parcel.reference, scenario.controller.ts, Path(scenario.base_dir))
 
 
 def _check_solver(ctrl: ControllerConfig) -> None:

@@ -33,13 +33,17 @@ class Result:
 
 def scenario_references(scenario: Scenario) -> list[Reference]:
     """One reference per parcel on the control grid."""
-    ctrl = scenario.controller
-    return [build_reference(scenario.reference, ctrl.ts, Path(scenario.base_dir))]
+    ts, base = scenario.controller.ts, Path(scenario.base_dir)
+    return [build_reference(parcel.reference, ts, base) for parcel in scenario.parcel_list]
 
 
 def make_plant(scenario: Scenario, references: list[Reference]) -> Plant:
     """The plant the scenario names, with every parcel at its reference's first pose (paper Sec. IV-A)."""
     start = np.array([ref.states[0] for ref in references])
+    if scenario.plant.kind == "contact":
+        from twin.plant.contact import ContactPlant  # MuJoCo is loaded only when a contact run needs it
+
+        return ContactPlant(scenario, start)
     return KinematicPlant(
         start, ts=scenario.controller.ts, noise_variance=scenario.plant.noise_variance, seed=scenario.seed
     )
@@ -86,6 +90,7 @@ def run(scenario: Scenario, *, progress: ProgressFn | None = None) -> Result:
         "status": plant.status,
         **run_metrics(trace, v_max=scenario.controller.v_max, omega_max=scenario.controller.omega_max),
         "wall_s": wall,
+        "rtf": done * scenario.controller.ts / wall if wall > 0 else 0.0,
         **plant.metrics(),
     }
     return Result(scenario=scenario, trace=trace, metrics=metrics, references=references)

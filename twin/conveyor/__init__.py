@@ -1,0 +1,1 @@
+"""The roller conveyor: grid layout, generated MJCF, parcels, inverse kinematics."""

@@ -1,0 +1,107 @@
+"""Inverse kinematics of the conveyor (paper Eq. 4, Sec. IV-E): parcel (v, ω) → roller setpoints.
+
+A parcel moving as a rigid body with speed v along its heading θ and turn rate ω has, at a
+point Q of its footprint, the velocity
+
+    v_Q = v (cos θ, sin θ) + ω ẑ × (Q − P) = (v cos θ − ω (Q_y − P_y), v sin θ + ω (Q_x − P_x)),
+
+which is the paper's Eq. 4 as printed: (P_y − Q_y, −P_x + Q_x)·θ̇ equals ω ẑ × (Q − P).
+A roller delivers v_Q with steer angle φ = atan2(v_Q,y, v_Q,x) and spin s = |v_Q| / r, or
+equivalently with φ + π and −s; the equivalent nearest the current angle is chosen, so a
+steering setpoint never moves by more than π/2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from twin.conveyor.mjcf import GridLayout
+from twin.conveyor.parcels import ParcelShape
+
+_STILL = 1e-6  # below this roller surface speed [m/s] the steering angle is held
+
+
+def rigid_field(points: np.ndarray, pose: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under u = (v, ω)."""
+    v, omega = u
+    rel = points - pose[:2]
+    return np.column_stack([v * np.cos(pose[2]) - omega * rel[:, 1], v * np.sin(pose[2]) + omega * rel[:, 0]])
+
+
+def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Steer angles and spin rates [rad, rad/s] for surface velocities (n, 2), nearest to the current angles."""
+    speed = np.hypot(velocity[:, 0], velocity[:, 1])
+    heading = np.arctan2(velocity[:, 1], velocity[:, 0])
+    # the equivalent of `heading` (mod π) within ±π/2 of the current angle
+    turn = np.mod(heading - current_angle + 0.5 * np.pi, np.pi) - 0.5 * np.pi
+    angle = current_angle + turn
+    flipped = np.abs(np.mod(angle - heading + np.pi, 2 * np.pi) - np.pi) > 0.5 * np.pi
+    spin = np.where(flipped, -speed, speed) / radius
+    still = speed < _STILL
+    return np.where(still, current_angle, angle), np.where(still, 0.0, spin)
+
+
+def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: float) -> np.ndarray:
+    """Which of `points` (n, 2) lie under the footprint at `pose`, grown by `margin` [m]."""
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    rel = points - pose[:2]
+    local = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
+    normals, offsets = shape.halfplanes()
+    return np.all(local @ normals.T <= offsets + margin, axis=1)
+
+
+@dataclass(frozen=True)
+class DriveSet:
+    """The rollers one control step drives: cell indices (m,), owning parcel (m,), setpoints (m,)."""
+
+    cells: np.ndarray
+    owner: np.ndarray
+    angle: np.ndarray
+    spin: np.ndarray
+
+
+def drive_set(
+    layout: GridLayout,
+    shapes: list[ParcelShape],
+    poses: np.ndarray,
+    commands: np.ndarray,
+    predicted: list[np.ndarray],
+    current_angle: np.ndarray,
+    *,
+    radius: float,
+    margin: float,
+    lookahead: bool,
+) -> DriveSet:
+    """Assign rollers to parcels and compute their setpoints, looking only at cells near each parcel.
+
+    A roller under a parcel's current footprint (plus margin) belongs to it; one only under a
+    predicted footprint (the MPC horizon) is pre-steered for it. When two parcels claim a roller,
+    the current footprint wins over a predicted one, then the nearer parcel centre.
+    """
+    claims = []  # per parcel: (cells, priority, distance, owner)
+    for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
+        horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
+        reach = shape.radius + margin
+        stack = np.vstack([pose[None], horizon])
+        cells = layout.cells_near(stack[:, :2].min(axis=0) - reach, stack[:, :2].max(axis=0) + reach)
+        pts = layout.centers[cells]
+        now = inside(pts, pose, shape, margin)
+        later = np.zeros(len(cells), dtype=bool)
+        for future in horizon:
+            later |= inside(pts, future, shape, margin)
+        keep = now | later
+        dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
+        claims.append((cells[keep], (~now[keep]).astype(int), dist, np.full(int(keep.sum()), j)))
+    cells, priority, dist, owner = (np.concatenate(parts) for parts in zip(*claims, strict=True))
+    order = np.lexsort((dist, priority, cells))  # by cell, then current-before-predicted, then nearer
+    cells, owner = cells[order], owner[order]
+    _, first = np.unique(cells, return_index=True)
+    cells, owner = cells[first], owner[first]
+    velocity = np.zeros((len(cells), 2))
+    for j in range(len(shapes)):
+        mine = owner == j
+        velocity[mine] = rigid_field(layout.centers[cells[mine]], poses[j], commands[j])
+    angle, spin = roller_setpoints(velocity, current_angle[cells], radius)
+    return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin)

@@ -1,0 +1,117 @@
+"""Parcel geometry: boxes and trimesh-loaded meshes, with mass properties and a 2-D footprint.
+
+The footprint is the convex hull of the parcel's outline seen from above, in the body frame
+centred on the centre of mass; the inverse kinematics drives the rollers under it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from twin.errors import ScenarioError
+from twin.scenario import ParcelConfig
+
+
+@dataclass(frozen=True)
+class ParcelShape:
+    """A parcel ready to be placed: body-frame geometry about its centre of mass [m, kg]."""
+
+    footprint: np.ndarray  # (k, 2) convex polygon, counter-clockwise
+    bottom: float  # height of the centre of mass above the parcel's lowest point
+    mass: float
+    inertia: np.ndarray  # (3, 3) about the centre of mass
+    friction: float
+    half_size: np.ndarray | None  # box half-edges (3,), or None for a mesh
+    vertices: np.ndarray | None  # mesh vertices (n, 3) about the centre of mass
+    faces: np.ndarray | None  # mesh triangles (m, 3)
+
+    @property
+    def radius(self) -> float:
+        """Largest footprint distance from the centre of mass."""
+        return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))
+
+    def halfplanes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Outward edge normals (k, 2) and offsets (k,): a point p is inside when n·p ≤ d for every edge."""
+        edges = np.roll(self.footprint, -1, axis=0) - self.footprint
+        normals = np.column_stack([edges[:, 1], -edges[:, 0]])
+        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+        return normals, np.einsum("ij,ij->i", normals, self.footprint)
+
+
+def _convex_hull_2d(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise convex hull (monotone chain) of (n, 2) points."""
+    pts = np.unique(np.round(points, 12), axis=0)
+    if len(pts) < 3:
+        return pts
+
+    def half(seq: np.ndarray) -> list[np.ndarray]:
+        out: list[np.ndarray] = []
+        for p in seq:
+            while len(out) >= 2 and np.cross(out[-1] - out[-2], p - out[-2]) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def box_shape(cfg: ParcelConfig) -> ParcelShape:
+    """A solid box of uniform density."""
+    hx, hy, hz = (0.5 * s for s in cfg.size)
+    m = cfg.mass
+    inertia = np.diag([m * (hy**2 + hz**2) / 3, m * (hx**2 + hz**2) / 3, m * (hx**2 + hy**2) / 3])
+    footprint = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    return ParcelShape(
+        footprint=footprint,
+        bottom=hz,
+        mass=m,
+        inertia=inertia,
+        friction=cfg.friction,
+        half_size=np.array([hx, hy, hz]),
+        vertices=None,
+        faces=None,
+    )
+
+
+def mesh_shape(cfg: ParcelConfig, base_dir: Path, where: str) -> ParcelShape:
+    """A closed STL/OBJ mesh of uniform density; trimesh gives its volume, centre of mass and inertia."""
+    import trimesh
+
+    path = Path(cfg.mesh)
+    path = path if path.is_absolute() else base_dir / path
+    label = f"{where}.mesh = {cfg.mesh!r}"
+    if not path.is_file():
+        raise ScenarioError(f"{label}: file not found")
+    try:
+        mesh = trimesh.load_mesh(path, force="mesh")
+    except Exception as exc:  # trimesh raises many types for unreadable files
+        raise ScenarioError(f"{label}: not a readable STL/OBJ mesh ({type(exc).__name__})") from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) < 4:
+        raise ScenarioError(f"{label}: holds no triangle mesh")
+    mesh.apply_scale(cfg.mesh_scale)
+    if not mesh.is_watertight or mesh.volume <= 0.0:
+        raise ScenarioError(
+            f"{label}: mesh is not closed (watertight with positive volume), so its mass properties are undefined"
+        )
+    mesh.density = cfg.mass / mesh.volume
+    com = mesh.center_mass
+    vertices = np.asarray(mesh.vertices) - com
+    return ParcelShape(
+        footprint=_convex_hull_2d(vertices[:, :2]),
+        bottom=float(-vertices[:, 2].min()),
+        mass=cfg.mass,
+        inertia=np.asarray(mesh.moment_inertia),
+        friction=cfg.friction,
+        half_size=None,
+        vertices=vertices,
+        faces=np.asarray(mesh.faces),
+    )
+
+
+def parcel_shape(cfg: ParcelConfig, base_dir: Path, where: str = "parcel") -> ParcelShape:
+    """The shape a parcel table describes: its mesh when given, else its box."""
+    return mesh_shape(cfg, base_dir, where) if cfg.mesh else box_shape(cfg)
