@@ -49,7 +49,7 @@ def test_spin_pid_is_a_pure_speed_loop():
     m = spec.compile()
     spin = m.actuator("r0c0_spin").id
     assert m.actuator_biasprm[spin, 1] == 0.0  # kp = 0 (MuJoCo's default kp is 1)
-    assert m.actuator_biasprm[spin, 2] == pytest.approx(-0.2)
+    assert m.actuator_biasprm[spin, 2] == pytest.approx(-1.0)  # -kv
     assert m.actuator_forcerange[spin].tolist() == [-1.0, 1.0]
 
 

@@ -30,7 +30,7 @@ class ReferenceConfig:
         800,
         lo=2,
         hi=1_000_000,
-        doc="run length in control steps; shape keys (points, center, size, laps) do not apply to csv, whose time span sets the length",
+        doc="run length in control steps (csv: the file's time span sets it)",
     )
     path: str = spec("", doc="CSV file with header t,x,y[,theta] (kind = csv)")
     center: tuple[float, ...] = spec((0.0, 0.0), length=2, doc="shape centre [m]")
@@ -118,12 +118,14 @@ class ConveyorConfig:
     friction: float = spec(1.0, lo=0.0, lo_open=True, hi=10.0, doc="roller sliding friction coefficient")
     timestep: float = spec(0.002, lo=1e-5, hi=0.05, doc="physics step dt [s]; must divide Ts exactly")
     armature: float = spec(1e-3, lo=0.0, hi=10.0, doc="reflected motor inertia on each joint [kg m²]")
-    damping: float = spec(1e-3, lo=0.0, hi=100.0, doc="joint viscous damping [N m s/rad]")
-    spin_kv: float = spec(0.2, lo=0.0, lo_open=True, hi=1e4, doc="spin speed-loop gain [N m s/rad]")
+    damping: float = spec(1e-4, lo=0.0, hi=100.0, doc="joint viscous damping (bearing friction) [N m s/rad]")
+    spin_kv: float = spec(1.0, lo=0.0, lo_open=True, hi=1e4, doc="spin speed-loop gain [N m s/rad]")
     spin_torque: float = spec(1.0, lo=0.0, lo_open=True, hi=1e4, doc="spin motor torque limit [N m]")
-    steer_kp: float = spec(2.0, lo=0.0, lo_open=True, hi=1e4, doc="steering angle gain [N m/rad]")
-    steer_kv: float = spec(0.1, lo=0.0, hi=1e4, doc="steering damping gain [N m s/rad]")
-    steer_ki: float = spec(1.0, lo=0.0, hi=1e4, doc="steering integral gain [N m/(rad s)]")
+    steer_kp: float = spec(10.0, lo=0.0, lo_open=True, hi=1e4, doc="steering angle gain [N m/rad]")
+    steer_kv: float = spec(0.2, lo=0.0, hi=1e4, doc="steering damping gain [N m s/rad]")
+    steer_ki: float = spec(
+        0.0, lo=0.0, hi=1e4, doc="steering integral gain [N m/(rad s)]; 0: off (no steady load to reject)"
+    )
     steer_imax: float = spec(
         0.2, lo=0.0, hi=1e4, doc="steering anti-windup limit on the integral state [rad s]; 0: none"
     )

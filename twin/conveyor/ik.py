@@ -20,7 +20,7 @@ import numpy as np
 from twin.conveyor.mjcf import GridLayout
 from twin.conveyor.parcels import ParcelShape
 
-_STILL = 1e-6  # below this roller surface speed [m/s] the steering angle is held
+STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 
 
 def rigid_field(points: np.ndarray, pose: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -39,7 +39,7 @@ def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: fl
     angle = current_angle + turn
     flipped = np.abs(np.mod(angle - heading + np.pi, 2 * np.pi) - np.pi) > 0.5 * np.pi
     spin = np.where(flipped, -speed, speed) / radius
-    still = speed < _STILL
+    still = speed < STILL_SPEED
     return np.where(still, current_angle, angle), np.where(still, 0.0, spin)
 
 

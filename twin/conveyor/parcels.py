@@ -41,6 +41,10 @@ class ParcelShape:
         return normals, np.einsum("ij,ij->i", normals, self.footprint)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> float:
+    return float(a[0] * b[1] - a[1] * b[0])
+
+
 def _convex_hull_2d(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull (monotone chain) of (n, 2) points."""
     pts = np.unique(np.round(points, 12), axis=0)
@@ -50,7 +54,7 @@ def _convex_hull_2d(points: np.ndarray) -> np.ndarray:
     def half(seq: np.ndarray) -> list[np.ndarray]:
         out: list[np.ndarray] = []
         for p in seq:
-            while len(out) >= 2 and np.cross(out[-1] - out[-2], p - out[-2]) <= 0:
+            while len(out) >= 2 and _cross(out[-1] - out[-2], p - out[-2]) <= 0:
                 out.pop()
             out.append(p)
         return out
