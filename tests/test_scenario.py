@@ -80,3 +80,11 @@ def test_bad_toml_files(tmp_path, capsys):
     assert "time must strictly increase" in capsys.readouterr().err
     assert main(["run", "nosuch", "--quiet"]) == 2
     assert "neither a built-in" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", builtin_names())
+def test_to_dict_round_trips(name):
+    from twin.scenario import from_dict
+
+    s = load_scenario(name)
+    assert from_dict(s.to_dict()) == s

@@ -1,8 +1,11 @@
-"""The `twin` command line: run, compare."""
+"""The `twin` command line: run, compare, model, view, inspect, plot."""
 
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
+import subprocess
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -14,36 +17,14 @@ from rich.table import Table
 
 from twin.errors import TwinError
 from twin.output import write_atomic, write_json, write_result
+from twin.record import NullRecorder, Recorder, RerunRecorder
+from twin.report import metrics_table
 from twin.scenario import Scenario, load_scenario
 from twin.sim import Result, run
 
 DEFAULT_SCENARIO = "conveyor"
 console = Console()
 err_console = Console(stderr=True)
-
-# Table II rows: (label, metrics key)
-TABLE_II = (
-    ("‖v‖₂", "norm_v"),
-    ("‖ω‖₂", "norm_omega"),
-    ("‖e_x‖₂", "norm_ex"),
-    ("‖e_y‖₂", "norm_ey"),
-    ("‖e_θ‖₂", "norm_etheta"),
-)
-EXTRA_ROWS = (
-    ("RMS position error", "rms_pos"),
-    ("max position error", "max_pos"),
-    ("RMS heading error", "rms_theta"),
-    ("share of steps at v bound", "sat_v"),
-    ("share of steps at ω bound", "sat_omega"),
-    ("solver failures", "solver_failures"),
-)
-CONTACT_ROWS = (
-    ("slip RMS (m/s)", "slip_rms"),
-    ("slip max (m/s)", "slip_max"),
-    ("roller speed error RMS (m/s)", "roller_speed_error_rms"),
-    ("max tilt (deg)", "tilt_max_deg"),
-    ("physics step (µs)", "physics_us_per_step"),
-)
 
 
 def _add_scenario_args(p: argparse.ArgumentParser) -> None:
@@ -62,22 +43,48 @@ def _add_scenario_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--plant", choices=("kinematic", "contact"), help="plant to drive (default: the scenario's)")
 
 
+def _add_recording_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--no-rrd", action="store_true", help="write no Rerun recording")
+    p.add_argument(
+        "--connect", metavar="URL", help="also stream live to a viewer, e.g. rerun+http://127.0.0.1:9876/proxy"
+    )
+    p.add_argument("--spawn", action="store_true", help="also start a Rerun viewer and stream to it live")
+    p.add_argument(
+        "--render",
+        type=float,
+        nargs="?",
+        const=10.0,
+        metavar="FPS",
+        help="add MuJoCo camera frames to the recording (contact plant; default 10 frames/s)",
+    )
+    p.add_argument("--plots", action="store_true", help="also write the PNG figures of `twin plot`")
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="twin", description="Conveyor Twin: MPC on a smart roller conveyor.")
     sub = parser.add_subparsers(dest="command", required=True)
-    p_run = sub.add_parser("run", help="run one scenario and write metrics.json and trace.csv")
+    p_run = sub.add_parser("run", help="run one scenario: metrics.json, trace.csv and run.rrd")
     _add_scenario_args(p_run)
     p_run.add_argument("--controller", choices=("lmpc", "nmpc"), help="controller (default: the scenario's)")
     p_run.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-<controller>-<plant>)")
+    p_run.add_argument("--rrd", type=Path, metavar="PATH", help="recording file (default: OUT/run.rrd)")
+    _add_recording_args(p_run)
     p_run.add_argument("--quiet", action="store_true", help="no progress bar or table")
-    p_cmp = sub.add_parser(
-        "compare", help="run LMPC and NMPC on the kinematic and the contact plant; print Table II side by side"
-    )
+    p_cmp = sub.add_parser("compare", help="LMPC and NMPC on the kinematic and the contact plant, side by side")
     _add_scenario_args(p_cmp)
     p_cmp.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-compare)")
+    _add_recording_args(p_cmp)
     p_model = sub.add_parser("model", help="export the scenario's generated MJCF")
     _add_scenario_args(p_model)
     p_model.add_argument("-o", "--output", type=Path, required=True, help="MJCF file to write")
+    p_view = sub.add_parser("view", help="open recordings (files or run folders) in the Rerun viewer")
+    p_view.add_argument("paths", nargs="+", type=Path)
+    p_view.add_argument("--web", action="store_true", help="serve the web viewer instead of opening a window")
+    p_inspect = sub.add_parser("inspect", help="print a recording's scenario, metrics and contents")
+    p_inspect.add_argument("rrd", type=Path)
+    p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")
+    p_plot.add_argument("run_dir", type=Path)
+    p_plot.add_argument("--step", type=int, help="control step of the roller-field figure (default: sharpest turn)")
     return parser
 
 
@@ -93,9 +100,21 @@ def _scenario_overrides(args: argparse.Namespace, *extra: str) -> list[str]:
     return overrides
 
 
-def _run_with_progress(scenario: Scenario, *, quiet: bool, label: str) -> Result:
+def _recorder(args: argparse.Namespace, path: Path, recording_id: str, *, render: float | None) -> Recorder:
+    if args.no_rrd and not (args.connect or args.spawn):
+        return NullRecorder()
+    return RerunRecorder(
+        path=None if args.no_rrd else path,
+        connect=args.connect,
+        spawn=args.spawn,
+        recording_id=recording_id,
+        render_fps=render,
+    )
+
+
+def _run(scenario: Scenario, *, quiet: bool, label: str, recorder: Recorder) -> Result:
     if quiet:
-        return run(scenario)
+        return run(scenario, recorder=recorder)
     columns = (
         TextColumn(f"[bold]{label}"),
         BarColumn(),
@@ -105,63 +124,78 @@ def _run_with_progress(scenario: Scenario, *, quiet: bool, label: str) -> Result
     )
     with Progress(*columns, console=err_console, transient=True) as bar:
         task = bar.add_task(label, total=None)
-        return run(scenario, progress=lambda done, total: bar.update(task, completed=done, total=total))
+        return run(
+            scenario, progress=lambda done, total: bar.update(task, completed=done, total=total), recorder=recorder
+        )
 
 
-def _fmt(value: float | int) -> str:
-    return f"{value:d}" if isinstance(value, int) else f"{value:.4g}"
+def _prepare_render(args: argparse.Namespace, scenario: Scenario) -> None:
+    if args.render is None:
+        return
+    if scenario.plant.kind != "contact":
+        raise TwinError("--render: camera frames need the contact plant (--plant contact)")
+    if args.render <= 0:
+        raise TwinError(f"--render {args.render}: allowed: frames per second > 0")
+    # headless machines render through EGL unless the user chose a backend; must precede `import mujoco`
+    if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
+        os.environ.setdefault("MUJOCO_GL", "egl")
 
 
-def _metrics_table(title: str, results: dict[str, Result]) -> Table:
-    table = Table(title=title)
-    table.add_column("Perf. index")
-    for name in results:
-        table.add_column(name, justify="right")
-    for label, key in TABLE_II + EXTRA_ROWS:
-        table.add_row(label, *(_fmt(r.metrics[key]) for r in results.values()))
-    table.add_row(
-        "step time median / p95 (ms)",
-        *(f"{r.metrics['step_ms']['median']:.3f} / {r.metrics['step_ms']['p95']:.3f}" for r in results.values()),
-    )
-    for label, key in CONTACT_ROWS:
-        if any(key in r.metrics for r in results.values()):
-            table.add_row(label, *(_fmt(r.metrics[key]) if key in r.metrics else "—" for r in results.values()))
-    table.add_row("real-time factor", *(f"{r.metrics['rtf']:.1f}" for r in results.values()))
-    table.add_row("status", *(r.metrics["status"] for r in results.values()))
-    return table
+def _finish_run(out: Path, result: Result, args: argparse.Namespace) -> list[Path]:
+    write_result(out, result)
+    written = [out / "metrics.json", out / "trace.csv"]
+    if args.plots:
+        from twin.figures import write_figures
+
+        written += write_figures(out)
+    return written
 
 
 def cmd_run(args: argparse.Namespace) -> int:
     extra = [f'controller.kind="{args.controller}"'] if args.controller else []
     scenario = load_scenario(args.scenario, _scenario_overrides(args, *extra))
+    _prepare_render(args, scenario)
+    name = f"{scenario.name}-{scenario.controller.kind}-{scenario.plant.kind}"
+    out = args.out or Path("runs") / name
+    rrd = args.rrd or out / "run.rrd"
     label = f"{scenario.name}: {scenario.controller.kind} on {scenario.plant.kind}"
-    result = _run_with_progress(scenario, quiet=args.quiet, label=label)
-    out = args.out or Path("runs") / f"{scenario.name}-{scenario.controller.kind}-{scenario.plant.kind}"
-    write_result(out, result)
+    result = _run(scenario, quiet=args.quiet, label=label, recorder=_recorder(args, rrd, name, render=args.render))
+    written = _finish_run(out, result, args)
+    if not args.no_rrd:
+        written.append(rrd)
     if not args.quiet:
-        console.print(_metrics_table(label, {scenario.controller.kind.upper(): result}))
-        console.print(f"wrote {out}/metrics.json, {out}/trace.csv")
+        console.print(metrics_table(label, {scenario.controller.kind.upper(): result.metrics}))
+        console.print("wrote " + ", ".join(map(str, written)))
     return 0 if result.metrics["status"] == "ok" else 1
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Both controllers on both plants (or on the one `--plant` names), each run in its own folder."""
     plants = (args.plant,) if args.plant else ("kinematic", "contact")
-    results: dict[str, Result] = {}
+    metrics: dict[str, dict] = {}
     name = args.scenario
+    out = args.out
     for plant in plants:
         for kind in ("lmpc", "nmpc"):
             extra = (f'controller.kind="{kind}"', f'plant.kind="{plant}"')
             scenario = load_scenario(args.scenario, [*args.overrides, *_seed(args), *extra])
             name = scenario.name
+            out = args.out or Path("runs") / f"{name}-compare"
             label = f"{kind.upper()} {plant}"
-            results[label] = _run_with_progress(scenario, quiet=False, label=f"{scenario.name}: {label}")
-    out = args.out or Path("runs") / f"{name}-compare"
-    for label, result in results.items():
-        write_result(out / label.lower().replace(" ", "-"), result)
-    write_json(out / "compare.json", {label: r.metrics for label, r in results.items()})
-    console.print(_metrics_table(f"{name}: Table II layout, kinematic vs contact", results))
+            folder = out / label.lower().replace(" ", "-")
+            render = args.render if plant == "contact" else None  # only the contact twin has a camera
+            if render is not None:
+                _prepare_render(args, scenario)
+            recorder = _recorder(args, folder / "run.rrd", f"{name}-{kind}-{plant}", render=render)
+            result = _run(scenario, quiet=False, label=f"{name}: {label}", recorder=recorder)
+            _finish_run(folder, result, args)
+            metrics[label] = result.metrics
+    assert out is not None
+    write_json(out / "compare.json", metrics)
+    console.print(metrics_table(f"{name}: Table II layout, kinematic vs contact", metrics))
     console.print(f"wrote {out}/compare.json and one folder per run")
+    if not args.no_rrd:
+        console.print(f"see the runs side by side: twin view {out}")
     return 0
 
 
@@ -179,10 +213,85 @@ def cmd_model(args: argparse.Namespace) -> int:
     return 0
 
 
+def _recordings(paths: Sequence[Path]) -> list[Path]:
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files += sorted(path.rglob("*.rrd"))
+        elif path.is_file():
+            files.append(path)
+        else:
+            raise TwinError(f"{path}: no such recording or folder")
+    if not files:
+        raise TwinError(f"{', '.join(map(str, paths))}: no .rrd recordings found")
+    return files
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    """Open one or several recordings in the Rerun viewer (several appear side by side in its list)."""
+    files = _recordings(args.paths)
+    viewer = [sys.executable, "-m", "rerun"] if shutil.which("rerun") is None else [shutil.which("rerun")]
+    if args.web:
+        return subprocess.call([*viewer, "--web-viewer", *map(str, files)])
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise TwinError(
+            "no display here: use `twin view --web FILE` and open the printed address in a browser, "
+            f"or copy {files[0]} to a machine with a screen and run `rerun {files[0].name}`"
+        )
+    return subprocess.call([*viewer, *map(str, files)])
+
+
+def cmd_inspect(args: argparse.Namespace) -> int:
+    from twin.playback import read_recording
+
+    rec = read_recording(args.rrd)
+    scen = rec.scenario
+    console.print(f"[bold]{args.rrd}[/bold]: scenario {scen.get('name', '?')!r} — {scen.get('description', '')}")
+    if scen:
+        ctrl, plant = scen.get("controller", {}), scen.get("plant", {})
+        console.print(
+            f"  controller {ctrl.get('kind')}, Ts {ctrl.get('ts')} s, horizon {ctrl.get('horizon')}; "
+            f"plant {plant.get('kind')}; seed {scen.get('seed')}"
+        )
+    console.print(f"  default blueprint: {'yes' if rec.has_blueprint else 'no'}")
+    if rec.metrics:
+        console.print(metrics_table("metrics", {"run": rec.metrics}))
+    table = Table(title="contents")
+    for col in ("entity", "rows", "kind", "components"):
+        table.add_column(col)
+    for path, info in sorted(rec.entities.items()):
+        if path.startswith("/__"):
+            continue
+        comps = sorted({c.split(":")[0] for c in info.components})
+        table.add_row(
+            path, str(info.rows), "static" if info.static and not info.timelines else "per step", ", ".join(comps)
+        )
+    console.print(table)
+    return 0
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from twin.figures import write_figures
+
+    written = write_figures(args.run_dir, field_step=args.step)
+    console.print("wrote " + ", ".join(map(str, written)))
+    return 0
+
+
+COMMANDS = {
+    "run": cmd_run,
+    "compare": cmd_compare,
+    "model": cmd_model,
+    "view": cmd_view,
+    "inspect": cmd_inspect,
+    "plot": cmd_plot,
+}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"run": cmd_run, "compare": cmd_compare, "model": cmd_model}[args.command](args)
+        return COMMANDS[args.command](args)
     except TwinError as exc:
         err_console.print(f"[red]error:[/red] {exc}", highlight=False, soft_wrap=True)
         return 2

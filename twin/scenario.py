@@ -177,9 +177,14 @@ class Scenario:
         return (dataclasses.replace(self.parcel, reference=self.reference),)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain nested tables (JSON-ready), as stored with every run."""
+        """Plain nested tables (JSON-ready) that `from_dict` turns back into this scenario."""
         data = dataclasses.asdict(self)
         data.pop("base_dir")
+        if self.parcels:
+            data.pop("parcel")
+        else:
+            data.pop("parcels")
+            data["parcel"].pop("reference")  # the single parcel follows [reference]
         return data
 
 
@@ -287,7 +292,7 @@ def _check_parcel_tables(raw: dict[str, Any]) -> None:
     if isinstance(raw.get("parcel"), dict) and "reference" in raw["parcel"]:
         raise ScenarioError("parcel.reference: unknown key; the single [parcel] follows the top-level [reference]")
     parcels = raw.get("parcels")
-    if isinstance(parcels, list):
+    if isinstance(parcels, list) and parcels:
         if "parcel" in raw:
             raise ScenarioError("parcels: given together with [parcel]; use [[parcels]] alone for several parcels")
         for i, entry in enumerate(parcels):

@@ -14,6 +14,7 @@ from twin.control import make_controller
 from twin.control.base import align_heading
 from twin.metrics import run_metrics
 from twin.plant import KinematicPlant, Plant
+from twin.record import NullRecorder, Recorder
 from twin.reference import Reference, build_reference
 from twin.scenario import Scenario
 from twin.trace import Trace
@@ -45,20 +46,64 @@ def make_plant(scenario: Scenario, references: list[Reference]) -> Plant:
 
         return ContactPlant(scenario, start)
     return KinematicPlant(
-        start, ts=scenario.controller.ts, noise_variance=scenario.plant.noise_variance, seed=scenario.seed
+        start,
+        ts=scenario.controller.ts,
+        noise_variance=scenario.plant.noise_variance,
+        seed=scenario.seed,
+        parcel_sizes=[p.size for p in scenario.parcel_list],
     )
 
 
-def run(scenario: Scenario, *, progress: ProgressFn | None = None) -> Result:
-    """Run the scenario to the end of its longest reference, or until the plant reports a fault."""
+def run(scenario: Scenario, *, progress: ProgressFn | None = None, recorder: Recorder | None = None) -> Result:
+    """Run the scenario to the end of its longest reference, or until the plant reports a fault.
+
+    Ctrl-C ends the loop early: the steps done so far are kept, with status "interrupted".
+    """
     references = scenario_references(scenario)
     controllers = [make_controller(scenario.controller) for _ in references]
     plant = make_plant(scenario, references)
+    recorder = recorder or NullRecorder()
+    if recorder.render_fps:
+        plant.enable_camera(recorder.render_fps)
+    recorder.begin(scenario, references, plant.scene())
     steps = max(ref.steps for ref in references)
     horizon = scenario.controller.horizon
     trace = Trace.allocate(steps, len(references), horizon, scenario.controller.ts)
-    u = np.zeros((len(references), 2))
     started = time.perf_counter()
+    interrupted = False
+    try:
+        done = _loop(references, controllers, plant, trace, recorder, progress)
+    except KeyboardInterrupt:
+        interrupted = True
+        done = len(plant.log.body_pose)  # plants log a step only once it is complete
+    wall = time.perf_counter() - started
+    trace = trace.truncated(done)
+    status = "interrupted" if interrupted else plant.status
+    metrics = {
+        "scenario": scenario.name,
+        "controller": scenario.controller.kind,
+        "plant": scenario.plant.kind,
+        "status": status,
+        **run_metrics(trace, v_max=scenario.controller.v_max, omega_max=scenario.controller.omega_max),
+        "wall_s": wall,
+        "rtf": done * scenario.controller.ts / wall if wall > 0 else 0.0,
+        **plant.metrics(),
+    }
+    recorder.end(trace, plant.log, metrics)
+    return Result(scenario=scenario, trace=trace, metrics=metrics, references=references)
+
+
+def _loop(
+    references: list[Reference],
+    controllers: list,
+    plant: Plant,
+    trace: Trace,
+    recorder: Recorder,
+    progress: ProgressFn | None,
+) -> int:
+    """Control steps until the references end or the plant stops; returns the number of steps done."""
+    steps, horizon = trace.steps, trace.predicted.shape[2] - 1
+    u = np.zeros((len(references), 2))
     done = 0
     for k in range(steps):
         poses = plant.observe()
@@ -77,20 +122,9 @@ def run(scenario: Scenario, *, progress: ProgressFn | None = None) -> Result:
             predicted.append(res.predicted)
         plant.step(u, predicted)
         done = k + 1
+        recorder.update(trace, plant.log, done)
         if progress is not None:
             progress(done, steps)
         if plant.status != "ok":
             break
-    wall = time.perf_counter() - started
-    trace = trace.truncated(done)
-    metrics = {
-        "scenario": scenario.name,
-        "controller": scenario.controller.kind,
-        "plant": scenario.plant.kind,
-        "status": plant.status,
-        **run_metrics(trace, v_max=scenario.controller.v_max, omega_max=scenario.controller.omega_max),
-        "wall_s": wall,
-        "rtf": done * scenario.controller.ts / wall if wall > 0 else 0.0,
-        **plant.metrics(),
-    }
-    return Result(scenario=scenario, trace=trace, metrics=metrics, references=references)
+    return done

@@ -1,16 +1,67 @@
-"""The protocol every plant answers, so a scenario runs unchanged on any of them."""
+"""The protocol every plant answers, so a scenario runs unchanged on any of them, and what it reports.
+
+Plants hand out plain values (arrays and small dataclasses), never simulator objects: the recorder
+and the plots are written against these, not against MuJoCo.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
+
+
+@dataclass(frozen=True)
+class ParcelGeometry:
+    """How to draw one parcel, in its body frame: a box (half edges) or a triangle mesh [m]."""
+
+    half_size: np.ndarray | None
+    vertices: np.ndarray | None = None
+    faces: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Static geometry of a run: the surface and rollers (none on the kinematic plant) and the parcels."""
+
+    parcels: list[ParcelGeometry]
+    surface_half: np.ndarray | None = None  # (2,) half width and height of the roller surface
+    roller_centers: np.ndarray | None = None  # (n, 3) roller axis centres
+    roller_radius: float = 0.0
+    roller_half_length: float = 0.0  # of the cylinder part, the caps excluded
+    roller_shape: str = "capsule"
+
+
+@dataclass
+class StepLog:
+    """What a plant did in each control step, for recordings and figures (one entry per step).
+
+    `body_pose` is taken at the start of the step (the instant of the trace row); the roller
+    entries are the setpoints applied during the step and the state reached at its end.
+    """
+
+    body_pose: list[np.ndarray] = field(default_factory=list)  # (N, 7): x, y, z, qx, qy, qz, qw
+    driven: list[np.ndarray] = field(default_factory=list)  # (m,) roller cells driven
+    commanded: list[np.ndarray] = field(default_factory=list)  # (m, 2) commanded surface velocity [m/s]
+    achieved: list[np.ndarray] = field(default_factory=list)  # (m, 2) achieved surface velocity [m/s]
+    slip: list[np.ndarray] = field(default_factory=list)  # (N,) |commanded − achieved parcel velocity|
+    roller_error: list[float] = field(default_factory=list)  # RMS roller surface-speed error [m/s]
+    frames: list[tuple[int, np.ndarray]] = field(default_factory=list)  # (step, RGB image) with --render
+
+
+def planar_body_pose(poses: np.ndarray) -> np.ndarray:
+    """(N, 7) positions and xyzw quaternions of planar poses (N, 3) lying at z = 0."""
+    half = 0.5 * poses[:, 2]
+    zeros = np.zeros(len(poses))
+    return np.column_stack([poses[:, 0], poses[:, 1], zeros, zeros, zeros, np.sin(half), np.cos(half)])
 
 
 class Plant(Protocol):
     """Advances N parcels by one control period under commands u (N, 2); measures poses (N, 3)."""
 
     status: str  # "ok", or why the run must stop
+    log: StepLog
 
     def observe(self) -> np.ndarray:
         """Measured poses (N, 3) = (x [m], y [m], θ [rad])."""
@@ -20,3 +71,9 @@ class Plant(Protocol):
 
     def metrics(self) -> dict[str, float | str]:
         """Plant-specific figures for metrics.json (empty for a plant with nothing to add)."""
+
+    def scene(self) -> Scene:
+        """The static geometry to draw."""
+
+    def enable_camera(self, fps: float) -> None:
+        """Render camera frames into the log at `fps` frames per simulated second."""

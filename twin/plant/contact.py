@@ -12,9 +12,11 @@ import time
 import mujoco
 import numpy as np
 
-from twin.conveyor.ik import drive_set
+from twin.conveyor.ik import DriveSet, drive_set
 from twin.conveyor.mjcf import build_spec
 from twin.errors import ScenarioError
+from twin.plant.base import ParcelGeometry, Scene, StepLog
+from twin.plant.camera import Camera
 from twin.scenario import Scenario
 from twin.unicycle import wrap_angle
 
@@ -66,13 +68,14 @@ class ContactPlant:
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
         self.status = "ok"
-        self._slip: list[np.ndarray] = []
-        self._roller_err: list[float] = []
+        self.log = StepLog()
         self._steer_err: list[float] = []
         self._tilt_max = 0.0
         self._physics_s = 0.0
         self._physics_steps = 0
         self._warnings = np.array([self.data.warning[int(w)].number for w in _FATAL_WARNINGS])
+        self._camera: Camera | None = None
+        self._frame_every = 0
 
     def layout_name(self, cell: int) -> str:
         row, col = divmod(cell, self.layout.cols)
@@ -109,9 +112,52 @@ class ContactPlant:
         """Achieved steer angles [rad] and spin rates [rad/s] of `cells`."""
         return self.data.qpos[self.steer_qpos[cells]], self.data.qvel[self.spin_dof[cells]]
 
+    def body_pose(self) -> np.ndarray:
+        """(N, 7) parcel positions and xyzw quaternions [m]."""
+        out = np.empty((len(self.shapes), 7))
+        for j, adr in enumerate(self.parcel_qpos):
+            q = self.data.qpos[adr : adr + 7]
+            out[j] = *q[:3], q[4], q[5], q[6], q[3]
+        return out
+
+    def surface_velocity(self, cells: np.ndarray) -> np.ndarray:
+        """Achieved top-of-roller velocities (m, 2) [m/s] from the measured steer angles and spins."""
+        angle, spin = self.roller_state(cells)
+        return (spin * self.radius)[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
+
+    def scene(self) -> Scene:
+        """Geometry read back from the compiled model, so what is drawn is what is simulated."""
+        m = self.model
+        roller = m.geom(self.layout_name(0))
+        centers = np.array([m.body(f"{self.layout_name(i)}_steer").pos for i in range(len(self.layout.centers))])
+        parcels = []
+        for j in range(len(self.shapes)):
+            geom = m.geom(f"parcel{j}")
+            if geom.type[0] == mujoco.mjtGeom.mjGEOM_BOX:
+                parcels.append(ParcelGeometry(half_size=geom.size.copy()))
+                continue
+            mesh = m.mesh(int(geom.dataid[0]))
+            start, count = int(mesh.vertadr[0]), int(mesh.vertnum[0])
+            fstart, fcount = int(mesh.faceadr[0]), int(mesh.facenum[0])
+            # mesh data are in the geom frame: bring them into the body frame for drawing
+            rot = np.empty(9)
+            mujoco.mju_quat2Mat(rot, geom.quat)
+            verts = m.mesh_vert[start : start + count] @ rot.reshape(3, 3).T + geom.pos
+            parcels.append(ParcelGeometry(half_size=None, vertices=verts, faces=m.mesh_face[fstart : fstart + fcount]))
+        shape = "capsule" if roller.type[0] == mujoco.mjtGeom.mjGEOM_CAPSULE else "cylinder"
+        return Scene(
+            parcels=parcels,
+            surface_half=m.geom("surface").size[:2].copy(),
+            roller_centers=centers,
+            roller_radius=float(roller.size[0]),
+            roller_half_length=float(roller.size[1]),
+            roller_shape=shape,
+        )
+
     def step(self, u: np.ndarray, predicted: list[np.ndarray]) -> None:
         d = self.data
         poses = self.observe()
+        start_pose = self.body_pose()
         current = d.qpos[self.steer_qpos]
         drive = drive_set(
             self.layout,
@@ -138,16 +184,32 @@ class ContactPlant:
         mujoco.mj_step(self.model, d, nstep=self.substeps)
         self._physics_s += time.perf_counter() - start
         self._physics_steps += self.substeps
-        self._measure(u, drive)
+        self._measure(u, drive, start_pose)
+        step = len(self.log.body_pose) - 1
+        if self._camera is not None and step % self._frame_every == 0:
+            self.log.frames.append((step, self._camera.render(d)))
 
-    def _measure(self, u: np.ndarray, drive) -> None:
+    def enable_camera(self, fps: float) -> None:
+        """Render a frame every 1/fps simulated seconds (rounded to whole control steps)."""
+        self._frame_every = max(1, round(1.0 / (fps * self._ts)))
+        self._camera = Camera(self.model, extent=float(np.max(self.layout.half_extent)))
+
+    def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
+        """Log the finished step (all StepLog lists grow together) and check for faults."""
         vel = self.parcel_velocity()
         poses = self.observe()
         commanded = np.column_stack([u[:, 0] * np.cos(poses[:, 2]), u[:, 0] * np.sin(poses[:, 2])])
-        self._slip.append(np.hypot(*(commanded - vel[:, :2]).T))
+        log = self.log
+        log.body_pose.append(start_pose)
+        log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
+        angle, spin = self.roller_state(drive.cells)
+        log.driven.append(drive.cells)
+        log.commanded.append(
+            (drive.spin * self.radius)[:, None] * np.column_stack([np.cos(drive.angle), np.sin(drive.angle)])
+        )
+        log.achieved.append(self.surface_velocity(drive.cells))
+        log.roller_error.append(float(np.sqrt(np.mean(((drive.spin - spin) * self.radius) ** 2))) if len(spin) else 0.0)
         if len(drive.cells):
-            angle, spin = self.roller_state(drive.cells)
-            self._roller_err.append(float(np.sqrt(np.mean(((drive.spin - spin) * self.radius) ** 2))))
             self._steer_err.append(float(np.sqrt(np.mean(wrap_angle(drive.angle - angle) ** 2))))
         tilt = self.tilt_deg()
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
@@ -170,11 +232,12 @@ class ContactPlant:
         return "ok"
 
     def metrics(self) -> dict[str, float | str]:
-        slip = np.concatenate(self._slip) if self._slip else np.zeros(1)
+        slip = np.concatenate(self.log.slip) if self.log.slip else np.zeros(1)
+        roller = np.array(self.log.roller_error) if self.log.roller_error else np.zeros(1)
         return {
             "slip_rms": float(np.sqrt(np.mean(slip**2))),
             "slip_max": float(np.max(slip)),
-            "roller_speed_error_rms": float(np.sqrt(np.mean(np.square(self._roller_err)))) if self._roller_err else 0.0,
+            "roller_speed_error_rms": float(np.sqrt(np.mean(roller**2))),
             "steer_error_rms": float(np.sqrt(np.mean(np.square(self._steer_err)))) if self._steer_err else 0.0,
             "tilt_max_deg": self._tilt_max,
             "physics_us_per_step": 1e6 * self._physics_s / max(self._physics_steps, 1),

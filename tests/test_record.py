@@ -1,0 +1,127 @@
+"""Recordings: contents read back equal the trace, blueprint saved, parcels, interrupts, figures, CLI."""
+
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from twin.cli import main
+from twin.playback import read_recording
+
+SHORT = ["--set", "reference.points=60"]
+
+
+@pytest.fixture(scope="module")
+def contact_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rec") / "run"
+    assert main(["run", "--out", str(out), "--quiet", *SHORT]) == 0
+    return out
+
+
+def _trace(out):
+    return list(csv.DictReader((out / "trace.csv").open()))
+
+
+def test_recording_holds_the_trace(contact_run):
+    rec = read_recording(contact_run / "run.rrd")
+    rows = _trace(contact_run)
+    for entity in ("/world/surface", "/world/rollers", "/world/reference/p0", "/world/parcels/p0",
+                   "/world/parcels/p0/shape", "/world/trails/p0", "/world/mpc/p0", "/world/field/commanded",
+                   "/world/field/achieved", "/plots/x/p0", "/plots/x/p0_ref", "/plots/v/bound_hi",
+                   "/plots/error/e_y/p0", "/plots/slip/p0", "/plots/slip/roller_error", "/plots/timing/step_ms/p0",
+                   "/events", "/meta/scenario", "/meta/metrics"):
+        assert entity in rec.entities, entity
+    steps, poses = rec.column("/world/parcels/p0", "Transform3D:translation")
+    np.testing.assert_array_equal(steps, np.arange(60))  # one pose row per control step
+    np.testing.assert_allclose([p[0][0] for p in poses], [float(r["x"]) for r in rows], atol=1e-6)  # float32
+    for entity, column in (("/plots/x/p0", "x"), ("/plots/theta/p0_ref", "theta_ref"), ("/plots/v/p0", "v"),
+                           ("/plots/error/e_x/p0", "e_x"), ("/plots/timing/step_ms/p0", "step_ms")):
+        steps, values = rec.scalars(entity)
+        np.testing.assert_array_equal(steps, np.arange(60))
+        np.testing.assert_array_equal(values, [float(r[column]) for r in rows])
+    assert rec.scenario["name"] == "conveyor"
+    assert rec.metrics == json.loads((contact_run / "metrics.json").read_text())
+    _, arrows = rec.column("/world/field/commanded", "Arrows3D:vectors")
+    assert all(len(a) > 0 for a in arrows[1:])  # rollers are driven at every step
+
+
+def test_recording_carries_its_blueprint(contact_run):
+    assert read_recording(contact_run / "run.rrd").has_blueprint
+
+
+def test_two_parcel_recording_contains_both_parcels(tmp_path):
+    out = tmp_path / "two"
+    assert main(["run", "two_parcels", "--out", str(out), "--quiet", "--plant", "kinematic"]) == 0
+    rec = read_recording(out / "run.rrd")
+    for j in (0, 1):
+        steps, _ = rec.column(f"/world/parcels/p{j}", "Transform3D:translation")
+        assert len(steps) == 300
+        assert f"/plots/x/p{j}" in rec.entities and f"/world/reference/p{j}" in rec.entities
+
+
+def test_no_rrd_writes_no_recording(tmp_path):
+    assert main(["run", "paper", "--out", str(tmp_path), "--quiet", "--no-rrd", "--set", "reference.points=20"]) == 0
+    assert not (tmp_path / "run.rrd").exists() and (tmp_path / "metrics.json").exists()
+
+
+def test_interrupted_run_keeps_a_readable_recording(tmp_path, monkeypatch):
+    from twin.plant.kinematic import KinematicPlant
+
+    original = KinematicPlant.step
+    calls = {"n": 0}
+
+    def step(self, u, predicted):
+        calls["n"] += 1
+        if calls["n"] == 31:
+            raise KeyboardInterrupt
+        original(self, u, predicted)
+
+    monkeypatch.setattr(KinematicPlant, "step", step)
+    assert main(["run", "paper", "--out", str(tmp_path), "--quiet", "--set", "reference.points=100"]) == 1
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert metrics["status"] == "interrupted" and metrics["steps"] == 30
+    rec = read_recording(tmp_path / "run.rrd")
+    steps, _ = rec.scalars("/plots/x/p0")
+    np.testing.assert_array_equal(steps, np.arange(30))
+    assert len(_trace(tmp_path)) == 30
+
+
+def test_inspect_prints_scenario_metrics_and_contents(contact_run, capsys):
+    assert main(["inspect", str(contact_run / "run.rrd")]) == 0
+    text = capsys.readouterr().out
+    assert "conveyor" in text and "default blueprint: yes" in text
+    assert "/world/parcels/p0" in text and "‖e_x‖₂" in text
+
+
+def test_plot_writes_the_report_figures(contact_run):
+    assert main(["plot", str(contact_run)]) == 0
+    import matplotlib.image as mpimg
+
+    for name in ("states.png", "inputs.png", "path.png", "field.png"):
+        img = mpimg.imread(contact_run / name)
+        assert img.shape[0] > 400 and img.shape[1] > 500
+        assert img[..., :3].std() > 0.05  # something is drawn
+
+
+def test_view_without_display_says_how(contact_run, monkeypatch, capsys):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["view", str(contact_run)]) == 2
+    assert "no display here" in capsys.readouterr().err
+
+
+def test_render_adds_camera_frames(tmp_path):
+    out = tmp_path / "render"
+    env = {**os.environ, "MUJOCO_GL": "egl"}
+    cmd = [sys.executable, "-m", "twin.cli", "run", "--out", str(out), "--quiet", "--render", "10",
+           "--set", "reference.points=20"]
+    subprocess.run(cmd, check=True, env=env, timeout=300)
+    rec = read_recording(out / "run.rrd")
+    steps, frames = rec.column("/camera", "EncodedImage:blob")
+    np.testing.assert_array_equal(steps, [0, 2, 4, 6, 8, 10, 12, 14, 16, 18])
+    blob = bytes(frames[0][0])
+    assert blob[:2] == b"\xff\xd8" and len(blob) > 1000  # a real JPEG, not an empty image

@@ -1,0 +1,186 @@
+"""Static PNG figures of a run, laid out like the paper's Fig. 3/4/5, for reports where no viewer goes.
+
+They are drawn from a run folder's own files (trace.csv, metrics.json, scenario.json), so any past
+run can be plotted again.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from twin.conveyor.ik import inside, rigid_field
+from twin.conveyor.mjcf import GridLayout
+from twin.conveyor.parcels import parcel_shape
+from twin.errors import TwinError
+from twin.scenario import Scenario, from_dict
+
+COLORS = ("#c8995f", "#598ccc", "#80bf73", "#cc7373")
+
+
+def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Scenario]:
+    """The trace columns, the metrics and the scenario stored in a run folder."""
+    files = {name: run_dir / name for name in ("trace.csv", "metrics.json", "scenario.json")}
+    missing = [name for name, path in files.items() if not path.is_file()]
+    if missing:
+        raise TwinError(f"{run_dir}: not a run folder (missing {', '.join(missing)})")
+    table = np.genfromtxt(files["trace.csv"], delimiter=",", names=True, dtype=float)
+    trace = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
+    scenario = from_dict(json.loads(files["scenario.json"].read_text()), run_dir)
+    return trace, json.loads(files["metrics.json"].read_text()), scenario
+
+
+def _per_parcel(trace: dict[str, np.ndarray]) -> list[dict[str, np.ndarray]]:
+    ids = trace["parcel"].astype(int)
+    return [{k: v[ids == j] for k, v in trace.items()} for j in range(ids.max() + 1)]
+
+
+def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
+    """x, y, θ against their references (Fig. 3a/4a)."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    for j, p in enumerate(parcels):
+        for ax, key, label in zip(axes, ("x", "y", "theta"), ("x [m]", "y [m]", "θ [rad]"), strict=True):
+            ax.plot(p["t"], p[f"{key}_ref"], "--", color="0.5", lw=1.2, label=f"p{j} reference" if j == 0 else None)
+            ax.plot(p["t"], p[key], color=COLORS[j % 4], lw=1.4, label=f"p{j}")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(f"{title}: states vs reference")
+    fig.tight_layout()
+    return fig
+
+
+def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str) -> plt.Figure:
+    """v and ω with their bounds (Fig. 3b/4b)."""
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    bounds = (scenario.controller.v_max, scenario.controller.omega_max)
+    for ax, key, label, bound in zip(axes, ("v", "omega"), ("v [m/s]", "ω [rad/s]"), bounds, strict=True):
+        for j, p in enumerate(parcels):
+            ax.step(p["t"], p[key], where="post", color=COLORS[j % 4], lw=1.2, label=f"p{j}")
+        for sign in (1, -1):
+            ax.axhline(sign * bound, color="#d05050", ls=":", lw=1.2, label="bound" if sign == 1 else None)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(f"{title}: control actions")
+    fig.tight_layout()
+    return fig
+
+
+def _draw_surface(ax: plt.Axes, scenario: Scenario, contact: bool) -> GridLayout | None:
+    if not contact:
+        return None
+    layout = GridLayout.of(scenario.conveyor)
+    hx, hy = layout.half_extent
+    ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
+    ax.plot(layout.centers[:, 0], layout.centers[:, 1], ".", color="0.72", ms=2, zorder=1)
+    return layout
+
+
+def path_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str, contact: bool) -> plt.Figure:
+    """The path over the surface with heading arrows (Fig. 3c/4c)."""
+    fig, ax = plt.subplots(figsize=(7, 6))
+    _draw_surface(ax, scenario, contact)
+    for j, p in enumerate(parcels):
+        ax.plot(p["x_ref"], p["y_ref"], "--", color="0.45", lw=1.0, label="reference" if j == 0 else None)
+        ax.plot(p["x"], p["y"], color=COLORS[j % 4], lw=1.6, label=f"p{j} path")
+        every = max(len(p["x"]) // 25, 1)
+        ax.quiver(
+            p["x"][::every],
+            p["y"][::every],
+            np.cos(p["theta"][::every]),
+            np.sin(p["theta"][::every]),
+            color=COLORS[j % 4],
+            scale=30,
+            width=0.004,
+            zorder=3,
+        )
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(f"{title}: path over the surface (arrows: heading)")
+    fig.tight_layout()
+    return fig
+
+
+def field_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str, step: int) -> plt.Figure:
+    """Commanded roller velocities at one instant, from the inverse kinematics (Fig. 5)."""
+    fig, ax = plt.subplots(figsize=(7, 6))
+    layout = _draw_surface(ax, scenario, True)
+    assert layout is not None
+    base = Path(scenario.base_dir)
+    for j, (p, cfg) in enumerate(zip(parcels, scenario.parcel_list, strict=True)):
+        k = min(step, len(p["t"]) - 1)
+        pose = np.array([p["x"][k], p["y"][k], p["theta"][k]])
+        shape = parcel_shape(cfg, base)
+        under = inside(layout.centers, pose, shape, scenario.conveyor.drive_margin)
+        pts = layout.centers[under]
+        vel = rigid_field(pts, pose, np.array([p["v"][k], p["omega"][k]]))
+        # the fastest roller's arrow spans one pitch
+        scale = max(float(np.max(np.hypot(vel[:, 0], vel[:, 1]), initial=0.0)), 1e-9) / layout.pitch
+        ax.quiver(
+            pts[:, 0],
+            pts[:, 1],
+            vel[:, 0],
+            vel[:, 1],
+            color=COLORS[j % 4],
+            angles="xy",
+            scale_units="xy",
+            scale=scale,
+            width=0.005,
+            zorder=4,
+        )
+        reach = max(0.4, 3.0 * shape.radius)
+        if j == 0:
+            ax.set_xlim(pose[0] - reach, pose[0] + reach)
+            ax.set_ylim(pose[1] - reach, pose[1] + reach)
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        outline = np.vstack([shape.footprint, shape.footprint[:1]]) @ np.array([[c, s], [-s, c]]) + pose[:2]
+        ax.plot(outline[:, 0], outline[:, 1], color="0.2", lw=1.2, zorder=5)
+        ax.plot(p["x_ref"], p["y_ref"], "--", color="0.6", lw=0.8, zorder=2)
+        ax.set_title(
+            f"{title}: roller velocity field at t = {p['t'][k]:.2f} s "
+            f"(v = {p['v'][k]:.2f} m/s, ω = {p['omega'][k]:.2f} rad/s)",
+            fontsize=10,
+        )
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    fig.tight_layout()
+    return fig
+
+
+def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]:
+    """Write states.png, inputs.png, path.png (and field.png for a contact run) into `run_dir`."""
+    trace, metrics, scenario = load_run(run_dir)
+    parcels = _per_parcel(trace)
+    title = (
+        f"{metrics.get('scenario', scenario.name)} — {metrics.get('controller', '').upper()} on "
+        f"{metrics.get('plant', scenario.plant.kind)}"
+    )
+    contact = metrics.get("plant") == "contact"
+    figures = {
+        "states.png": states_figure(parcels, title),
+        "inputs.png": inputs_figure(parcels, scenario, title),
+        "path.png": path_figure(parcels, scenario, title, contact),
+    }
+    if contact:
+        # by default the instant of the sharpest turn, where the field differs most from a uniform one
+        k = field_step if field_step is not None else int(np.argmax(np.abs(parcels[0]["omega"])))
+        figures["field.png"] = field_figure(parcels, scenario, title, k)
+    written = []
+    for name, fig in figures.items():
+        path = run_dir / name
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written

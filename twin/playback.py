@@ -1,0 +1,96 @@
+"""Reading recordings back: what `twin inspect` prints and what the tests compare against trace.csv."""
+
+from __future__ import annotations
+
+import json
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from twin.errors import TwinError
+
+
+@dataclass
+class EntityInfo:
+    """Rows and components logged on one entity path."""
+
+    rows: int = 0
+    static: bool = False
+    components: set[str] = field(default_factory=set)
+    timelines: set[str] = field(default_factory=set)
+
+
+@dataclass
+class Recording:
+    """A recording's stored scenario and metrics, its entities, and whether it carries a blueprint."""
+
+    path: Path
+    scenario: dict[str, Any]
+    metrics: dict[str, Any]
+    entities: dict[str, EntityInfo]
+    has_blueprint: bool
+    _chunks: list[Any]
+
+    def column(self, entity: str, component: str) -> tuple[np.ndarray, list[Any]]:
+        """(steps, values) of one component on one entity, sorted by step."""
+        steps: list[int] = []
+        values: list[Any] = []
+        for chunk in self._chunks:
+            if chunk.entity_path != entity:
+                continue
+            batch = chunk.to_record_batch()
+            if component not in batch.schema.names or "step" not in batch.schema.names:
+                continue
+            steps.extend(batch.column("step").to_pylist())
+            values.extend(batch.column(component).to_pylist())
+        order = np.argsort(steps, kind="stable")
+        return np.asarray(steps)[order], [values[i] for i in order]
+
+    def scalars(self, entity: str) -> tuple[np.ndarray, np.ndarray]:
+        """(steps, values) of a Scalars series."""
+        steps, values = self.column(entity, "Scalars:scalars")
+        return steps, np.array([v[0] for v in values], dtype=float)
+
+
+def _static_text(chunks: list[Any], entity: str) -> str | None:
+    for chunk in chunks:
+        if chunk.entity_path == entity and chunk.is_static:
+            batch = chunk.to_record_batch()
+            if "TextDocument:text" in batch.schema.names:
+                return batch.column("TextDocument:text").to_pylist()[-1][0]
+    return None
+
+
+def read_recording(path: Path) -> Recording:
+    """Load an .rrd written by `twin run` (any Rerun recording is accepted; missing metadata reads as empty)."""
+    import rerun.chunk as rc
+
+    if not path.is_file():
+        raise TwinError(f"{path}: no such recording")
+    try:
+        reader = rc.RrdReader(str(path))
+        chunks = list(reader.store().stream())
+        has_blueprint = bool(reader.blueprints())
+    except Exception as exc:  # the reader raises its own types for truncated or foreign files
+        raise TwinError(f"{path}: not a readable Rerun recording ({exc})") from None
+    entities: dict[str, EntityInfo] = defaultdict(EntityInfo)
+    for chunk in chunks:
+        info = entities[chunk.entity_path]
+        info.rows += chunk.num_rows
+        info.static |= chunk.is_static
+        info.timelines.update(chunk.timeline_names)
+        batch = chunk.to_record_batch()
+        info.components.update(n for n in batch.schema.names if ":" in n)
+    scenario = _static_text(chunks, "/meta/scenario")
+    metrics = _static_text(chunks, "/meta/metrics")
+    return Recording(
+        path=path,
+        scenario=json.loads(scenario) if scenario else {},
+        metrics=json.loads(metrics) if metrics else {},
+        entities=dict(entities),
+        has_blueprint=has_blueprint,
+        _chunks=chunks,
+    )

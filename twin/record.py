@@ -1,0 +1,324 @@
+"""Rerun recordings of a run: static scene, per-step poses and fields, time series, events, blueprint.
+
+The recorder receives values only (the trace arrays, the plant's StepLog and Scene), never MjData.
+It batches everything with `send_columns`, a slice of steps at a time, so a live viewer sees the run
+progress and an interrupted run still leaves a readable file.
+
+Entity layout (timelines `step` and `sim_time`):
+
+    world/surface, world/rollers          static surface and every roller (from the compiled model)
+    world/reference/p{j}                  static reference path
+    world/parcels/p{j}  (+ /shape)        pose per step; box or mesh under it
+    world/trails/p{j}                     position per step (shown as a trail)
+    world/mpc/p{j}                        predicted horizon per step
+    world/field/commanded, /achieved      roller surface velocity at every driven roller (Fig. 5)
+    plots/<signal>/<series>               x, y, θ vs reference; errors; v, ω vs bounds; timings; slip
+    events                                solver failures, saturation, end of run
+    meta/scenario, meta/metrics           the validated scenario and the final metrics (JSON)
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from twin.plant.base import Scene, StepLog
+from twin.reference import Reference
+from twin.scenario import Scenario
+from twin.trace import Trace
+
+APP_ID = "conveyor_twin"
+PARCEL_COLORS = ((200, 153, 97), (89, 140, 204), (128, 191, 115), (204, 115, 115))
+_Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
+ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
+
+
+class Recorder(Protocol):
+    """What the closed loop tells a recorder; `render_fps` asks the plant for camera frames."""
+
+    render_fps: float | None
+
+    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None: ...
+
+    def update(self, trace: Trace, log: StepLog, done: int) -> None: ...
+
+    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None: ...
+
+
+class NullRecorder:
+    """Records nothing (`--no-rrd`)."""
+
+    render_fps = None
+
+    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None:
+        pass
+
+    def update(self, trace: Trace, log: StepLog, done: int) -> None:
+        pass
+
+    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None:
+        pass
+
+
+def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *, camera: bool = False) -> rrb.Blueprint:
+    """Top-down 3-D view beside plots grouped like the paper's Fig. 3/4; parcels translucent so the field shows."""
+    if surface_half is not None:
+        extent = max(extent, float(np.max(surface_half)))
+    eye = rrb.EyeControls3D(
+        position=(0.0, -0.35 * extent, 2.6 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
+    )
+    whole_run = rrb.VisibleTimeRanges(
+        [
+            rrb.VisibleTimeRange(
+                "step", start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative()
+            )
+        ]
+    )
+    # trails show every position up to the time cursor; everything else shows the current step
+    view3d = rrb.Spatial3DView(
+        origin="/world",
+        name="Conveyor (top-down)",
+        eye_controls=eye,
+        line_grid=False,
+        overrides={f"/world/trails/p{j}": [whole_run, rr.Points3D.from_fields(radii=-2.0)] for j in range(n_parcels)},
+    )
+    states = rrb.Vertical(
+        *(
+            rrb.TimeSeriesView(origin=f"/plots/{s}", name=name)
+            for s, name in (("x", "x vs x_ref [m]"), ("y", "y vs y_ref [m]"), ("theta", "θ vs θ_ref [rad]"))
+        ),
+        name="States vs reference",
+    )
+    inputs = rrb.Vertical(
+        rrb.TimeSeriesView(origin="/plots/v", name="v and bounds [m/s]"),
+        rrb.TimeSeriesView(origin="/plots/omega", name="ω and bounds [rad/s]"),
+        name="Control actions",
+    )
+    errors = rrb.Vertical(
+        rrb.TimeSeriesView(origin="/plots/error", name="errors e = x_ref − x"),
+        rrb.TimeSeriesView(origin="/plots/slip", name="slip and roller error [m/s]"),
+        rrb.TimeSeriesView(origin="/plots/timing", name="controller step [ms]"),
+        name="Errors, slip, timing",
+    )
+    right = rrb.Vertical(
+        rrb.Tabs(states, inputs, errors), rrb.TextLogView(origin="/events", name="Events"), row_shares=[4, 1]
+    )
+    # open at the end of the run: the whole trail is on screen and the plots are complete
+    time = rrb.TimePanel(timeline="step", play_state="following", state="collapsed")
+    left: rrb.View | rrb.Container = view3d
+    if camera:
+        left = rrb.Vertical(view3d, rrb.Spatial2DView(origin="/camera", name="MuJoCo camera"), row_shares=[3, 2])
+    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]), time, collapse_panels=True)
+
+
+class RerunRecorder:
+    """Streams a run to an .rrd file and/or a live viewer; every `chunk` steps one batch is sent."""
+
+    def __init__(
+        self,
+        *,
+        path: Path | None = None,
+        connect: str | None = None,
+        spawn: bool = False,
+        chunk: int = 50,
+        recording_id: str | None = None,
+        render_fps: float | None = None,
+    ) -> None:
+        self.path, self.chunk, self.render_fps = path, chunk, render_fps
+        self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
+        self._targets = (path, connect, spawn)
+        self._sent = 0
+        self._z = 0.0
+        self._centers: np.ndarray | None = None
+        self._bounds = (0.0, 0.0)
+        self._saturated: np.ndarray | None = None
+
+    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None:
+        rec = self._rec
+        n = len(scene.parcels)
+        span = max(float(np.max(np.abs(ref.states[:, :2]))) for ref in references) * 1.3
+        bp = blueprint(n, scene.surface_half, span, camera=bool(self.render_fps))
+        path, connect, spawn = self._targets
+        if path is not None:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            rec.save(path, default_blueprint=bp)
+        if connect is not None:
+            rec.connect_grpc(connect, default_blueprint=bp)
+        if spawn:
+            rec.spawn(default_blueprint=bp)
+        self._bounds = (scenario.controller.v_max, scenario.controller.omega_max)
+        rec.log(
+            "meta/scenario",
+            rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/markdown"),
+            static=True,
+        )
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        self._z = 2.0 * scene.roller_radius
+        if scene.surface_half is not None:
+            rec.log(
+                "world/surface",
+                rr.Boxes3D(
+                    half_sizes=[[*scene.surface_half, 0.002]],
+                    centers=[[0, 0, -0.002]],
+                    colors=[(50, 56, 64)],
+                    fill_mode="solid",
+                ),
+                static=True,
+            )
+        if scene.roller_centers is not None:
+            self._centers = scene.roller_centers
+            self._log_rollers(scene)
+        for j, (ref, geom) in enumerate(zip(references, scene.parcels, strict=True)):
+            color = PARCEL_COLORS[j % len(PARCEL_COLORS)]
+            strip = np.column_stack([ref.states[:, :2], np.full(ref.steps, self._z + 1e-3)])
+            rec.log(
+                f"world/reference/p{j}", rr.LineStrips3D([strip], colors=[(230, 230, 230)], radii=[-1.0]), static=True
+            )
+            if geom.half_size is not None:
+                shape: Any = rr.Boxes3D(half_sizes=[geom.half_size], colors=[(*color, 150)], fill_mode="solid")
+            else:
+                shape = rr.Mesh3D(
+                    vertex_positions=geom.vertices, triangle_indices=geom.faces, albedo_factor=(*color, 150)
+                )
+            rec.log(f"world/parcels/p{j}/shape", shape, static=True)
+            for name in ("x", "y", "theta"):
+                rec.log(
+                    f"plots/{name}/p{j}_ref",
+                    rr.SeriesLines(names=f"p{j} reference", colors=[(160, 160, 160)]),
+                    static=True,
+                )
+                rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=f"p{j}", colors=[color]), static=True)
+        for name, label in (("v", "v"), ("omega", "ω")):
+            rec.log(
+                f"plots/{name}/bound_hi", rr.SeriesLines(names=f"+{label} bound", colors=[(220, 80, 80)]), static=True
+            )
+            rec.log(
+                f"plots/{name}/bound_lo", rr.SeriesLines(names=f"−{label} bound", colors=[(220, 80, 80)]), static=True
+            )
+        self._saturated = np.zeros((n, 2), dtype=bool)
+
+    def _log_rollers(self, scene: Scene) -> None:
+        c = scene.roller_centers
+        n = len(c)
+        r, half = scene.roller_radius, scene.roller_half_length
+        # every instance needs its own length and radius: a single value is not broadcast
+        common = {
+            "lengths": np.full(n, 2 * half),
+            "radii": np.full(n, r),
+            "rotation_axis_angles": [_Z_TO_Y] * n,
+            "colors": np.tile([140, 145, 153], (n, 1)),
+            "fill_mode": "solid",
+        }
+        if scene.roller_shape == "capsule":
+            # a capsule starts at its first cap centre and extends along +z, turned here onto +y
+            rollers: Any = rr.Capsules3D(translations=c - [0.0, half, 0.0], **common)
+        else:
+            rollers = rr.Cylinders3D(centers=c, **common)
+        self._rec.log("world/rollers", rollers, static=True)
+
+    def update(self, trace: Trace, log: StepLog, done: int) -> None:
+        if done - self._sent >= self.chunk:
+            self._send(trace, log, self._sent, done)
+            self._sent = done
+
+    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None:
+        done = trace.steps
+        if done > self._sent:
+            self._send(trace, log, self._sent, done)
+            self._sent = done
+        status = metrics.get("status", "ok")
+        last = max(done - 1, 0)
+        self._rec.set_time("step", sequence=last)
+        self._rec.set_time("sim_time", duration=float(trace.t[last]) if done else 0.0)
+        level = rr.TextLogLevel.INFO if status == "ok" else rr.TextLogLevel.ERROR
+        self._rec.log("events", rr.TextLog(f"run ended after {done} steps: {status}", level=level))
+        self._rec.log("meta/metrics", rr.TextDocument(json.dumps(metrics, indent=2)), static=True)
+        self._rec.flush()
+        self._rec.disconnect()
+
+    def _send(self, trace: Trace, log: StepLog, a: int, b: int) -> None:
+        rec = self._rec
+        steps = np.arange(a, b)
+        index = [rr.TimeColumn("step", sequence=steps), rr.TimeColumn("sim_time", duration=trace.t[a:b])]
+        err = trace.errors[a:b]
+        poses = np.array(log.body_pose[a:b]) if len(log.body_pose) >= b else None
+        for j in range(trace.n_parcels):
+            if poses is not None:
+                pos = poses[:, j, :3]
+                rec.send_columns(
+                    f"world/parcels/p{j}", index, rr.Transform3D.columns(translation=pos, quaternion=poses[:, j, 3:7])
+                )
+            else:
+                pos = np.column_stack([trace.x[a:b, j, :2], np.zeros(b - a)])
+            color = PARCEL_COLORS[j % len(PARCEL_COLORS)]
+            trail = np.column_stack([pos[:, :2], np.full(b - a, self._z + 2e-3)])
+            rec.send_columns(
+                f"world/trails/p{j}", index, rr.Points3D.columns(positions=trail, colors=[color] * (b - a))
+            )
+            pred = trace.predicted[a:b, j]
+            strips = [np.column_stack([p[:, :2], np.full(len(p), self._z + 4e-3)]) for p in pred]
+            rec.send_columns(
+                f"world/mpc/p{j}", index, rr.LineStrips3D.columns(strips=strips, colors=[(255, 200, 40)] * (b - a))
+            )
+            for k, name in enumerate(("x", "y", "theta")):
+                rec.send_columns(f"plots/{name}/p{j}", index, rr.Scalars.columns(scalars=trace.x[a:b, j, k]))
+                rec.send_columns(f"plots/{name}/p{j}_ref", index, rr.Scalars.columns(scalars=trace.x_ref[a:b, j, k]))
+            for k, name in enumerate(("e_x", "e_y", "e_theta")):
+                rec.send_columns(f"plots/error/{name}/p{j}", index, rr.Scalars.columns(scalars=err[:, j, k]))
+            rec.send_columns(f"plots/v/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 0]))
+            rec.send_columns(f"plots/omega/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 1]))
+            rec.send_columns(f"plots/timing/step_ms/p{j}", index, rr.Scalars.columns(scalars=trace.step_ms[a:b, j]))
+            rec.send_columns(f"plots/timing/solver_ms/p{j}", index, rr.Scalars.columns(scalars=trace.solver_ms[a:b, j]))
+            rec.send_columns(f"plots/solver_ok/p{j}", index, rr.Scalars.columns(scalars=trace.ok[a:b, j].astype(float)))
+            if len(log.slip) >= b:
+                slip = np.array(log.slip[a:b])[:, j]
+                rec.send_columns(f"plots/slip/p{j}", index, rr.Scalars.columns(scalars=slip))
+        for name, bound in zip(("v", "omega"), self._bounds, strict=True):
+            rec.send_columns(f"plots/{name}/bound_hi", index, rr.Scalars.columns(scalars=np.full(b - a, bound)))
+            rec.send_columns(f"plots/{name}/bound_lo", index, rr.Scalars.columns(scalars=np.full(b - a, -bound)))
+        if self._centers is not None and len(log.driven) >= b:
+            self._send_field(index, log, a, b)
+        self._send_events(trace, a, b)
+        for k, frame in log.frames:
+            if a <= k < b:
+                rec.set_time("step", sequence=k)
+                rec.set_time("sim_time", duration=float(trace.t[k]))
+                rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
+
+    def _send_field(self, index: list, log: StepLog, a: int, b: int) -> None:
+        counts = [len(cells) for cells in log.driven[a:b]]
+        cells = np.concatenate(log.driven[a:b]) if sum(counts) else np.zeros(0, dtype=int)
+        origins = np.column_stack([self._centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
+        for name, values, color in (
+            ("commanded", log.commanded, (255, 120, 30)),
+            ("achieved", log.achieved, (40, 200, 255)),
+        ):
+            vec = np.concatenate(values[a:b]) if sum(counts) else np.zeros((0, 2))
+            vectors = np.column_stack([vec * ARROW_SCALE, np.zeros(len(vec))])
+            cols = rr.Arrows3D.columns(vectors=vectors, origins=origins, colors=[color] * len(vec)).partition(counts)
+            self._rec.send_columns(f"world/field/{name}", index, cols)
+        self._rec.send_columns("plots/slip/roller_error", index, rr.Scalars.columns(scalars=log.roller_error[a:b]))
+
+    def _send_events(self, trace: Trace, a: int, b: int) -> None:
+        rec = self._rec
+        v_max, w_max = self._bounds
+        for k in range(a, b):
+            for j in range(trace.n_parcels):
+                msgs = []
+                if not trace.ok[k, j]:
+                    msgs.append((f"parcel {j}: solver failed, fallback applied", rr.TextLogLevel.WARN))
+                at = np.abs(trace.u[k, j]) >= np.array([v_max, w_max]) * (1 - 1e-6)
+                for i, label in enumerate(("v", "ω")):
+                    if at[i] and not self._saturated[j, i]:
+                        msgs.append((f"parcel {j}: {label} saturated at its bound", rr.TextLogLevel.INFO))
+                self._saturated[j] = at
+                if msgs:
+                    rec.set_time("step", sequence=k)
+                    rec.set_time("sim_time", duration=float(trace.t[k]))
+                    for text, level in msgs:
+                        rec.log("events", rr.TextLog(text, level=level))
