@@ -5,6 +5,7 @@ import pytest
 import qpsolvers
 
 from twin.control.lmpc import LinearMPC
+from twin.control.qp import PersistentPiqp, QpsolversBackend
 from twin.reference import figure8
 from twin.scenario import load_scenario
 from twin.unicycle import euler_step, linearize
@@ -30,18 +31,63 @@ def test_active_bounds_hold_and_backends_agree(formulation):
     ctrl._x_prev = x - np.array([0.05, 0.02, 0.0])
     qp = ctrl.build_qp(x, states, inputs)
     solutions = {}
-    for solver in qpsolvers.available_solvers:
-        ctrl.solver = solver
-        sol, _ = ctrl.solve_qp(qp)
+    backends = {name: QpsolversBackend(name) for name in qpsolvers.available_solvers}
+    backends["piqp (persistent)"] = PersistentPiqp()
+    for solver, backend in backends.items():
+        sol, _ = backend.solve(qp.P, qp.q, qp.lb, qp.ub, None)
         assert sol is not None, solver
         solutions[solver] = sol
         u = (sol + qp.u_nominal.reshape(-1)).reshape(-1, 2)
         assert np.all(np.abs(u[:, 0]) <= 1.0 + 1e-9) and np.all(np.abs(u[:, 1]) <= 0.3 + 1e-9)
     assert np.any(np.isclose(np.abs((solutions["piqp"] + qp.u_nominal.reshape(-1))[0::2]), 1.0, atol=1e-6))
-    if len(solutions) > 1:
-        first, *rest = solutions.values()
-        for other in rest:
-            np.testing.assert_allclose(other, first, atol=1e-5)
+    assert len(solutions) >= 3  # piqp, its persistent twin, and at least one other backend (daqp in dev)
+    first, *rest = solutions.values()
+    for other in rest:
+        np.testing.assert_allclose(other, first, atol=1e-5)
+
+
+def _condense_plainly(a, b, c, delta0):
+    """The textbook recursion δ(i+1) = A_i δ(i) + B_i ũ(i) + c_i stacked into Φδ0 + w and Γ."""
+    h = len(a)
+    free, gamma = np.zeros((h, 3)), np.zeros((h, 3, h, 2))
+    prev = delta0
+    for i in range(h):
+        prev = a[i] @ prev + c[i]
+        free[i] = prev
+        if i:
+            gamma[i, :, :i] = np.einsum("ab,bjc->ajc", a[i], gamma[i - 1, :, :i])
+        gamma[i, :, i] = b[i]
+    return free.reshape(-1), gamma.reshape(3 * h, 2 * h)
+
+
+@pytest.mark.parametrize("formulation", ["paper", "tracking"])
+@pytest.mark.parametrize("horizon", [1, 2, 5, 9])
+def test_structured_condensing_equals_the_plain_recursion(formulation, horizon):
+    ctrl = _controller(f"controller.lmpc.formulation={formulation}", f"controller.horizon={horizon}")
+    states, inputs = _window(horizon=horizon)
+    x = states[0] + np.array([0.05, -0.03, 0.02])
+    ctrl._x_prev, ctrl._u_prev = x - np.array([0.02, 0.01, 0.03]), np.array([1.2, -0.3])
+    qp = ctrl.build_qp(x, states, inputs)
+    if formulation == "paper":
+        x_nom = np.repeat(ctrl._x_prev[None], horizon + 1, 0)
+        a1, b1 = linearize(ctrl._x_prev, ctrl._u_prev, 0.05)
+        a, b = np.repeat(a1[None], horizon, 0), np.repeat(b1[None], horizon, 0)
+        c = np.repeat((euler_step(ctrl._x_prev, ctrl._u_prev, 0.05) - ctrl._x_prev)[None], horizon, 0)
+        np.testing.assert_array_equal(qp.u_nominal, np.tile(ctrl._u_prev, horizon))
+    else:
+        x_nom = states
+        a, b = linearize(states[:-1], inputs, 0.05)
+        c = euler_step(states[:-1], inputs, 0.05) - states[1:]
+    free, gamma = _condense_plainly(a, b, c, x - x_nom[0])
+    np.testing.assert_allclose(qp.free[1:] - x_nom[1:], free.reshape(-1, 3), atol=1e-12)
+    np.testing.assert_allclose(qp.gamma[3:], gamma, atol=1e-12)
+    np.testing.assert_array_equal(qp.gamma[:3], 0.0)
+    # P and q of Σ‖x(i) − x_ref(i)‖²_Q + ‖ũ‖²_R, from the plain Γ
+    q_bar = np.diag(np.tile([1e3, 1e3, 1e3], horizon))
+    r_bar = np.diag(np.tile([0.1, 1e-3], horizon))
+    residual = (x_nom[1:] - states[1:]).reshape(-1) + free
+    np.testing.assert_allclose(qp.P, 2 * (gamma.T @ q_bar @ gamma + r_bar), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(qp.q, 2 * gamma.T @ q_bar @ residual, rtol=1e-10, atol=1e-9)
 
 
 def _lq_tracking(a, b, c, q, r, delta0):
@@ -87,8 +133,7 @@ def test_paper_formulation_linearizes_at_previous_point():
     x_prev, u_prev = states[0] - np.array([0.1, 0.05, 0.01]), np.array([1.5, 0.2])
     ctrl._x_prev, ctrl._u_prev = x_prev, u_prev
     qp = ctrl.build_qp(states[0], states, inputs)
-    np.testing.assert_allclose(qp.x_nominal, np.repeat(x_prev[None], 6, axis=0), atol=1e-15)
-    np.testing.assert_array_equal(qp.u_nominal, np.repeat(u_prev[None], 5, axis=0))
+    np.testing.assert_array_equal(qp.u_nominal, np.tile(u_prev, 5))
     # at ũ = 0 the prediction is the drifting linear model: x_r + (x0 − x_r) + i·Ts f(x_r, u_r) to first order
     pred = qp.predict(np.zeros(10))
     a, _ = linearize(x_prev, u_prev, 0.05)
@@ -118,7 +163,7 @@ def test_warm_start_and_shift_fallback():
     states, inputs = _window()
     first = ctrl.step(states[0], states, inputs)
     assert first.ok and first.status == "solved"
-    ctrl.solve_qp = lambda qp, initvals=None: (None, 0.0)  # a backend that always fails
+    ctrl._backend.solve = lambda *args: (None, 0.0)  # a backend that always fails
     second = ctrl.step(states[1], *_window(38))
     assert not second.ok and second.status == "fallback: shifted previous plan"
     assert np.all(np.abs(second.u) <= [10.0, 4.0])

@@ -29,17 +29,38 @@ def _trace(out):
 def test_recording_holds_the_trace(contact_run):
     rec = read_recording(contact_run / "run.rrd")
     rows = _trace(contact_run)
-    for entity in ("/world/surface", "/world/rollers", "/world/reference/p0", "/world/parcels/p0",
-                   "/world/parcels/p0/shape", "/world/trails/p0", "/world/mpc/p0", "/world/field/commanded",
-                   "/world/field/achieved", "/plots/x/p0", "/plots/x/p0_ref", "/plots/v/bound_hi",
-                   "/plots/error/e_y/p0", "/plots/slip/p0", "/plots/slip/roller_error", "/plots/timing/step_ms/p0",
-                   "/events", "/meta/scenario", "/meta/metrics"):
+    for entity in (
+        "/world/surface",
+        "/world/rollers",
+        "/world/reference/p0",
+        "/world/parcels/p0",
+        "/world/parcels/p0/shape",
+        "/world/trails/p0",
+        "/world/mpc/p0",
+        "/world/field/commanded",
+        "/world/field/achieved",
+        "/plots/x/p0",
+        "/plots/x/p0_ref",
+        "/plots/v/bound_hi",
+        "/plots/error/e_y/p0",
+        "/plots/slip/p0",
+        "/plots/slip/roller_error",
+        "/plots/timing/step_ms/p0",
+        "/events",
+        "/meta/scenario",
+        "/meta/metrics",
+    ):
         assert entity in rec.entities, entity
     steps, poses = rec.column("/world/parcels/p0", "Transform3D:translation")
     np.testing.assert_array_equal(steps, np.arange(60))  # one pose row per control step
     np.testing.assert_allclose([p[0][0] for p in poses], [float(r["x"]) for r in rows], atol=1e-6)  # float32
-    for entity, column in (("/plots/x/p0", "x"), ("/plots/theta/p0_ref", "theta_ref"), ("/plots/v/p0", "v"),
-                           ("/plots/error/e_x/p0", "e_x"), ("/plots/timing/step_ms/p0", "step_ms")):
+    for entity, column in (
+        ("/plots/x/p0", "x"),
+        ("/plots/theta/p0_ref", "theta_ref"),
+        ("/plots/v/p0", "v"),
+        ("/plots/error/e_x/p0", "e_x"),
+        ("/plots/timing/step_ms/p0", "step_ms"),
+    ):
         steps, values = rec.scalars(entity)
         np.testing.assert_array_equal(steps, np.arange(60))
         np.testing.assert_array_equal(values, [float(r[column]) for r in rows])
@@ -117,8 +138,19 @@ def test_view_without_display_says_how(contact_run, monkeypatch, capsys):
 def test_render_adds_camera_frames(tmp_path):
     out = tmp_path / "render"
     env = {**os.environ, "MUJOCO_GL": "egl"}
-    cmd = [sys.executable, "-m", "twin.cli", "run", "--out", str(out), "--quiet", "--render", "10",
-           "--set", "reference.points=20"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "twin.cli",
+        "run",
+        "--out",
+        str(out),
+        "--quiet",
+        "--render",
+        "10",
+        "--set",
+        "reference.points=20",
+    ]
     subprocess.run(cmd, check=True, env=env, timeout=300)
     rec = read_recording(out / "run.rrd")
     steps, frames = rec.column("/camera", "EncodedImage:blob")

@@ -88,3 +88,11 @@ def test_to_dict_round_trips(name):
 
     s = load_scenario(name)
     assert from_dict(s.to_dict()) == s
+
+
+def test_override_indexes_arrays_of_tables():
+    s = load_scenario("two_parcels", ["parcels.1.mass=3.5", "parcels.0.reference.points=50"])
+    assert s.parcels[1].mass == 3.5 and s.parcels[0].mass == 2.0
+    assert s.parcels[0].reference.points == 50
+    with pytest.raises(ScenarioError, match=r"allowed: an index 0\.\.1"):
+        load_scenario("two_parcels", ["parcels.2.mass=1"])

@@ -52,3 +52,13 @@ def test_wrap_angle_is_half_open(angle, wrapped):
 def test_heading_error_is_wrapped():
     e = tracking_error(np.array([0.0, 0.0, 3.1]), np.array([0.0, 0.0, -3.1]))
     assert e[2] == pytest.approx(6.2 - 2 * np.pi)
+
+
+@given(angle=st.floats(-1e4, 1e4, allow_nan=False))
+def test_scalar_wrap_agrees_with_the_vectorized_one(angle):
+    from twin.unicycle import wrap_scalar
+
+    assert wrap_scalar(angle) == pytest.approx(wrap_angle(angle), abs=1e-9) or abs(wrap_angle(angle)) == pytest.approx(
+        np.pi
+    )
+    assert -np.pi < wrap_scalar(angle) <= np.pi

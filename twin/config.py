@@ -142,3 +142,43 @@ def build(cls: type, data: dict, where: str = "") -> Any:
         elif f.default is MISSING and f.default_factory is MISSING:
             raise ScenarioError(f"{path}: missing; {_allowed(dict(f.metadata), _name(hints[f.name]))}")
     return cls(**kwargs)
+
+
+def describe(cls: type, prefix: str = "") -> list[tuple[str, str, str, str]]:
+    """(key, default, allowed, description) for every key of `cls`, nested tables flattened with dots."""
+    rows = []
+    hints = typing.get_type_hints(cls)
+    for f in fields(cls):
+        if not f.init:
+            continue
+        key = f"{prefix}{f.name}"
+        meta = dict(f.metadata)
+        tp = hints[f.name]
+        if is_dataclass(tp):
+            rows += describe(tp, f"{key}.")
+            continue
+        item = typing.get_args(tp)[0] if typing.get_origin(tp) is tuple else tp
+        if is_dataclass(item):
+            rows.append((f"{key}[]", "", "array of tables", meta.get("doc", "")))
+            rows += describe(item, f"{key}[].")
+            continue
+        if typing.get_origin(tp) is tuple:
+            count = f"{meta['length']} " if meta.get("length") else ""
+            kind = f"array of {count}{_name(item)}"
+            if typing.get_origin(item) is tuple:
+                kind = f"array of [{meta.get('item_length')} numbers]"
+        else:
+            kind = _name(tp).removesuffix("s")
+        rows.append((key, _shown(f.default), _allowed(meta, kind), meta.get("doc", "")))
+    return rows
+
+
+def _shown(default: Any) -> str:
+    """A default as it would be written in TOML."""
+    if isinstance(default, bool):
+        return str(default).lower()
+    if isinstance(default, str):
+        return f'"{default}"'
+    if isinstance(default, tuple):
+        return "[" + ", ".join(_shown(v) for v in default) + "]"
+    return str(default)

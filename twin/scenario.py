@@ -229,22 +229,34 @@ def parse_override(item: str) -> tuple[list[str], Any]:
 def apply_overrides(raw: dict[str, Any], overrides: Sequence[str]) -> dict[str, Any]:
     """A copy of `raw` with each `section.key=value` set (sections are created as needed).
 
+    An integer part indexes an array of tables: `parcels.1.mass=3` sets the second [[parcels]] entry.
     File paths given on the command line are relative to the current folder, whereas paths inside
     a scenario file are relative to that file, so override paths are made absolute here.
     """
     out = _deep_copy(raw)
     for item in overrides:
         keys, value = parse_override(item)
-        table = out
+        table: Any = out
         for i, key in enumerate(keys[:-1]):
-            nxt = table.setdefault(key, {})
-            if not isinstance(nxt, dict):
-                raise ScenarioError(f"--set {item!r}: {'.'.join(keys[: i + 1])} is a value, not a table")
-            table = nxt
+            table = _descend(table, key, item, ".".join(keys[: i + 1]))
         if keys[-1] in PATH_KEYS and isinstance(value, str) and value:
             value = str(Path(value).resolve())
+        if isinstance(table, list):
+            raise ScenarioError(f"--set {item!r}: {'.'.join(keys)} is a table; set one of its keys")
         table[keys[-1]] = value
     return out
+
+
+def _descend(table: Any, key: str, item: str, where: str) -> Any:
+    """The sub-table `key` of a table, or entry `key` of an array of tables (created when missing)."""
+    if isinstance(table, list):
+        if not key.isdigit() or int(key) >= len(table):
+            raise ScenarioError(f"--set {item!r}: {where}: allowed: an index 0..{len(table) - 1}")
+        return table[int(key)]
+    nxt = table.setdefault(key, {})
+    if not isinstance(nxt, (dict, list)):
+        raise ScenarioError(f"--set {item!r}: {where} is a value, not a table")
+    return nxt
 
 
 def _deep_copy(raw: Any) -> Any:

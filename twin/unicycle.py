@@ -5,6 +5,8 @@ Every function accepts a single state (3,) / input (2,) or a batch (n, 3) / (n, 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 NX = 3
@@ -15,6 +17,12 @@ def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
     """Wrap to (−π, π]: heading errors are always compared on this interval."""
     wrapped = np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2.0 * np.pi)
     return float(wrapped) if np.ndim(wrapped) == 0 else wrapped
+
+
+def wrap_scalar(angle: float) -> float:
+    """`wrap_angle` for one float without numpy's per-call overhead (the controllers' hot path)."""
+    r = math.remainder(angle, 2.0 * math.pi)
+    return math.pi if r == -math.pi else r
 
 
 def dynamics(x: np.ndarray, u: np.ndarray) -> np.ndarray:

@@ -8,7 +8,7 @@ from typing import Protocol
 import numpy as np
 
 from twin.scenario import ControllerConfig
-from twin.unicycle import wrap_angle
+from twin.unicycle import wrap_scalar
 
 
 @dataclass(frozen=True)
@@ -37,7 +37,7 @@ class Controller(Protocol):
 def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:
     """The pose with θ moved by whole turns next to θ_ref, so unwrapped references compare directly."""
     out = np.array(x, dtype=float)
-    out[2] = theta_ref + wrap_angle(out[2] - theta_ref)
+    out[2] = theta_ref + wrap_scalar(float(out[2]) - theta_ref)
     return out
 
 

@@ -14,19 +14,23 @@ All three formulations share one error model, a linear time-varying system in de
 - ``delta_u``: the tracking model with R replaced by a penalty on Δu (paper Sec. V).
 
 The bounds G u ≤ b of Eq. 5 are box bounds on u itself (|v| ≤ v̄, |ω| ≤ ω̄), shifted into ũ.
+
+The condensing (linearization, Γ, P, q) is written once as a CasADi expression and evaluated per
+step through CasADi's buffer interface, which costs well under a microsecond: in plain numpy the
+same build took ~50 µs, more than the solve (tests check it against the textbook recursion).
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
-import qpsolvers
 
 from twin.control.base import ControlResult, align_heading
+from twin.control.qp import make_backend
 from twin.scenario import ControllerConfig
-from twin.unicycle import NU, NX, euler_step, linearize
+from twin.unicycle import NU, NX
 
 
 @dataclass(frozen=True)
@@ -37,38 +41,114 @@ class CondensedQP:
     q: np.ndarray
     lb: np.ndarray
     ub: np.ndarray
-    u_nominal: np.ndarray  # ū (H, 2): u = ũ + ū
-    x_nominal: np.ndarray  # x̄ (H+1, 3): x = δ + x̄
-    phi_delta0_w: np.ndarray  # Φ δ0 + w (3H,): predicted δ(1..H) at ũ = 0
-    gamma: np.ndarray  # Γ (3H, 2H)
-    delta0: np.ndarray  # δ(0) (3,)
+    u_nominal: np.ndarray  # ū (2H,): u = ũ + ū
+    free: np.ndarray  # predicted states (H+1, 3) at ũ = 0
+    gamma: np.ndarray  # (3(H+1), 2H): predicted states = free + gamma ũ
 
     def predict(self, u_tilde: np.ndarray) -> np.ndarray:
         """Predicted states (H+1, 3) of the linear model under ũ (2H,)."""
-        deltas = (self.phi_delta0_w + self.gamma @ u_tilde).reshape(-1, NX)
-        return self.x_nominal + np.vstack([self.delta0, deltas])
+        return self.free + (self.gamma @ u_tilde).reshape(-1, NX)
 
     def cost(self, u_tilde: np.ndarray) -> float:
         """The objective without its constant part (for comparing solutions)."""
         return float(0.5 * u_tilde @ self.P @ u_tilde + self.q @ u_tilde)
 
 
+def _euler(x: ca.SX, u: ca.SX, ts: float) -> ca.SX:
+    return x + ts * ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])
+
+
+def condensing_function(cfg: ControllerConfig) -> ca.Function:
+    """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ) for `cfg.lmpc.formulation`.
+
+    x0 is the measured pose (heading already next to θ_ref), (x_lin, u_prev) the previous pose and
+    input, x_ref (3, H+1) and u_ref (2, H) the reference window, all column-major.
+    """
+    h, ts, form = cfg.horizon, cfg.ts, cfg.lmpc.formulation
+    x0, x_lin, u_prev = ca.SX.sym("x0", NX), ca.SX.sym("x_lin", NX), ca.SX.sym("u_prev", NU)
+    x_ref, u_ref = ca.SX.sym("x_ref", NX, h + 1), ca.SX.sym("u_ref", NU, h)
+    xs, us = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
+    f = _euler(xs, us, ts)
+    jac = ca.Function("euler_jacobians", [xs, us], [f, ca.jacobian(f, xs), ca.jacobian(f, us)])
+    u_tilde = ca.SX.sym("u_tilde", NU * h)
+    if form == "paper":
+        x_nom = ca.repmat(x_lin, 1, h + 1)
+        u_nom = ca.repmat(u_prev, 1, h)
+        f_r, a_r, b_r = jac(x_lin, u_prev)
+        stages = [(a_r, b_r, f_r - x_lin)] * h
+    else:
+        x_nom, u_nom = x_ref, u_ref
+        stages = []
+        for i in range(h):
+            f_i, a_i, b_i = jac(x_ref[:, i], u_ref[:, i])
+            stages.append((a_i, b_i, f_i - x_ref[:, i + 1]))
+    delta = x0 - x_nom[:, 0]
+    predicted = [x0]
+    cost = 0
+    q = ca.diag(ca.DM(cfg.lmpc.q))
+    for i, (a_i, b_i, c_i) in enumerate(stages):
+        delta = a_i @ delta + b_i @ u_tilde[NU * i : NU * (i + 1)] + c_i
+        x_i = x_nom[:, i + 1] + delta
+        predicted.append(x_i)
+        err = x_i - x_ref[:, i + 1]
+        cost += ca.bilin(q, err, err)
+    u_abs = ca.vec(u_nom) + u_tilde
+    if form == "delta_u":
+        du = u_abs - ca.vertcat(u_prev, u_abs[: NU * (h - 1)])
+        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(cfg.lmpc.r_delta), h, 1)), du, du)
+    else:
+        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(cfg.lmpc.r), h, 1)), u_tilde, u_tilde)
+    hess, grad = ca.hessian(cost, u_tilde)
+    zero = ca.DM.zeros(NU * h)
+    grad0 = ca.substitute(grad, u_tilde, zero)
+    pred = ca.vertcat(*predicted)
+    pred0 = ca.substitute(pred, u_tilde, zero)
+    gamma = ca.jacobian(pred, u_tilde)  # exact: the prediction is affine in ũ
+    u_max = ca.DM(np.tile([cfg.v_max, cfg.omega_max], h))
+    u_flat = ca.vec(u_nom)
+    outputs = [
+        ca.densify(hess),
+        ca.densify(grad0),
+        -u_max - u_flat,
+        u_max - u_flat,
+        ca.densify(u_flat),
+        ca.densify(pred0),
+        ca.densify(gamma),
+    ]
+    names = ["P", "q", "lb", "ub", "u_nom", "free", "gamma_t"]
+    return ca.Function(
+        "lmpc_qp", [x0, x_lin, u_prev, x_ref, u_ref], outputs, ["x0", "x_lin", "u_prev", "x_ref", "u_ref"], names
+    )
+
+
 class LinearMPC:
-    """Paper Eq. 5 with a selectable formulation; the constant blocks are built once."""
+    """Paper Eq. 5 with a selectable formulation; the QP expression is generated once."""
 
     def __init__(self, cfg: ControllerConfig) -> None:
-        self.horizon = cfg.horizon
-        self.ts = cfg.ts
+        self.horizon = h = cfg.horizon
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
-        h = self.horizon
-        self._q_bar = np.kron(np.eye(h), np.diag(cfg.lmpc.q))
-        r = cfg.lmpc.r_delta if self.formulation == "delta_u" else cfg.lmpc.r
-        self._r_bar = np.kron(np.eye(h), np.diag(r))
-        self._u_max = np.tile([cfg.v_max, cfg.omega_max], h)
-        # Δu = D u − E u_prev, with D the block first-difference matrix
-        self._diff = np.eye(NU * h) - np.eye(NU * h, k=-NU)
-        self._p_delta = self._diff.T @ self._r_bar @ self._diff
+        self._backend = make_backend(self.solver)
+        self._fn = condensing_function(cfg)
+        # persistent buffers the CasADi buffer interface reads and writes in place; CasADi is
+        # column-major, so a C-ordered (cols, rows) array holds a (rows, cols) matrix: Γ arrives as Γᵀ
+        self._x0, self._x_lin, self._u_prev_buf = np.zeros(NX), np.zeros(NX), np.zeros(NU)
+        self._x_ref, self._u_ref = np.zeros((h + 1, NX)), np.zeros((h, NU))  # C order = CasADi's (3, H+1)
+        n = NU * h
+        self._out = [
+            np.zeros((n, n)),
+            np.zeros(n),
+            np.zeros(n),
+            np.zeros(n),
+            np.zeros(n),
+            np.zeros((h + 1, NX)),
+            np.zeros((n, NX * (h + 1))),
+        ]
+        self._buffer, self._eval = self._fn.buffer()
+        for i, arr in enumerate((self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref)):
+            self._buffer.set_arg(i, memoryview(arr))
+        for i, arr in enumerate(self._out):
+            self._buffer.set_res(i, memoryview(arr))
         self.reset()
 
     def reset(self) -> None:
@@ -78,79 +158,29 @@ class LinearMPC:
 
     def build_qp(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> CondensedQP:
         """The condensed QP for measured pose `x` (3,) and the reference window (H+1, 3), (H, 2)."""
-        h, ts = self.horizon, self.ts
-        x0 = align_heading(x, ref_states[0, 2])
-        if self.formulation == "paper":
-            x_lin = x0 if self._x_prev is None else align_heading(self._x_prev, ref_states[0, 2])
-            a1, b1 = linearize(x_lin, self._u_prev, ts)
-            a = np.broadcast_to(a1, (h, NX, NX))
-            b = np.broadcast_to(b1, (h, NX, NU))
-            c = np.broadcast_to(euler_step(x_lin, self._u_prev, ts) - x_lin, (h, NX))
-            x_nom = np.broadcast_to(x_lin, (h + 1, NX))
-            u_nom = np.broadcast_to(self._u_prev, (h, NU))
-        else:
-            a, b = linearize(ref_states[:-1], ref_inputs, ts)
-            c = euler_step(ref_states[:-1], ref_inputs, ts) - ref_states[1:]
-            x_nom, u_nom = ref_states, ref_inputs
-        delta0 = x0 - x_nom[0]
-        phi_w = np.empty((h, NX))
-        gamma = np.zeros((h, NX, h, NU))
-        prev = delta0
-        for i in range(h):
-            prev = a[i] @ prev + c[i]
-            phi_w[i] = prev
-            if i:
-                gamma[i, :, :i] = np.einsum("ab,bjc->ajc", a[i], gamma[i - 1, :, :i])
-            gamma[i, :, i] = b[i]
-        gamma = gamma.reshape(h * NX, h * NU)
-        phi_w = phi_w.reshape(-1)
-        # cost Σ ‖δ(i) − d(i)‖²_Q: targets d = x_R − x̄ (zero when x̄ is the reference)
-        residual = phi_w - (ref_states[1:] - x_nom[1:]).reshape(-1)
-        gq = gamma.T @ self._q_bar
-        p = gq @ gamma
-        q = gq @ residual
-        u_flat = np.ascontiguousarray(u_nom).reshape(-1)
-        if self.formulation == "delta_u":
-            p = p + self._p_delta
-            shift = self._diff @ u_flat
-            shift[:NU] -= self._u_prev
-            q = q + self._diff.T @ self._r_bar @ shift
-        else:
-            p = p + self._r_bar
-        return CondensedQP(
-            P=p,
-            q=q,
-            lb=-self._u_max - u_flat,
-            ub=self._u_max - u_flat,
-            u_nominal=np.array(u_nom),
-            x_nominal=np.array(x_nom),
-            phi_delta0_w=phi_w,
-            gamma=gamma,
-            delta0=delta0,
-        )
+        theta_ref = float(ref_states[0, 2])
+        self._x0[:] = align_heading(x, theta_ref)
+        self._x_lin[:] = self._x0 if self._x_prev is None else align_heading(self._x_prev, theta_ref)
+        self._u_prev_buf[:] = self._u_prev
+        self._x_ref[:] = ref_states
+        self._u_ref[:] = ref_inputs
+        self._eval()
+        p, q, lb, ub, u_nom, free, gamma_t = (arr.copy() for arr in self._out)
+        return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T)
 
     def solve_qp(self, qp: CondensedQP, initvals: np.ndarray | None = None) -> tuple[np.ndarray | None, float]:
         """ũ* (2H,) or None when the backend finds no solution, and the solve time [ms]."""
-        problem = qpsolvers.Problem(P=qp.P, q=qp.q, lb=qp.lb, ub=qp.ub)
-        start = time.perf_counter()
-        try:
-            solution = qpsolvers.solve_problem(problem, solver=self.solver, initvals=initvals)
-        except (qpsolvers.QPError, ValueError, ArithmeticError):
-            return None, 1e3 * (time.perf_counter() - start)
-        elapsed = 1e3 * (time.perf_counter() - start)
-        if not solution.found or solution.x is None or not np.all(np.isfinite(solution.x)):
-            return None, elapsed
-        return np.clip(solution.x, qp.lb, qp.ub), elapsed
+        return self._backend.solve(qp.P, qp.q, qp.lb, qp.ub, initvals)
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
         qp = self.build_qp(x, ref_states, ref_inputs)
-        u_nom = qp.u_nominal.reshape(-1)
+        u_nom = qp.u_nominal
         warm = None if self._plan is None else np.concatenate([self._plan[NU:], self._plan[-NU:]]) - u_nom
         u_tilde, solver_ms = self.solve_qp(qp, warm)
         ok = u_tilde is not None
         if ok:
             status = "solved"
-        elif self._plan is not None:
+        elif warm is not None:
             status = "fallback: shifted previous plan"
             u_tilde = np.clip(warm, qp.lb, qp.ub)
         else:

@@ -1,0 +1,79 @@
+"""QP backends for the LMPC: any qpsolvers backend, and a persistent piqp solver for the default.
+
+qpsolvers builds a new backend problem on every call, which costs more than the solve of a
+10-variable QP. For the default backend the same piqp dense solver is therefore set up once and
+only updated afterwards; the tests check it returns qpsolvers' solution.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Protocol
+
+import numpy as np
+import qpsolvers
+
+
+class QPBackend(Protocol):
+    """min ½ xᵀPx + qᵀx s.t. lb ≤ x ≤ ub; returns x (None when no solution was found) and the solve time [ms]."""
+
+    def solve(
+        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+    ) -> tuple[np.ndarray | None, float]: ...
+
+
+def _accepted(x: np.ndarray | None, lb: np.ndarray, ub: np.ndarray) -> np.ndarray | None:
+    if x is None or not np.all(np.isfinite(x)):
+        return None
+    return np.clip(x, lb, ub)  # interior-point solutions sit a hair inside or outside the box
+
+
+class QpsolversBackend:
+    """Any installed qpsolvers backend, called through `qpsolvers.solve_problem`."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def solve(
+        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+    ) -> tuple[np.ndarray | None, float]:
+        problem = qpsolvers.Problem(P=P, q=q, lb=lb, ub=ub)
+        start = time.perf_counter()
+        try:
+            solution = qpsolvers.solve_problem(problem, solver=self.name, initvals=initvals)
+        except (qpsolvers.QPError, ValueError, ArithmeticError):
+            return None, 1e3 * (time.perf_counter() - start)
+        elapsed = 1e3 * (time.perf_counter() - start)
+        return (_accepted(solution.x, lb, ub) if solution.found else None), elapsed
+
+
+class PersistentPiqp:
+    """One piqp dense solver, set up on the first call and updated in place afterwards."""
+
+    def __init__(self) -> None:
+        import piqp
+
+        self._piqp = piqp
+        self._solver: piqp.DenseSolver | None = None
+
+    def solve(
+        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+    ) -> tuple[np.ndarray | None, float]:
+        start = time.perf_counter()
+        p_fortran = np.asfortranarray(P)
+        if self._solver is None:
+            self._solver = self._piqp.DenseSolver()
+            self._solver.settings.verbose = False
+            self._solver.setup(p_fortran, q, x_l=lb, x_u=ub)
+        else:
+            self._solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub)
+        status = self._solver.solve()
+        elapsed = 1e3 * (time.perf_counter() - start)
+        if status != self._piqp.PIQP_SOLVED:
+            return None, elapsed
+        return _accepted(self._solver.result.x, lb, ub), elapsed
+
+
+def make_backend(name: str) -> QPBackend:
+    """The persistent solver for piqp, qpsolvers for every other backend name."""
+    return PersistentPiqp() if name == "piqp" else QpsolversBackend(name)
