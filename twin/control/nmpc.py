@@ -50,6 +50,25 @@ _FATROP_OPTIONS = {
 }
 
 
+KKT_PRIMAL_TOL = 1e-8  # max |g| [m, rad] of an accepted solution
+KKT_DUAL_TOL = 1e-6  # max |∇L| of an accepted solution
+
+
+def _buffered(fn: ca.Function, inputs: dict[str, np.ndarray], outputs: dict[str, np.ndarray]):
+    """fn's buffer-interface evaluator reading `inputs` and writing `outputs` (arrays kept alive by the caller)."""
+    buffer, evaluate = fn.buffer()
+    for i, name in enumerate(fn.name_in()):
+        buffer.set_arg(i, memoryview(inputs[name]))
+    for i, name in enumerate(fn.name_out()):
+        buffer.set_res(i, memoryview(outputs[name]))
+
+    def run() -> None:
+        evaluate()
+
+    run.buffer = buffer  # the buffer must outlive the evaluator
+    return run
+
+
 def unicycle_rk4(ts: float, steps: int) -> ca.Function:
     """F(x, u): `steps` classic RK4 steps of Eq. 1 over one interval of `ts` [s]."""
     x = ca.SX.sym("x", NX)
@@ -103,45 +122,58 @@ class NonlinearMPC:
         self._n_w = stage * h + NX
         self._u_index = np.concatenate([np.arange(stage * i + NX, stage * i + stage) for i in range(h)])
         self._x_index = np.concatenate([np.arange(stage * i, stage * i + NX) for i in range(h + 1)])
-        lbw = np.full(self._n_w, -np.inf)
-        ubw = np.full(self._n_w, np.inf)
-        lbw[self._u_index] = np.tile([-cfg.v_max, -cfg.omega_max], h)
-        ubw[self._u_index] = np.tile([cfg.v_max, cfg.omega_max], h)
-        self._lbw, self._ubw = lbw, ubw
-        self._n_g = NX * (h + 1)
+        # The solver is called through CasADi's buffer interface: a plain call converts every
+        # argument to DM and costs ~40 µs, more than a warm-started SQP solve itself.
+        self._in = {name: np.zeros(self._solver.nnz_in(name)) for name in self._solver.name_in()}
+        self._out = {name: np.zeros(self._solver.nnz_out(name)) for name in self._solver.name_out()}
+        self._in["lbx"][:], self._in["ubx"][:] = -np.inf, np.inf
+        self._in["lbx"][self._u_index] = np.tile([-cfg.v_max, -cfg.omega_max], h)
+        self._in["ubx"][self._u_index] = np.tile([cfg.v_max, cfg.omega_max], h)
+        self._eval = _buffered(self._solver, self._in, self._out)
+        # buffered calls report no solver stats, so convergence is checked on the KKT conditions
+        w_sym, p_sym = nlp["x"], nlp["p"]
+        lam_g, lam_x = ca.SX.sym("lam_g", nlp["g"].numel()), ca.SX.sym("lam_x", w_sym.numel())
+        grad_l = ca.gradient(cost + ca.dot(lam_g, nlp["g"]), w_sym) + lam_x
+        kkt = ca.Function(
+            "nmpc_kkt", [w_sym, p_sym, lam_g, lam_x], [ca.mmax(ca.fabs(nlp["g"])), ca.mmax(ca.fabs(grad_l))]
+        )
+        self._kkt_out = {"o0": np.zeros(1), "o1": np.zeros(1)}
+        self._kkt = _buffered(
+            kkt,
+            {"i0": self._out["x"], "i1": self._in["p"], "i2": self._out["lam_g"], "i3": self._out["lam_x"]},
+            self._kkt_out,
+        )
         self.reset()
 
     def reset(self) -> None:
         self._w: np.ndarray | None = None
-        self._lam_g = np.zeros(self._n_g)
-        self._lam_x = np.zeros(self._n_w)
+        self._in["lam_g0"][:] = 0.0
+        self._in["lam_x0"][:] = 0.0
 
     def solve(self, x: np.ndarray, ref_states: np.ndarray) -> tuple[np.ndarray, float, bool, float]:
-        """Solve once from pose `x` (3,) against ref_states (H+1, 3): (w*, cost, success, solve ms)."""
+        """Solve once from pose `x` (3,) against ref_states (H+1, 3): (w*, cost, converged, solve ms)."""
         x0 = align_heading(x, ref_states[0, 2])
+        w0 = self._in["x0"]
         if self._w is None:
-            w0 = np.zeros(self._n_w)
+            w0[:] = 0.0
             w0[self._x_index] = ref_states.reshape(-1)
             w0[:NX] = x0
         else:
-            w0 = self._shifted(self._w)
-        p = np.concatenate([x0, ref_states.reshape(-1)])
+            w0[:] = self._shifted(self._w)
+        p = self._in["p"]
+        p[:NX] = x0
+        p[NX:] = ref_states.reshape(-1)
         start = time.perf_counter()
-        try:
-            sol = self._solver(
-                x0=w0, p=p, lbx=self._lbw, ubx=self._ubw, lbg=0.0, ubg=0.0, lam_g0=self._lam_g, lam_x0=self._lam_x
-            )
-        except RuntimeError:  # a backend exception is a failed solve, never a crash
-            return w0, float("inf"), False, 1e3 * (time.perf_counter() - start)
+        self._eval()
         elapsed = 1e3 * (time.perf_counter() - start)
-        success = bool(self._solver.stats()["success"])
-        w = np.asarray(sol["x"]).reshape(-1)
-        if success and np.all(np.isfinite(w)):
-            self._lam_g = np.asarray(sol["lam_g"]).reshape(-1)
-            self._lam_x = np.asarray(sol["lam_x"]).reshape(-1)
-        else:
-            success = False
-        return w, float(sol["f"]), success, elapsed
+        self._kkt()
+        primal, stationarity = self._kkt_out["o0"][0], self._kkt_out["o1"][0]
+        w, cost = self._out["x"].copy(), float(self._out["f"][0])
+        ok = bool(primal <= KKT_PRIMAL_TOL and stationarity <= KKT_DUAL_TOL and np.all(np.isfinite(w)))
+        if ok:
+            self._in["lam_g0"][:] = self._out["lam_g"]
+            self._in["lam_x0"][:] = self._out["lam_x"]
+        return w, cost, ok, elapsed
 
     @staticmethod
     def _shifted(w: np.ndarray) -> np.ndarray:
