@@ -82,3 +82,13 @@ def test_two_parcels_never_share_a_roller_and_current_footprint_wins():
     ahead = (layout.centers[ds.cells, 0] > 0.2) & (ds.owner == 0)
     assert not ahead.any() or not inside(layout.centers[ds.cells[ahead]], poses[1], shapes[1], 0.0).any()
     assert np.all(np.abs(ds.spin[ds.owner == 1]) < 1e-12)  # parcel 1 is commanded to stand still
+
+
+@given(poses=st.lists(pose_st, min_size=1, max_size=6), margin=st.floats(0.0, 0.1))
+def test_inside_any_pose_equals_the_union_of_single_poses(poses, margin):
+    shape = box_shape(ParcelConfig(size=(0.3, 0.2, 0.1)))
+    pts = np.random.default_rng(0).uniform(-1.2, 1.2, size=(200, 2))
+    union = np.zeros(len(pts), dtype=bool)
+    for pose in poses:
+        union |= inside(pts, np.array(pose), shape, margin)
+    np.testing.assert_array_equal(inside(pts, np.array(poses), shape, margin), union)

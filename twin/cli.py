@@ -85,6 +85,8 @@ def _parser() -> argparse.ArgumentParser:
     p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")
     p_plot.add_argument("run_dir", type=Path)
     p_plot.add_argument("--step", type=int, help="control step of the roller-field figure (default: sharpest turn)")
+    p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
+    p_bench.add_argument("--out", type=Path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return parser
 
 
@@ -278,7 +280,15 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bench(args: argparse.Namespace) -> int:
+    from twin.bench import main as bench
+
+    bench(args.out)
+    return 0
+
+
 COMMANDS = {
+    "bench": cmd_bench,
     "run": cmd_run,
     "compare": cmd_compare,
     "model": cmd_model,

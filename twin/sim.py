@@ -10,13 +10,13 @@ from typing import Any
 
 import numpy as np
 
-from twin.control import make_controller
+from twin.control import Controller, make_controller
 from twin.control.base import align_heading
 from twin.metrics import run_metrics
 from twin.plant import KinematicPlant, Plant
 from twin.record import NullRecorder, Recorder
 from twin.reference import Reference, build_reference
-from twin.scenario import Scenario
+from twin.scenario import ControllerConfig, Scenario
 from twin.trace import Trace
 
 ProgressFn = Callable[[int, int], None]
@@ -54,13 +54,21 @@ def make_plant(scenario: Scenario, references: list[Reference]) -> Plant:
     )
 
 
-def run(scenario: Scenario, *, progress: ProgressFn | None = None, recorder: Recorder | None = None) -> Result:
+def run(
+    scenario: Scenario,
+    *,
+    progress: ProgressFn | None = None,
+    recorder: Recorder | None = None,
+    controller_factory: Callable[[ControllerConfig], Controller] = make_controller,
+) -> Result:
     """Run the scenario to the end of its longest reference, or until the plant reports a fault.
 
+    `controller_factory` builds one controller per parcel: any object answering the Controller
+    protocol can be tried on the same scenario and plants (the benchmark runs its peers this way).
     Ctrl-C ends the loop early: the steps done so far are kept, with status "interrupted".
     """
     references = scenario_references(scenario)
-    controllers = [make_controller(scenario.controller) for _ in references]
+    controllers = [controller_factory(scenario.controller) for _ in references]
     plant = make_plant(scenario, references)
     recorder = recorder or NullRecorder()
     if recorder.render_fps:

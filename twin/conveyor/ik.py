@@ -44,12 +44,14 @@ def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: fl
 
 
 def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: float) -> np.ndarray:
-    """Which of `points` (n, 2) lie under the footprint at `pose`, grown by `margin` [m]."""
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    rel = points - pose[:2]
-    local = np.column_stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1]])
-    normals, offsets = shape.halfplanes()
-    return np.all(local @ normals.T <= offsets + margin, axis=1)
+    """Which of `points` (n, 2) lie under the footprint at `pose` (3,) or at any of poses (k, 3), grown by `margin`."""
+    poses = np.atleast_2d(pose)
+    normals, offsets = shape.halfplanes
+    # edge normals turned into the world frame, for every pose at once: (k, edges, 2)
+    c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
+    world = np.stack([c * normals[:, 0] - s * normals[:, 1], s * normals[:, 0] + c * normals[:, 1]], axis=-1)
+    limit = offsets + margin + np.einsum("ked,kd->ke", world, poses[:, :2])  # n·(p − P) ≤ d
+    return np.any(np.all(np.einsum("ked,nd->kne", world, points) <= limit[:, None, :], axis=2), axis=0)
 
 
 @dataclass(frozen=True)
@@ -88,10 +90,7 @@ def drive_set(
         cells = layout.cells_near(stack[:, :2].min(axis=0) - reach, stack[:, :2].max(axis=0) + reach)
         pts = layout.centers[cells]
         now = inside(pts, pose, shape, margin)
-        later = np.zeros(len(cells), dtype=bool)
-        for future in horizon:
-            later |= inside(pts, future, shape, margin)
-        keep = now | later
+        keep = now | inside(pts, horizon, shape, margin) if len(horizon) else now
         dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
         claims.append((cells[keep], (~now[keep]).astype(int), dist, np.full(int(keep.sum()), j)))
     cells, priority, dist, owner = (np.concatenate(parts) for parts in zip(*claims, strict=True))

@@ -6,6 +6,7 @@ centred on the centre of mass; the inverse kinematics drives the rollers under i
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,6 +34,7 @@ class ParcelShape:
         """Largest footprint distance from the centre of mass."""
         return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))
 
+    @functools.cached_property
     def halfplanes(self) -> tuple[np.ndarray, np.ndarray]:
         """Outward edge normals (k, 2) and offsets (k,): a point p is inside when n·p ≤ d for every edge."""
         edges = np.roll(self.footprint, -1, axis=0) - self.footprint
