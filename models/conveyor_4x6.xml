@@ -231,10 +231,10 @@
         <geom name="r3c5" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="parcel0" pos="0 0 0.125" quat="0.850625 0 0 0.525773">
-      <inertial pos="0 0 0" quat="0 0.707107 0 0.707107" mass="5" diaginertia="0.0541667 0.046875 0.0260417"/>
+    <body name="parcel0" pos="0 0 0.1" quat="0.850625 0 0 0.525773">
+      <inertial pos="0 0 0" mass="5" diaginertia="0.00833333 0.00833333 0.00833333"/>
       <joint name="parcel0" type="free"/>
-      <geom name="parcel0" size="0.15 0.1 0.075" type="box" contype="0" conaffinity="0" rgba="0.78 0.6 0.38 1" mass="0"/>
+      <geom name="parcel0" size="0.05 0.05 0.05" type="box" contype="0" conaffinity="0" rgba="0.78 0.6 0.38 1" mass="0"/>
     </body>
   </worldbody>
 

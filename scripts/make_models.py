@@ -15,7 +15,10 @@ from twin.cli import main
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 EXPORTS = {
-    "conveyor_4x6.xml": ("conveyor", ["conveyor.rows=4", "conveyor.cols=6", "reference.size=[0.1,0.1]"]),
+    "conveyor_4x6.xml": (
+        "conveyor",
+        ["conveyor.rows=4", "conveyor.cols=6", "reference.size=[0.1,0.1]", "parcel.size=[0.1,0.1,0.1]"],
+    ),
     "conveyor_20x20.xml": ("conveyor", []),
     "two_parcels_8x16.xml": ("two_parcels", []),
 }

@@ -100,7 +100,17 @@ def test_mesh_parcel_mass_properties_and_motion():
     assert (poses[-1, 0] - poses[5, 0]) / 0.75 == pytest.approx(0.3, rel=0.03)
 
 
-def test_parcel_leaving_the_surface_stops_the_run():
-    m = run(load_scenario("conveyor", ["reference.size=[3.0,0.8]", "reference.points=200"])).metrics
-    assert m["status"].startswith("parcel 0 left the surface")
-    assert m["steps"] < 200
+@pytest.mark.parametrize(
+    ("overrides", "start", "command", "status"),
+    [
+        ([], (0.7, 0.0, 0.0), (0.5, 0.0), "parcel 0 left the surface at (1.0"),
+        (["parcel.size=[0.12,0.12,0.6]", "parcel.mass=2"], (0.0, 0.0, 0.0), (1.0, 0.0), "parcel 0 tipped over"),
+    ],
+)
+def test_physics_faults_stop_the_plant_with_a_clear_status(overrides, start, command, status):
+    plant = ContactPlant(load_scenario("conveyor", overrides), np.array([start]))
+    for _ in range(40):
+        plant.step(np.array([command]), [plant.observe()[0][None]])
+        if plant.status != "ok":
+            break
+    assert plant.status.startswith(status)

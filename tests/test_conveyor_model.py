@@ -29,6 +29,7 @@ def test_models_compile_with_counts_matching_the_grid(rows, cols, shape):
             f"conveyor.cols={cols}",
             f"conveyor.roller_shape={shape}",
             "reference.size=[0.01,0.01]",
+            "parcel.size=[0.05,0.05,0.05]",
         ],
     )
     spec, layout, _ = build_spec(s, np.zeros((1, 3)))

@@ -165,5 +165,5 @@ def test_warm_start_and_shift_fallback():
     assert first.ok and first.status == "solved"
     ctrl._backend.solve = lambda *args: (None, 0.0)  # a backend that always fails
     second = ctrl.step(states[1], *_window(38))
-    assert not second.ok and second.status == "fallback: shifted previous plan"
+    assert not second.ok and second.status == "no solution; fallback: shifted previous plan"
     assert np.all(np.abs(second.u) <= [10.0, 4.0])

@@ -232,7 +232,7 @@ def tables(results: dict[str, Any]) -> list[Table]:
         row = acc[f"dt={dt}"]
         other.add_row(
             f"dt = {1e3 * float(dt):g} ms: RMS error (mm), vs 0.5 ms, RTF",
-            f"{1e3 * row['rms_pos']:.2f}, {100 * row['relative_difference']:+.1f} %, {row['rtf']:.1f}",
+            f"{1e3 * row['rms_pos']:.2f}, {100 * row['relative_difference']:.1f} % off, {row['rtf']:.1f}",
         )
     return [ctrl, phys, other]
 

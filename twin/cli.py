@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import shutil
 import subprocess
@@ -70,6 +71,7 @@ def _parser() -> argparse.ArgumentParser:
     p_run.add_argument("--rrd", type=Path, metavar="PATH", help="recording file (default: OUT/run.rrd)")
     _add_recording_args(p_run)
     p_run.add_argument("--quiet", action="store_true", help="no progress bar or table")
+    p_run.add_argument("--strict", action="store_true", help="end the run at the first failed solve (exit code 3)")
     p_cmp = sub.add_parser("compare", help="LMPC and NMPC on the kinematic and the contact plant, side by side")
     _add_scenario_args(p_cmp)
     p_cmp.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-compare)")
@@ -114,9 +116,9 @@ def _recorder(args: argparse.Namespace, path: Path, recording_id: str, *, render
     )
 
 
-def _run(scenario: Scenario, *, quiet: bool, label: str, recorder: Recorder) -> Result:
+def _run(scenario: Scenario, *, quiet: bool, label: str, recorder: Recorder, strict: bool = False) -> Result:
     if quiet:
-        return run(scenario, recorder=recorder)
+        return run(scenario, recorder=recorder, strict=strict)
     columns = (
         TextColumn(f"[bold]{label}"),
         BarColumn(),
@@ -127,8 +129,16 @@ def _run(scenario: Scenario, *, quiet: bool, label: str, recorder: Recorder) -> 
     with Progress(*columns, console=err_console, transient=True) as bar:
         task = bar.add_task(label, total=None)
         return run(
-            scenario, progress=lambda done, total: bar.update(task, completed=done, total=total), recorder=recorder
+            scenario,
+            progress=lambda done, total: bar.update(task, completed=done, total=total),
+            recorder=recorder,
+            strict=strict,
         )
+
+
+def _warn(scenario: Scenario) -> None:
+    for warning in scenario.warnings:
+        err_console.print(f"[yellow]warning:[/yellow] {warning}", highlight=False, soft_wrap=True)
 
 
 def _prepare_render(args: argparse.Namespace, scenario: Scenario) -> None:
@@ -156,19 +166,24 @@ def _finish_run(out: Path, result: Result, args: argparse.Namespace) -> list[Pat
 def cmd_run(args: argparse.Namespace) -> int:
     extra = [f'controller.kind="{args.controller}"'] if args.controller else []
     scenario = load_scenario(args.scenario, _scenario_overrides(args, *extra))
+    _warn(scenario)
     _prepare_render(args, scenario)
     name = f"{scenario.name}-{scenario.controller.kind}-{scenario.plant.kind}"
     out = args.out or Path("runs") / name
     rrd = args.rrd or out / "run.rrd"
     label = f"{scenario.name}: {scenario.controller.kind} on {scenario.plant.kind}"
-    result = _run(scenario, quiet=args.quiet, label=label, recorder=_recorder(args, rrd, name, render=args.render))
+    recorder = _recorder(args, rrd, name, render=args.render)
+    result = _run(scenario, quiet=args.quiet, label=label, recorder=recorder, strict=args.strict)
     written = _finish_run(out, result, args)
     if not args.no_rrd:
         written.append(rrd)
     if not args.quiet:
         console.print(metrics_table(label, {scenario.controller.kind.upper(): result.metrics}))
         console.print("wrote " + ", ".join(map(str, written)))
-    return 0 if result.metrics["status"] == "ok" else 1
+    if result.metrics["status"] == "ok":
+        return 0
+    err_console.print(f"run stopped: {result.metrics['status']} (outputs up to there are saved)")
+    return 3 if "--strict" in result.metrics["status"] else 1
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
@@ -181,6 +196,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for kind in ("lmpc", "nmpc"):
             extra = (f'controller.kind="{kind}"', f'plant.kind="{plant}"')
             scenario = load_scenario(args.scenario, [*args.overrides, *_seed(args), *extra])
+            _warn(scenario)
             name = scenario.name
             out = args.out or Path("runs") / f"{name}-compare"
             label = f"{kind.upper()} {plant}"
@@ -300,6 +316,7 @@ COMMANDS = {
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    logging.basicConfig(format="warning: %(message)s", level=logging.WARNING)
     try:
         return COMMANDS[args.command](args)
     except TwinError as exc:

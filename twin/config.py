@@ -7,6 +7,7 @@ type hints, so a new scenario key needs one line and inherits type, finiteness a
 from __future__ import annotations
 
 import math
+import types
 import typing
 from dataclasses import MISSING, field, fields, is_dataclass
 from typing import Any
@@ -99,6 +100,15 @@ def _scalar(where: str, value: Any, tp: type, meta: dict) -> Any:
 
 def _coerce(where: str, value: Any, tp: Any, meta: dict) -> Any:
     origin = typing.get_origin(tp)
+    if isinstance(tp, types.UnionType):
+        # e.g. `float | tuple[...]`: a number or an array; the value's shape picks the member
+        members = typing.get_args(tp)
+        for member in members:
+            if (typing.get_origin(member) is tuple) == isinstance(value, (list, tuple)):
+                # lo/hi bound the number; array entries are indices, checked ≥ 0 here and in context later
+                inner = meta if typing.get_origin(member) is not tuple else {**meta, "lo": 0, "hi": None}
+                return _coerce(where, value, member, inner)
+        _fail(where, value, meta, " or ".join(_name(m) for m in members), "wrong type")
     if origin is tuple:
         args = typing.get_args(tp)
         item_tp = args[0]
@@ -161,6 +171,10 @@ def describe(cls: type, prefix: str = "") -> list[tuple[str, str, str, str]]:
         if is_dataclass(item):
             rows.append((f"{key}[]", "", "array of tables", meta.get("doc", "")))
             rows += describe(item, f"{key}[].")
+            continue
+        if isinstance(tp, types.UnionType):
+            kind = f"number, or array of [{meta.get('item_length')} integers]"
+            rows.append((key, _shown(f.default), _allowed({**meta, "choices": None}, kind), meta.get("doc", "")))
             continue
         if typing.get_origin(tp) is tuple:
             count = f"{meta['length']} " if meta.get("length") else ""

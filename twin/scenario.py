@@ -85,6 +85,9 @@ class ControllerConfig:
     horizon: int = spec(5, lo=1, hi=200, doc="prediction horizon Hp [steps]")
     v_max: float = spec(10.0, lo=0.0, lo_open=True, doc="speed bound [m/s]")
     omega_max: float = spec(4.0, lo=0.0, lo_open=True, doc="turn-rate bound [rad/s]")
+    time_budget_ms: float = spec(
+        0.0, lo=0.0, hi=1e6, doc="a solve slower than this counts as failed and falls back [ms]; 0: no budget"
+    )
     lmpc: LmpcConfig = spec(LmpcConfig())
     nmpc: NmpcConfig = spec(NmpcConfig())
 
@@ -155,6 +158,31 @@ class ParcelConfig:
 
 
 @dataclass(frozen=True)
+class FaultsConfig:
+    """Faults a real conveyor has: dead rollers, stuck steering, a noisy and late pose measurement."""
+
+    dead_rollers: float | tuple[tuple[int, ...], ...] = spec(
+        0.0, lo=0.0, hi=1.0, item_length=2, doc="fraction of rollers dead (drawn with the seed), or [[row, col], ...]"
+    )
+    dead_mode: str = spec(
+        "free", choices=("free", "stuck"), doc="a dead spin motor free-wheels, or its roller is seized (brakes)"
+    )
+    stuck_steering: tuple[tuple[float, ...], ...] = spec(
+        (), item_length=3, doc="[[row, col, angle_rad], ...] rollers whose steering is stuck at an angle"
+    )
+    known: bool = spec(True, doc="the IK knows the faults: skips dead rollers, spins stuck ones along their angle")
+    pose_noise: tuple[float, ...] = spec(
+        (0.0, 0.0, 0.0), length=3, lo=0.0, doc="pose measurement noise σ (x, y, θ) [m, m, rad]"
+    )
+    pose_delay: int = spec(0, lo=0, hi=1000, doc="pose measurement delay [control steps]")
+
+    @property
+    def any(self) -> bool:
+        """Whether any fault is injected."""
+        return bool(self.dead_rollers) or bool(self.stuck_steering) or any(self.pose_noise) or self.pose_delay > 0
+
+
+@dataclass(frozen=True)
 class Scenario:
     """One fully validated experiment."""
 
@@ -167,7 +195,9 @@ class Scenario:
     conveyor: ConveyorConfig = spec(ConveyorConfig())
     parcel: ParcelConfig = spec(ParcelConfig())
     parcels: tuple[ParcelConfig, ...] = spec((), doc="several parcels, each with its own [parcels.reference]")
+    faults: FaultsConfig = spec(FaultsConfig())
     base_dir: str = dataclasses.field(default=".", init=False, compare=False)
+    warnings: tuple[str, ...] = dataclasses.field(default=(), init=False, compare=False)
 
     @property
     def parcel_list(self) -> tuple[ParcelConfig, ...]:
@@ -180,6 +210,7 @@ class Scenario:
         """Plain nested tables (JSON-ready) that `from_dict` turns back into this scenario."""
         data = dataclasses.asdict(self)
         data.pop("base_dir")
+        data.pop("warnings")
         if self.parcels:
             data.pop("parcel")
         else:
@@ -295,7 +326,9 @@ def from_dict(raw: dict[str, Any], base_dir: Path = Path(".")) -> Scenario:
     scenario = build(Scenario, raw)
     _check_solver(scenario.controller)
     object.__setattr__(scenario, "base_dir", str(base_dir))
-    _check_reference(scenario)
+    from twin.preflight import preflight  # it builds references, whose module imports this one
+
+    object.__setattr__(scenario, "warnings", tuple(preflight(scenario)))
     return scenario
 
 
@@ -310,14 +343,6 @@ def _check_parcel_tables(raw: dict[str, Any]) -> None:
         for i, entry in enumerate(parcels):
             if isinstance(entry, dict) and "reference" not in entry:
                 raise ScenarioError(f"parcels[{i}].reference: missing; each [[parcels]] entry needs its own reference")
-
-
-def _check_reference(scenario: Scenario) -> None:
-    """Build the references once so a missing CSV or an impossible route fails before any run starts."""
-    from twin.reference import build_reference  # reference.py imports this module's dataclasses
-
-    for parcel in scenario.parcel_list:
-        build_reference(parcel.reference, scenario.controller.ts, Path(scenario.base_dir))
 
 
 def _check_solver(ctrl: ControllerConfig) -> None:

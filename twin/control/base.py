@@ -50,3 +50,15 @@ def make_controller(cfg: ControllerConfig) -> Controller:
     from twin.control.nmpc import NonlinearMPC
 
     return NonlinearMPC(cfg)
+
+
+def outcome(solved: bool, solver_ms: float, budget_ms: float, *, has_plan: bool) -> tuple[bool, str]:
+    """Whether a solve counts, and its status: a solve over its time budget counts as failed.
+
+    A failed solve falls back to the previous plan shifted by one step, or to a stop when there
+    is none yet (the controllers apply the fallback; this names it).
+    """
+    if solved and (budget_ms <= 0.0 or solver_ms <= budget_ms):
+        return True, "solved"
+    reason = f"over the {budget_ms:g} ms budget" if solved else "no solution"
+    return False, f"{reason}; fallback: {'shifted previous plan' if has_plan else 'stop'}"

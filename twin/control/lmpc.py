@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading
+from twin.control.base import ControlResult, align_heading, outcome
 from twin.control.qp import make_backend
 from twin.scenario import ControllerConfig
 from twin.unicycle import NU, NX
@@ -126,6 +126,7 @@ class LinearMPC:
 
     def __init__(self, cfg: ControllerConfig) -> None:
         self.horizon = h = cfg.horizon
+        self._budget = cfg.time_budget_ms
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
         self._backend = make_backend(self.solver)
@@ -177,15 +178,9 @@ class LinearMPC:
         u_nom = qp.u_nominal
         warm = None if self._plan is None else np.concatenate([self._plan[NU:], self._plan[-NU:]]) - u_nom
         u_tilde, solver_ms = self.solve_qp(qp, warm)
-        ok = u_tilde is not None
-        if ok:
-            status = "solved"
-        elif warm is not None:
-            status = "fallback: shifted previous plan"
-            u_tilde = np.clip(warm, qp.lb, qp.ub)
-        else:
-            status = "fallback: stop"
-            u_tilde = np.clip(-u_nom, qp.lb, qp.ub)
+        ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=warm is not None)
+        if not ok:
+            u_tilde = np.clip(-u_nom if warm is None else warm, qp.lb, qp.ub)
         plan = u_tilde + u_nom
         self._plan = plan
         self._x_prev = np.array(x, dtype=float)

@@ -17,7 +17,7 @@ import time
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading
+from twin.control.base import ControlResult, align_heading, outcome
 from twin.scenario import ControllerConfig
 from twin.unicycle import NU, NX
 
@@ -90,6 +90,7 @@ class NonlinearMPC:
 
     def __init__(self, cfg: ControllerConfig) -> None:
         self.horizon = h = cfg.horizon
+        self._budget = cfg.time_budget_ms
         self.solver_name = cfg.nmpc.solver
         step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
         q = ca.diag(ca.DM(cfg.nmpc.q))
@@ -182,14 +183,11 @@ class NonlinearMPC:
         return np.concatenate([w[stage:], w[-stage:]])
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        w, _, ok, solver_ms = self.solve(x, ref_states)
-        if ok:
-            status = "solved"
-        elif self._w is not None:
-            status = "fallback: shifted previous plan"
+        w, _, solved, solver_ms = self.solve(x, ref_states)
+        ok, status = outcome(solved, solver_ms, self._budget, has_plan=self._w is not None)
+        if not ok and self._w is not None:
             w = self._shifted(self._w)
-        else:
-            status = "fallback: stop"
+        elif not ok:  # stop where the parcel is
             w = np.zeros(self._n_w)
             w[self._x_index] = np.tile(x, self.horizon + 1)
         self._w = w

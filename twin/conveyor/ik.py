@@ -75,12 +75,17 @@ def drive_set(
     radius: float,
     margin: float,
     lookahead: bool,
+    spin_dead: np.ndarray | None = None,
+    stuck_angle: np.ndarray | None = None,
 ) -> DriveSet:
     """Assign rollers to parcels and compute their setpoints, looking only at cells near each parcel.
 
     A roller under a parcel's current footprint (plus margin) belongs to it; one only under a
     predicted footprint (the MPC horizon) is pre-steered for it. When two parcels claim a roller,
-    the current footprint wins over a predicted one, then the nearer parcel centre.
+    the current footprint wins over a predicted one, then the nearer parcel centre. Known faults:
+    a roller with a dead spin motor (`spin_dead`) is still steered along the field, so a
+    free-wheeling one rolls with the parcel, but never asked to spin; a roller whose steering is
+    stuck at `stuck_angle` (NaN where it steers) spins at the part of the field along its direction.
     """
     claims = []  # per parcel: (cells, priority, distance, owner)
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
@@ -103,4 +108,11 @@ def drive_set(
         mine = owner == j
         velocity[mine] = rigid_field(layout.centers[cells[mine]], poses[j], commands[j])
     angle, spin = roller_setpoints(velocity, current_angle[cells], radius)
+    if spin_dead is not None:
+        spin[spin_dead[cells]] = 0.0
+    if stuck_angle is not None:
+        fixed = stuck_angle[cells]
+        stuck = ~np.isnan(fixed)
+        angle[stuck] = fixed[stuck]
+        spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
     return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin)

@@ -27,11 +27,13 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from twin.conveyor.faults import RollerFaults, roller_faults
 from twin.conveyor.parcels import ParcelShape, parcel_shape
 from twin.scenario import ConveyorConfig, Scenario
 
 ROLLER_RGBA = (0.55, 0.57, 0.6, 1.0)
 PARCEL_RGBA = ((0.78, 0.6, 0.38, 1.0), (0.35, 0.55, 0.8, 1.0), (0.5, 0.75, 0.45, 1.0), (0.8, 0.45, 0.45, 1.0))
+_BRAKE = 1e3  # joint damping of a seized joint [N m s/rad]: a parcel's friction barely moves it
 _QUAT_Z_TO_Y = (np.sqrt(0.5), -np.sqrt(0.5), 0.0, 0.0)  # rotates a capsule's z axis onto y
 
 
@@ -72,7 +74,7 @@ def roller_name(row: int, col: int) -> str:
     return f"r{row}c{col}"
 
 
-def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout) -> mujoco.MjSpec:
+def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout, faults: RollerFaults) -> mujoco.MjSpec:
     """One row of rollers with their joints and actuators, to be attached to the main spec."""
     spec = mujoco.MjSpec()
     r, half_len = cfg.roller_radius, 0.5 * cfg.roller_length
@@ -84,7 +86,11 @@ def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout) -> mujoco.MjSpe
     i_cross = m * (3 * r**2 + cfg.roller_length**2) / 12
     for col in range(cfg.cols):
         name = f"c{col}"  # attached with prefix r{row}: the full name is roller_name(row, col)
-        x, y = layout.centers[row * cfg.cols + col]
+        cell = row * cfg.cols + col
+        x, y = layout.centers[cell]
+        # a dead roller's spin motor gives no torque, and a stuck one is braked; stuck steering is braked
+        dead, stuck_steer = bool(faults.dead[cell]), not np.isnan(faults.stuck_angle[cell])
+        spin_damping = _BRAKE if dead and faults.dead_mode == "stuck" else cfg.damping
         steer = spec.worldbody.add_body(name=f"{name}_steer", pos=[x, y, r])
         if cfg.sleep:
             steer.sleep = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
@@ -95,7 +101,7 @@ def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout) -> mujoco.MjSpe
             type=mujoco.mjtJoint.mjJNT_HINGE,
             axis=[0, 0, 1],
             armature=cfg.armature,
-            damping=cfg.damping,
+            damping=_BRAKE if stuck_steer else cfg.damping,
         )
         roll = steer.add_body(name=f"{name}_roll")
         roll.explicitinertial = True
@@ -105,7 +111,7 @@ def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout) -> mujoco.MjSpe
             type=mujoco.mjtJoint.mjJNT_HINGE,
             axis=[0, 1, 0],
             armature=cfg.armature,
-            damping=cfg.damping,
+            damping=spin_damping,
         )
         roll.add_geom(
             name=name,
@@ -120,16 +126,16 @@ def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout) -> mujoco.MjSpe
         )
         steer_act = spec.add_actuator(name=f"{name}_steer", target=f"{name}_steer", trntype=mujoco.mjtTrn.mjTRN_JOINT)
         steer_act.set_to_pid(
-            kp=cfg.steer_kp,
-            kv=cfg.steer_kv,
-            ki=cfg.steer_ki,
+            kp=0.0 if stuck_steer else cfg.steer_kp,
+            kv=0.0 if stuck_steer else cfg.steer_kv,
+            ki=0.0 if stuck_steer else cfg.steer_ki,
             imax=cfg.steer_imax,
             slewmax=cfg.steer_slewmax,
             ctrlspec=int(mujoco.mjtCtrlInput.mjINPUT_POS),
         )
         steer_act.forcelimited, steer_act.forcerange = True, [-cfg.steer_torque, cfg.steer_torque]
         spin_act = spec.add_actuator(name=f"{name}_spin", target=f"{name}_spin", trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        spin_act.set_to_pid(kp=0.0, kv=cfg.spin_kv, ctrlspec=int(mujoco.mjtCtrlInput.mjINPUT_VEL))
+        spin_act.set_to_pid(kp=0.0, kv=0.0 if dead else cfg.spin_kv, ctrlspec=int(mujoco.mjtCtrlInput.mjINPUT_VEL))
         spin_act.forcelimited, spin_act.forcerange = True, [-cfg.spin_torque, cfg.spin_torque]
     return spec
 
@@ -173,6 +179,7 @@ def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSp
     """The conveyor and its parcels (placed at `start_poses` (N, 3)) as an MjSpec, plus the grid layout."""
     cfg = scenario.conveyor
     layout = GridLayout.of(cfg)
+    faults = roller_faults(scenario)
     spec = mujoco.MjSpec()
     spec.modelname = f"conveyor_{cfg.rows}x{cfg.cols}"
     opt = spec.option
@@ -198,7 +205,7 @@ def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSp
     )
     for row in range(cfg.rows):
         frame = spec.worldbody.add_frame()
-        spec.attach(_row_spec(cfg, row, layout), frame=frame, prefix=f"r{row}")
+        spec.attach(_row_spec(cfg, row, layout, faults), frame=frame, prefix=f"r{row}")
     where = "parcels" if scenario.parcels else "parcel"
     shapes = []
     for j, parcel in enumerate(scenario.parcel_list):

@@ -12,6 +12,7 @@ import time
 import mujoco
 import numpy as np
 
+from twin.conveyor.faults import roller_faults
 from twin.conveyor.ik import DriveSet, drive_set
 from twin.conveyor.mjcf import build_spec
 from twin.errors import ScenarioError
@@ -65,6 +66,12 @@ class ContactPlant:
         self.parcel_qpos, self.parcel_dof = m.jnt_qposadr[parcel_j], m.jnt_dofadr[parcel_j]
         self.radius = cfg.roller_radius
         self.margin, self.lookahead = cfg.drive_margin, cfg.lookahead
+        self.faults = roller_faults(scenario)
+        stuck = ~np.isnan(self.faults.stuck_angle)
+        self.data.qpos[self.steer_qpos[stuck]] = self.faults.stuck_angle[stuck]  # seized at their angle
+        self._known_dead = self.faults.dead if self.faults.known and self.faults.dead.any() else None
+        self._healthy = ~self.faults.dead & ~stuck
+        self._known_stuck = self.faults.stuck_angle if self.faults.known and stuck.any() else None
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
         self.status = "ok"
@@ -169,6 +176,8 @@ class ContactPlant:
             radius=self.radius,
             margin=self.margin,
             lookahead=self.lookahead,
+            spin_dead=self._known_dead,
+            stuck_angle=self._known_stuck,
         )
         released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
         d.ctrl[self.spin_ctrl[released]] = 0.0
@@ -208,9 +217,12 @@ class ContactPlant:
             (drive.spin * self.radius)[:, None] * np.column_stack([np.cos(drive.angle), np.sin(drive.angle)])
         )
         log.achieved.append(self.surface_velocity(drive.cells))
-        log.roller_error.append(float(np.sqrt(np.mean(((drive.spin - spin) * self.radius) ** 2))) if len(spin) else 0.0)
-        if len(drive.cells):
-            self._steer_err.append(float(np.sqrt(np.mean(wrap_angle(drive.angle - angle) ** 2))))
+        # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
+        healthy = self._healthy[drive.cells]
+        spin_err = (drive.spin - spin)[healthy] * self.radius
+        log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
+        if healthy.any():
+            self._steer_err.append(float(np.sqrt(np.mean(wrap_angle(drive.angle - angle)[healthy] ** 2))))
         tilt = self.tilt_deg()
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
         self.status = self._check(poses, tilt)
