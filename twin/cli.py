@@ -87,6 +87,13 @@ def _parser() -> argparse.ArgumentParser:
     p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")
     p_plot.add_argument("run_dir", type=Path)
     p_plot.add_argument("--step", type=int, help="control step of the roller-field figure (default: sharpest turn)")
+    p_sweep = sub.add_parser("sweep", help="run many scenario variants (axes and random draws) in parallel")
+    p_sweep.add_argument("sweep_file", type=Path, metavar="SWEEP.toml")
+    p_sweep.add_argument("--out", type=Path, required=True, help="output folder (re-running resumes)")
+    p_sweep.add_argument("--engine", choices=("local", "dask"), default="local", help="default: %(default)s")
+    p_sweep.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs (default: cores)")
+    p_sweep.add_argument("--scheduler", metavar="ADDRESS", help="join this Dask scheduler (--engine dask)")
+    p_sweep.add_argument("--rrd", action="store_true", help="keep a recording per variant")
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
     p_bench.add_argument("--out", type=Path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return parser
@@ -296,6 +303,58 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from twin.sweep import dask_engine, load_sweep, local_engine, run_sweep
+
+    if args.workers < 1:
+        raise TwinError(f"--workers {args.workers}: allowed: an integer ≥ 1")
+    if args.scheduler and args.engine != "dask":
+        raise TwinError("--scheduler: only with --engine dask")
+    sweep = load_sweep(args.sweep_file)
+    engine = local_engine(args.workers) if args.engine == "local" else dask_engine(args.workers, args.scheduler)
+    console.print(
+        f"sweep {sweep.name!r}: {len(sweep.variants)} variants of {sweep.base!r} on {args.engine} "
+        f"({args.workers} workers)"
+    )
+    columns = (TextColumn("[bold]variants"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=err_console, transient=True) as bar:
+        task = bar.add_task("variants", total=len(sweep.variants))
+        rows = run_sweep(
+            sweep,
+            args.out,
+            engine,
+            keep_rrd=args.rrd,
+            progress=lambda done, total: bar.update(task, completed=done, total=total),
+        )
+    _print_sweep_summary(args.out)
+    failed = [r for r in rows if r["status"] != "ok"]
+    console.print(f"wrote {args.out}/results.csv, summary.json, plots/; {len(failed)} of {len(rows)} variants not ok")
+    return 0
+
+
+def _print_sweep_summary(out: Path) -> None:
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    for axis, groups in summary["axes"].items():
+        present = next(iter(groups.values()), {})
+        metrics = [m for m in ("rms_pos", "slip_rms") if m in present] or [m for m in present if m != "n"][:2]
+        table = Table(title=f"by {axis}")
+        table.add_column(axis)
+        table.add_column("n", justify="right")
+        for metric in metrics:
+            for q in ("median", "p90", "max"):
+                table.add_column(f"{metric} {q}", justify="right")
+        for value, stats in groups.items():
+            cells = [
+                "—" if stats[m][q] is None else f"{stats[m][q]:.4g}" for m in metrics for q in ("median", "p90", "max")
+            ]
+            table.add_row(value[:12], str(stats["n"]), *cells)
+        console.print(table)
+    if summary.get("throughput_per_min"):
+        console.print(f"throughput: {summary['throughput_per_min']:.1f} variants/min ({summary['ran']} run now)")
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from twin.bench import main as bench
 
@@ -305,6 +364,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 COMMANDS = {
     "bench": cmd_bench,
+    "sweep": cmd_sweep,
     "run": cmd_run,
     "compare": cmd_compare,
     "model": cmd_model,
