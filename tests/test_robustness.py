@@ -277,3 +277,47 @@ def test_outputs_are_written_atomically(tmp_path, monkeypatch):
         output.write_atomic(target, explode)
     assert json.loads(target.read_text()) == {"old": True}  # the old file survives whole
     assert [p.name for p in tmp_path.iterdir()] == ["metrics.json"]  # no temporary left behind
+
+
+# -- physics faults end the run with a status, and what happened up to then is saved ---------------------------
+
+
+def test_a_parcel_tipping_over_ends_the_run_and_keeps_its_outputs(tmp_path):
+    out = tmp_path / "tip"
+    code = main(
+        [
+            "run",
+            "--quiet",
+            "--out",
+            str(out),
+            "--set",
+            "parcel.size=[0.1,0.1,0.5]",
+            "--set",
+            "parcel.mass=2",
+            "--set",
+            "reference.points=200",
+        ]
+    )
+    assert code == 1
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["status"].startswith("parcel 0 tipped over") and metrics["complete"] is False
+    assert 0 < metrics["steps"] < 200
+    from twin.playback import read_recording
+
+    rec = read_recording(out / "run.rrd")
+    steps, _ = rec.scalars("/plots/x/p0")
+    assert len(steps) == metrics["steps"] == len((out / "trace.csv").read_text().splitlines()) - 1
+    assert rec.metrics["status"] == metrics["status"]
+
+
+def test_mujoco_instability_warnings_stop_the_plant():
+    import mujoco
+
+    from twin.plant.contact import ContactPlant
+
+    plant = ContactPlant(load_scenario("conveyor"), np.array([[0.0, 0.0, 0.0]]))
+    plant.step(np.array([[0.1, 0.0]]), [plant.observe()[0][None]])
+    assert plant.status == "ok"
+    plant.data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)].number += 1  # as mj_step does when it diverges
+    plant.step(np.array([[0.1, 0.0]]), [plant.observe()[0][None]])
+    assert plant.status == "physics unstable (bad qacc)"
