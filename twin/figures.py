@@ -41,6 +41,14 @@ def _per_parcel(trace: dict[str, np.ndarray]) -> list[dict[str, np.ndarray]]:
     return [{k: v[ids == j] for k, v in trace.items()} for j in range(ids.max() + 1)]
 
 
+def _finish_time_plots(fig: plt.Figure, axes: np.ndarray, title: str) -> plt.Figure:
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
 def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
     """x, y, θ against their references (Fig. 3a/4a)."""
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
@@ -50,11 +58,7 @@ def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
             ax.plot(p["t"], p[key], color=COLORS[j % 4], lw=1.4, label=f"p{j}")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
-    axes[0].legend(loc="upper right", fontsize=8)
-    axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"{title}: states vs reference")
-    fig.tight_layout()
-    return fig
+    return _finish_time_plots(fig, axes, f"{title}: states vs reference")
 
 
 def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str) -> plt.Figure:
@@ -68,11 +72,7 @@ def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, titl
             ax.axhline(sign * bound, color="#d05050", ls=":", lw=1.2, label="bound" if sign == 1 else None)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0].legend(loc="upper right", fontsize=8)
-    axes[-1].set_xlabel("t [s]")
-    fig.suptitle(f"{title}: control actions")
-    fig.tight_layout()
-    return fig
+    return _finish_time_plots(fig, axes, f"{title}: control actions")
 
 
 def _draw_surface(ax: plt.Axes, scenario: Scenario, contact: bool) -> GridLayout | None:

@@ -14,7 +14,7 @@ import numpy as np
 
 from twin.conveyor.faults import roller_faults
 from twin.conveyor.ik import DriveSet, drive_set
-from twin.conveyor.mjcf import build_spec
+from twin.conveyor.mjcf import build_spec, roller_name
 from twin.errors import ScenarioError
 from twin.plant.base import ParcelGeometry, Scene, StepLog
 from twin.plant.camera import Camera
@@ -49,12 +49,12 @@ class ContactPlant:
         self._ts = scenario.controller.ts
         self.substeps = substeps_per_control(self._ts, cfg.timestep)
         spec, self.layout, self.shapes = build_spec(scenario, start_poses)
-        self.spec = spec
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
         m = self.model
         n = len(self.layout.centers)
-        names = [self.layout_name(i) for i in range(n)]
+        names = [roller_name(*divmod(i, self.layout.cols)) for i in range(n)]
+        self._names = names
         steer_j = np.array([m.joint(f"{nm}_steer").id for nm in names])
         spin_j = np.array([m.joint(f"{nm}_spin").id for nm in names])
         self.steer_qpos, self.spin_dof = m.jnt_qposadr[steer_j], m.jnt_dofadr[spin_j]
@@ -83,10 +83,6 @@ class ContactPlant:
         self._warnings = np.array([self.data.warning[int(w)].number for w in _FATAL_WARNINGS])
         self._camera: Camera | None = None
         self._frame_every = 0
-
-    def layout_name(self, cell: int) -> str:
-        row, col = divmod(cell, self.layout.cols)
-        return f"r{row}c{col}"
 
     def observe(self) -> np.ndarray:
         q = self.data.qpos
@@ -135,8 +131,8 @@ class ContactPlant:
     def scene(self) -> Scene:
         """Geometry read back from the compiled model, so what is drawn is what is simulated."""
         m = self.model
-        roller = m.geom(self.layout_name(0))
-        centers = np.array([m.body(f"{self.layout_name(i)}_steer").pos for i in range(len(self.layout.centers))])
+        roller = m.geom(self._names[0])
+        centers = np.array([m.body(f"{name}_steer").pos for name in self._names])
         parcels = []
         for j in range(len(self.shapes)):
             geom = m.geom(f"parcel{j}")
