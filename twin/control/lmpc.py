@@ -157,8 +157,13 @@ class LinearMPC:
         self._x_prev: np.ndarray | None = None
         self._plan: np.ndarray | None = None
 
-    def build_qp(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> CondensedQP:
-        """The condensed QP for measured pose `x` (3,) and the reference window (H+1, 3), (H, 2)."""
+    def build_qp(
+        self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray, *, copy: bool = True
+    ) -> CondensedQP:
+        """The condensed QP for measured pose `x` (3,) and the reference window (H+1, 3), (H, 2).
+
+        With `copy=False` the QP's arrays are the controller's buffers, valid until the next build.
+        """
         theta_ref = float(ref_states[0, 2])
         self._x0[:] = align_heading(x, theta_ref)
         self._x_lin[:] = self._x0 if self._x_prev is None else align_heading(self._x_prev, theta_ref)
@@ -166,7 +171,7 @@ class LinearMPC:
         self._x_ref[:] = ref_states
         self._u_ref[:] = ref_inputs
         self._eval()
-        p, q, lb, ub, u_nom, free, gamma_t = (arr.copy() for arr in self._out)
+        p, q, lb, ub, u_nom, free, gamma_t = (arr.copy() for arr in self._out) if copy else self._out
         return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T)
 
     def solve_qp(self, qp: CondensedQP, initvals: np.ndarray | None = None) -> tuple[np.ndarray | None, float]:
@@ -174,7 +179,7 @@ class LinearMPC:
         return self._backend.solve(qp.P, qp.q, qp.lb, qp.ub, initvals)
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        qp = self.build_qp(x, ref_states, ref_inputs)
+        qp = self.build_qp(x, ref_states, ref_inputs, copy=False)  # used up within this step
         u_nom = qp.u_nominal
         warm = None if self._plan is None else np.concatenate([self._plan[NU:], self._plan[-NU:]]) - u_nom
         u_tilde, solver_ms = self.solve_qp(qp, warm)

@@ -60,7 +60,7 @@ class PersistentPiqp:
         self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
     ) -> tuple[np.ndarray | None, float]:
         start = time.perf_counter()
-        p_fortran = np.asfortranarray(P)
+        p_fortran = P.T if P.flags.c_contiguous else np.asfortranarray(P)  # P is symmetric: its transpose is P
         if self._solver is None:
             self._solver = self._piqp.DenseSolver()
             self._solver.settings.verbose = False
