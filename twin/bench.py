@@ -88,7 +88,8 @@ def bench_physics(steps: int = 50) -> dict[str, Any]:
 
     out = {}
     for n in GRIDS:
-        scenario = load_scenario("conveyor", [f"conveyor.rows={n}", f"conveyor.cols={n}"])
+        # the parcel follows a fixed command here; the reference only has to fit the smallest grid
+        scenario = load_scenario("conveyor", [f"conveyor.rows={n}", f"conveyor.cols={n}", "reference.size=[0.1,0.1]"])
         start = np.array([[0.0, 0.0, 0.3]])
         t0 = time.perf_counter()
         spec, _, _ = build_spec(scenario, start)
