@@ -6,12 +6,4 @@ class TwinError(Exception):
 
 
 class ScenarioError(TwinError):
-    """A scenario value, file or reference is malformed or out of range."""
-
-
-class ModelError(TwinError):
-    """The conveyor model (MJCF, parcel mesh) cannot be built."""
-
-
-class SolverError(TwinError):
-    """An optimal-control solve failed and the caller asked not to fall back."""
+    """A scenario value, file, reference or parcel mesh is malformed, out of range or cannot run."""
