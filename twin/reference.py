@@ -35,10 +35,6 @@ class Reference:
     def steps(self) -> int:
         return len(self.states)
 
-    @property
-    def t(self) -> np.ndarray:
-        return self.ts * np.arange(self.steps)
-
     def window(self, k: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
         """States k … k+H (H+1, 3) and inputs k … k+H−1 (H, 2), held at the last pose past the end."""
         idx = np.minimum(np.arange(k, k + horizon + 1), self.steps - 1)

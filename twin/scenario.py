@@ -91,11 +91,6 @@ class ControllerConfig:
     lmpc: LmpcConfig = spec(LmpcConfig())
     nmpc: NmpcConfig = spec(NmpcConfig())
 
-    @property
-    def selected(self) -> LmpcConfig | NmpcConfig:
-        """The table of the controller that runs."""
-        return self.lmpc if self.kind == "lmpc" else self.nmpc
-
 
 @dataclass(frozen=True)
 class PlantConfig:

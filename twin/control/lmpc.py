@@ -49,10 +49,6 @@ class CondensedQP:
         """Predicted states (H+1, 3) of the linear model under ũ (2H,)."""
         return self.free + (self.gamma @ u_tilde).reshape(-1, NX)
 
-    def cost(self, u_tilde: np.ndarray) -> float:
-        """The objective without its constant part (for comparing solutions)."""
-        return float(0.5 * u_tilde @ self.P @ u_tilde + self.q @ u_tilde)
-
 
 def _euler(x: ca.SX, u: ca.SX, ts: float) -> ca.SX:
     return x + ts * ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])
