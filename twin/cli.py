@@ -99,12 +99,8 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _seed(args: argparse.Namespace) -> list[str]:
-    return [f"seed={args.seed}"] if args.seed is not None else []
-
-
 def _scenario_overrides(args: argparse.Namespace, *extra: str) -> list[str]:
-    overrides = [*args.overrides, *_seed(args)]
+    overrides = [*args.overrides, *([f"seed={args.seed}"] if args.seed is not None else [])]
     if args.plant:
         overrides.append(f'plant.kind="{args.plant}"')
     overrides.extend(extra)
@@ -202,7 +198,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     for plant in plants:
         for kind in ("lmpc", "nmpc"):
             extra = (f'controller.kind="{kind}"', f'plant.kind="{plant}"')
-            scenario = load_scenario(args.scenario, [*args.overrides, *_seed(args), *extra])
+            scenario = load_scenario(args.scenario, _scenario_overrides(args, *extra))
             _warn(scenario)
             name = scenario.name
             out = args.out or Path("runs") / f"{name}-compare"

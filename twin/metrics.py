@@ -17,6 +17,11 @@ TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_pe
 _AT_BOUND = 1e-6  # relative tolerance for counting a step as saturated
 
 
+def at_bound(values: np.ndarray, bound: float | np.ndarray) -> np.ndarray:
+    """Which |values| sit at their bound (within a relative 1e-6): the steps counted as saturated."""
+    return np.abs(values) >= np.asarray(bound) * (1 - _AT_BOUND)
+
+
 def _summary(samples: np.ndarray) -> dict[str, float]:
     if samples.size == 0:
         return {"median": 0.0, "p95": 0.0, "max": 0.0}
@@ -48,8 +53,8 @@ def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: in
         "rms_theta": float(np.sqrt(np.mean(err[:, 2] ** 2))) if pos.size else 0.0,
         "max_abs_v": float(np.max(np.abs(v))) if v.size else 0.0,
         "max_abs_omega": float(np.max(np.abs(omega))) if v.size else 0.0,
-        "sat_v": float(np.sum(np.abs(v) >= v_max * (1 - _AT_BOUND)) / n),
-        "sat_omega": float(np.sum(np.abs(omega) >= omega_max * (1 - _AT_BOUND)) / n),
+        "sat_v": float(np.sum(at_bound(v, v_max)) / n),
+        "sat_omega": float(np.sum(at_bound(omega, omega_max)) / n),
         "tv_v": float(du[..., 0].sum()),
         "tv_omega": float(du[..., 1].sum()),
     }

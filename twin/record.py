@@ -27,10 +27,12 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from twin.metrics import at_bound
 from twin.plant.base import Scene, StepLog
 from twin.reference import Reference
 from twin.scenario import Scenario
 from twin.trace import Trace
+from twin.unicycle import tracking_error
 
 APP_ID = "conveyor_twin"
 PARCEL_COLORS = ((200, 153, 97), (89, 140, 204), (128, 191, 115), (204, 115, 115))
@@ -129,7 +131,7 @@ class RerunRecorder:
         recording_id: str | None = None,
         render_fps: float | None = None,
     ) -> None:
-        self.path, self.chunk, self.render_fps = path, chunk, render_fps
+        self.chunk, self.render_fps = chunk, render_fps
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
         self._targets = (path, connect, spawn)
         self._sent = 0
@@ -232,9 +234,7 @@ class RerunRecorder:
             self._send(trace, log, self._sent, done)
             self._sent = done
         status = metrics.get("status", "ok")
-        last = max(done - 1, 0)
-        self._rec.set_time("step", sequence=last)
-        self._rec.set_time("sim_time", duration=float(trace.t[last]) if done else 0.0)
+        self._at(trace, max(done - 1, 0))
         level = rr.TextLogLevel.INFO if status == "ok" else rr.TextLogLevel.ERROR
         self._rec.log("events", rr.TextLog(f"run ended after {done} steps: {status}", level=level))
         self._rec.log("meta/metrics", rr.TextDocument(json.dumps(metrics, indent=2)), static=True)
@@ -245,7 +245,7 @@ class RerunRecorder:
         rec = self._rec
         steps = np.arange(a, b)
         index = [rr.TimeColumn("step", sequence=steps), rr.TimeColumn("sim_time", duration=trace.t[a:b])]
-        err = trace.errors[a:b]
+        err = tracking_error(trace.x_ref[a:b], trace.x[a:b])  # this slice only, not the whole trace
         poses = np.array(log.body_pose[a:b]) if len(log.body_pose) >= b else None
         for j in range(trace.n_parcels):
             if poses is not None:
@@ -286,8 +286,7 @@ class RerunRecorder:
         self._send_events(trace, a, b)
         for k, frame in log.frames:
             if a <= k < b:
-                rec.set_time("step", sequence=k)
-                rec.set_time("sim_time", duration=float(trace.t[k]))
+                self._at(trace, k)
                 rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
 
     def _send_field(self, index: list, log: StepLog, a: int, b: int) -> None:
@@ -304,21 +303,25 @@ class RerunRecorder:
             self._rec.send_columns(f"world/field/{name}", index, cols)
         self._rec.send_columns("plots/slip/roller_error", index, rr.Scalars.columns(scalars=log.roller_error[a:b]))
 
+    def _at(self, trace: Trace, k: int) -> None:
+        """Log what follows at control step k (both timelines)."""
+        self._rec.set_time("step", sequence=k)
+        self._rec.set_time("sim_time", duration=float(trace.t[k]) if trace.steps else 0.0)
+
     def _send_events(self, trace: Trace, a: int, b: int) -> None:
         rec = self._rec
-        v_max, w_max = self._bounds
+        bounds = np.array(self._bounds)
         for k in range(a, b):
             for j in range(trace.n_parcels):
                 msgs = []
                 if not trace.ok[k, j]:
                     msgs.append((f"parcel {j}: solver failed, fallback applied", rr.TextLogLevel.WARN))
-                at = np.abs(trace.u[k, j]) >= np.array([v_max, w_max]) * (1 - 1e-6)
+                at = at_bound(trace.u[k, j], bounds)
                 for i, label in enumerate(("v", "ω")):
                     if at[i] and not self._saturated[j, i]:
                         msgs.append((f"parcel {j}: {label} saturated at its bound", rr.TextLogLevel.INFO))
                 self._saturated[j] = at
                 if msgs:
-                    rec.set_time("step", sequence=k)
-                    rec.set_time("sim_time", duration=float(trace.t[k]))
+                    self._at(trace, k)
                     for text, level in msgs:
                         rec.log("events", rr.TextLog(text, level=level))

@@ -123,9 +123,8 @@ class ContactPlant:
             out[j] = *q[:3], q[4], q[5], q[6], q[3]
         return out
 
-    def surface_velocity(self, cells: np.ndarray) -> np.ndarray:
-        """Achieved top-of-roller velocities (m, 2) [m/s] from the measured steer angles and spins."""
-        angle, spin = self.roller_state(cells)
+    def surface_velocity(self, angle: np.ndarray, spin: np.ndarray) -> np.ndarray:
+        """Top-of-roller velocities (m, 2) [m/s] of rollers at steer `angle` [rad] spinning at `spin` [rad/s]."""
         return (spin * self.radius)[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
 
     def scene(self) -> Scene:
@@ -209,10 +208,8 @@ class ContactPlant:
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
         angle, spin = self.roller_state(drive.cells)
         log.driven.append(drive.cells)
-        log.commanded.append(
-            (drive.spin * self.radius)[:, None] * np.column_stack([np.cos(drive.angle), np.sin(drive.angle)])
-        )
-        log.achieved.append(self.surface_velocity(drive.cells))
+        log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
+        log.achieved.append(self.surface_velocity(angle, spin))
         # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
         healthy = self._healthy[drive.cells]
         spin_err = (drive.spin - spin)[healthy] * self.radius
