@@ -305,7 +305,8 @@ def _hoist_controller_shorthands(raw: dict[str, Any]) -> None:
     kind = ctrl.get("kind", "lmpc")
     if kind not in ("lmpc", "nmpc"):
         return  # build() reports the bad kind
-    for key in ("q", "r", "solver", "formulation", "r_delta", "rk4_steps", "max_iter"):
+    table_cls = LmpcConfig if kind == "lmpc" else NmpcConfig
+    for key in [f.name for f in dataclasses.fields(table_cls)]:
         if key in ctrl:
             table = ctrl.setdefault(kind, {})
             if not isinstance(table, dict):
