@@ -104,6 +104,11 @@ def test_resume_runs_nothing_twice(tmp_path, monkeypatch):
     (out / "runs" / sweep.variants[0].id / "metrics.json").unlink()  # lose one: only it runs again
     run_sweep(sweep, out, counting)
     assert [job.variant.id for job in calls] == [sweep.variants[0].id]
+    interrupted = out / "runs" / sweep.variants[1].id / "metrics.json"  # a run cut short is not finished
+    interrupted.write_text(json.dumps({**json.loads(interrupted.read_text()), "status": "interrupted"}))
+    calls.clear()
+    run_sweep(sweep, out, counting)
+    assert [job.variant.id for job in calls] == [sweep.variants[1].id]
 
 
 def test_a_failing_variant_is_recorded_and_the_rest_finish(tmp_path):

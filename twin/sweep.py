@@ -272,8 +272,9 @@ def run_sweep(
     for variant in sweep.variants:
         folder = runs / variant.id
         done = folder / "metrics.json"
-        if done.is_file():  # resume: finished variants are read back, not run again
-            rows[variant.id] = _row(sweep, variant, json.loads(done.read_text()))
+        previous = json.loads(done.read_text()) if done.is_file() else None
+        if previous is not None and previous.get("status") != "interrupted":
+            rows[variant.id] = _row(sweep, variant, previous)  # resume: finished variants are not run again
         else:
             jobs.append(Job(variant, sweep.base, scenario_overrides(sweep, variant), str(folder)))
     if progress:
