@@ -7,6 +7,7 @@ The tests check that `twin model` reproduces each exported file byte for byte.
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
 import trimesh
@@ -27,7 +28,8 @@ EXPORTS = {
 def main_models() -> None:
     MODELS.mkdir(exist_ok=True)
     # a 0.2 m drum lying on its side would roll: this one stands upright, 0.12 m tall
-    trimesh.creation.cylinder(radius=0.1, height=0.12, sections=24).export(MODELS / "parcel_drum.stl")
+    drum = resources.files("twin.scenarios") / "parcel_drum.stl"  # the mesh the built-in `drum` scenario uses
+    trimesh.creation.cylinder(radius=0.1, height=0.12, sections=24).export(str(drum))
     for name, (scenario, overrides) in EXPORTS.items():
         args = ["model", scenario, "-o", str(MODELS / name)]
         for item in overrides:

@@ -5,7 +5,7 @@ python scripts/scenario_keys.py
 
 from __future__ import annotations
 
-from twin.config import describe
+from twin.fields import describe
 from twin.scenario import Scenario
 
 

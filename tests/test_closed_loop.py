@@ -6,10 +6,10 @@ import json
 import numpy as np
 import pytest
 
+from twin import run
 from twin.cli import main
-from twin.metrics import TIMING_KEYS
+from twin.outputs.metrics import TIMING_KEYS
 from twin.scenario import load_scenario
-from twin.sim import run
 
 # noise-free RMS position error measured on each built-in path (0.012–0.049 units); bound with 2x margin.
 # The LMPC's steady ~0.02 offset is the Euler model's own: exact position tracking needs the chord
@@ -48,12 +48,12 @@ def test_delta_u_penalty_smooths_inputs_under_noise():
 
 def test_noise_is_a_variance_along_E():
     """With u = 0 forever the plant only integrates E·w: increments have variance σ² (x, y) and 0.01σ² (θ)."""
-    from twin.plant import KinematicPlant
+    from twin.plant.kinematic import KinematicPlant
 
     plant = KinematicPlant(np.zeros((1, 3)), ts=0.05, noise_variance=0.0011, seed=3)
     poses = []
     for _ in range(20000):
-        plant.step(np.zeros((1, 2)), [])
+        plant.step(np.zeros((1, 2)))
         poses.append(plant.observe()[0])
     inc = np.diff(np.array(poses), axis=0)
     assert np.var(inc[:, 0]) == pytest.approx(0.0011, rel=0.05)

@@ -3,9 +3,10 @@
 import numpy as np
 import pytest
 
+from twin import run
 from twin.plant.contact import ContactPlant
 from twin.scenario import load_scenario
-from twin.sim import run
+from twin.setup import prepare
 
 
 def _drive(plant: ContactPlant, u: np.ndarray, steps: int, twist: np.ndarray) -> np.ndarray:
@@ -13,9 +14,10 @@ def _drive(plant: ContactPlant, u: np.ndarray, steps: int, twist: np.ndarray) ->
     poses = [plant.observe()[0]]
     for _ in range(steps):
         pose = poses[-1]
-        plant.step(u, [pose + np.arange(6)[:, None] * twist])
+        plant.expect([pose + np.arange(6)[:, None] * twist])
+        plant.step(u)
         poses.append(plant.observe()[0])
-    assert plant.status == "ok"
+    assert plant.outcome.ok
     return np.array(poses)
 
 
@@ -23,7 +25,7 @@ def _drive(plant: ContactPlant, u: np.ndarray, steps: int, twist: np.ndarray) ->
 def test_uniform_field_moves_the_parcel_at_the_commanded_velocity(shape):
     heading, speed = np.radians(30.0), 0.5
     plant = ContactPlant(
-        load_scenario("conveyor", [f"conveyor.roller_shape={shape}"]), np.array([[-0.5, -0.3, heading]])
+        prepare(load_scenario("conveyor", [f"conveyor.roller_shape={shape}"])), np.array([[-0.5, -0.3, heading]])
     )
     step = 0.05 * speed * np.array([np.cos(heading), np.sin(heading), 0.0])
     poses = _drive(plant, np.array([[speed, 0.0]]), 40, step)
@@ -33,7 +35,7 @@ def test_uniform_field_moves_the_parcel_at_the_commanded_velocity(shape):
 
 
 def test_rotation_field_turns_the_parcel_at_the_commanded_rate():
-    plant = ContactPlant(load_scenario("conveyor"), np.array([[0.0, 0.0, 0.3]]))
+    plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.3]]))
     poses = _drive(plant, np.array([[0.0, 1.0]]), 40, np.array([0.0, 0.0, 0.05]))
     rate = (np.unwrap(poses[:, 2])[-1] - np.unwrap(poses[:, 2])[10]) / 1.5
     assert rate == pytest.approx(1.0, rel=0.02)
@@ -56,7 +58,7 @@ def test_contact_tracks_like_the_kinematic_model(kind):
 
 
 def test_two_parcels_both_track_without_sharing_rollers(monkeypatch):
-    import twin.plant.contact as contact
+    import twin.conveyor.allocation as contact
 
     seen = []
     original = contact.drive_set
@@ -71,7 +73,7 @@ def test_two_parcels_both_track_without_sharing_rollers(monkeypatch):
     assert m["status"] == "ok" and len(m["parcels"]) == 2
     for parcel in m["parcels"]:
         assert parcel["rms_pos"] < 0.01
-    from twin.conveyor.ik import inside
+    from twin.conveyor.allocation import inside
 
     for ds, poses, layout, shapes in seen:
         assert len(np.unique(ds.cells)) == len(ds.cells)
@@ -82,11 +84,12 @@ def test_two_parcels_both_track_without_sharing_rollers(monkeypatch):
 
 
 def test_mesh_parcel_mass_properties_and_motion():
-    from pathlib import Path
 
-    mesh = Path(__file__).parent.parent / "models" / "parcel_drum.stl"
+    from twin.scenario import builtin_dir
+
+    mesh = builtin_dir() / "parcel_drum.stl"
     scenario = load_scenario("conveyor", [f"parcel.mesh={mesh}", "parcel.mass=3.0"])
-    plant = ContactPlant(scenario, np.array([[0.0, 0.0, 0.0]]))
+    plant = ContactPlant(prepare(scenario), np.array([[0.0, 0.0, 0.0]]))
     shape = plant.shapes[0]
     assert shape.vertices is not None
     assert shape.radius == pytest.approx(0.1, rel=1e-6)
@@ -108,9 +111,9 @@ def test_mesh_parcel_mass_properties_and_motion():
     ],
 )
 def test_physics_faults_stop_the_plant_with_a_clear_status(overrides, start, command, status):
-    plant = ContactPlant(load_scenario("conveyor", overrides), np.array([start]))
+    plant = ContactPlant(prepare(load_scenario("conveyor", overrides)), np.array([start]))
     for _ in range(40):
-        plant.step(np.array([command]), [plant.observe()[0][None]])
-        if plant.status != "ok":
+        plant.step(np.array([command]))
+        if not plant.outcome.ok:
             break
-    assert plant.status.startswith(status)
+    assert plant.outcome.status == "plant_fault" and plant.outcome.detail.startswith(status)

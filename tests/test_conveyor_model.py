@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from twin.cli import main
-from twin.conveyor.mjcf import GridLayout, build_spec
+from twin.conveyor.layout import GridLayout
+from twin.conveyor.mjcf import build_spec
 from twin.errors import ScenarioError
-from twin.plant.contact import substeps_per_control
 from twin.scenario import load_scenario
+from twin.setup import prepare
 
 MODELS = Path(__file__).parent.parent / "models"
 # the exported examples and how make_models.py makes them
@@ -32,7 +33,8 @@ def test_models_compile_with_counts_matching_the_grid(rows, cols, shape):
             "parcel.size=[0.05,0.05,0.05]",
         ],
     )
-    spec, layout, _ = build_spec(s, np.zeros((1, 3)))
+    setup = prepare(s)
+    spec, layout = build_spec(setup, np.zeros((1, 3))), setup.layout
     m = spec.compile()
     n = rows * cols
     assert m.njnt == 2 * n + 1  # steer + spin per roller, one free joint
@@ -46,7 +48,7 @@ def test_models_compile_with_counts_matching_the_grid(rows, cols, shape):
 
 
 def test_spin_pid_is_a_pure_speed_loop():
-    spec, _, _ = build_spec(load_scenario("conveyor"), np.zeros((1, 3)))
+    spec = build_spec(prepare(load_scenario("conveyor")), np.zeros((1, 3)))
     m = spec.compile()
     spin = m.actuator("r0c0_spin").id
     assert m.actuator_biasprm[spin, 1] == 0.0  # kp = 0 (MuJoCo's default kp is 1)
@@ -64,9 +66,10 @@ def test_grid_cells_near_a_box():
 
 
 def test_timestep_must_divide_the_control_period():
-    assert substeps_per_control(0.05, 0.002) == 25
-    with pytest.raises(ScenarioError, match=r"must divide controller\.ts"):
-        substeps_per_control(0.05, 0.003)
+    assert load_scenario("conveyor").substeps == 25
+    with pytest.raises(ScenarioError, match=r"conveyor\.timestep = 0\.003: must divide controller\.ts"):
+        load_scenario("conveyor", ["conveyor.timestep=0.003"])
+    assert load_scenario("conveyor", ["conveyor.timestep=0.003", "plant.kind=kinematic"]).plant.kind == "kinematic"
 
 
 @pytest.mark.parametrize("name", list(EXAMPLES))

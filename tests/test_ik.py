@@ -4,8 +4,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from twin.conveyor.ik import STILL_SPEED, drive_set, inside, rigid_field, roller_setpoints
-from twin.conveyor.mjcf import GridLayout
+from twin.conveyor.allocation import STILL_SPEED, drive_set, inside, rigid_field, roller_setpoints
+from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import box_shape
 from twin.scenario import ParcelConfig, load_scenario
 

@@ -6,9 +6,9 @@ import qpsolvers
 
 from twin.control.lmpc import LinearMPC
 from twin.control.qp import PersistentPiqp, QpsolversBackend
+from twin.models import euler_step, linearize
 from twin.reference import figure8
 from twin.scenario import load_scenario
-from twin.unicycle import euler_step, linearize
 
 REF = figure8(400, 0.05, center=(0.0, 0.0), size=(20.0, 10.0), laps=1.0)
 
@@ -27,9 +27,7 @@ def test_active_bounds_hold_and_backends_agree(formulation):
     ctrl = _controller(f"controller.lmpc.formulation={formulation}", "controller.v_max=1.0", "controller.omega_max=0.3")
     states, inputs = _window()
     x = states[0] + np.array([0.3, -0.4, 0.2])
-    ctrl._u_prev = np.array([0.8, 0.1])
-    ctrl._x_prev = x - np.array([0.05, 0.02, 0.0])
-    qp = ctrl.build_qp(x, states, inputs)
+    qp = ctrl.build_qp(x, states, inputs, previous=(x - np.array([0.05, 0.02, 0.0]), np.array([0.8, 0.1])))
     solutions = {}
     backends = {name: QpsolversBackend(name) for name in qpsolvers.available_solvers}
     backends["piqp (persistent)"] = PersistentPiqp()
@@ -66,14 +64,14 @@ def test_structured_condensing_equals_the_plain_recursion(formulation, horizon):
     ctrl = _controller(f"controller.lmpc.formulation={formulation}", f"controller.horizon={horizon}")
     states, inputs = _window(horizon=horizon)
     x = states[0] + np.array([0.05, -0.03, 0.02])
-    ctrl._x_prev, ctrl._u_prev = x - np.array([0.02, 0.01, 0.03]), np.array([1.2, -0.3])
-    qp = ctrl.build_qp(x, states, inputs)
+    x_prev, u_prev = x - np.array([0.02, 0.01, 0.03]), np.array([1.2, -0.3])
+    qp = ctrl.build_qp(x, states, inputs, previous=(x_prev, u_prev))
     if formulation == "paper":
-        x_nom = np.repeat(ctrl._x_prev[None], horizon + 1, 0)
-        a1, b1 = linearize(ctrl._x_prev, ctrl._u_prev, 0.05)
+        x_nom = np.repeat(x_prev[None], horizon + 1, 0)
+        a1, b1 = linearize(x_prev, u_prev, 0.05)
         a, b = np.repeat(a1[None], horizon, 0), np.repeat(b1[None], horizon, 0)
-        c = np.repeat((euler_step(ctrl._x_prev, ctrl._u_prev, 0.05) - ctrl._x_prev)[None], horizon, 0)
-        np.testing.assert_array_equal(qp.u_nominal, np.tile(ctrl._u_prev, horizon))
+        c = np.repeat((euler_step(x_prev, u_prev, 0.05) - x_prev)[None], horizon, 0)
+        np.testing.assert_array_equal(qp.u_nominal, np.tile(u_prev, horizon))
     else:
         x_nom = states
         a, b = linearize(states[:-1], inputs, 0.05)
@@ -131,8 +129,7 @@ def test_paper_formulation_linearizes_at_previous_point():
     ctrl = _controller()
     states, inputs = _window()
     x_prev, u_prev = states[0] - np.array([0.1, 0.05, 0.01]), np.array([1.5, 0.2])
-    ctrl._x_prev, ctrl._u_prev = x_prev, u_prev
-    qp = ctrl.build_qp(states[0], states, inputs)
+    qp = ctrl.build_qp(states[0], states, inputs, previous=(x_prev, u_prev))
     np.testing.assert_array_equal(qp.u_nominal, np.tile(u_prev, 5))
     # at ũ = 0 the prediction is the drifting linear model: x_r + (x0 − x_r) + i·Ts f(x_r, u_r) to first order
     pred = qp.predict(np.zeros(10))
@@ -158,12 +155,21 @@ def test_prediction_matches_nonlinear_rollout_to_first_order():
         assert np.linalg.norm(qp.predict(sol)[i + 1] - x) < 10 * deviation**2 + 1e-12
 
 
+class _FailingBackend:
+    """A QP backend that never finds a solution."""
+
+    def solve(self, P, q, lb, ub, initvals):
+        return None, 0.0
+
+
 def test_warm_start_and_shift_fallback():
-    ctrl = _controller("controller.lmpc.formulation=tracking")
+    cfg = load_scenario("paper", ["controller.lmpc.formulation=tracking"]).controller
+    ctrl, failing = LinearMPC(cfg), LinearMPC(cfg, backend=_FailingBackend())
     states, inputs = _window()
     first = ctrl.step(states[0], states, inputs)
     assert first.ok and first.status == "solved"
-    ctrl._backend.solve = lambda *args: (None, 0.0)  # a backend that always fails
-    second = ctrl.step(states[1], *_window(38))
+    cold = failing.step(states[0], states, inputs)  # no previous plan: the fallback is a stop
+    assert not cold.ok and cold.status == "no solution; fallback: stop" and np.all(cold.u == 0.0)
+    second = failing.step(states[1], *_window(38))
     assert not second.ok and second.status == "no solution; fallback: shifted previous plan"
     assert np.all(np.abs(second.u) <= [10.0, 4.0])

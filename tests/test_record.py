@@ -3,6 +3,7 @@
 import csv
 import json
 import os
+import signal
 import subprocess
 import sys
 
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 
 from twin.cli import main
-from twin.playback import read_recording
+from twin.outputs.playback import read_recording
 
 SHORT = ["--set", "reference.points=60"]
 
@@ -89,22 +90,26 @@ def test_no_rrd_writes_no_recording(tmp_path):
     assert not (tmp_path / "run.rrd").exists() and (tmp_path / "metrics.json").exists()
 
 
-def test_interrupted_run_keeps_a_readable_recording(tmp_path, monkeypatch):
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_interrupted_run_keeps_a_readable_recording(tmp_path, monkeypatch, signum):
+    """A real signal during step 30 (as Ctrl-C or `timeout` send it): the run ends there, its files whole."""
     from twin.plant.kinematic import KinematicPlant
 
     original = KinematicPlant.step
     calls = {"n": 0}
 
-    def step(self, u, predicted):
+    def step(self, u):
         calls["n"] += 1
-        if calls["n"] == 31:
-            raise KeyboardInterrupt
-        original(self, u, predicted)
+        if calls["n"] == 30:
+            os.kill(os.getpid(), signum)
+        original(self, u)
 
     monkeypatch.setattr(KinematicPlant, "step", step)
     assert main(["run", "paper", "--out", str(tmp_path), "--quiet", "--set", "reference.points=100"]) == 1
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert metrics["status"] == "interrupted" and metrics["steps"] == 30
+    assert metrics["status_detail"] == f"stopped by {signal.Signals(signum).name}"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["metrics.json", "run.rrd", "scenario.json", "trace.csv"]
     rec = read_recording(tmp_path / "run.rrd")
     steps, _ = rec.scalars("/plots/x/p0")
     np.testing.assert_array_equal(steps, np.arange(30))
@@ -141,7 +146,7 @@ def test_render_adds_camera_frames(tmp_path):
     cmd = [
         sys.executable,
         "-m",
-        "twin.cli",
+        "twin",
         "run",
         "--out",
         str(out),

@@ -7,11 +7,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from twin import run
 from twin.cli import main
-from twin.errors import ScenarioError
-from twin.metrics import TIMING_KEYS
+from twin.errors import ScenarioError, TwinWarning
+from twin.outputs.metrics import TIMING_KEYS
 from twin.scenario import apply_overrides, from_dict, load_raw, load_scenario
-from twin.sim import run
+from twin.setup import prepare
 
 
 @pytest.mark.parametrize(
@@ -20,6 +21,7 @@ from twin.sim import run
         (["reference.size=[3.0,0.8]"], "reference: the parcel leaves the surface at t = "),
         (["parcel.size=[2.5,0.5,0.2]"], "parcel: footprint 2.5 x 0.5 m is larger than the 2 x 2 m surface"),
         (["parcel.mesh=nosuch.stl"], "parcel.mesh = "),
+        (["reference.kind=csv", "reference.path=missing.csv"], "reference.path = "),
         (["faults.dead_rollers=[[3,4],[20,1]]"], "faults.dead_rollers[1] = [20, 1]: not a cell of the 20 x 20 grid"),
         (["faults.dead_rollers=1.5"], "faults.dead_rollers = 1.5: out of range"),
         (['faults.dead_mode="melted"'], "faults.dead_mode = 'melted'"),
@@ -27,7 +29,7 @@ from twin.sim import run
 )
 def test_scenarios_that_cannot_run_are_refused_before_the_run(overrides, message, tmp_path, capsys):
     with pytest.raises(ScenarioError) as info:
-        load_scenario("conveyor", overrides)
+        prepare(load_scenario("conveyor", overrides))
     assert message in str(info.value)
     args = ["run", "--quiet", "--out", str(tmp_path / "out")]
     for o in overrides:
@@ -42,19 +44,21 @@ def test_broken_mesh_is_one_clean_line(tmp_path):
     bad = tmp_path / "broken.stl"
     bad.write_text("solid nothing\nendsolid nothing\n")
     with pytest.raises(ScenarioError, match=r"parcel\.mesh = .*broken\.stl"):
-        load_scenario("conveyor", [f"parcel.mesh={bad}"])
+        prepare(load_scenario("conveyor", [f"parcel.mesh={bad}"]))
     import trimesh
 
     box = trimesh.creation.box(extents=(0.2, 0.2, 0.2))
     open_box = tmp_path / "open.obj"
     trimesh.Trimesh(box.vertices, box.faces[:-2]).export(open_box)  # one side missing
     with pytest.raises(ScenarioError, match="not closed"):
-        load_scenario("conveyor", [f"parcel.mesh={open_box}"])
+        prepare(load_scenario("conveyor", [f"parcel.mesh={open_box}"]))
 
 
 def test_too_fast_reference_is_a_warning_with_the_peak_speed(capsys, tmp_path):
-    s = load_scenario("paper", ["controller.v_max=1.5"])
+    s = prepare(load_scenario("paper", ["controller.v_max=1.5"]))
     assert len(s.warnings) == 1 and "needs 2.22 m/s, above controller.v_max = 1.5" in s.warnings[0]
+    with pytest.warns(TwinWarning, match=r"above controller\.v_max = 1\.5"):  # the API warns as well
+        run(load_scenario("paper", ["controller.v_max=1.5", "reference.points=40"]))
     assert (
         main(
             [
@@ -143,9 +147,10 @@ def test_generated_scenarios_give_clean_errors_or_runs(changes):
     ],
 )
 def test_failed_solves_fall_back_and_are_counted(overrides, tmp_path):
+    """Every solve fails: the run goes to its end on the fallbacks, and its status says so."""
     m = run(load_scenario("paper", [*overrides, "reference.points=40"])).metrics
-    assert m["status"] == "ok" and m["steps"] == 40
-    assert m["solver_failures"] == 40
+    assert m["status"] == "solver_failed" and m["status_detail"] == "every solve failed (40 of 40)"
+    assert m["steps"] == 40 and m["solver_failures"] == 40 and m["complete"] is False
     assert m["max_abs_v"] <= 10.0 and np.isfinite(m["rms_pos"])
 
 
@@ -167,7 +172,8 @@ def test_strict_turns_a_failure_into_an_error(tmp_path):
     )
     assert code == 3
     metrics = json.loads((out / "metrics.json").read_text())
-    assert metrics["status"].startswith("solver failed at step 0") and metrics["complete"] is False
+    assert metrics["status"] == "solver_failed" and metrics["complete"] is False
+    assert metrics["status_detail"] == "solve failed at step 0 (parcel 0; --strict)"
     assert metrics["steps"] == 1 and (out / "trace.csv").exists() and (out / "run.rrd").exists()
 
 
@@ -190,13 +196,8 @@ def test_dead_rollers_are_drawn_with_the_seed_and_follow_their_mode():
     b = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=4"]))
     c = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=5"]))
     assert a.dead.sum() == 40 and np.array_equal(a.dead, b.dead) and not np.array_equal(a.dead, c.dead)
-    plant = ContactPlant(
-        load_scenario(
-            "conveyor",
-            ["faults.dead_rollers=[[10,10]]", "faults.dead_mode=stuck", "faults.stuck_steering=[[10,11,0.5]]"],
-        ),
-        np.array([[0.3, 0.3, 0.0]]),
-    )
+    faulty = ["faults.dead_rollers=[[10,10]]", "faults.dead_mode=stuck", "faults.stuck_steering=[[10,11,0.5]]"]
+    plant = ContactPlant(prepare(load_scenario("conveyor", faulty)), np.array([[0.3, 0.3, 0.0]]))
     m = plant.model
     assert m.actuator_biasprm[m.actuator("r10c10_spin").id, 2] == 0.0  # no motor
     assert m.dof_damping[m.joint("r10c10_spin").dofadr[0]] == 1e3  # seized
@@ -204,8 +205,8 @@ def test_dead_rollers_are_drawn_with_the_seed_and_follow_their_mode():
 
 
 def test_known_stuck_steering_spins_along_its_angle():
-    from twin.conveyor.ik import drive_set
-    from twin.conveyor.mjcf import GridLayout
+    from twin.conveyor.allocation import drive_set
+    from twin.conveyor.layout import GridLayout
     from twin.conveyor.parcels import box_shape
     from twin.scenario import ParcelConfig
 
@@ -264,7 +265,7 @@ def test_contact_runs_are_deterministic():
 
 
 def test_outputs_are_written_atomically(tmp_path, monkeypatch):
-    from twin import output
+    from twin.outputs import files as output
 
     target = tmp_path / "metrics.json"
     target.write_text('{"old": true}')
@@ -300,9 +301,10 @@ def test_a_parcel_tipping_over_ends_the_run_and_keeps_its_outputs(tmp_path):
     )
     assert code == 1
     metrics = json.loads((out / "metrics.json").read_text())
-    assert metrics["status"].startswith("parcel 0 tipped over") and metrics["complete"] is False
+    assert metrics["status"] == "plant_fault" and metrics["complete"] is False
+    assert metrics["status_detail"].startswith("parcel 0 tipped over")
     assert 0 < metrics["steps"] < 200
-    from twin.playback import read_recording
+    from twin.outputs.playback import read_recording
 
     rec = read_recording(out / "run.rrd")
     steps, _ = rec.scalars("/plots/x/p0")
@@ -315,9 +317,9 @@ def test_mujoco_instability_warnings_stop_the_plant():
 
     from twin.plant.contact import ContactPlant
 
-    plant = ContactPlant(load_scenario("conveyor"), np.array([[0.0, 0.0, 0.0]]))
-    plant.step(np.array([[0.1, 0.0]]), [plant.observe()[0][None]])
-    assert plant.status == "ok"
+    plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.0]]))
+    plant.step(np.array([[0.1, 0.0]]))
+    assert plant.outcome.ok
     plant.data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)].number += 1  # as mj_step does when it diverges
-    plant.step(np.array([[0.1, 0.0]]), [plant.observe()[0][None]])
-    assert plant.status == "physics unstable (bad qacc)"
+    plant.step(np.array([[0.1, 0.0]]))
+    assert plant.outcome.status == "plant_fault" and plant.outcome.detail == "physics unstable (bad qacc)"

@@ -40,15 +40,14 @@ def test_csv_paths_from_the_command_line_resolve_against_cwd(tmp_path, monkeypat
 
 BAD = [
     (["controller.horizonn=5"], "controller.horizonn: unknown key"),
-    (["controller.horizon=-1"], "controller.horizon = -1: out of range; allowed: integer with 1 ≤ value ≤ 200"),
+    (["controller.horizon=-1"], "controller.horizon = -1: out of range; allowed: integer with 1 ≤ value ≤ 100"),
     (["controller.horizon=2.5"], "controller.horizon = 2.5: wrong type"),
     (['controller.ts="fast"'], "controller.ts = 'fast': wrong type"),
     (["controller.lmpc.q=[1,nan,1]"], "controller.lmpc.q[1] = nan: not finite"),
     (["controller.nmpc.r=[1]"], "controller.nmpc.r = [1]: wrong length"),
     (["plant.noise_variance=-1"], "plant.noise_variance = -1.0: out of range"),
     (["reference.kind=spiral"], "reference.kind = 'spiral': allowed: one of figure8|circle|route|csv"),
-    (["reference.kind=csv", "reference.path=missing.csv"], "file not found"),
-    (["controller.lmpc.solver=nosuch"], "not an installed qpsolvers backend"),
+    (["controller.lmpc.solver=nosuch"], "controller.lmpc.solver = 'nosuch': not an installed QP backend"),
     (["bogus=1"], "bogus: unknown key"),
 ]
 

@@ -5,11 +5,11 @@ import json
 
 import pytest
 
+from twin import run
 from twin.cli import main
 from twin.errors import ScenarioError
-from twin.metrics import TIMING_KEYS
+from twin.outputs.metrics import TIMING_KEYS
 from twin.scenario import load_scenario
-from twin.sim import run
 from twin.sweep import load_sweep, local_engine, run_sweep
 
 KINEMATIC = """
@@ -118,7 +118,7 @@ def test_a_failing_variant_is_recorded_and_the_rest_finish(tmp_path):
     sweep = load_sweep(_write(tmp_path, text))
     csv_path.unlink()  # valid when checked, gone when run: the variant fails at run time
     rows = run_sweep(sweep, tmp_path / "out", local_engine(1))
-    assert all(r["status"].startswith("error: ScenarioError") for r in rows)
+    assert all(r["status"] == "error" and r["status_detail"].startswith("ScenarioError") for r in rows)
     assert (tmp_path / "out" / "runs" / sweep.variants[0].id / "error.txt").exists()
     good = _write(tmp_path, 'base = "paper"\nset = { "reference.points" = 30 }\n[axes]\nseed = [1, 2]\n', "ok.toml")
     mixed = run_sweep(load_sweep(good), tmp_path / "mixed", local_engine(1))

@@ -23,20 +23,17 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from twin.output import write_json
+from twin.loop import run
+from twin.outputs.files import write_json
+from twin.outputs.metrics import summary
 from twin.scenario import load_scenario
-from twin.sim import run
+from twin.setup import prepare
 
 GRIDS = (10, 20, 40, 80)
 
 
-def _percentiles(samples: np.ndarray) -> dict[str, float]:
-    return {
-        "median": float(np.median(samples)),
-        "p95": float(np.percentile(samples, 95)),
-        "p99": float(np.percentile(samples, 99)),
-        "max": float(np.max(samples)),
-    }
+def _percentiles(samples: np.ndarray) -> dict[str, float | None]:
+    return summary(samples, ("median", "p95", "p99", "max"))
 
 
 def _indices(metrics: dict[str, Any]) -> list[float]:
@@ -90,37 +87,37 @@ def bench_physics(steps: int = 50) -> dict[str, Any]:
     for n in GRIDS:
         # the parcel follows a fixed command here; the reference only has to fit the smallest grid
         scenario = load_scenario("conveyor", [f"conveyor.rows={n}", f"conveyor.cols={n}", "reference.size=[0.1,0.1]"])
+        setup = prepare(scenario)
         start = np.array([[0.0, 0.0, 0.3]])
         t0 = time.perf_counter()
-        spec, _, _ = build_spec(scenario, start)
+        spec = build_spec(setup, start)
         t1 = time.perf_counter()
         spec.compile()
         t2 = time.perf_counter()
-        plant = ContactPlant(scenario, start)
+        plant = ContactPlant(setup, start)
         u = np.array([[0.3, 0.5]])
-        wall = time.perf_counter()
         for k in range(steps):
             if k == 10:  # past the start-up transient
-                plant._physics_s, plant._physics_steps, wall = 0.0, 0, time.perf_counter()
-            pose = plant.observe()[0]
-            plant.step(u, [pose[None]])
+                physics0, steps0, wall = *plant.physics_seconds(), time.perf_counter()
+            plant.expect([plant.observe()[0][None]])  # no horizon: only the rollers under the parcel
+            plant.step(u)
         wall = time.perf_counter() - wall
-        m = plant.metrics()
+        physics, physics_steps = plant.physics_seconds()
         simulated = (steps - 10) * scenario.controller.ts
         out[f"{n}x{n}"] = {
             "rollers": n * n,
             "spec_s": t1 - t0,
             "compile_s": t2 - t1,
-            "us_per_physics_step": m["physics_us_per_step"],
+            "us_per_physics_step": 1e6 * (physics - physics0) / (physics_steps - steps0),
             "rtf_physics_and_ik": simulated / wall,
-            "status": plant.status,
+            "status": str(plant.outcome.status),
         }
     return out
 
 
 def bench_end_to_end() -> dict[str, Any]:
     """The default scenario through the CLI's pieces: MPC + IK + PID + physics (+ recording)."""
-    from twin.record import RerunRecorder
+    from twin.outputs.recorder import RerunRecorder
 
     scenario = load_scenario("conveyor")
     # best of three each way: the machine's noise is larger than the recording's cost
@@ -159,6 +156,8 @@ def bench_accuracy() -> dict[str, Any]:
 
 
 def machine() -> dict[str, str]:
+    import os
+
     import casadi
     import mujoco
     import piqp
@@ -175,8 +174,6 @@ def machine() -> dict[str, str]:
         if Path("/proc/cpuinfo").exists()
         else ""
     )
-    import os
-
     return {
         "cpu": cpu,
         "cores": str(os.cpu_count()),

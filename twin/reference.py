@@ -11,13 +11,15 @@ from __future__ import annotations
 
 import csv
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from twin.errors import ScenarioError
-from twin.scenario import ReferenceConfig
+from twin.registry import REFERENCES
+from twin.scenario.schema import SPAN, ReferenceConfig
 
 MIN_CSV_ROWS = 2
 _STILL_SPEED = 1e-9  # below this speed [m/s] the tangent is undefined and the heading is held
@@ -141,52 +143,97 @@ def _fillet_polyline(pts: np.ndarray, radius: float) -> np.ndarray:
     return np.array(dense)
 
 
-def from_csv(path: Path, ts: float) -> Reference:
-    """Read `t,x,y[,theta]` rows at any spacing and resample them linearly onto the Ts grid."""
-    where = "reference.path"
-    if not path.is_file():
-        raise ScenarioError(f"{where} = {str(path)!r}: file not found")
+MAX_CSV_BYTES = 512 * 2**20  # a reference file larger than this is refused before it is read
+
+
+def _csv_table(path: Path, where: str) -> tuple[list[str], np.ndarray]:
+    """The header and the numbers of a CSV file, one parse (numpy's C reader); Excel's BOM is accepted."""
+    label = f"{where} = {str(path)!r}"
     try:
-        with path.open(newline="") as fh:
-            reader = csv.DictReader(fh)
-            header = [h.strip() for h in (reader.fieldnames or [])]
-            missing = {"t", "x", "y"} - set(header)
-            if missing:
-                raise ScenarioError(
-                    f"{where} = {str(path)!r}: header needs t,x,y (optional theta); missing {','.join(sorted(missing))}"
-                )
-            cols = ["t", "x", "y"] + (["theta"] if "theta" in header else [])
-            rows = [[float(row[c]) for c in cols] for row in ({k.strip(): v for k, v in r.items()} for r in reader)]
-    except (ValueError, TypeError) as exc:
-        raise ScenarioError(f"{where} = {str(path)!r}: unreadable number ({exc})") from None
-    data = np.array(rows, dtype=float).reshape(-1, len(cols))
+        size = path.stat().st_size
+        if size > MAX_CSV_BYTES:
+            raise ScenarioError(f"{label}: {size / 2**20:.0f} MiB; allowed: at most {MAX_CSV_BYTES // 2**20} MiB")
+        with path.open(encoding="utf-8-sig", newline="") as fh:
+            header = [h.strip() for h in next(csv.reader([fh.readline()]), [])]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # numpy warns about a file without data rows; counted below
+                data = np.loadtxt(fh, delimiter=",", ndmin=2, dtype=float)
+    except FileNotFoundError:
+        raise ScenarioError(f"{label}: file not found") from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"{label}: not UTF-8 text (byte {exc.start})") from None
+    except ValueError as exc:
+        raise ScenarioError(f"{label}: unreadable number ({str(exc).splitlines()[0]})") from None
+    except OSError as exc:
+        raise ScenarioError(f"{label}: cannot be read ({exc.strerror})") from None
+    repeated = sorted({h for h in header if header.count(h) > 1})
+    if repeated:
+        raise ScenarioError(f"{label}: column {', '.join(repeated)} appears twice; allowed: each column once")
+    if data.size and data.shape[1] != len(header):
+        raise ScenarioError(f"{label}: {data.shape[1]} values per row but {len(header)} columns in the header")
+    return header, data
+
+
+def from_csv(path: Path, ts: float, *, where: str = "reference.path") -> Reference:
+    """Read `t,x,y[,theta]` rows at any spacing and resample them linearly onto the Ts grid."""
+    from twin.scenario.schema import MAX_STEPS
+
+    label = f"{where} = {str(path)!r}"
+    header, data = _csv_table(path, where)
+    missing = {"t", "x", "y"} - set(header)
+    if missing:
+        raise ScenarioError(f"{label}: header needs t,x,y (optional theta); missing {','.join(sorted(missing))}")
+    cols = ["t", "x", "y"] + (["theta"] if "theta" in header else [])
+    data = data[:, [header.index(c) for c in cols]] if data.size else np.zeros((0, len(cols)))
     if len(data) < MIN_CSV_ROWS:
-        raise ScenarioError(f"{where} = {str(path)!r}: {len(data)} data rows, needs at least {MIN_CSV_ROWS}")
+        raise ScenarioError(f"{label}: {len(data)} data rows, needs at least {MIN_CSV_ROWS}")
     if not np.isfinite(data).all():
         bad = int(np.argmax(~np.isfinite(data).all(axis=1))) + 2
-        raise ScenarioError(f"{where} = {str(path)!r}: non-finite value on line {bad}")
+        raise ScenarioError(f"{label}: non-finite value on line {bad}")
     t = data[:, 0]
     if np.any(np.diff(t) <= 0.0):
         bad = int(np.argmax(np.diff(t) <= 0.0)) + 3
-        raise ScenarioError(f"{where} = {str(path)!r}: time must strictly increase (line {bad})")
-    n = math.floor((t[-1] - t[0]) / ts + 1e-9) + 1
-    if n < MIN_CSV_ROWS:
+        raise ScenarioError(f"{label}: time must strictly increase (line {bad})")
+    span = float(t[-1] - t[0])
+    if span / ts + 1 > MAX_STEPS:
         raise ScenarioError(
-            f"{where} = {str(path)!r}: spans {t[-1] - t[0]:.4g} s, shorter than one control step ({ts} s)"
+            f"{label}: spans {span:.4g} s = {span / ts:.3g} control steps; allowed: at most {MAX_STEPS} steps"
         )
+    n = math.floor(span / ts + 1e-9) + 1
+    if n < MIN_CSV_ROWS:
+        raise ScenarioError(f"{label}: spans {span:.4g} s, shorter than one control step ({ts} s)")
     grid = t[0] + ts * np.arange(n)
     xy = np.column_stack([np.interp(grid, t, data[:, 1]), np.interp(grid, t, data[:, 2])])
+    if np.max(np.abs(xy)) > SPAN:
+        raise ScenarioError(f"{label}: a point lies {np.max(np.abs(xy)):.3g} m out; allowed: |x|, |y| ≤ {SPAN:g} m")
     theta = np.interp(grid, t, np.unwrap(data[:, 3])) if len(cols) == 4 else None
     return from_positions(xy, ts, theta)
 
 
-def build_reference(cfg: ReferenceConfig, ts: float, base_dir: Path) -> Reference:
-    """The reference a scenario describes, on the control grid of period `ts` [s]."""
-    if cfg.kind == "csv":
-        path = Path(cfg.path)
-        return from_csv(path if path.is_absolute() else base_dir / path, ts)
-    if cfg.kind == "route":
-        waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(cfg.center, cfg.size)
-        return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius)
-    shape = figure8 if cfg.kind == "figure8" else circle
-    return shape(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)
+def figure8_reference(cfg: ReferenceConfig, ts: float) -> Reference:
+    return figure8(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)
+
+
+def circle_reference(cfg: ReferenceConfig, ts: float) -> Reference:
+    return circle(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)
+
+
+def route_reference(cfg: ReferenceConfig, ts: float) -> Reference:
+    waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(cfg.center, cfg.size)
+    return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius)
+
+
+def csv_reference(cfg: ReferenceConfig, ts: float) -> Reference:
+    return from_csv(Path(cfg.path), ts)
+
+
+def build_reference(cfg: ReferenceConfig, ts: float, where: str = "reference") -> Reference:
+    """The reference a scenario's table describes, on the control grid of period `ts` [s]."""
+    try:
+        return REFERENCES.load(cfg.kind)(cfg, ts)
+    except ScenarioError as exc:
+        # the builders name the top-level table; a parcel's own reference is named as such
+        message = str(exc)
+        if where != "reference" and message.startswith("reference."):
+            message = where + message.removeprefix("reference")
+        raise ScenarioError(message) from None

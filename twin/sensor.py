@@ -6,7 +6,7 @@ from collections import deque
 
 import numpy as np
 
-from twin.scenario import FaultsConfig
+from twin.scenario.schema import FaultsConfig
 
 
 class PoseSensor:

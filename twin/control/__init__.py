@@ -1,5 +1,1 @@
-"""Model predictive controllers for the unicycle abstraction of a parcel."""
-
-from twin.control.base import Controller, ControlResult, make_controller
-
-__all__ = ["ControlResult", "Controller", "make_controller"]
+"""Controllers for the parcel's unicycle abstraction; the registry (`twin.registry.CONTROLLERS`) lists them."""

@@ -1,14 +1,17 @@
-"""The controller protocol shared by LMPC and NMPC, and the factory that picks one."""
+"""The controller protocol every kind answers, and the factory that builds the kind a scenario names."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from twin.scenario import ControllerConfig
-from twin.unicycle import wrap_scalar
+from twin.models import wrap_scalar
+from twin.registry import CONTROLLERS
+
+if TYPE_CHECKING:
+    from twin.scenario.schema import ControllerConfig
 
 
 @dataclass(frozen=True)
@@ -42,14 +45,8 @@ def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:
 
 
 def make_controller(cfg: ControllerConfig) -> Controller:
-    """The controller `cfg.kind` names, built once (its per-step work is only the solve)."""
-    if cfg.kind == "lmpc":
-        from twin.control.lmpc import LinearMPC
-
-        return LinearMPC(cfg)
-    from twin.control.nmpc import NonlinearMPC
-
-    return NonlinearMPC(cfg)
+    """The controller `cfg.kind` names (see `twin.registry.CONTROLLERS`), built once: each step is only the solve."""
+    return CONTROLLERS.load(cfg.kind)(cfg)
 
 
 def outcome(solved: bool, solver_ms: float, budget_ms: float, *, has_plan: bool) -> tuple[bool, str]:

@@ -28,9 +28,9 @@ import casadi as ca
 import numpy as np
 
 from twin.control.base import ControlResult, align_heading, outcome
-from twin.control.qp import make_backend
-from twin.scenario import ControllerConfig
-from twin.unicycle import NU, NX
+from twin.control.qp import QPBackend, make_backend
+from twin.models import NU, NX, symbolic_dynamics
+from twin.scenario.schema import ControllerConfig
 
 
 @dataclass(frozen=True)
@@ -50,10 +50,6 @@ class CondensedQP:
         return self.free + (self.gamma @ u_tilde).reshape(-1, NX)
 
 
-def _euler(x: ca.SX, u: ca.SX, ts: float) -> ca.SX:
-    return x + ts * ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])
-
-
 def condensing_function(cfg: ControllerConfig) -> ca.Function:
     """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ) for `cfg.lmpc.formulation`.
 
@@ -64,7 +60,7 @@ def condensing_function(cfg: ControllerConfig) -> ca.Function:
     x0, x_lin, u_prev = ca.SX.sym("x0", NX), ca.SX.sym("x_lin", NX), ca.SX.sym("u_prev", NU)
     x_ref, u_ref = ca.SX.sym("x_ref", NX, h + 1), ca.SX.sym("u_ref", NU, h)
     xs, us = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
-    f = _euler(xs, us, ts)
+    f = xs + ts * symbolic_dynamics(xs, us)  # the Euler step (Eq. 2)
     jac = ca.Function("euler_jacobians", [xs, us], [f, ca.jacobian(f, xs), ca.jacobian(f, us)])
     u_tilde = ca.SX.sym("u_tilde", NU * h)
     if form == "paper":
@@ -120,12 +116,13 @@ def condensing_function(cfg: ControllerConfig) -> ca.Function:
 class LinearMPC:
     """Paper Eq. 5 with a selectable formulation; the QP expression is generated once."""
 
-    def __init__(self, cfg: ControllerConfig) -> None:
+    def __init__(self, cfg: ControllerConfig, *, backend: QPBackend | None = None) -> None:
+        """`backend` replaces the one `cfg.lmpc.solver` names (tests use a failing one)."""
         self.horizon = h = cfg.horizon
         self._budget = cfg.time_budget_ms
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
-        self._backend = make_backend(self.solver)
+        self._backend = backend or make_backend(self.solver)
         self._fn = condensing_function(cfg)
         # persistent buffers the CasADi buffer interface reads and writes in place; CasADi is
         # column-major, so a C-ordered (cols, rows) array holds a (rows, cols) matrix: Γ arrives as Γᵀ
@@ -154,16 +151,25 @@ class LinearMPC:
         self._plan: np.ndarray | None = None
 
     def build_qp(
-        self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray, *, copy: bool = True
+        self,
+        x: np.ndarray,
+        ref_states: np.ndarray,
+        ref_inputs: np.ndarray,
+        *,
+        previous: tuple[np.ndarray, np.ndarray] | None = None,
+        copy: bool = True,
     ) -> CondensedQP:
         """The condensed QP for measured pose `x` (3,) and the reference window (H+1, 3), (H, 2).
 
-        With `copy=False` the QP's arrays are the controller's buffers, valid until the next build.
+        `previous` = (pose, input) of the previous step, where the paper formulation linearises and
+        Δu starts (default: what this controller saw and applied last). With `copy=False` the QP's
+        arrays are the controller's buffers, valid until the next build.
         """
+        x_prev, u_prev = previous if previous is not None else (self._x_prev, self._u_prev)
         theta_ref = float(ref_states[0, 2])
         self._x0[:] = align_heading(x, theta_ref)
-        self._x_lin[:] = self._x0 if self._x_prev is None else align_heading(self._x_prev, theta_ref)
-        self._u_prev_buf[:] = self._u_prev
+        self._x_lin[:] = self._x0 if x_prev is None else align_heading(x_prev, theta_ref)
+        self._u_prev_buf[:] = u_prev
         self._x_ref[:] = ref_states
         self._u_ref[:] = ref_inputs
         self._eval()

@@ -18,8 +18,8 @@ import casadi as ca
 import numpy as np
 
 from twin.control.base import ControlResult, align_heading, outcome
-from twin.scenario import ControllerConfig
-from twin.unicycle import NU, NX
+from twin.models import NU, NX, symbolic_dynamics
+from twin.scenario.schema import ControllerConfig
 
 _SQP_OPTIONS = {
     "qpsol": "qrqp",
@@ -73,7 +73,7 @@ def unicycle_rk4(ts: float, steps: int) -> ca.Function:
     """F(x, u): `steps` classic RK4 steps of Eq. 1 over one interval of `ts` [s]."""
     x = ca.SX.sym("x", NX)
     u = ca.SX.sym("u", NU)
-    f = ca.Function("f", [x, u], [ca.vertcat(u[0] * ca.cos(x[2]), u[0] * ca.sin(x[2]), u[1])])
+    f = ca.Function("f", [x, u], [symbolic_dynamics(x, u)])
     h = ts / steps
     xk = x
     for _ in range(steps):

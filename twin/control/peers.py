@@ -14,8 +14,8 @@ import numpy as np
 
 from twin.control.base import ControlResult, align_heading
 from twin.control.nmpc import unicycle_rk4
-from twin.scenario import ControllerConfig
-from twin.unicycle import NU, NX
+from twin.models import NU, NX
+from twin.scenario.schema import ControllerConfig
 
 _IPOPT = {"print_level": 0, "sb": "yes", "tol": 1e-10}
 

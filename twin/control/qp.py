@@ -1,8 +1,9 @@
-"""QP backends for the LMPC: any qpsolvers backend, and a persistent piqp solver for the default.
+"""QP backends for the LMPC: a persistent piqp solver (the default), and any qpsolvers backend.
 
 qpsolvers builds a new backend problem on every call, which costs more than the solve of a
 10-variable QP. For the default backend the same piqp dense solver is therefore set up once and
-only updated afterwards; the tests check it returns qpsolvers' solution.
+only updated afterwards (called directly, not through qpsolvers); every other installed backend
+goes through `qpsolvers.solve_problem`. The tests check that all of them return the same solution.
 """
 
 from __future__ import annotations
@@ -74,6 +75,14 @@ class PersistentPiqp:
         return _accepted(self._solver.result.x, lb, ub), elapsed
 
 
+PERSISTENT = {"piqp": PersistentPiqp}  # backends kept alive between solves; the rest go through qpsolvers
+
+
+def qp_backends() -> tuple[str, ...]:
+    """Every QP backend name a scenario may choose: the persistent ones, then qpsolvers' installed ones."""
+    return (*PERSISTENT, *sorted(set(qpsolvers.available_solvers) - set(PERSISTENT)))
+
+
 def make_backend(name: str) -> QPBackend:
-    """The persistent solver for piqp, qpsolvers for every other backend name."""
-    return PersistentPiqp() if name == "piqp" else QpsolversBackend(name)
+    """The persistent solver where there is one, qpsolvers for every other backend name."""
+    return PERSISTENT[name]() if name in PERSISTENT else QpsolversBackend(name)

@@ -1,1 +1,1 @@
-"""The roller conveyor: grid layout, generated MJCF, parcels, inverse kinematics."""
+"""The conveyor: grid layout, parcels, faults, the inverse kinematics, and the generated MuJoCo model."""

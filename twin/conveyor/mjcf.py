@@ -21,56 +21,26 @@ and idle rollers are allowed to sleep. Rows are built in small specs and attache
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from pathlib import Path
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
-from twin.conveyor.faults import RollerFaults, roller_faults
-from twin.conveyor.parcels import ParcelShape, parcel_shape
-from twin.scenario import ConveyorConfig, Scenario
+from twin.conveyor.faults import RollerFaults
+from twin.conveyor.layout import GridLayout
+from twin.conveyor.parcels import ParcelShape
+from twin.palette import ROLLER, SURFACE, parcel_rgba
+from twin.scenario.schema import ConveyorConfig
 
-ROLLER_RGBA = (0.55, 0.57, 0.6, 1.0)
-PARCEL_RGBA = ((0.78, 0.6, 0.38, 1.0), (0.35, 0.55, 0.8, 1.0), (0.5, 0.75, 0.45, 1.0), (0.8, 0.45, 0.45, 1.0))
+if TYPE_CHECKING:
+    from twin.setup import Setup
+
 _BRAKE = 1e3  # joint damping of a seized joint [N m s/rad]: a parcel's friction barely moves it
 _QUAT_Z_TO_Y = (np.sqrt(0.5), -np.sqrt(0.5), 0.0, 0.0)  # rotates a capsule's z axis onto y
 
 
-@dataclass(frozen=True)
-class GridLayout:
-    """Where the rollers are: cell centres (n, 2) [m], row-major, surface centred on the origin."""
-
-    rows: int
-    cols: int
-    pitch: float
-    centers: np.ndarray
-
-    @classmethod
-    def of(cls, cfg: ConveyorConfig) -> GridLayout:
-        xs = (np.arange(cfg.cols) - 0.5 * (cfg.cols - 1)) * cfg.pitch
-        ys = (np.arange(cfg.rows) - 0.5 * (cfg.rows - 1)) * cfg.pitch
-        gx, gy = np.meshgrid(xs, ys)
-        return cls(cfg.rows, cfg.cols, cfg.pitch, np.column_stack([gx.ravel(), gy.ravel()]))
-
-    @property
-    def half_extent(self) -> np.ndarray:
-        """Half width and half height of the surface covered by cells [m]."""
-        return 0.5 * self.pitch * np.array([self.cols, self.rows])
-
-    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-        """Indices of the cells whose centres lie in the axis-aligned box [lo, hi] (no scan of the grid)."""
-        c0, r0 = np.floor((lo + self.half_extent) / self.pitch - 0.5).astype(int)
-        c1, r1 = np.ceil((hi + self.half_extent) / self.pitch - 0.5).astype(int)
-        c0, c1 = max(c0, 0), min(c1, self.cols - 1)
-        r0, r1 = max(r0, 0), min(r1, self.rows - 1)
-        if c0 > c1 or r0 > r1:
-            return np.zeros(0, dtype=int)
-        rr, cc = np.meshgrid(np.arange(r0, r1 + 1), np.arange(c0, c1 + 1), indexing="ij")
-        return (rr * self.cols + cc).ravel()
-
-
 def roller_name(row: int, col: int) -> str:
+    """The name of the roller of cell (row, col) in the model (its bodies, joints and actuators add suffixes)."""
     return f"r{row}c{col}"
 
 
@@ -121,7 +91,7 @@ def _row_spec(cfg: ConveyorConfig, row: int, layout: GridLayout, faults: RollerF
             contype=0,
             conaffinity=0,
             friction=[cfg.friction, 0.005, 0.0001],
-            rgba=list(ROLLER_RGBA),
+            rgba=[*ROLLER, 1.0],
             mass=0.0,
         )
         steer_act = spec.add_actuator(name=f"{name}_steer", target=f"{name}_steer", trntype=mujoco.mjtTrn.mjTRN_JOINT)
@@ -161,7 +131,7 @@ def _add_parcel(spec: mujoco.MjSpec, index: int, shape: ParcelShape, pose: np.nd
         "contype": 0,
         "conaffinity": 0,
         "mass": 0.0,
-        "rgba": list(PARCEL_RGBA[index % 4]),
+        "rgba": parcel_rgba(index),
         "friction": [shape.friction, 0.005, 0.0001],
     }
     if shape.vertices is None:
@@ -175,11 +145,11 @@ def _add_parcel(spec: mujoco.MjSpec, index: int, shape: ParcelShape, pose: np.nd
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"{name}_mesh", **common)
 
 
-def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSpec, GridLayout, list[ParcelShape]]:
-    """The conveyor and its parcels (placed at `start_poses` (N, 3)) as an MjSpec, plus the grid layout."""
-    cfg = scenario.conveyor
-    layout = GridLayout.of(cfg)
-    faults = roller_faults(scenario)
+def build_spec(setup: Setup, start_poses: np.ndarray | None = None) -> mujoco.MjSpec:
+    """The conveyor and its parcels (placed at `start_poses` (N, 3), default their references' first poses)."""
+    cfg = setup.scenario.conveyor
+    layout, faults, shapes = setup.layout, setup.faults, setup.shapes
+    start_poses = setup.start_poses if start_poses is None else start_poses
     spec = mujoco.MjSpec()
     spec.modelname = f"conveyor_{cfg.rows}x{cfg.cols}"
     opt = spec.option
@@ -198,7 +168,7 @@ def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSp
         pos=[0, 0, -0.002],
         contype=0,
         conaffinity=0,
-        rgba=[0.2, 0.22, 0.25, 1.0],
+        rgba=[*SURFACE, 1.0],
     )
     spec.worldbody.add_light(
         name="sun", pos=[0, 0, 3.0], dir=[0, 0, -1], type=int(mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
@@ -206,12 +176,7 @@ def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSp
     for row in range(cfg.rows):
         frame = spec.worldbody.add_frame()
         spec.attach(_row_spec(cfg, row, layout, faults), frame=frame, prefix=f"r{row}")
-    where = "parcels" if scenario.parcels else "parcel"
-    shapes = []
-    for j, parcel in enumerate(scenario.parcel_list):
-        label = f"{where}[{j}]" if scenario.parcels else where
-        shape = parcel_shape(parcel, Path(scenario.base_dir), label)
-        shapes.append(shape)
+    for j, shape in enumerate(shapes):
         _add_parcel(spec, j, shape, start_poses[j], 2.0 * cfg.roller_radius)
     for j in range(len(shapes)):
         for cell in range(len(layout.centers)):
@@ -229,4 +194,4 @@ def build_spec(scenario: Scenario, start_poses: np.ndarray) -> tuple[mujoco.MjSp
                 condim=3,
                 friction=[min(shapes[j].friction, shapes[k].friction)] * 2 + [0.005, 0.0001, 0.0001],
             )
-    return spec, layout, shapes
+    return spec

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from twin.errors import ScenarioError
-from twin.scenario import ParcelConfig
+from twin.scenario.schema import ParcelConfig
 
 
 @dataclass(frozen=True)
@@ -83,22 +83,37 @@ def box_shape(cfg: ParcelConfig) -> ParcelShape:
     )
 
 
-def mesh_shape(cfg: ParcelConfig, base_dir: Path, where: str) -> ParcelShape:
-    """A closed STL/OBJ mesh of uniform density; trimesh gives its volume, centre of mass and inertia."""
+MIN_EXTENT, MAX_EXTENT = 1e-3, 100.0  # a parcel's smallest and largest allowed extent [m]
+
+
+@functools.lru_cache(maxsize=32)
+def _load_mesh(path: str, modified_ns: int, scale: float, label: str):
+    """The scaled mesh of `path` (cached per file version and scale: sweeps reuse it)."""
     import trimesh
 
-    path = Path(cfg.mesh)
-    path = path if path.is_absolute() else base_dir / path
-    label = f"{where}.mesh = {cfg.mesh!r}"
-    if not path.is_file():
-        raise ScenarioError(f"{label}: file not found")
     try:
         mesh = trimesh.load_mesh(path, force="mesh")
     except Exception as exc:  # trimesh raises many types for unreadable files
         raise ScenarioError(f"{label}: not a readable STL/OBJ mesh ({type(exc).__name__})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) < 4:
         raise ScenarioError(f"{label}: holds no triangle mesh")
-    mesh.apply_scale(cfg.mesh_scale)
+    mesh.apply_scale(scale)
+    return mesh
+
+
+def mesh_shape(cfg: ParcelConfig, where: str) -> ParcelShape:
+    """A closed STL/OBJ mesh of uniform density; trimesh gives its volume, centre of mass and inertia."""
+    path = Path(cfg.mesh)
+    label = f"{where}.mesh = {cfg.mesh!r}"
+    if not path.is_file():
+        raise ScenarioError(f"{label}: file not found")
+    mesh = _load_mesh(str(path), path.stat().st_mtime_ns, cfg.mesh_scale, label).copy()
+    extent = np.ptp(np.asarray(mesh.vertices), axis=0)
+    if not np.all(np.isfinite(extent)) or extent.min() < MIN_EXTENT or extent.max() > MAX_EXTENT:
+        raise ScenarioError(
+            f"{where}.mesh_scale = {cfg.mesh_scale:g}: makes the mesh {extent.min():.3g} to {extent.max():.3g} m; "
+            f"allowed: extents from {MIN_EXTENT:g} to {MAX_EXTENT:g} m"
+        )
     if not mesh.is_watertight or mesh.volume <= 0.0:
         raise ScenarioError(
             f"{label}: mesh is not closed (watertight with positive volume), so its mass properties are undefined"
@@ -118,6 +133,6 @@ def mesh_shape(cfg: ParcelConfig, base_dir: Path, where: str) -> ParcelShape:
     )
 
 
-def parcel_shape(cfg: ParcelConfig, base_dir: Path, where: str = "parcel") -> ParcelShape:
+def parcel_shape(cfg: ParcelConfig, where: str = "parcel") -> ParcelShape:
     """The shape a parcel table describes: its mesh when given, else its box."""
-    return mesh_shape(cfg, base_dir, where) if cfg.mesh else box_shape(cfg)
+    return mesh_shape(cfg, where) if cfg.mesh else box_shape(cfg)

@@ -6,10 +6,13 @@ and the plots are written against these, not against MuJoCo.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
+
+from twin.status import Outcome
 
 
 @dataclass(frozen=True)
@@ -58,18 +61,18 @@ def planar_body_pose(poses: np.ndarray) -> np.ndarray:
 
 
 class Plant(Protocol):
-    """Advances N parcels by one control period under commands u (N, 2); measures poses (N, 3)."""
+    """Advances N parcels by one control period under commands u (N, 2); reports poses (N, 3)."""
 
-    status: str  # "ok", or why the run must stop
+    outcome: Outcome  # ok, or why the run must stop (a plant fault)
     log: StepLog
 
     def observe(self) -> np.ndarray:
-        """Measured poses (N, 3) = (x [m], y [m], θ [rad])."""
+        """True poses (N, 3) = (x [m], y [m], θ [rad]); the sensor turns them into measurements."""
 
-    def step(self, u: np.ndarray, predicted: list[np.ndarray]) -> None:
-        """Apply u (N, 2) for one control period; `predicted` are the MPC horizons (H+1, 3) per parcel."""
+    def step(self, u: np.ndarray) -> None:
+        """Apply u (N, 2) for one control period."""
 
-    def metrics(self) -> dict[str, float | str]:
+    def metrics(self) -> dict[str, float | int]:
         """Plant-specific figures for metrics.json (empty for a plant with nothing to add)."""
 
     def scene(self) -> Scene:
@@ -77,3 +80,11 @@ class Plant(Protocol):
 
     def enable_camera(self, fps: float) -> None:
         """Render camera frames into the log at `fps` frames per simulated second."""
+
+
+@runtime_checkable
+class Lookahead(Protocol):
+    """A plant that prepares for where the controllers expect the parcels to go (the contact plant's IK)."""
+
+    def expect(self, predicted: Sequence[np.ndarray]) -> None:
+        """The MPC horizons (H+1, 3) of each parcel for the coming step."""

@@ -1,127 +1,76 @@
 """The contact-level plant: parcels on a MuJoCo roller grid, moved only through friction.
 
-One control step sets the setpoints of the rollers near each parcel (inverse kinematics) and
-runs Ts/dt physics steps inside MuJoCo, where the per-joint PIDs track them. The controller only
-ever sees the measured parcel poses.
+One control step runs its allocation stage (the inverse kinematics: rollers near each parcel and
+their setpoints, looking ahead along the MPC horizons) and then Ts/dt physics steps inside MuJoCo,
+where the per-joint PIDs track the setpoints. The controllers only ever see the measured poses.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
-from twin.conveyor.faults import roller_faults
-from twin.conveyor.ik import DriveSet, drive_set
-from twin.conveyor.mjcf import build_spec, roller_name
-from twin.errors import ScenarioError
+from twin.conveyor.allocation import DriveSet, RollerAllocation
+from twin.conveyor.mjcf import build_spec
+from twin.models import wrap_angle
 from twin.plant.base import ParcelGeometry, Scene, StepLog
 from twin.plant.camera import Camera
-from twin.scenario import Scenario
-from twin.unicycle import wrap_angle
+from twin.plant.mjstate import ParcelBodies, RollerJoints, physics_fault, warning_counts
+from twin.status import OK, Outcome, RunStatus
+
+if TYPE_CHECKING:
+    from twin.setup import Setup
 
 MAX_TILT_DEG = 30.0  # a parcel tilted further has tipped over
-_FATAL_WARNINGS = {
-    mujoco.mjtWarning.mjWARN_BADQACC: "physics unstable (bad qacc)",
-    mujoco.mjtWarning.mjWARN_BADQVEL: "physics unstable (bad qvel)",
-    mujoco.mjtWarning.mjWARN_BADQPOS: "physics unstable (bad qpos)",
-    mujoco.mjtWarning.mjWARN_CONTACTFULL: "contact buffer full",
-    mujoco.mjtWarning.mjWARN_CNSTRFULL: "constraint buffer full",
-}
-
-
-def substeps_per_control(ts: float, dt: float) -> int:
-    """Ts / dt, which must be a whole number: the control step is an integer multiple of the physics step."""
-    n = round(ts / dt)
-    if n < 1 or abs(n * dt - ts) > 1e-9 * ts:
-        raise ScenarioError(
-            f"conveyor.timestep = {dt}: must divide controller.ts = {ts} exactly (e.g. {ts / max(n, 1)})"
-        )
-    return n
 
 
 class ContactPlant:
-    """N parcels on the generated conveyor; same protocol as the kinematic plant."""
+    """N parcels on the generated conveyor; same protocol as the kinematic plant, plus `expect` (lookahead)."""
 
-    def __init__(self, scenario: Scenario, start_poses: np.ndarray) -> None:
-        cfg = scenario.conveyor
-        self._ts = scenario.controller.ts
-        self.substeps = substeps_per_control(self._ts, cfg.timestep)
-        spec, self.layout, self.shapes = build_spec(scenario, start_poses)
-        self.model = spec.compile()
+    def __init__(self, setup: Setup, start_poses: np.ndarray | None = None) -> None:
+        cfg = setup.scenario.conveyor
+        self._ts = setup.scenario.controller.ts
+        self.substeps = setup.scenario.substeps
+        self.layout, self.shapes = setup.layout, setup.shapes
+        self.model = build_spec(setup, start_poses).compile()
         self.data = mujoco.MjData(self.model)
-        m = self.model
-        n = len(self.layout.centers)
-        names = [roller_name(*divmod(i, self.layout.cols)) for i in range(n)]
-        self._names = names
-        steer_j = np.array([m.joint(f"{nm}_steer").id for nm in names])
-        spin_j = np.array([m.joint(f"{nm}_spin").id for nm in names])
-        self.steer_qpos, self.spin_dof = m.jnt_qposadr[steer_j], m.jnt_dofadr[spin_j]
-        self.steer_dof = m.jnt_dofadr[steer_j]
-        # with multi-input actuators nu != nactuator: controls are addressed through actuator_ctrladr
-        self.steer_ctrl = m.actuator_ctrladr[[m.actuator(f"{nm}_steer").id for nm in names]]
-        self.spin_ctrl = m.actuator_ctrladr[[m.actuator(f"{nm}_spin").id for nm in names]]
-        parcel_j = [m.joint(f"parcel{j}").id for j in range(len(self.shapes))]
-        self.parcel_qpos, self.parcel_dof = m.jnt_qposadr[parcel_j], m.jnt_dofadr[parcel_j]
+        self.parcels = ParcelBodies(self.model, len(self.shapes))
+        self.rollers = RollerJoints(self.model, cfg.rows, cfg.cols)
         self.radius = cfg.roller_radius
-        self.margin, self.lookahead = cfg.drive_margin, cfg.lookahead
-        self.faults = roller_faults(scenario)
-        stuck = ~np.isnan(self.faults.stuck_angle)
-        self.data.qpos[self.steer_qpos[stuck]] = self.faults.stuck_angle[stuck]  # seized at their angle
-        self._known_dead = self.faults.dead if self.faults.known and self.faults.dead.any() else None
-        self._healthy = ~self.faults.dead & ~stuck
-        self._known_stuck = self.faults.stuck_angle if self.faults.known and stuck.any() else None
+        faults = setup.faults
+        self.allocation = RollerAllocation.of(
+            self.layout, self.shapes, faults, radius=cfg.roller_radius, margin=cfg.drive_margin, lookahead=cfg.lookahead
+        )
+        stuck = ~np.isnan(faults.stuck_angle)
+        self.data.qpos[self.rollers.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
+        self._healthy = ~faults.dead & ~stuck
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
-        self.status = "ok"
+        self._predicted: list[np.ndarray] = [pose[None] for pose in self.observe()]
+        self.outcome: Outcome = OK
         self.log = StepLog()
         self._steer_err: list[float] = []
         self._tilt_max = 0.0
         self._physics_s = 0.0
         self._physics_steps = 0
-        self._warnings = np.array([self.data.warning[int(w)].number for w in _FATAL_WARNINGS])
+        self._warnings = warning_counts(self.data)
         self._camera: Camera | None = None
         self._frame_every = 0
 
+    @classmethod
+    def from_setup(cls, setup: Setup) -> ContactPlant:
+        return cls(setup)
+
     def observe(self) -> np.ndarray:
-        q = self.data.qpos
-        out = np.empty((len(self.shapes), 3))
-        for j, adr in enumerate(self.parcel_qpos):
-            w, x, y, z = q[adr + 3 : adr + 7]
-            out[j] = q[adr], q[adr + 1], np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-        return out
+        return self.parcels.poses(self.data)
 
-    def parcel_velocity(self) -> np.ndarray:
-        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass."""
-        out = np.empty((len(self.shapes), 3))
-        for j, (adr, qadr) in enumerate(zip(self.parcel_dof, self.parcel_qpos, strict=True)):
-            rot = np.empty(9)
-            mujoco.mju_quat2Mat(rot, self.data.qpos[qadr + 3 : qadr + 7])
-            omega_world = rot.reshape(3, 3) @ self.data.qvel[adr + 3 : adr + 6]
-            out[j] = self.data.qvel[adr], self.data.qvel[adr + 1], omega_world[2]
-        return out
-
-    def tilt_deg(self) -> np.ndarray:
-        """Angle between each parcel's z axis and the vertical [deg]."""
-        q = self.data.qpos
-        out = np.empty(len(self.shapes))
-        for j, adr in enumerate(self.parcel_qpos):
-            x, y = q[adr + 4 : adr + 6]
-            out[j] = np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0)))
-        return out
-
-    def roller_state(self, cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Achieved steer angles [rad] and spin rates [rad/s] of `cells`."""
-        return self.data.qpos[self.steer_qpos[cells]], self.data.qvel[self.spin_dof[cells]]
-
-    def body_pose(self) -> np.ndarray:
-        """(N, 7) parcel positions and xyzw quaternions [m]."""
-        out = np.empty((len(self.shapes), 7))
-        for j, adr in enumerate(self.parcel_qpos):
-            q = self.data.qpos[adr : adr + 7]
-            out[j] = *q[:3], q[4], q[5], q[6], q[3]
-        return out
+    def expect(self, predicted: Sequence[np.ndarray]) -> None:
+        """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
+        self._predicted = list(predicted)
 
     def surface_velocity(self, angle: np.ndarray, spin: np.ndarray) -> np.ndarray:
         """Top-of-roller velocities (m, 2) [m/s] of rollers at steer `angle` [rad] spinning at `spin` [rad/s]."""
@@ -130,22 +79,9 @@ class ContactPlant:
     def scene(self) -> Scene:
         """Geometry read back from the compiled model, so what is drawn is what is simulated."""
         m = self.model
-        roller = m.geom(self._names[0])
-        centers = np.array([m.body(f"{name}_steer").pos for name in self._names])
-        parcels = []
-        for j in range(len(self.shapes)):
-            geom = m.geom(f"parcel{j}")
-            if geom.type[0] == mujoco.mjtGeom.mjGEOM_BOX:
-                parcels.append(ParcelGeometry(half_size=geom.size.copy()))
-                continue
-            mesh = m.mesh(int(geom.dataid[0]))
-            start, count = int(mesh.vertadr[0]), int(mesh.vertnum[0])
-            fstart, fcount = int(mesh.faceadr[0]), int(mesh.facenum[0])
-            # mesh data are in the geom frame: bring them into the body frame for drawing
-            rot = np.empty(9)
-            mujoco.mju_quat2Mat(rot, geom.quat)
-            verts = m.mesh_vert[start : start + count] @ rot.reshape(3, 3).T + geom.pos
-            parcels.append(ParcelGeometry(half_size=None, vertices=verts, faces=m.mesh_face[fstart : fstart + fcount]))
+        roller = m.geom(self.rollers.names[0])
+        centers = np.array([m.body(f"{name}_steer").pos for name in self.rollers.names])
+        parcels = [self._parcel_geometry(j) for j in range(len(self.shapes))]
         shape = "capsule" if roller.type[0] == mujoco.mjtGeom.mjGEOM_CAPSULE else "cylinder"
         return Scene(
             parcels=parcels,
@@ -156,33 +92,28 @@ class ContactPlant:
             roller_shape=shape,
         )
 
-    def step(self, u: np.ndarray, predicted: list[np.ndarray]) -> None:
+    def _parcel_geometry(self, j: int) -> ParcelGeometry:
+        m = self.model
+        geom = m.geom(f"parcel{j}")
+        if geom.type[0] == mujoco.mjtGeom.mjGEOM_BOX:
+            return ParcelGeometry(half_size=geom.size.copy())
+        mesh = m.mesh(int(geom.dataid[0]))
+        start, count = int(mesh.vertadr[0]), int(mesh.vertnum[0])
+        fstart, fcount = int(mesh.faceadr[0]), int(mesh.facenum[0])
+        # mesh data are in the geom frame: bring them into the body frame for drawing
+        rot = np.empty(9)
+        mujoco.mju_quat2Mat(rot, geom.quat)
+        verts = m.mesh_vert[start : start + count] @ rot.reshape(3, 3).T + geom.pos
+        return ParcelGeometry(half_size=None, vertices=verts, faces=m.mesh_face[fstart : fstart + fcount])
+
+    def step(self, u: np.ndarray) -> None:
         d = self.data
+        u = np.asarray(u, dtype=float)
         poses = self.observe()
-        start_pose = self.body_pose()
-        current = d.qpos[self.steer_qpos]
-        drive = drive_set(
-            self.layout,
-            self.shapes,
-            poses,
-            np.asarray(u, dtype=float),
-            predicted,
-            current,
-            radius=self.radius,
-            margin=self.margin,
-            lookahead=self.lookahead,
-            spin_dead=self._known_dead,
-            stuck_angle=self._known_stuck,
-        )
-        released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
-        d.ctrl[self.spin_ctrl[released]] = 0.0
-        d.ctrl[self.steer_ctrl[released]] = current[released]  # stop and hold the angle
-        d.ctrl[self.steer_ctrl[drive.cells]] = drive.angle
-        d.ctrl[self.spin_ctrl[drive.cells]] = drive.spin
-        # sleeping trees with actuators wake only when touched: -0.0 wakes them and changes nothing else
-        for dofs in (self.steer_dof[drive.cells], self.spin_dof[drive.cells]):
-            still = dofs[d.qvel[dofs] == 0.0]
-            d.qvel[still] = -0.0
+        start_pose = self.parcels.body_poses(d)
+        drive = self.allocation(poses, u, self._predicted, self.rollers.angles(d))
+        self.rollers.hold(d, np.setdiff1d(self.driven, drive.cells, assume_unique=True))
+        self.rollers.drive(d, drive.cells, drive.angle, drive.spin)
         self.driven = drive.cells
         start = time.perf_counter()
         mujoco.mj_step(self.model, d, nstep=self.substeps)
@@ -200,13 +131,13 @@ class ContactPlant:
 
     def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
-        vel = self.parcel_velocity()
+        vel = self.parcels.velocities(self.data)
         poses = self.observe()
         commanded = np.column_stack([u[:, 0] * np.cos(poses[:, 2]), u[:, 0] * np.sin(poses[:, 2])])
         log = self.log
         log.body_pose.append(start_pose)
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
-        angle, spin = self.roller_state(drive.cells)
+        angle, spin = self.rollers.angles(self.data, drive.cells), self.rollers.spins(self.data, drive.cells)
         log.driven.append(drive.cells)
         log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
         log.achieved.append(self.surface_velocity(angle, spin))
@@ -216,27 +147,28 @@ class ContactPlant:
         log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
         if healthy.any():
             self._steer_err.append(float(np.sqrt(np.mean(wrap_angle(drive.angle - angle)[healthy] ** 2))))
-        tilt = self.tilt_deg()
+        tilt = self.parcels.tilts_deg(self.data)
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
-        self.status = self._check(poses, tilt)
+        self.outcome = self._check(poses, tilt)
 
-    def _check(self, poses: np.ndarray, tilt: np.ndarray) -> str:
-        if not np.all(np.isfinite(self.data.qpos)):
-            return "physics diverged (non-finite state)"
-        counts = np.array([self.data.warning[int(w)].number for w in _FATAL_WARNINGS])
-        if np.any(counts > self._warnings):
-            return next(
-                msg for (w, msg), c, c0 in zip(_FATAL_WARNINGS.items(), counts, self._warnings, strict=True) if c > c0
-            )
-        half = self.layout.half_extent
-        for j, pose in enumerate(poses):
-            if np.any(np.abs(pose[:2]) > half):
-                return f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
-            if tilt[j] > MAX_TILT_DEG:
-                return f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
-        return "ok"
+    def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
+        fault = physics_fault(self.data, self._warnings)
+        if fault is None:
+            half = self.layout.half_extent
+            for j, pose in enumerate(poses):
+                if np.any(np.abs(pose[:2]) > half):
+                    fault = f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
+                elif tilt[j] > MAX_TILT_DEG:
+                    fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
+                if fault:
+                    break
+        return OK if fault is None else Outcome(RunStatus.PLANT_FAULT, fault)
 
-    def metrics(self) -> dict[str, float | str]:
+    def physics_seconds(self) -> tuple[float, int]:
+        """Wall time spent inside mj_step so far [s] and the number of physics steps it covered."""
+        return self._physics_s, self._physics_steps
+
+    def metrics(self) -> dict[str, float | int]:
         slip = np.concatenate(self.log.slip) if self.log.slip else np.zeros(1)
         roller = np.array(self.log.roller_error) if self.log.roller_error else np.zeros(1)
         return {

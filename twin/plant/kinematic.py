@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from twin.errors import TwinError
+from twin.models import euler_step
 from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
-from twin.unicycle import euler_step
+from twin.status import OK, Outcome
+
+if TYPE_CHECKING:
+    from twin.setup import Setup
 
 E = np.array([1.0, 1.0, 0.1])  # disturbance direction of Eq. 7
 
@@ -21,33 +27,48 @@ class KinematicPlant:
         ts: float,
         noise_variance: float,
         seed: int,
-        parcel_sizes: list[tuple[float, ...]] | None = None,
+        geometry: list[ParcelGeometry] | None = None,
+        heights: np.ndarray | None = None,
     ) -> None:
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
-        self._sizes = parcel_sizes or [(0.3, 0.2, 0.15)] * len(self._x)
-        self._half_heights = np.array([0.5 * size[2] for size in self._sizes])
+        n = len(self._x)
+        self._geometry = geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n
+        self._heights = np.full(n, 0.075) if heights is None else np.asarray(heights, dtype=float)
         self.log = StepLog()
         self._ts = ts
         self._sigma = float(np.sqrt(noise_variance))
         self._rng = np.random.default_rng(seed)
-        self.status = "ok"
+        self.outcome: Outcome = OK
+
+    @classmethod
+    def from_setup(cls, setup: Setup) -> KinematicPlant:
+        """The scenario's parcels at their start poses, with its noise and seed."""
+        s = setup.scenario
+        return cls(
+            setup.start_poses,
+            ts=s.controller.ts,
+            noise_variance=s.plant.noise_variance,
+            seed=s.seed,
+            geometry=[ParcelGeometry(shape.half_size, shape.vertices, shape.faces) for shape in setup.shapes],
+            heights=np.array([shape.bottom for shape in setup.shapes]),
+        )
 
     def observe(self) -> np.ndarray:
         return self._x.copy()
 
-    def step(self, u: np.ndarray, predicted: list[np.ndarray]) -> None:
+    def step(self, u: np.ndarray) -> None:
         pose = planar_body_pose(self._x)
-        pose[:, 2] = self._half_heights  # resting on the plane z = 0
+        pose[:, 2] = self._heights  # resting on the plane z = 0
         self._x = euler_step(self._x, np.asarray(u, dtype=float).reshape(-1, 2), self._ts)
         if self._sigma > 0.0:
             self._x += self._sigma * self._rng.standard_normal((len(self._x), 1)) * E
         self.log.body_pose.append(pose)  # logged once the step is complete
 
-    def metrics(self) -> dict[str, float | str]:
+    def metrics(self) -> dict[str, float | int]:
         return {}
 
     def enable_camera(self, fps: float) -> None:
         raise TwinError("--render: camera frames need the contact plant (--plant contact)")
 
     def scene(self) -> Scene:
-        return Scene(parcels=[ParcelGeometry(half_size=0.5 * np.array(size)) for size in self._sizes])
+        return Scene(parcels=list(self._geometry))

@@ -1,11 +1,14 @@
 """The parcel as a unicycle: state (x, y, θ), input (v, ω) — paper Eqs. 1–3.
 
-Every function accepts a single state (3,) / input (2,) or a batch (n, 3) / (n, 2).
+The rates f(x, u) are written once (`unicycle_rates`) over whatever array library is passed in,
+and serve numpy (the kinematic plant, the tests) and CasADi (the MPCs' symbolic models) alike.
+The numpy functions accept a single state (3,) / input (2,) or a batch (n, 3) / (n, 2).
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -25,12 +28,23 @@ def wrap_scalar(angle: float) -> float:
     return math.pi if r == -math.pi else r
 
 
+def unicycle_rates(theta: Any, v: Any, omega: Any, lib: Any) -> tuple[Any, Any, Any]:
+    """(ẋ, ẏ, θ̇) = (v cos θ, v sin θ, ω) [m/s, m/s, rad/s] (Eq. 1), with `lib` = numpy or casadi."""
+    return v * lib.cos(theta), v * lib.sin(theta), omega
+
+
 def dynamics(x: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Continuous-time f(x, u) = (v cos θ, v sin θ, ω) [m/s, m/s, rad/s] (Eq. 1)."""
+    """Continuous-time f(x, u) on numpy arrays (..., 3), (..., 2)."""
     x = np.asarray(x, dtype=float)
     u = np.asarray(u, dtype=float)
-    theta, v, omega = x[..., 2], u[..., 0], u[..., 1]
-    return np.stack([v * np.cos(theta), v * np.sin(theta), omega], axis=-1)
+    return np.stack(unicycle_rates(x[..., 2], u[..., 0], u[..., 1], np), axis=-1)
+
+
+def symbolic_dynamics(x: Any, u: Any) -> Any:
+    """Continuous-time f(x, u) on CasADi column vectors (3,), (2,)."""
+    import casadi as ca
+
+    return ca.vertcat(*unicycle_rates(x[2], u[0], u[1], ca))
 
 
 def euler_step(x: np.ndarray, u: np.ndarray, ts: float) -> np.ndarray:

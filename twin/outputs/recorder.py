@@ -19,33 +19,35 @@ Entity layout (timelines `step` and `sim_time`):
 
 from __future__ import annotations
 
+import contextlib
 import json
+import os
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 import rerun as rr
-import rerun.blueprint as rrb
 
-from twin.metrics import at_bound
+from twin import palette
+from twin.models import tracking_error
+from twin.outputs.blueprint import blueprint
+from twin.outputs.files import finite_json, temporary_beside
+from twin.outputs.metrics import at_bound
+from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
-from twin.reference import Reference
-from twin.scenario import Scenario
-from twin.trace import Trace
-from twin.unicycle import tracking_error
+
+if TYPE_CHECKING:
+    from twin.setup import Setup
 
 APP_ID = "conveyor_twin"
-PARCEL_COLORS = ((200, 153, 97), (89, 140, 204), (128, 191, 115), (204, 115, 115))
 _Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
 ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
 
 
 class Recorder(Protocol):
-    """What the closed loop tells a recorder; `render_fps` asks the plant for camera frames."""
+    """What the closed loop tells a recorder: the run's setup and scene, each step, and the end."""
 
-    render_fps: float | None
-
-    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None: ...
+    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None: ...
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None: ...
 
@@ -55,9 +57,7 @@ class Recorder(Protocol):
 class NullRecorder:
     """Records nothing (`--no-rrd`)."""
 
-    render_fps = None
-
-    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None:
+    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None:
         pass
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None:
@@ -67,59 +67,12 @@ class NullRecorder:
         pass
 
 
-def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *, camera: bool = False) -> rrb.Blueprint:
-    """Top-down 3-D view beside plots grouped like the paper's Fig. 3/4; parcels translucent so the field shows."""
-    if surface_half is not None:
-        extent = max(extent, float(np.max(surface_half)))
-    eye = rrb.EyeControls3D(
-        position=(0.0, -0.35 * extent, 2.6 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
-    )
-    whole_run = rrb.VisibleTimeRanges(
-        [
-            rrb.VisibleTimeRange(
-                "step", start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative()
-            )
-        ]
-    )
-    # trails show every position up to the time cursor; everything else shows the current step
-    view3d = rrb.Spatial3DView(
-        origin="/world",
-        name="Conveyor (top-down)",
-        eye_controls=eye,
-        line_grid=False,
-        overrides={f"/world/trails/p{j}": [whole_run, rr.Points3D.from_fields(radii=-2.0)] for j in range(n_parcels)},
-    )
-    states = rrb.Vertical(
-        *(
-            rrb.TimeSeriesView(origin=f"/plots/{s}", name=name)
-            for s, name in (("x", "x vs x_ref [m]"), ("y", "y vs y_ref [m]"), ("theta", "θ vs θ_ref [rad]"))
-        ),
-        name="States vs reference",
-    )
-    inputs = rrb.Vertical(
-        rrb.TimeSeriesView(origin="/plots/v", name="v and bounds [m/s]"),
-        rrb.TimeSeriesView(origin="/plots/omega", name="ω and bounds [rad/s]"),
-        name="Control actions",
-    )
-    errors = rrb.Vertical(
-        rrb.TimeSeriesView(origin="/plots/error", name="errors e = x_ref − x"),
-        rrb.TimeSeriesView(origin="/plots/slip", name="slip and roller error [m/s]"),
-        rrb.TimeSeriesView(origin="/plots/timing", name="controller step [ms]"),
-        name="Errors, slip, timing",
-    )
-    right = rrb.Vertical(
-        rrb.Tabs(states, inputs, errors), rrb.TextLogView(origin="/events", name="Events"), row_shares=[4, 1]
-    )
-    # open at the end of the run: the whole trail is on screen and the plots are complete
-    time = rrb.TimePanel(timeline="step", play_state="following", state="collapsed")
-    left: rrb.View | rrb.Container = view3d
-    if camera:
-        left = rrb.Vertical(view3d, rrb.Spatial2DView(origin="/camera", name="MuJoCo camera"), row_shares=[3, 2])
-    return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]), time, collapse_panels=True)
-
-
 class RerunRecorder:
-    """Streams a run to an .rrd file and/or a live viewer; every `chunk` steps one batch is sent."""
+    """Streams a run to an .rrd file and/or a live viewer; every `chunk` steps one batch is sent.
+
+    The file is written under a temporary name beside `path` and renamed when the recording ends,
+    so a reader never finds half a recording where a finished one is expected.
+    """
 
     def __init__(
         self,
@@ -129,26 +82,29 @@ class RerunRecorder:
         spawn: bool = False,
         chunk: int = 50,
         recording_id: str | None = None,
-        render_fps: float | None = None,
     ) -> None:
-        self.chunk, self.render_fps = chunk, render_fps
+        self.chunk = chunk
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
         self._targets = (path, connect, spawn)
+        self._temporary: contextlib.ExitStack | None = None
+        self._tmp_path: Path | None = None
         self._sent = 0
         self._z = 0.0
         self._centers: np.ndarray | None = None
         self._bounds = (0.0, 0.0)
         self._saturated: np.ndarray | None = None
 
-    def begin(self, scenario: Scenario, references: list[Reference], scene: Scene) -> None:
+    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None:
         rec = self._rec
+        scenario, references = setup.scenario, setup.references
         n = len(scene.parcels)
         span = max(float(np.max(np.abs(ref.states[:, :2]))) for ref in references) * 1.3
-        bp = blueprint(n, scene.surface_half, span, camera=bool(self.render_fps))
+        bp = blueprint(n, scene.surface_half, span, camera=camera)
         path, connect, spawn = self._targets
         if path is not None:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            rec.save(path, default_blueprint=bp)
+            self._temporary = contextlib.ExitStack()
+            self._tmp_path = self._temporary.enter_context(temporary_beside(path))
+            rec.save(self._tmp_path, default_blueprint=bp)
         if connect is not None:
             rec.connect_grpc(connect, default_blueprint=bp)
         if spawn:
@@ -167,7 +123,7 @@ class RerunRecorder:
                 rr.Boxes3D(
                     half_sizes=[[*scene.surface_half, 0.002]],
                     centers=[[0, 0, -0.002]],
-                    colors=[(50, 56, 64)],
+                    colors=[palette.rgb8(palette.SURFACE)],
                     fill_mode="solid",
                 ),
                 static=True,
@@ -176,10 +132,12 @@ class RerunRecorder:
             self._centers = scene.roller_centers
             self._log_rollers(scene)
         for j, (ref, geom) in enumerate(zip(references, scene.parcels, strict=True)):
-            color = PARCEL_COLORS[j % len(PARCEL_COLORS)]
+            color = palette.rgb8(palette.parcel_color(j))
             strip = np.column_stack([ref.states[:, :2], np.full(ref.steps, self._z + 1e-3)])
             rec.log(
-                f"world/reference/p{j}", rr.LineStrips3D([strip], colors=[(230, 230, 230)], radii=[-1.0]), static=True
+                f"world/reference/p{j}",
+                rr.LineStrips3D([strip], colors=[palette.rgb8(palette.REFERENCE)], radii=[-1.0]),
+                static=True,
             )
             if geom.half_size is not None:
                 shape: Any = rr.Boxes3D(half_sizes=[geom.half_size], colors=[(*color, 150)], fill_mode="solid")
@@ -191,16 +149,20 @@ class RerunRecorder:
             for name in ("x", "y", "theta"):
                 rec.log(
                     f"plots/{name}/p{j}_ref",
-                    rr.SeriesLines(names=f"p{j} reference", colors=[(160, 160, 160)]),
+                    rr.SeriesLines(names=f"p{j} reference", colors=[palette.rgb8(palette.REFERENCE_SERIES)]),
                     static=True,
                 )
                 rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=f"p{j}", colors=[color]), static=True)
         for name, label in (("v", "v"), ("omega", "ω")):
             rec.log(
-                f"plots/{name}/bound_hi", rr.SeriesLines(names=f"+{label} bound", colors=[(220, 80, 80)]), static=True
+                f"plots/{name}/bound_hi",
+                rr.SeriesLines(names=f"+{label} bound", colors=[palette.rgb8(palette.BOUND)]),
+                static=True,
             )
             rec.log(
-                f"plots/{name}/bound_lo", rr.SeriesLines(names=f"−{label} bound", colors=[(220, 80, 80)]), static=True
+                f"plots/{name}/bound_lo",
+                rr.SeriesLines(names=f"−{label} bound", colors=[palette.rgb8(palette.BOUND)]),
+                static=True,
             )
         self._saturated = np.zeros((n, 2), dtype=bool)
 
@@ -213,7 +175,7 @@ class RerunRecorder:
             "lengths": np.full(n, 2 * half),
             "radii": np.full(n, r),
             "rotation_axis_angles": [_Z_TO_Y] * n,
-            "colors": np.tile([140, 145, 153], (n, 1)),
+            "colors": np.tile(palette.rgb8(palette.ROLLER), (n, 1)),
             "fill_mode": "solid",
         }
         if scene.roller_shape == "capsule":
@@ -230,16 +192,23 @@ class RerunRecorder:
 
     def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None:
         done = trace.steps
-        if done > self._sent:
-            self._send(trace, log, self._sent, done)
-            self._sent = done
+        while done > self._sent:  # what the run has not streamed yet, one batch at a time
+            upto = min(done, self._sent + self.chunk)
+            self._send(trace, log, self._sent, upto)
+            self._sent = upto
         status = metrics.get("status", "ok")
         self._at(trace, max(done - 1, 0))
         level = rr.TextLogLevel.INFO if status == "ok" else rr.TextLogLevel.ERROR
         self._rec.log("events", rr.TextLog(f"run ended after {done} steps: {status}", level=level))
-        self._rec.log("meta/metrics", rr.TextDocument(json.dumps(metrics, indent=2)), static=True)
+        self._rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(metrics), indent=2)), static=True)
         self._rec.flush()
         self._rec.disconnect()
+        if self._temporary is not None:
+            path = self._targets[0]
+            assert path is not None and self._tmp_path is not None
+            with self._temporary:  # the temporary name is removed whatever happens
+                os.replace(self._tmp_path, path)
+            self._temporary = None
 
     def _send(self, trace: Trace, log: StepLog, a: int, b: int) -> None:
         rec = self._rec
@@ -255,7 +224,7 @@ class RerunRecorder:
                 )
             else:
                 pos = np.column_stack([trace.x[a:b, j, :2], np.zeros(b - a)])
-            color = PARCEL_COLORS[j % len(PARCEL_COLORS)]
+            color = palette.rgb8(palette.parcel_color(j))
             trail = np.column_stack([pos[:, :2], np.full(b - a, self._z + 2e-3)])
             rec.send_columns(
                 f"world/trails/p{j}", index, rr.Points3D.columns(positions=trail, colors=[color] * (b - a))
@@ -263,7 +232,9 @@ class RerunRecorder:
             pred = trace.predicted[a:b, j]
             strips = [np.column_stack([p[:, :2], np.full(len(p), self._z + 4e-3)]) for p in pred]
             rec.send_columns(
-                f"world/mpc/p{j}", index, rr.LineStrips3D.columns(strips=strips, colors=[(255, 200, 40)] * (b - a))
+                f"world/mpc/p{j}",
+                index,
+                rr.LineStrips3D.columns(strips=strips, colors=[palette.rgb8(palette.HORIZON)] * (b - a)),
             )
             for k, name in enumerate(("x", "y", "theta")):
                 rec.send_columns(f"plots/{name}/p{j}", index, rr.Scalars.columns(scalars=trace.x[a:b, j, k]))
@@ -294,8 +265,8 @@ class RerunRecorder:
         cells = np.concatenate(log.driven[a:b]) if sum(counts) else np.zeros(0, dtype=int)
         origins = np.column_stack([self._centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
         for name, values, color in (
-            ("commanded", log.commanded, (255, 120, 30)),
-            ("achieved", log.achieved, (40, 200, 255)),
+            ("commanded", log.commanded, palette.rgb8(palette.COMMANDED)),
+            ("achieved", log.achieved, palette.rgb8(palette.ACHIEVED)),
         ):
             vec = np.concatenate(values[a:b]) if sum(counts) else np.zeros((0, 2))
             vectors = np.column_stack([vec * ARROW_SCALE, np.zeros(len(vec))])

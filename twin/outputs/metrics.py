@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from twin.trace import Trace
+from twin.outputs.trace import Trace
 
 # metrics that measure the machine rather than the run: they differ between identical reruns
 TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step"})
@@ -22,14 +22,25 @@ def at_bound(values: np.ndarray, bound: float | np.ndarray) -> np.ndarray:
     return np.abs(values) >= np.asarray(bound) * (1 - _AT_BOUND)
 
 
-def _summary(samples: np.ndarray) -> dict[str, float]:
-    if samples.size == 0:
-        return {"median": 0.0, "p95": 0.0, "max": 0.0}
-    return {
-        "median": float(np.median(samples)),
-        "p95": float(np.percentile(samples, 95)),
-        "max": float(np.max(samples)),
-    }
+def summary(samples: Any, quantiles: tuple[str, ...] = ("median", "p95", "max")) -> dict[str, float | None]:
+    """Named quantiles of `samples` (median, pNN, max, min); all 0 for no samples.
+
+    The one percentile summary of the project: metrics.json timings, the benchmark and sweep tables.
+    """
+    arr = np.asarray(samples, dtype=float).reshape(-1)
+    out: dict[str, float | None] = {}
+    for name in quantiles:
+        if arr.size == 0:
+            out[name] = 0.0
+        elif name == "median":
+            out[name] = float(np.median(arr))
+        elif name == "max":
+            out[name] = float(np.max(arr))
+        elif name == "min":
+            out[name] = float(np.min(arr))
+        else:
+            out[name] = float(np.percentile(arr, float(name.removeprefix("p"))))
+    return out
 
 
 def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: int | None = None) -> dict[str, Any]:
@@ -64,8 +75,8 @@ def run_metrics(trace: Trace, *, v_max: float, omega_max: float) -> dict[str, An
     """Tracking indices plus controller timing and failures; per-parcel entries when N > 1."""
     out = tracking_metrics(trace, v_max=v_max, omega_max=omega_max)
     out["steps"] = trace.steps
-    out["step_ms"] = _summary(trace.step_ms.reshape(-1))
-    out["solver_ms"] = _summary(trace.solver_ms.reshape(-1))
+    out["step_ms"] = summary(trace.step_ms)
+    out["solver_ms"] = summary(trace.solver_ms)
     out["solver_failures"] = int(np.sum(~trace.ok))
     if trace.n_parcels > 1:
         out["parcels"] = [

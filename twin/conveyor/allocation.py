@@ -1,4 +1,4 @@
-"""Inverse kinematics of the conveyor (paper Eq. 4, Sec. IV-E): parcel (v, ω) → roller setpoints.
+"""Roller allocation, the inverse kinematics stage (paper Eq. 4, Sec. IV-E): parcel (v, ω) → roller setpoints.
 
 A parcel moving as a rigid body with speed v along its heading θ and turn rate ω has, at a
 point Q of its footprint, the velocity
@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.conveyor.mjcf import GridLayout
+from twin.conveyor.faults import RollerFaults
+from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
@@ -116,3 +117,61 @@ def drive_set(
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
     return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin)
+
+
+@dataclass(frozen=True)
+class RollerAllocation:
+    """The IK stage of a contact plant: the grid, the parcels' shapes, the drive margins and the known faults.
+
+    Called once per control step with the parcels' poses, their commands and the MPC horizons
+    (the lookahead), it returns the rollers to drive and their setpoints.
+    """
+
+    layout: GridLayout
+    shapes: tuple[ParcelShape, ...]
+    radius: float
+    margin: float
+    lookahead: bool
+    spin_dead: np.ndarray | None = None
+    stuck_angle: np.ndarray | None = None
+
+    @classmethod
+    def of(
+        cls,
+        layout: GridLayout,
+        shapes: tuple[ParcelShape, ...],
+        faults: RollerFaults,
+        *,
+        radius: float,
+        margin: float,
+        lookahead: bool,
+    ) -> RollerAllocation:
+        """The stage for a grid; it knows the faults only when the scenario says so (`faults.known`)."""
+        stuck = ~np.isnan(faults.stuck_angle)
+        return cls(
+            layout,
+            shapes,
+            radius,
+            margin,
+            lookahead,
+            spin_dead=faults.dead if faults.known and faults.dead.any() else None,
+            stuck_angle=faults.stuck_angle if faults.known and stuck.any() else None,
+        )
+
+    def __call__(
+        self, poses: np.ndarray, commands: np.ndarray, predicted: list[np.ndarray], current_angle: np.ndarray
+    ) -> DriveSet:
+        """Rollers and setpoints for parcels at `poses` (N, 3) under `commands` (N, 2)."""
+        return drive_set(
+            self.layout,
+            list(self.shapes),
+            poses,
+            commands,
+            predicted,
+            current_angle,
+            radius=self.radius,
+            margin=self.margin,
+            lookahead=self.lookahead,
+            spin_dead=self.spin_dead,
+            stuck_angle=self.stuck_angle,
+        )

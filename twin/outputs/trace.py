@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from twin.unicycle import tracking_error
+from twin.models import tracking_error
 
 CSV_COLUMNS = (
     "t",
@@ -77,24 +77,32 @@ class Trace:
         """e = x_ref − x (k, j, 3), heading wrapped to (−π, π]."""
         return tracking_error(self.x_ref, self.x)
 
+    def to_dict(self) -> dict[str, np.ndarray]:
+        """The trace.csv columns as arrays, one entry per (step, parcel) row in the file's order."""
+        steps, n = self.steps, self.n_parcels
+        err = self.errors
+        columns = {
+            "t": np.repeat(self.t, n),
+            "parcel": np.tile(np.arange(n), steps),
+        }
+        for i, name in enumerate(("x", "y", "theta")):
+            columns[name] = self.x[..., i].reshape(-1)
+        for i, name in enumerate(("x_ref", "y_ref", "theta_ref")):
+            columns[name] = self.x_ref[..., i].reshape(-1)
+        columns["v"], columns["omega"] = self.u[..., 0].reshape(-1), self.u[..., 1].reshape(-1)
+        for i, name in enumerate(("e_x", "e_y", "e_theta")):
+            columns[name] = err[..., i].reshape(-1)
+        columns["step_ms"] = self.step_ms.reshape(-1)
+        columns["solver_ms"] = self.solver_ms.reshape(-1)
+        columns["solver_ok"] = self.ok.reshape(-1).astype(int)
+        assert tuple(columns) == CSV_COLUMNS
+        return columns
+
     def write_csv(self, path: Path) -> None:
         """One row per (step, parcel), columns `CSV_COLUMNS`, full float precision."""
-        err = self.errors
+        columns = self.to_dict()
+        cells = [[repr(float(v)) for v in col] if col.dtype.kind == "f" else col.tolist() for col in columns.values()]
         with path.open("w", newline="") as fh:
             writer = csv.writer(fh)
             writer.writerow(CSV_COLUMNS)
-            for k in range(self.steps):
-                for j in range(self.n_parcels):
-                    writer.writerow(
-                        [
-                            repr(float(self.t[k])),
-                            j,
-                            *map(repr, map(float, self.x[k, j])),
-                            *map(repr, map(float, self.x_ref[k, j])),
-                            *map(repr, map(float, self.u[k, j])),
-                            *map(repr, map(float, err[k, j])),
-                            repr(float(self.step_ms[k, j])),
-                            repr(float(self.solver_ms[k, j])),
-                            int(self.ok[k, j]),
-                        ]
-                    )
+            writer.writerows(zip(*cells, strict=True))

@@ -15,25 +15,53 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from twin.conveyor.ik import inside, rigid_field
-from twin.conveyor.mjcf import GridLayout
-from twin.conveyor.parcels import parcel_shape
+from twin import palette
+from twin.conveyor.allocation import inside, rigid_field
+from twin.conveyor.layout import GridLayout
 from twin.errors import TwinError
+from twin.outputs.files import write_atomic
+from twin.outputs.trace import CSV_COLUMNS
 from twin.scenario import Scenario, from_dict
+from twin.setup import Setup, prepare
 
-COLORS = ("#c8995f", "#598ccc", "#80bf73", "#cc7373")
+
+def _color(j: int) -> str:
+    return palette.hex_color(palette.parcel_color(j))
 
 
-def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Scenario]:
-    """The trace columns, the metrics and the scenario stored in a run folder."""
+def _read_json(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise TwinError(f"{path}: not a readable JSON file ({str(exc).splitlines()[0]})") from None
+    if not isinstance(data, dict):
+        raise TwinError(f"{path}: expected a JSON object")
+    return data
+
+
+def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Setup]:
+    """The trace columns, the metrics and the prepared scenario stored in a run folder."""
+    if not run_dir.is_dir():
+        raise TwinError(f"{run_dir}: no such run folder")
     files = {name: run_dir / name for name in ("trace.csv", "metrics.json", "scenario.json")}
     missing = [name for name, path in files.items() if not path.is_file()]
     if missing:
         raise TwinError(f"{run_dir}: not a run folder (missing {', '.join(missing)})")
-    table = np.genfromtxt(files["trace.csv"], delimiter=",", names=True, dtype=float)
-    trace = {name: np.atleast_1d(table[name]) for name in table.dtype.names}
-    scenario = from_dict(json.loads(files["scenario.json"].read_text()), run_dir)
-    return trace, json.loads(files["metrics.json"].read_text()), scenario
+    metrics = _read_json(files["metrics.json"])
+    try:
+        table = np.genfromtxt(files["trace.csv"], delimiter=",", names=True, dtype=float, ndmin=1)
+    except ValueError as exc:
+        raise TwinError(f"{files['trace.csv']}: unreadable ({str(exc).splitlines()[0]})") from None
+    names = table.dtype.names or ()
+    if set(CSV_COLUMNS) - set(names):
+        raise TwinError(
+            f"{files['trace.csv']}: not a trace (missing {', '.join(sorted(set(CSV_COLUMNS) - set(names)))})"
+        )
+    trace = {name: np.atleast_1d(table[name]) for name in names}
+    if len(trace["t"]) == 0 or not np.all(np.isfinite(trace["t"])):
+        raise TwinError(f"{files['trace.csv']}: holds no steps to plot")
+    scenario: Scenario = from_dict(_read_json(files["scenario.json"]), run_dir)
+    return trace, metrics, prepare(scenario)
 
 
 def _per_parcel(trace: dict[str, np.ndarray]) -> list[dict[str, np.ndarray]]:
@@ -55,7 +83,7 @@ def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
     for j, p in enumerate(parcels):
         for ax, key, label in zip(axes, ("x", "y", "theta"), ("x [m]", "y [m]", "θ [rad]"), strict=True):
             ax.plot(p["t"], p[f"{key}_ref"], "--", color="0.5", lw=1.2, label=f"p{j} reference" if j == 0 else None)
-            ax.plot(p["t"], p[key], color=COLORS[j % 4], lw=1.4, label=f"p{j}")
+            ax.plot(p["t"], p[key], color=_color(j), lw=1.4, label=f"p{j}")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     return _finish_time_plots(fig, axes, f"{title}: states vs reference")
@@ -67,7 +95,7 @@ def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, titl
     bounds = (scenario.controller.v_max, scenario.controller.omega_max)
     for ax, key, label, bound in zip(axes, ("v", "omega"), ("v [m/s]", "ω [rad/s]"), bounds, strict=True):
         for j, p in enumerate(parcels):
-            ax.step(p["t"], p[key], where="post", color=COLORS[j % 4], lw=1.2, label=f"p{j}")
+            ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=f"p{j}")
         for sign in (1, -1):
             ax.axhline(sign * bound, color="#d05050", ls=":", lw=1.2, label="bound" if sign == 1 else None)
         ax.set_ylabel(label)
@@ -75,30 +103,29 @@ def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, titl
     return _finish_time_plots(fig, axes, f"{title}: control actions")
 
 
-def _draw_surface(ax: plt.Axes, scenario: Scenario, contact: bool) -> GridLayout | None:
+def _draw_surface(ax: plt.Axes, layout: GridLayout, contact: bool) -> GridLayout | None:
     if not contact:
         return None
-    layout = GridLayout.of(scenario.conveyor)
     hx, hy = layout.half_extent
     ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
     ax.plot(layout.centers[:, 0], layout.centers[:, 1], ".", color="0.72", ms=2, zorder=1)
     return layout
 
 
-def path_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str, contact: bool) -> plt.Figure:
+def path_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str, contact: bool) -> plt.Figure:
     """The path over the surface with heading arrows (Fig. 3c/4c)."""
     fig, ax = plt.subplots(figsize=(7, 6))
-    _draw_surface(ax, scenario, contact)
+    _draw_surface(ax, setup.layout, contact)
     for j, p in enumerate(parcels):
         ax.plot(p["x_ref"], p["y_ref"], "--", color="0.45", lw=1.0, label="reference" if j == 0 else None)
-        ax.plot(p["x"], p["y"], color=COLORS[j % 4], lw=1.6, label=f"p{j} path")
+        ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=f"p{j} path")
         every = max(len(p["x"]) // 25, 1)
         ax.quiver(
             p["x"][::every],
             p["y"][::every],
             np.cos(p["theta"][::every]),
             np.sin(p["theta"][::every]),
-            color=COLORS[j % 4],
+            color=_color(j),
             scale=30,
             width=0.004,
             zorder=3,
@@ -112,17 +139,15 @@ def path_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title:
     return fig
 
 
-def field_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str, step: int) -> plt.Figure:
+def field_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str, step: int) -> plt.Figure:
     """Commanded roller velocities at one instant, from the inverse kinematics (Fig. 5)."""
     fig, ax = plt.subplots(figsize=(7, 6))
-    layout = _draw_surface(ax, scenario, True)
-    assert layout is not None
-    base = Path(scenario.base_dir)
-    for j, (p, cfg) in enumerate(zip(parcels, scenario.parcel_list, strict=True)):
+    layout = setup.layout
+    _draw_surface(ax, layout, True)
+    for j, (p, shape) in enumerate(zip(parcels, setup.shapes, strict=True)):
         k = min(step, len(p["t"]) - 1)
         pose = np.array([p["x"][k], p["y"][k], p["theta"][k]])
-        shape = parcel_shape(cfg, base)
-        under = inside(layout.centers, pose, shape, scenario.conveyor.drive_margin)
+        under = inside(layout.centers, pose, shape, setup.scenario.conveyor.drive_margin)
         pts = layout.centers[under]
         vel = rigid_field(pts, pose, np.array([p["v"][k], p["omega"][k]]))
         # the fastest roller's arrow spans one pitch
@@ -132,7 +157,7 @@ def field_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title
             pts[:, 1],
             vel[:, 0],
             vel[:, 1],
-            color=COLORS[j % 4],
+            color=_color(j),
             angles="xy",
             scale_units="xy",
             scale=scale,
@@ -161,7 +186,8 @@ def field_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title
 
 def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]:
     """Write states.png, inputs.png, path.png (and field.png for a contact run) into `run_dir`."""
-    trace, metrics, scenario = load_run(run_dir)
+    trace, metrics, setup = load_run(run_dir)
+    scenario = setup.scenario
     parcels = _per_parcel(trace)
     title = (
         f"{metrics.get('scenario', scenario.name)} — {metrics.get('controller', '').upper()} on "
@@ -171,16 +197,20 @@ def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]
     figures = {
         "states.png": states_figure(parcels, title),
         "inputs.png": inputs_figure(parcels, scenario, title),
-        "path.png": path_figure(parcels, scenario, title, contact),
+        "path.png": path_figure(parcels, setup, title, contact),
     }
     if contact:
         # by default the instant of the sharpest turn, where the field differs most from a uniform one
         k = field_step if field_step is not None else int(np.argmax(np.abs(parcels[0]["omega"])))
-        figures["field.png"] = field_figure(parcels, scenario, title, k)
+        if k >= len(parcels[0]["t"]):
+            raise TwinError(
+                f"--step {k}: the run has {len(parcels[0]['t'])} steps; allowed: 0..{len(parcels[0]['t']) - 1}"
+            )
+        figures["field.png"] = field_figure(parcels, setup, title, k)
     written = []
     for name, fig in figures.items():
         path = run_dir / name
-        fig.savefig(path, dpi=110)
+        write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=110, format="png"))
         plt.close(fig)
         written.append(path)
     return written

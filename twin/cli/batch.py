@@ -1,0 +1,70 @@
+"""`twin sweep` and `twin bench`: many runs at once, and the speed figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from rich.table import Table
+
+from twin.cli.console import console, error, info, progress_bar
+from twin.errors import TwinError
+from twin.interrupt import STOP
+from twin.outputs.files import check_output_dir, check_output_file
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from twin.sweep import dask_engine, load_sweep, local_engine, run_sweep
+
+    if args.workers < 1:
+        raise TwinError(f"--workers {args.workers}: allowed: an integer ≥ 1")
+    if args.scheduler and args.engine != "dask":
+        raise TwinError("--scheduler: only with --engine dask")
+    check_output_dir(args.out, "--out")
+    with progress_bar("validating variants") as progress:
+        sweep = load_sweep(args.sweep_file, progress=progress)
+    engine = local_engine(args.workers) if args.engine == "local" else dask_engine(args.workers, args.scheduler)
+    info(
+        f"sweep {sweep.name!r}: {len(sweep.variants)} variants of {sweep.base!r} "
+        f"on {args.engine} ({args.workers} workers)"
+    )
+    with progress_bar("variants") as bar:
+        rows = run_sweep(sweep, args.out, engine, keep_rrd=args.rrd, progress=lambda d, t, _m: bar(d, t))
+    _print_summary(args.out)
+    failed = [r for r in rows if r["status"] != "ok"]
+    info(f"wrote {args.out}/results.csv, summary.json, plots/; {len(failed)} of {len(rows)} variants not ok")
+    if STOP.requested:
+        done = f"{len(rows)} of {len(sweep.variants)} variants done"
+        error(f"sweep stopped by {STOP.signal}: {done}; give the same command again to finish")
+        return 1
+    return 0
+
+
+def _print_summary(out: Path) -> None:
+    summary = json.loads((out / "summary.json").read_text())
+    for axis, groups in summary["axes"].items():
+        present = next(iter(groups.values()), {})
+        metrics = [m for m in ("rms_pos", "slip_rms") if m in present] or [m for m in present if m != "n"][:2]
+        table = Table(title=f"by {axis}")
+        table.add_column(axis)
+        table.add_column("n", justify="right")
+        for metric in metrics:
+            for q in ("median", "p90", "max"):
+                table.add_column(f"{metric} {q}", justify="right")
+        for value, stats in groups.items():
+            cells = [
+                "—" if stats[m][q] is None else f"{stats[m][q]:.4g}" for m in metrics for q in ("median", "p90", "max")
+            ]
+            table.add_row(value[:12], str(stats["n"]), *cells)
+        console.print(table)
+    if summary.get("throughput_per_min"):
+        info(f"throughput: {summary['throughput_per_min']:.1f} variants/min ({summary['ran']} run now)")
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from twin.bench import main as bench
+
+    check_output_file(args.out, "--out")
+    bench(args.out)
+    return 0

@@ -1,0 +1,183 @@
+"""`twin run`, `twin compare`, `twin model`: one scenario, every controller × plant, the generated MJCF."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import sys
+from pathlib import Path
+
+from twin.cli.console import console, error, info, progress_bar
+from twin.errors import OutputError, TwinError
+from twin.interrupt import STOP, catching_stops
+from twin.loop import Result, run
+from twin.outputs import save
+from twin.outputs.files import check_output_dir, check_output_file, write_atomic, write_json
+from twin.outputs.report import metrics_table
+from twin.registry import CONTROLLERS, PLANTS
+from twin.scenario import Scenario, load_scenario
+from twin.setup import prepare
+from twin.status import RunStatus
+
+_CONNECT = re.compile(r"rerun\+https?://[^\s/:]+(:\d{1,5})?(/\S*)?")
+EXIT_STOPPED, EXIT_STRICT = 1, 3
+
+
+def scenario_overrides(args: argparse.Namespace, **chosen: str | None) -> list[str]:
+    """The `--set` overrides, then `--seed`, `--plant` and the command's own choices (kind = value)."""
+    overrides = [*args.overrides, *([f"seed={args.seed}"] if args.seed is not None else [])]
+    if args.plant:
+        overrides.append(f'plant.kind="{args.plant}"')
+    overrides += [f'{key.replace("_", ".")}="{value}"' for key, value in chosen.items() if value]
+    return overrides
+
+
+def check_recording_options(args: argparse.Namespace, scenario: Scenario) -> None:
+    """Refuse recording options that cannot work or contradict each other, before any work."""
+    live = bool(args.connect or args.spawn)
+    if args.no_rrd and getattr(args, "rrd", None):
+        raise TwinError("--rrd: given with --no-rrd; allowed: one of them")
+    if args.render is not None:
+        if args.no_rrd and not live:
+            raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")
+        if scenario.plant.kind != "contact":
+            raise TwinError("--render: camera frames need the contact plant (--plant contact)")
+        # headless machines render through EGL unless the user chose a backend; must precede `import mujoco`
+        if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
+            os.environ.setdefault("MUJOCO_GL", "egl")
+    if args.connect and not _CONNECT.fullmatch(args.connect):
+        raise TwinError(f"--connect {args.connect!r}: allowed: a URL like rerun+http://127.0.0.1:9876/proxy")
+    if args.spawn and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise TwinError("--spawn: no display here to open a viewer on; use --connect URL or open run.rrd later")
+
+
+def live_recorder(args: argparse.Namespace, recording_id: str):
+    """A recorder streaming to a live viewer (--connect/--spawn), or None: files are written by `save`."""
+    if not (args.connect or args.spawn):
+        return None
+    from twin.outputs.recorder import RerunRecorder
+
+    return RerunRecorder(connect=args.connect, spawn=args.spawn, recording_id=recording_id)
+
+
+def _execute(
+    scenario: Scenario, args: argparse.Namespace, out: Path, label: str, *, quiet: bool
+) -> tuple[Result, list[Path]]:
+    """Prepare (checks first), run with a progress bar, and save the run's files into `out`."""
+    setup = prepare(scenario)
+    name = out.name
+    with progress_bar(label, quiet=quiet) as progress:
+        result = run(
+            setup,
+            recorder=live_recorder(args, name),
+            progress=progress,
+            strict=getattr(args, "strict", False),
+            render_fps=args.render if scenario.plant.kind == "contact" else None,
+        )
+    rrd_path = getattr(args, "rrd", None)
+    try:
+        written = save(result, out, rrd=not args.no_rrd, rrd_path=rrd_path)
+    except OSError as exc:
+        raise OutputError(f"{out}: writing the run's files failed ({exc.strerror or exc})") from None
+    if args.plots:
+        from twin.outputs.figures import write_figures
+
+        written += write_figures(out)
+    return result, written
+
+
+def exit_code(result: Result) -> int:
+    status = result.outcome.status
+    if status is RunStatus.OK:
+        return 0
+    if status is RunStatus.SOLVER_FAILED and "--strict" in result.outcome.detail:
+        return EXIT_STRICT
+    if status is RunStatus.ERROR:
+        from twin.cli import EXIT_INTERNAL
+
+        return EXIT_INTERNAL
+    return EXIT_STOPPED
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario, scenario_overrides(args, controller_kind=args.controller))
+    check_recording_options(args, scenario)
+    name = f"{scenario.name}-{scenario.controller.kind}-{scenario.plant.kind}"
+    out = args.out or Path("runs") / name
+    check_output_dir(out, "--out")
+    if args.rrd:
+        check_output_file(args.rrd, "--rrd")
+    label = f"{scenario.name}: {scenario.controller.kind} on {scenario.plant.kind}"
+    result, written = _execute(scenario, args, out, label, quiet=args.quiet)
+    if not args.quiet:
+        console.print(metrics_table(label, {scenario.controller.kind.upper(): result.metrics}))
+        info("wrote " + ", ".join(map(str, written)))
+    code = exit_code(result)
+    if code:
+        error_line = f"run stopped: {result.outcome.status}: {result.outcome.detail} (outputs up to there are saved)"
+        if result.error:
+            error_line += f"; traceback in {out / 'traceback.txt'}"
+        error(error_line)
+    return code
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    """Every controller on every plant (or on the one `--plant` names), each run in its own folder."""
+    plants = (args.plant,) if args.plant else PLANTS.names
+    first = load_scenario(args.scenario, scenario_overrides(args))
+    out = args.out or Path("runs") / f"{first.name}-compare"
+    check_output_dir(out, "--out")
+    metrics: dict[str, dict] = {}
+    code = 0
+    with catching_stops():
+        for plant in plants:
+            for kind in CONTROLLERS.names:
+                scenario = load_scenario(
+                    args.scenario, scenario_overrides(args, plant_kind=plant, controller_kind=kind)
+                )
+                if plant == "contact" or args.render is None:
+                    check_recording_options(args, scenario)
+                label = f"{kind.upper()} {plant}"
+                folder = out / label.lower().replace(" ", "-")
+                result, _ = _execute(scenario, args, folder, f"{scenario.name}: {label}", quiet=False)
+                metrics[label] = result.metrics
+                code = max(code, exit_code(result))
+                if STOP.requested:
+                    break
+            if STOP.requested:
+                break
+    write_json(out / "compare.json", metrics)
+    console.print(metrics_table(f"{first.name}: Table II layout, kinematic vs contact", metrics))
+    info(f"wrote {out}/compare.json and one folder per run")
+    if not args.no_rrd:
+        info(f"see the runs side by side: twin view {out}")
+    if STOP.requested:
+        error(f"compare stopped by {STOP.signal} after {len(metrics)} run(s); their outputs are saved")
+        return EXIT_STOPPED
+    return code
+
+
+def cmd_model(args: argparse.Namespace) -> int:
+    """Write the MJCF that a contact run of this scenario simulates."""
+    from twin.conveyor.mjcf import build_spec
+
+    scenario = load_scenario(args.scenario, scenario_overrides(args))
+    check_output_file(args.output, "-o/--output")
+    setup = prepare(scenario)
+    spec = build_spec(setup)
+    spec.compile()  # the exported file must be a model MuJoCo accepts
+    write_atomic(args.output, lambda tmp: tmp.write_text(spec.to_xml()))
+    info(f"wrote {args.output}: {setup.layout.rows} x {setup.layout.cols} rollers, {len(setup.shapes)} parcel(s)")
+    return 0
+
+
+def check_positive_fps(text: str) -> float:
+    """argparse type of --render: frames per second, a finite number > 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: allowed: frames per second > 0") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text!r}: allowed: frames per second > 0")
+    return value

@@ -1,0 +1,55 @@
+"""Each controller kind's own scenario table (`[controller.<kind>]`); the registry names them.
+
+Pure dataclasses (no solver is imported here), so loading a scenario stays light.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from twin.errors import ScenarioError
+from twin.fields import Checked, key, spec
+
+NMPC_SOLVERS = ("sqpmethod", "ipopt", "fatrop")
+
+
+@dataclass(frozen=True)
+class LmpcConfig(Checked):
+    """Linear MPC (paper Eq. 5); defaults are the paper's Sec. III-A weights."""
+
+    SECTION = "controller.lmpc"
+    q: tuple[float, ...] = spec((1e3, 1e3, 1e3), length=3, lo=0.0, hi=1e12, doc="state-error weights (x, y, θ)")
+    r: tuple[float, ...] = spec((0.1, 1e-3), length=2, lo=0.0, hi=1e12, doc="input weights (v, ω)")
+    solver: str = spec("piqp", doc="piqp (persistent, default) or any installed qpsolvers backend")
+    formulation: str = spec(
+        "paper",
+        choices=("paper", "tracking", "delta_u"),
+        doc="paper: linearised at the previous point; tracking: along the reference; delta_u: tracking with R on Δu",
+    )
+    r_delta: tuple[float, ...] = spec(
+        (1.0, 0.1), length=2, lo=0.0, hi=1e12, doc="Δu weights (v, ω) for formulation = delta_u"
+    )
+
+    def check(self, where: str) -> None:
+        if self.solver == "piqp":
+            return  # a dependency: always there (and checking it would import every backend)
+        from twin.control.qp import qp_backends
+
+        names = qp_backends()
+        if self.solver not in names:
+            raise ScenarioError(
+                f"{key(where, 'solver')} = {self.solver!r}: not an installed QP backend; "
+                f"allowed: one of {'|'.join(names)}"
+            )
+
+
+@dataclass(frozen=True)
+class NmpcConfig(Checked):
+    """Nonlinear MPC (paper Eq. 6); defaults are the paper's Sec. III-B weights."""
+
+    SECTION = "controller.nmpc"
+    q: tuple[float, ...] = spec((100.0, 100.0, 80.0), length=3, lo=0.0, hi=1e12, doc="state-error weights (x, y, θ)")
+    r: tuple[float, ...] = spec((1.0, 1.0), length=2, lo=0.0, hi=1e12, doc="input weights (v, ω)")
+    solver: str = spec("sqpmethod", choices=NMPC_SOLVERS, doc="sqpmethod (qrqp, fast) | ipopt (reference) | fatrop")
+    rk4_steps: int = spec(1, lo=1, hi=50, doc="RK4 steps per shooting interval")
+    max_iter: int = spec(100, lo=1, hi=10_000, doc="solver iteration limit")

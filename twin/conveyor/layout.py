@@ -1,0 +1,42 @@
+"""Where the rollers are: the grid's pure geometry (no MuJoCo), shared by the plants, the IK and the plots."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from twin.scenario.schema import ConveyorConfig
+
+
+@dataclass(frozen=True)
+class GridLayout:
+    """Where the rollers are: cell centres (n, 2) [m], row-major, surface centred on the origin."""
+
+    rows: int
+    cols: int
+    pitch: float
+    centers: np.ndarray
+
+    @classmethod
+    def of(cls, cfg: ConveyorConfig) -> GridLayout:
+        xs = (np.arange(cfg.cols) - 0.5 * (cfg.cols - 1)) * cfg.pitch
+        ys = (np.arange(cfg.rows) - 0.5 * (cfg.rows - 1)) * cfg.pitch
+        gx, gy = np.meshgrid(xs, ys)
+        return cls(cfg.rows, cfg.cols, cfg.pitch, np.column_stack([gx.ravel(), gy.ravel()]))
+
+    @property
+    def half_extent(self) -> np.ndarray:
+        """Half width and half height of the surface covered by cells [m]."""
+        return 0.5 * self.pitch * np.array([self.cols, self.rows])
+
+    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """Indices of the cells whose centres lie in the axis-aligned box [lo, hi] (no scan of the grid)."""
+        c0, r0 = np.floor((lo + self.half_extent) / self.pitch - 0.5).astype(int)
+        c1, r1 = np.ceil((hi + self.half_extent) / self.pitch - 0.5).astype(int)
+        c0, c1 = max(c0, 0), min(c1, self.cols - 1)
+        r0, r1 = max(r0, 0), min(r1, self.rows - 1)
+        if c0 > c1 or r0 > r1:
+            return np.zeros(0, dtype=int)
+        rr, cc = np.meshgrid(np.arange(r0, r1 + 1), np.arange(c0, c1 + 1), indexing="ij")
+        return (rr * self.cols + cc).ravel()

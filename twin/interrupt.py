@@ -1,0 +1,62 @@
+"""Ctrl-C and SIGTERM as a request to stop, so a run ends at a step boundary with its outputs kept.
+
+While `catching_stops()` is active, the first SIGINT or SIGTERM only sets `STOP.requested` (the
+closed loop, `twin compare` and `twin sweep` check it between steps or runs); a second one raises
+KeyboardInterrupt at once. Solvers that poll for interrupts (CasADi does) therefore never see an
+exception from the first signal and cannot turn it into an error of their own.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+from collections.abc import Iterator
+from types import FrameType
+
+
+class StopFlag:
+    """Whether a stop was asked for, and by which signal."""
+
+    def __init__(self) -> None:
+        self.signal: str | None = None
+
+    @property
+    def requested(self) -> bool:
+        return self.signal is not None
+
+    def clear(self) -> None:
+        self.signal = None
+
+    def _handle(self, signum: int, _frame: FrameType | None) -> None:
+        if self.requested:
+            raise KeyboardInterrupt  # the second signal: stop now
+        self.signal = signal.Signals(signum).name
+
+
+STOP = StopFlag()
+_depth = 0
+
+
+@contextlib.contextmanager
+def catching_stops() -> Iterator[StopFlag]:
+    """Turn SIGINT/SIGTERM into `STOP.requested` for the duration (main thread only; nests)."""
+    global _depth
+    if threading.current_thread() is not threading.main_thread():
+        yield STOP
+        return
+    if _depth == 0:
+        STOP.clear()
+        previous = {s: signal.signal(s, STOP._handle) for s in (signal.SIGINT, signal.SIGTERM)}
+    _depth += 1
+    try:
+        yield STOP
+    finally:
+        _depth -= 1
+        if _depth == 0:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+
+
+class Interrupted(Exception):
+    """A stop was asked for before the run started: nothing was run, nothing is written."""

@@ -1,0 +1,197 @@
+"""The closed loop: Setup → controllers, sensor and plant, step by step → Result(trace, metrics, outcome).
+
+One control step: the plant's true poses go through the sensor (noise, delay) to one controller
+per parcel; their inputs and predicted horizons go to the plant (the horizons only to a plant that
+looks ahead, i.e. the contact plant's allocation stage); the trace and the recorder see every step.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import traceback
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from twin.control.base import Controller, align_heading, make_controller
+from twin.errors import TwinWarning
+from twin.interrupt import STOP, Interrupted, catching_stops
+from twin.outputs.metrics import run_metrics
+from twin.outputs.recorder import NullRecorder, Recorder
+from twin.outputs.trace import Trace
+from twin.plant import Lookahead, Plant, Scene, StepLog, make_plant
+from twin.scenario.schema import ControllerConfig, Scenario
+from twin.sensor import PoseSensor
+from twin.setup import Setup, prepare
+from twin.status import OK, Outcome, RunStatus
+
+ProgressFn = Callable[[int, int], None]
+MAX_LOGGED_FAILURES = 10  # solver failures logged one by one; the rest are only counted
+log = logging.getLogger("twin")
+
+
+@dataclass
+class Result:
+    """What a run leaves: its setup, the trace, the metrics, the plant's log and scene, and how it ended."""
+
+    setup: Setup
+    trace: Trace
+    metrics: dict[str, Any]
+    log: StepLog
+    scene: Scene
+    outcome: Outcome
+    error: str | None = field(default=None, repr=False)  # the traceback of an unexpected error, if any
+
+    @property
+    def scenario(self) -> Scenario:
+        return self.setup.scenario
+
+
+def run(
+    scenario: Scenario | Setup,
+    *,
+    recorder: Recorder | None = None,
+    progress: ProgressFn | None = None,
+    strict: bool = False,
+    render_fps: float | None = None,
+    controller_factory: Callable[[ControllerConfig], Controller] = make_controller,
+) -> Result:
+    """Run the scenario to the end of its longest reference, or until it has to stop.
+
+    A failed solve falls back (shifted previous plan, else a stop) and is counted; with `strict`
+    it ends the run (status solver_failed), as does a run in which every solve failed. Ctrl-C or
+    SIGTERM ends the run at the next step with status interrupted; a plant fault (a parcel off the
+    surface or tipped, diverging physics) with plant_fault; an unexpected exception with error.
+    The steps done are kept in every case. Warnings reach the caller through `warnings.warn`
+    (category TwinWarning) as well as `metrics["warnings"]`. `controller_factory` builds one
+    controller per parcel: any object answering the Controller protocol can be tried (the
+    benchmark runs its peers this way). `render_fps` adds camera frames (contact plant).
+    """
+    with catching_stops():
+        setup = scenario if isinstance(scenario, Setup) else prepare(scenario)
+        for message in setup.warnings:
+            warnings.warn(message, TwinWarning, stacklevel=2)
+        controllers = [controller_factory(setup.scenario.controller) for _ in setup.references]
+        plant = make_plant(setup)
+        if render_fps:
+            plant.enable_camera(render_fps)
+        if STOP.requested:
+            raise Interrupted(f"stopped by {STOP.signal} before the run started")
+        recorder = recorder or NullRecorder()
+        scene = plant.scene()
+        recorder.begin(setup, scene, camera=bool(render_fps))
+        loop = _Loop(setup, controllers, plant, recorder, progress, strict)
+        started = time.perf_counter()
+        loop.run()
+        wall = time.perf_counter() - started
+    trace = loop.trace.truncated(loop.done)
+    metrics = _metrics(setup, trace, plant, loop.outcome, wall)
+    recorder.end(trace, plant.log, metrics)
+    return Result(setup, trace, metrics, plant.log, scene, loop.outcome, loop.error)
+
+
+def _metrics(setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: float) -> dict[str, Any]:
+    s = setup.scenario
+    return {
+        "scenario": s.name,
+        "controller": s.controller.kind,
+        "plant": s.plant.kind,
+        "status": str(outcome.status),
+        "status_detail": outcome.detail,
+        "complete": outcome.ok,
+        "warnings": list(setup.warnings),
+        **run_metrics(trace, v_max=s.controller.v_max, omega_max=s.controller.omega_max),
+        "wall_s": wall,
+        "rtf": trace.steps * s.controller.ts / wall if wall > 0 else 0.0,
+        **plant.metrics(),
+    }
+
+
+class _Loop:
+    """The control loop's state: the trace so far, how many steps are done, and how it ended."""
+
+    def __init__(
+        self,
+        setup: Setup,
+        controllers: list[Controller],
+        plant: Plant,
+        recorder: Recorder,
+        progress: ProgressFn | None,
+        strict: bool,
+    ) -> None:
+        s = setup.scenario
+        self.references, self.controllers, self.plant = setup.references, controllers, plant
+        self.sensor = PoseSensor(s.faults, s.seed)
+        self.trace = Trace.allocate(setup.steps, len(setup.references), s.controller.horizon, s.controller.ts)
+        self.recorder, self.progress, self.strict = recorder, progress, strict
+        self.lookahead = plant if isinstance(plant, Lookahead) else None
+        self.done = 0
+        self.outcome: Outcome = OK
+        self.error: str | None = None
+
+    def run(self) -> None:
+        """Control steps until the references end or the run has to stop; never raises."""
+        try:
+            self._steps()
+        except KeyboardInterrupt:  # a second Ctrl-C inside a step
+            self.outcome = Outcome(RunStatus.INTERRUPTED, "stopped by a second SIGINT")
+        except Exception as exc:
+            if STOP.requested:  # a solver that turned the signal into its own error
+                self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
+            else:
+                self.outcome = Outcome(RunStatus.ERROR, f"{type(exc).__name__}: {exc}".splitlines()[0])
+                self.error = traceback.format_exc()
+        self.done = len(self.plant.log.body_pose)  # plants log a step only once it is complete
+        steps = self.done * len(self.references)
+        failures = int(np.sum(~self.trace.ok[: self.done]))
+        if failures > MAX_LOGGED_FAILURES:
+            log.warning("%d solver failures in all (counted in metrics.json)", failures)
+        if self.outcome.ok and steps and failures == steps:
+            self.outcome = Outcome(RunStatus.SOLVER_FAILED, f"every solve failed ({failures} of {steps})")
+
+    def _steps(self) -> None:
+        trace, plant = self.trace, self.plant
+        steps, horizon = trace.steps, trace.predicted.shape[2] - 1
+        u = np.zeros((len(self.references), 2))
+        failures = 0
+        for k in range(steps):
+            true = plant.observe()
+            measured = self.sensor.measure(true)
+            predicted = []
+            for j, (ref, ctrl) in enumerate(zip(self.references, self.controllers, strict=True)):
+                ref_states, ref_inputs = ref.window(k, horizon)
+                t0 = time.perf_counter()
+                res = ctrl.step(measured[j], ref_states, ref_inputs)
+                trace.step_ms[k, j] = 1e3 * (time.perf_counter() - t0)
+                trace.solver_ms[k, j] = res.solver_ms
+                trace.ok[k, j] = res.ok
+                trace.x[k, j] = align_heading(true[j], ref_states[0, 2])  # the pose, not its measurement
+                trace.x_ref[k, j] = ref_states[0]
+                trace.u[k, j] = u[j] = res.u
+                trace.predicted[k, j] = res.predicted
+                predicted.append(res.predicted)
+                if not res.ok:
+                    failures += 1
+                    if failures <= MAX_LOGGED_FAILURES:
+                        log.warning("step %d, parcel %d: solver failed, %s", k, j, res.status)
+                    if self.strict and self.outcome.ok:
+                        self.outcome = Outcome(
+                            RunStatus.SOLVER_FAILED, f"solve failed at step {k} (parcel {j}; --strict)"
+                        )
+            if self.lookahead is not None:
+                self.lookahead.expect(predicted)
+            plant.step(u)
+            done = k + 1
+            self.recorder.update(trace, plant.log, done)
+            if self.progress is not None:
+                self.progress(done, steps)
+            if not plant.outcome.ok and self.outcome.ok:
+                self.outcome = plant.outcome
+            if STOP.requested and self.outcome.ok:
+                self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
+            if not self.outcome.ok:
+                break

@@ -1,0 +1,78 @@
+"""Writing a run's files safely: each to a temporary name then renamed, and every path checked first."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import tempfile
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+from twin.errors import OutputError
+
+
+def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
+    """Call `write(tmp)` on a temporary file beside `path`, then rename it: readers never see half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with temporary_beside(path) as tmp:
+        write(tmp)
+        os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def temporary_beside(path: Path) -> Iterator[Path]:
+    """A temporary file name in `path`'s folder (removed on the way out unless renamed), usual permissions."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(name, 0o666 & ~umask)  # mkstemp creates 0600; give the file the usual permissions
+    try:
+        yield Path(name)
+    finally:
+        Path(name).unlink(missing_ok=True)
+
+
+def finite_json(data: Any) -> Any:
+    """`data` with non-finite floats as None, so the file is strict JSON (a metric that diverged reads as null)."""
+    if isinstance(data, float):
+        return data if math.isfinite(data) else None
+    if isinstance(data, dict):
+        return {k: finite_json(v) for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [finite_json(v) for v in data]
+    return data
+
+
+def write_json(path: Path, data: Any) -> None:
+    text = json.dumps(finite_json(data), indent=2, allow_nan=False, ensure_ascii=False) + "\n"
+    write_atomic(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+
+
+def _nearest_existing(path: Path) -> Path:
+    path = path.absolute()
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return path
+
+
+def check_output_dir(path: Path, option: str) -> None:
+    """Refuse (OutputError naming `option`) a folder that cannot be created or written, before any work."""
+    if path.exists() and not path.is_dir():
+        raise OutputError(f"{option} {path}: is a file; allowed: a folder (it is created if missing)")
+    base = _nearest_existing(path)
+    if not base.is_dir():
+        raise OutputError(f"{option} {path}: {base} is a file, so the folder cannot be made")
+    if not os.access(base, os.W_OK | os.X_OK):
+        raise OutputError(f"{option} {path}: {base} is not writable")
+
+
+def check_output_file(path: Path, option: str) -> None:
+    """Refuse a file path that is a folder or lies where it cannot be written, before any work."""
+    if path.is_dir():
+        raise OutputError(f"{option} {path}: is a folder; allowed: a file name")
+    check_output_dir(path.parent if str(path.parent) else Path("."), option)

@@ -1,0 +1,120 @@
+"""Reading the MuJoCo state of the parcels and rollers by address, and spotting a diverging simulation.
+
+The contact plant composes these: `ParcelBodies` reads poses, velocities and tilts of the free
+parcels; `RollerJoints` reads and drives the steering and spin joints of every cell;
+`physics_fault` turns MuJoCo's own warnings into a stop reason.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from twin.conveyor.mjcf import roller_name
+
+_FATAL_WARNINGS = {
+    mujoco.mjtWarning.mjWARN_BADQACC: "physics unstable (bad qacc)",
+    mujoco.mjtWarning.mjWARN_BADQVEL: "physics unstable (bad qvel)",
+    mujoco.mjtWarning.mjWARN_BADQPOS: "physics unstable (bad qpos)",
+    mujoco.mjtWarning.mjWARN_CONTACTFULL: "contact buffer full",
+    mujoco.mjtWarning.mjWARN_CNSTRFULL: "constraint buffer full",
+}
+
+
+class ParcelBodies:
+    """The free joints of parcels parcel0 … parcel{n−1}."""
+
+    def __init__(self, model: mujoco.MjModel, n: int) -> None:
+        joints = [model.joint(f"parcel{j}").id for j in range(n)]
+        self.qpos = model.jnt_qposadr[joints]
+        self.dof = model.jnt_dofadr[joints]
+
+    def __len__(self) -> int:
+        return len(self.qpos)
+
+    def poses(self, data: mujoco.MjData) -> np.ndarray:
+        """Planar poses (N, 3) = (x, y, yaw) [m, m, rad]."""
+        q = data.qpos
+        out = np.empty((len(self), 3))
+        for j, adr in enumerate(self.qpos):
+            w, x, y, z = q[adr + 3 : adr + 7]
+            out[j] = q[adr], q[adr + 1], np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        return out
+
+    def velocities(self, data: mujoco.MjData) -> np.ndarray:
+        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass."""
+        out = np.empty((len(self), 3))
+        rot = np.empty(9)
+        for j, (adr, qadr) in enumerate(zip(self.dof, self.qpos, strict=True)):
+            mujoco.mju_quat2Mat(rot, data.qpos[qadr + 3 : qadr + 7])
+            omega_world = rot.reshape(3, 3) @ data.qvel[adr + 3 : adr + 6]
+            out[j] = data.qvel[adr], data.qvel[adr + 1], omega_world[2]
+        return out
+
+    def tilts_deg(self, data: mujoco.MjData) -> np.ndarray:
+        """Angle between each parcel's z axis and the vertical [deg]."""
+        q = data.qpos
+        out = np.empty(len(self))
+        for j, adr in enumerate(self.qpos):
+            x, y = q[adr + 4 : adr + 6]
+            out[j] = np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0)))
+        return out
+
+    def body_poses(self, data: mujoco.MjData) -> np.ndarray:
+        """(N, 7) parcel positions and xyzw quaternions [m]."""
+        out = np.empty((len(self), 7))
+        for j, adr in enumerate(self.qpos):
+            q = data.qpos[adr : adr + 7]
+            out[j] = *q[:3], q[4], q[5], q[6], q[3]
+        return out
+
+
+class RollerJoints:
+    """Steering and spin joints and actuators of every cell, by row-major cell index."""
+
+    def __init__(self, model: mujoco.MjModel, rows: int, cols: int) -> None:
+        self.names = [roller_name(*divmod(i, cols)) for i in range(rows * cols)]
+        steer = np.array([model.joint(f"{nm}_steer").id for nm in self.names])
+        spin = np.array([model.joint(f"{nm}_spin").id for nm in self.names])
+        self.steer_qpos, self.steer_dof = model.jnt_qposadr[steer], model.jnt_dofadr[steer]
+        self.spin_dof = model.jnt_dofadr[spin]
+        # with multi-input actuators nu != nactuator: controls are addressed through actuator_ctrladr
+        self.steer_ctrl = model.actuator_ctrladr[[model.actuator(f"{nm}_steer").id for nm in self.names]]
+        self.spin_ctrl = model.actuator_ctrladr[[model.actuator(f"{nm}_spin").id for nm in self.names]]
+
+    def angles(self, data: mujoco.MjData, cells: np.ndarray | slice = slice(None)) -> np.ndarray:
+        """Achieved steer angles [rad] of `cells`."""
+        return data.qpos[self.steer_qpos[cells]]
+
+    def spins(self, data: mujoco.MjData, cells: np.ndarray) -> np.ndarray:
+        """Achieved spin rates [rad/s] of `cells`."""
+        return data.qvel[self.spin_dof[cells]]
+
+    def drive(self, data: mujoco.MjData, cells: np.ndarray, angle: np.ndarray, spin: np.ndarray) -> None:
+        """Set the setpoints of `cells` and wake the ones asleep (-0.0 wakes a tree and changes nothing else)."""
+        data.ctrl[self.steer_ctrl[cells]] = angle
+        data.ctrl[self.spin_ctrl[cells]] = spin
+        for dofs in (self.steer_dof[cells], self.spin_dof[cells]):
+            still = dofs[data.qvel[dofs] == 0.0]
+            data.qvel[still] = -0.0
+
+    def hold(self, data: mujoco.MjData, cells: np.ndarray) -> None:
+        """Stop the spin of `cells` and hold their current steering angle."""
+        data.ctrl[self.spin_ctrl[cells]] = 0.0
+        data.ctrl[self.steer_ctrl[cells]] = data.qpos[self.steer_qpos[cells]]
+
+
+def warning_counts(data: mujoco.MjData) -> np.ndarray:
+    """How often each fatal MuJoCo warning has fired so far."""
+    return np.array([data.warning[int(w)].number for w in _FATAL_WARNINGS])
+
+
+def physics_fault(data: mujoco.MjData, baseline: np.ndarray) -> str | None:
+    """Why the simulation cannot go on (a non-finite state or a new fatal warning), or None."""
+    if not np.all(np.isfinite(data.qpos)):
+        return "physics diverged (non-finite state)"
+    counts = warning_counts(data)
+    for message, count, before in zip(_FATAL_WARNINGS.values(), counts, baseline, strict=True):
+        if count > before:
+            return message
+    return None

@@ -1,0 +1,76 @@
+"""The tables of what a scenario can choose: controllers, plants, reference kinds.
+
+Scenario `choices`, the CLI's `choices`, `twin compare`, the controller shorthands and the README
+key table are all derived from these, so adding a controller (or plant, or reference kind) is one
+entry here plus its module. Entries name their implementation as "module:attribute" and import it
+on first use, so reading a scenario never loads MuJoCo or a solver.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from twin.control.tables import LmpcConfig, NmpcConfig
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One choice: its name, what implements it, a one-line description, and its own table (if any)."""
+
+    name: str
+    target: str
+    doc: str
+    table: type | None = None
+
+    def load(self) -> Any:
+        """The implementing object, imported now."""
+        module, attribute = self.target.split(":")
+        return getattr(importlib.import_module(module), attribute)
+
+
+class Registry(Mapping[str, Entry]):
+    """Name → Entry, in declaration order."""
+
+    def __init__(self, what: str, *entries: Entry) -> None:
+        self.what = what
+        self._entries = {entry.name: entry for entry in entries}
+
+    def __getitem__(self, name: str) -> Entry:
+        return self._entries[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._entries)
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(self._entries)
+
+    def load(self, name: str) -> Any:
+        return self._entries[name].load()
+
+
+CONTROLLERS = Registry(
+    "controller",
+    Entry("lmpc", "twin.control.lmpc:LinearMPC", "linear MPC, a condensed QP (paper Eq. 5)", LmpcConfig),
+    Entry("nmpc", "twin.control.nmpc:NonlinearMPC", "nonlinear MPC, RK4 multiple shooting (paper Eq. 6)", NmpcConfig),
+)
+
+PLANTS = Registry(
+    "plant",
+    Entry("kinematic", "twin.plant.kinematic:KinematicPlant", "the paper's model with its noise (Eq. 7)"),
+    Entry("contact", "twin.plant.contact:ContactPlant", "MuJoCo rollers moving the parcels by friction"),
+)
+
+REFERENCES = Registry(
+    "reference",
+    Entry("figure8", "twin.reference:figure8_reference", "lemniscate of Gerono spanning size"),
+    Entry("circle", "twin.reference:circle_reference", "ellipse of diameters size"),
+    Entry("route", "twin.reference:route_reference", "straight segments through waypoints with fillets"),
+    Entry("csv", "twin.reference:csv_reference", "a CSV file t,x,y[,theta]"),
+)

@@ -1,0 +1,112 @@
+"""Preparing a run: `prepare(scenario) → Setup`, everything a run needs, built once and checked.
+
+Loading a scenario only validates values; this stage reads the files it names (CSV references,
+meshes), builds the references, parcel shapes, grid layout and faults, and runs the checks that
+need them: a reference that takes a parcel off the surface, a parcel larger than the surface and
+fault cells outside the grid are refused (ScenarioError naming where), a reference faster than the
+input bounds is a warning with the peak speed it needs (the MPC saturates but still runs).
+The loop, the plants, the MJCF builder, `twin plot` and the sweep validation all take a Setup.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from twin.conveyor.faults import RollerFaults, roller_faults
+from twin.conveyor.layout import GridLayout
+from twin.conveyor.parcels import ParcelShape, parcel_shape
+from twin.errors import ScenarioError
+from twin.reference import Reference, build_reference
+from twin.scenario.schema import ReferenceConfig, Scenario
+
+
+@dataclass(frozen=True)
+class Setup:
+    """A scenario with its references, parcel shapes, grid layout, faults and warnings, one per parcel."""
+
+    scenario: Scenario
+    references: tuple[Reference, ...]
+    shapes: tuple[ParcelShape, ...]
+    layout: GridLayout
+    faults: RollerFaults
+    warnings: tuple[str, ...]
+
+    @property
+    def start_poses(self) -> np.ndarray:
+        """(N, 3) first reference pose of every parcel, where it starts (paper Sec. IV-A)."""
+        return np.array([ref.states[0] for ref in self.references])
+
+    @property
+    def steps(self) -> int:
+        """Control steps of the run: the longest reference."""
+        return max(ref.steps for ref in self.references)
+
+
+def _file_version(path: str) -> int:
+    try:
+        return Path(path).stat().st_mtime_ns
+    except OSError:
+        return -1
+
+
+@functools.lru_cache(maxsize=64)
+def _cached_reference(cfg: ReferenceConfig, ts: float, where: str, _version: int) -> Reference:
+    ref = build_reference(cfg, ts, where)
+    ref.states.flags.writeable = ref.inputs.flags.writeable = False  # shared between runs
+    return ref
+
+
+def reference_for(cfg: ReferenceConfig, ts: float, where: str = "reference") -> Reference:
+    """The reference of a table, built once per table, period and file version (sweeps share them)."""
+    return _cached_reference(cfg, ts, where, _file_version(cfg.path) if cfg.kind == "csv" else 0)
+
+
+def prepare(scenario: Scenario) -> Setup:
+    """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
+    ctrl = scenario.controller
+    layout = GridLayout.of(scenario.conveyor)
+    faults = roller_faults(scenario)
+    references, shapes, warnings = [], [], []
+    for j, parcel in enumerate(scenario.parcel_list):
+        where = scenario.reference_label(j)
+        ref = reference_for(parcel.reference, ctrl.ts, where)
+        shape = parcel_shape(parcel, scenario.parcel_label(j))
+        v_peak, w_peak = ref.peak_speed()
+        if v_peak > ctrl.v_max:
+            warnings.append(f"{where}: the reference needs {v_peak:.3g} m/s, above controller.v_max = {ctrl.v_max}")
+        if w_peak > ctrl.omega_max:
+            warnings.append(
+                f"{where}: the reference needs {w_peak:.3g} rad/s, above controller.omega_max = {ctrl.omega_max}"
+            )
+        if scenario.plant.kind == "contact":
+            _check_on_surface(scenario, j, layout, shape, ref)
+        references.append(ref)
+        shapes.append(shape)
+    return Setup(scenario, tuple(references), tuple(shapes), layout, faults, tuple(warnings))
+
+
+def _check_on_surface(scenario: Scenario, j: int, layout: GridLayout, shape: ParcelShape, ref: Reference) -> None:
+    label = scenario.parcel_label(j)
+    half = layout.half_extent
+    extent = np.ptp(shape.footprint, axis=0)
+    if np.min(extent) > 2 * np.min(half) or np.max(extent) > 2 * np.max(half):
+        raise ScenarioError(
+            f"{label}: footprint {extent[0]:.3g} x {extent[1]:.3g} m is larger than the "
+            f"{2 * half[0]:.3g} x {2 * half[1]:.3g} m surface (conveyor.rows, conveyor.cols, conveyor.pitch)"
+        )
+    states = ref.states
+    c, s = np.cos(states[:, 2]), np.sin(states[:, 2])
+    fx, fy = shape.footprint[:, 0], shape.footprint[:, 1]
+    corners_x = states[:, :1] + c[:, None] * fx - s[:, None] * fy
+    corners_y = states[:, 1:2] + s[:, None] * fx + c[:, None] * fy
+    out = (np.abs(corners_x) > half[0]).any(axis=1) | (np.abs(corners_y) > half[1]).any(axis=1)
+    if out.any():
+        k = int(np.argmax(out))
+        raise ScenarioError(
+            f"{scenario.reference_label(j)}: the parcel leaves the surface at t = {k * scenario.controller.ts:.2f} s "
+            f"(x = {states[k, 0]:.3f}, y = {states[k, 1]:.3f} m); the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
+        )
