@@ -20,8 +20,8 @@ import numpy as np
 from twin.control.base import Controller, align_heading, make_controller
 from twin.errors import TwinWarning
 from twin.interrupt import STOP, Interrupted, catching_stops
+from twin.outputs.base import NullRecorder, Recorder
 from twin.outputs.metrics import run_metrics
-from twin.outputs.recorder import NullRecorder, Recorder
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, Plant, Scene, StepLog, make_plant
 from twin.scenario.schema import ControllerConfig, Scenario
@@ -81,17 +81,49 @@ def run(
             plant.enable_camera(render_fps)
         if STOP.requested:
             raise Interrupted(f"stopped by {STOP.signal} before the run started")
-        recorder = recorder or NullRecorder()
         scene = plant.scene()
-        recorder.begin(setup, scene, camera=bool(render_fps))
-        loop = _Loop(setup, controllers, plant, recorder, progress, strict)
+        guarded = _GuardedRecorder(recorder or NullRecorder())
+        guarded.begin(setup, scene, camera=bool(render_fps))
+        loop = _Loop(setup, controllers, plant, guarded, progress, strict)
         started = time.perf_counter()
         loop.run()
         wall = time.perf_counter() - started
     trace = loop.trace.truncated(loop.done)
     metrics = _metrics(setup, trace, plant, loop.outcome, wall)
-    recorder.end(trace, plant.log, metrics)
+    guarded.end(trace, plant.log, metrics)
+    if guarded.failure:
+        metrics["warnings"].append(guarded.failure)
     return Result(setup, trace, metrics, plant.log, scene, loop.outcome, loop.error)
+
+
+class _GuardedRecorder:
+    """A recorder whose failure (an unreachable viewer, a full disk) costs the recording, never the run.
+
+    The first error is turned into a warning and the recorder is dropped for the rest of the run.
+    """
+
+    def __init__(self, inner: Recorder) -> None:
+        self.inner: Recorder | None = inner
+        self.failure: str | None = None
+
+    def _call(self, method: str, *args: Any, **kwargs: Any) -> None:
+        if self.inner is None:
+            return
+        try:
+            getattr(self.inner, method)(*args, **kwargs)
+        except Exception as exc:
+            self.inner = None
+            self.failure = f"recording stopped: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+            warnings.warn(self.failure, TwinWarning, stacklevel=3)
+
+    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None:
+        self._call("begin", setup, scene, camera=camera)
+
+    def update(self, trace: Trace, log: StepLog, done: int) -> None:
+        self._call("update", trace, log, done)
+
+    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None:
+        self._call("end", trace, log, metrics)
 
 
 def _metrics(setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: float) -> dict[str, Any]:

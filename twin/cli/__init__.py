@@ -8,9 +8,13 @@ metrics.json); 2 bad input, checked before any work (one line naming the key, fi
 
 from __future__ import annotations
 
+import os
+
+# the Rerun SDK's own log lines (read when it is first imported); its errors reach us as exceptions
+os.environ.setdefault("RUST_LOG", "off")
+
 import argparse
 import logging
-import os
 import sys
 import tempfile
 import traceback

@@ -22,9 +22,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.scheduler and args.engine != "dask":
         raise TwinError("--scheduler: only with --engine dask")
     check_output_dir(args.out, "--out")
+    engine = local_engine(args.workers) if args.engine == "local" else dask_engine(args.workers, args.scheduler)
     with progress_bar("validating variants") as progress:
         sweep = load_sweep(args.sweep_file, progress=progress)
-    engine = local_engine(args.workers) if args.engine == "local" else dask_engine(args.workers, args.scheduler)
     info(
         f"sweep {sweep.name!r}: {len(sweep.variants)} variants of {sweep.base!r} "
         f"on {args.engine} ({args.workers} workers)"

@@ -14,7 +14,8 @@ from rich.text import Text
 
 console = Console()
 err_console = Console(stderr=True)
-PLAIN_EVERY = 0.1  # without a terminal, one progress line per tenth of the run
+PLAIN_EVERY = 0.1  # without a terminal, one progress line per tenth of the work…
+PLAIN_AFTER = 1.0  # …once it has taken this long [s] (a short task prints none)
 
 
 def say(kind: str, message: str, *, style: str = "") -> None:
@@ -47,9 +48,9 @@ def progress_bar(label: str, *, quiet: bool = False) -> Iterator[Callable[[int, 
         state = {"next": 0.0, "start": time.perf_counter()}
 
         def plain(done: int, total: int) -> None:
-            if total and done / total >= state["next"]:
+            elapsed = time.perf_counter() - state["start"]
+            if total and elapsed >= PLAIN_AFTER and (done / total >= state["next"] or done == total):
                 state["next"] = done / total + PLAIN_EVERY
-                elapsed = time.perf_counter() - state["start"]
                 print(f"{label}: {done}/{total} ({100 * done / total:.0f} %, {elapsed:.1f} s)", file=sys.stderr)
 
         yield plain

@@ -23,7 +23,7 @@ import contextlib
 import json
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import rerun as rr
@@ -42,29 +42,6 @@ if TYPE_CHECKING:
 APP_ID = "conveyor_twin"
 _Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
 ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
-
-
-class Recorder(Protocol):
-    """What the closed loop tells a recorder: the run's setup and scene, each step, and the end."""
-
-    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None: ...
-
-    def update(self, trace: Trace, log: StepLog, done: int) -> None: ...
-
-    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None: ...
-
-
-class NullRecorder:
-    """Records nothing (`--no-rrd`)."""
-
-    def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None:
-        pass
-
-    def update(self, trace: Trace, log: StepLog, done: int) -> None:
-        pass
-
-    def end(self, trace: Trace, log: StepLog, metrics: dict[str, Any]) -> None:
-        pass
 
 
 class RerunRecorder:

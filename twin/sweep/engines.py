@@ -68,22 +68,27 @@ def local_engine(workers: int) -> Engine:
 
 
 def dask_engine(workers: int, scheduler: str | None) -> Engine:
-    """Dask distributed (`--engine dask`): an existing cluster at `scheduler`, else a local cluster."""
+    """Dask distributed (`--engine dask`): an existing cluster at `scheduler`, else a local cluster.
+
+    A scheduler address is connected to at once, so an unreachable one is refused before any work.
+    """
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError:
         raise TwinError("--engine dask: Dask is not installed (pip install conveyor-twin[cluster])") from None
+    remote = None
+    if scheduler is not None:
+        try:
+            remote = Client(scheduler, timeout="10s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise TwinError(f"--scheduler {scheduler}: cannot connect ({type(exc).__name__})") from None
 
     def engine(jobs: list[Job], keep_rrd: bool) -> Iterator[tuple[Variant, dict]]:
         cluster = None
-        if scheduler is None:
+        if remote is None:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
         try:
-            try:
-                client = Client(scheduler or cluster, timeout="10s")
-            except (OSError, TimeoutError) as exc:
-                raise TwinError(f"--scheduler {scheduler}: cannot connect ({type(exc).__name__})") from None
-            with client:
+            with remote or Client(cluster) as client:
                 futures = {
                     client.submit(run_variant, j.base, j.overrides, j.out_dir, keep_rrd, pure=False): j.variant
                     for j in jobs

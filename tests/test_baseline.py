@@ -1,0 +1,33 @@
+"""The built-in scenarios give the metrics recorded before the 2026-12 redesign (a refactor keeps results).
+
+The values in tests/data/baseline_metrics.json were written by scripts/baseline_metrics.py on the
+code before the redesign; every non-timing metric must come out the same. A relative 1e-9 allows
+for another CPU's floating-point paths, nothing more: any change of behaviour is far larger.
+"""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from twin import load_scenario, run
+
+BASELINE = json.loads((Path(__file__).parent / "data" / "baseline_metrics.json").read_text())
+
+
+def _close(got, want) -> bool:
+    if isinstance(want, dict):
+        return isinstance(got, dict) and got.keys() >= want.keys() and all(_close(got[k], want[k]) for k in want)
+    if isinstance(want, list):
+        return isinstance(got, list) and len(got) == len(want) and all(map(_close, got, want))
+    if isinstance(want, float):
+        return got == pytest.approx(want, rel=1e-9, abs=1e-12)
+    return got == want
+
+
+@pytest.mark.parametrize("name", list(BASELINE))
+def test_builtin_scenarios_keep_their_metrics(name):
+    case = BASELINE[name]
+    metrics = run(load_scenario(case["source"], case["overrides"])).metrics
+    drift = {k: (v, metrics.get(k)) for k, v in case["metrics"].items() if not _close(metrics.get(k), v)}
+    assert not drift, drift

@@ -1,0 +1,245 @@
+"""Hostile input: every bad input exits 2 with one `error:` line naming the culprit, and nothing runs.
+
+A run that stops exits 1 with `status` (one of STATUSES) and `status_detail` in metrics.json. Paths in the
+tables below may hold `{tmp}`, replaced by the test's `tmp_path`; the process runs in `{tmp}/cwd`, so even a
+default (relative) output folder lands where the before/after snapshot of `tmp_path` sees it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import twin
+from twin.cli import main
+
+TINY = ("reference.points=12", "reference.laps=0.01")  # a 0.6 s figure-eight slow enough to raise no warning
+POINTS = TINY[:1]  # for route references (no laps)
+STATUSES = {"ok", "interrupted", "solver_failed", "plant_fault", "error"}
+SWEEP = 'base = "paper"\nset = { "reference.points" = 12, "reference.laps" = 0.01 }\n'
+SWEEP_OK = SWEEP + "[axes]\nseed = [1, 2]\n"
+
+
+def box_stl(path: Path) -> None:
+    import trimesh
+
+    trimesh.creation.box(extents=(0.1, 0.1, 0.1)).export(path)
+
+
+def read_only_dir(path: Path) -> None:
+    path.mkdir()
+    path.chmod(0o500)
+
+
+def run(*sets, args=(), scenario="paper", plant="kinematic", tiny=TINY, rrd=False, out="{tmp}/out"):
+    """`twin run` argv: quiet, tiny, kinematic, no recording unless told otherwise."""
+    argv = ["run", scenario, "--plant", plant, "--quiet", *(["--out", out] if out else [])]
+    argv += [] if rrd else ["--no-rrd"]
+    for s in (*tiny, *sets):
+        argv += ["--set", s]
+    return [*argv, *args]
+
+
+def sweep(*args):
+    return ["sweep", "{tmp}/s.toml", "--out", "{tmp}/out", "--workers", "1", *args]
+
+
+@pytest.fixture(autouse=True)
+def _cwd(tmp_path, monkeypatch):
+    """Run in {tmp}/cwd: relative (default) outputs land under tmp_path, where `refused` looks."""
+    (tmp_path / "cwd").mkdir()
+    monkeypatch.chdir(tmp_path / "cwd")
+
+
+def cli(argv) -> int:
+    """`twin.cli.main` as the shell sees it: a SystemExit (argparse, --version) is an exit code too."""
+    try:
+        return main([str(a) for a in argv])
+    except SystemExit as exc:
+        return 0 if exc.code is None else exc.code
+
+
+def make(tmp: Path, files: dict) -> None:
+    """Create `files` under tmp: text, bytes, None (a folder) or a callable taking the path."""
+    for name, content in files.items():
+        path = tmp / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if content is None:
+            path.mkdir()
+        elif callable(content):
+            content(path)
+        elif isinstance(content, bytes):
+            path.write_bytes(content)
+        else:
+            path.write_text(content, encoding="utf-8")
+
+
+def snapshot(root: Path) -> set:
+    return {(p, None if p.is_dir() else (p.stat().st_size, p.stat().st_mtime_ns)) for p in root.rglob("*")}
+
+
+def strict_json(path: Path) -> dict:
+    """metrics.json as strict JSON: `Infinity` and `NaN` are not JSON."""
+    return json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{path}: {c} is not JSON"))
+
+
+def refused(capsys, tmp: Path, argv, fragment: str, codes=(2,)) -> str:
+    """Run argv: one `error:` line naming `fragment`, no traceback, the exit code, nothing written, quickly."""
+    before = snapshot(tmp)
+    start = time.monotonic()
+    code = cli([str(a).replace("{tmp}", str(tmp)) for a in argv])
+    elapsed = time.monotonic() - start
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert "Traceback" not in err, err
+    assert code in codes, f"exit {code}, stderr:\n{err}"
+    assert len(lines) == 1 and lines[0].startswith("error:"), f"not one `error:` line:\n{err}"
+    assert fragment in lines[0], f"{fragment!r} not named in: {lines[0]}"
+    assert snapshot(tmp) == before, "bad input wrote or changed files"
+    assert elapsed < 30, f"took {elapsed:.1f} s to refuse"
+    return lines[0]
+
+
+def case(id, argv, fragment, files=None, marks=()):
+    return pytest.param(files or {}, argv, fragment, id=id, marks=marks)
+
+
+def mesh_scale(scale: str):
+    return case(
+        f"mesh-scale-{scale}",
+        run("parcel.mesh={tmp}/box.stl", f"parcel.mesh_scale={scale}"),
+        "parcel.mesh_scale",
+        {"box.stl": box_stl},
+    )
+
+
+CSV = run("reference.kind=csv", "reference.path={tmp}/ref.csv", tiny=())
+NOISE = '"plant.noise_variance" = { uniform = [0, 0.01] }'
+SAMPLES = [  # (id, the key named, the [sample] table after n = 2)
+    ("uniform-nan", "sample.plant.noise_variance", '"plant.noise_variance" = { uniform = [nan, 2] }'),
+    ("integers-reversed", "sample.controller.horizon", '"controller.horizon" = { integers = [5, 1] }'),
+    ("seed-negative", "sample.seed", f"seed = -1\n{NOISE}"),
+    ("seed-string", "sample.seed", f'seed = "x"\n{NOISE}'),
+]
+AXIS_REPEAT = '[axes]\n"plant.noise_variance" = [0, 0.0]\n'  # 0 and 0.0 are one scenario
+ROOT = pytest.mark.skipif(os.geteuid() == 0, reason="root can write anywhere")
+CONTACT = {"scenario": "conveyor", "plant": "contact"}
+
+CASES = [
+    # 1. output paths are checked before any work
+    case("run-out-is-file", run(), "--out", {"out": "a file\n"}),
+    case("run-out-read-only", run(), "--out", {"out": read_only_dir}, marks=ROOT),
+    case("run-rrd-is-folder", run(args=("--rrd", "{tmp}/rec"), rrd=True), "--rrd", {"rec": None}),
+    case("model-o-is-folder", ["model", "conveyor", "-o", "{tmp}/model"], "-o", {"model": None}),
+    case("sweep-out-is-file", sweep(), "--out", {"s.toml": SWEEP_OK, "out": "a file\n"}),
+    # 2. a scenario name must not escape the output folder (default folder: runs/<name>-...)
+    case("name-dotdot", run(scenario="{tmp}/s.toml", out=None), "name", {"s.toml": 'name = "../../x"\n'}),
+    case("name-slash", run(scenario="{tmp}/s.toml", out=None), "name", {"s.toml": 'name = "a/b"\n'}),
+    # 3. messages are not read as rich markup
+    case("markup-waypoints", run("reference.kind=route", "reference.waypoints=[[0,0]]", tiny=POINTS), "[[x, y], ...]"),
+    case("markup-missing-file", run(scenario="{tmp}/a[/x]b.toml"), "a[/x]b.toml"),
+    case("markup-folder", run(scenario="{tmp}/[red]/s.toml"), "[red]", {"[red]/s.toml": "name = \n"}),
+    # 4. validation gaps
+    case(
+        "route-repeated-point",
+        run("reference.kind=route", "reference.waypoints=[[0,0],[0,0],[1,0]]", tiny=POINTS),
+        "reference.waypoints",
+    ),
+    mesh_scale("1e-12"),
+    mesh_scale("1e12"),
+    case("csv-absurd-span", CSV, "reference.path", {"ref.csv": "t,x,y\n0,0,0\n1e12,1,1\n"}),
+    case("csv-duplicate-column", CSV, "reference.path", {"ref.csv": "t,x,y,x\n0,0,0,0\n1,0.1,0,0.1\n2,0.2,0,0.2\n"}),
+    case("non-utf8-scenario", run(scenario="{tmp}/latin.toml"), "latin.toml", {"latin.toml": b'name = "\xff\xfe"\n'}),
+    case("reference-size-huge", run("reference.size=[1e300,1e300]"), "reference.size"),
+    case("parcel-size-huge", run("parcel.size=[1e300,1,1]"), "parcel.size"),
+    case("roller-diameter-over-pitch", run("conveyor.roller_radius=0.09"), "conveyor.roller_radius"),
+    case("stuck-steering-absurd", run("faults.stuck_steering=[[1,1,1e9]]"), "faults.stuck_steering"),
+    case("noise-absurd", run("plant.noise_variance=999"), "plant.noise_variance"),
+    case("render-nan", run(args=("--render", "nan"), rrd=True, **CONTACT), "--render"),
+    case("render-negative", run(args=("--render", "-1"), rrd=True, **CONTACT), "--render"),
+    case("connect-not-a-url", run(args=("--connect", "notaurl")), "--connect"),
+    case("timestep-not-dividing-ts", run("conveyor.timestep=0.003", **CONTACT), "conveyor.timestep"),
+    case("no-rrd-with-rrd", run(args=("--rrd", "{tmp}/x.rrd")), "--no-rrd"),
+    case("no-rrd-with-render", run(args=("--render",), **CONTACT), "--no-rrd"),
+    # 5. sweeps
+    *(case(f"sweep-{id}", sweep(), key, {"s.toml": f"{SWEEP}[sample]\nn = 2\n{body}\n"}) for id, key, body in SAMPLES),
+    case("sweep-axis-repeat", sweep(), "plant.noise_variance", {"s.toml": SWEEP + AXIS_REPEAT}),
+    # 7. argparse errors are one line too
+    case("argparse-unknown-option", run(args=("--bogus",)), "--bogus"),
+    case("argparse-bad-choice", run(args=("--controller", "xyz")), "--controller"),
+]
+
+
+@pytest.mark.parametrize(("files", "argv", "fragment"), CASES)
+def test_bad_input_is_one_error_line_and_nothing_runs(files, argv, fragment, tmp_path, capsys):
+    make(tmp_path, files)
+    refused(capsys, tmp_path, argv, fragment)
+
+
+def test_unreachable_dask_scheduler_is_one_line(tmp_path, capsys):
+    pytest.importorskip("distributed")
+    make(tmp_path, {"s.toml": SWEEP_OK})
+    argv = sweep("--engine", "dask", "--scheduler", "tcp://127.0.0.1:1")
+    refused(capsys, tmp_path, argv, "127.0.0.1:1", codes=(1, 2))
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("plot") / "run"
+    assert cli(run(out=str(out))) == 0
+    return out
+
+
+@pytest.mark.parametrize(
+    ("damage", "args", "fragment"),
+    [
+        pytest.param("trace.csv", (), "trace.csv", id="header-only-trace"),
+        pytest.param("metrics.json", (), "metrics.json", id="truncated-metrics"),
+        pytest.param(None, ("--step", "-5"), "--step", id="negative-step"),
+    ],
+)
+def test_plot_refuses_a_damaged_run_folder(damage, args, fragment, run_dir, tmp_path, capsys):
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    if damage == "trace.csv":
+        (folder / damage).write_text((folder / damage).read_text().splitlines()[0] + "\n")
+    elif damage == "metrics.json":
+        (folder / damage).write_text('{"status": ')
+    refused(capsys, tmp_path, ["plot", folder, *args], fragment)
+
+
+def test_csv_with_a_byte_order_mark_is_accepted(tmp_path, capsys):
+    csv = tmp_path / "excel.csv"
+    csv.write_bytes("\ufefft,x,y\n0,0,0\n1,0.1,0\n2,0.2,0\n".encode())
+    out = tmp_path / "out"
+    code = cli(run("reference.kind=csv", f"reference.path={csv}", tiny=(), out=str(out)))
+    err = capsys.readouterr().err
+    assert code == 0 and "Traceback" not in err, err
+    assert strict_json(out / "metrics.json")["status"] == "ok"
+
+
+def test_a_run_whose_every_solve_fails_is_solver_failed(tmp_path, capsys):
+    out = tmp_path / "out"
+    code = cli(run("controller.time_budget_ms=1e-9", out=str(out)))
+    err = capsys.readouterr().err
+    assert code == 1 and "Traceback" not in err, err
+    metrics = strict_json(out / "metrics.json")
+    assert metrics["status"] == "solver_failed" and metrics["status"] in STATUSES
+    assert isinstance(metrics["status_detail"], str)
+
+
+def test_version(capsys):
+    assert cli(["--version"]) == 0
+    assert twin.__version__ in capsys.readouterr().out
+    env = {**os.environ, "PYTHONPATH": str(Path(twin.__file__).parent.parent)}
+    proc = subprocess.run(
+        [sys.executable, "-m", "twin", "--version"], capture_output=True, text=True, env=env, timeout=60
+    )
+    assert proc.returncode == 0 and twin.__version__ in proc.stdout, proc.stderr
