@@ -59,6 +59,7 @@ def run(
     strict: bool = False,
     render_fps: float | None = None,
     controller_factory: Callable[[ControllerConfig], Controller] = make_controller,
+    plant_factory: Callable[[Setup], Plant] = make_plant,
 ) -> Result:
     """Run the scenario to the end of its longest reference, or until it has to stop.
 
@@ -69,14 +70,21 @@ def run(
     The steps done are kept in every case. Warnings reach the caller through `warnings.warn`
     (category TwinWarning) as well as `metrics["warnings"]`. `controller_factory` builds one
     controller per parcel: any object answering the Controller protocol can be tried (the
-    benchmark runs its peers this way). `render_fps` adds camera frames (contact plant).
+    benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests use
+    fakes). `render_fps` adds camera frames (contact plant).
     """
+    stage = getattr(progress, "stage", None) or (lambda label: None)
     with catching_stops():
+        if not isinstance(scenario, Setup):
+            stage("preparing (references, parcels, checks)")
         setup = scenario if isinstance(scenario, Setup) else prepare(scenario)
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
+        stage(f"building {len(setup.references)} {setup.scenario.controller.kind.upper()} controller(s)")
         controllers = [controller_factory(setup.scenario.controller) for _ in setup.references]
-        plant = make_plant(setup)
+        cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind == "contact" else ""
+        stage(f"building the {setup.scenario.plant.kind} plant{cells}")
+        plant = plant_factory(setup)
         if render_fps:
             plant.enable_camera(render_fps)
         if STOP.requested:

@@ -34,7 +34,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     _print_summary(args.out)
     failed = [r for r in rows if r["status"] != "ok"]
     info(f"wrote {args.out}/results.csv, summary.json, plots/; {len(failed)} of {len(rows)} variants not ok")
-    if STOP.requested:
+    if STOP.requested and len(rows) < len(sweep.variants):
         done = f"{len(rows)} of {len(sweep.variants)} variants done"
         error(f"sweep stopped by {STOP.signal}: {done}; give the same command again to finish")
         return 1

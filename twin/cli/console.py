@@ -38,24 +38,56 @@ def info(message: str) -> None:
     console.print(Text(message), soft_wrap=True, highlight=False)
 
 
+class _Plain:
+    """Progress without a terminal (CI logs, `| tee`): a line per stage and per tenth of the work."""
+
+    def __init__(self, label: str) -> None:
+        self.label, self.next, self.start = label, 0.0, time.perf_counter()
+
+    def stage(self, what: str) -> None:
+        print(f"{self.label}: {what}", file=sys.stderr)
+
+    def __call__(self, done: int, total: int) -> None:
+        elapsed = time.perf_counter() - self.start
+        if total and elapsed >= PLAIN_AFTER and (done / total >= self.next or done == total):
+            self.next = done / total + PLAIN_EVERY
+            print(f"{self.label}: {done}/{total} ({100 * done / total:.0f} %, {elapsed:.1f} s)", file=sys.stderr)
+
+
+class _Bar:
+    """Progress on a terminal: the stage in the label while starting, then a bar of steps."""
+
+    def __init__(self, bar: Progress, label: str) -> None:
+        self.bar, self.label = bar, label
+        self.task = bar.add_task(escape(label), total=None)
+
+    def stage(self, what: str) -> None:
+        self.bar.update(self.task, description=escape(f"{self.label}: {what}"))
+
+    def __call__(self, done: int, total: int) -> None:
+        self.bar.update(self.task, completed=done, total=total, description=escape(self.label))
+
+
+class _Quiet:
+    def stage(self, what: str) -> None:
+        pass
+
+    def __call__(self, done: int, total: int) -> None:
+        pass
+
+
 @contextmanager
 def progress_bar(label: str, *, quiet: bool = False) -> Iterator[Callable[[int, int], None]]:
-    """A callback (done, total) drawing a bar on a terminal, or a plain line every tenth of the run elsewhere."""
+    """A progress callback (done, total) with `.stage(label)`: a bar on a terminal, plain lines elsewhere.
+
+    Without a terminal, step lines are printed only for work that takes over a second.
+    """
     if quiet:
-        yield lambda done, total: None
+        yield _Quiet()
         return
     if not err_console.is_terminal:
-        state = {"next": 0.0, "start": time.perf_counter()}
-
-        def plain(done: int, total: int) -> None:
-            elapsed = time.perf_counter() - state["start"]
-            if total and elapsed >= PLAIN_AFTER and (done / total >= state["next"] or done == total):
-                state["next"] = done / total + PLAIN_EVERY
-                print(f"{label}: {done}/{total} ({100 * done / total:.0f} %, {elapsed:.1f} s)", file=sys.stderr)
-
-        yield plain
+        yield _Plain(label)
         return
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
     with Progress(*columns, console=err_console, transient=True) as bar:
-        task = bar.add_task(escape(label), total=None)
-        yield lambda done, total: bar.update(task, completed=done, total=total)
+        yield _Bar(bar, label)

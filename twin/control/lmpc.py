@@ -1,4 +1,4 @@
-"""Linear MPC (paper Eq. 5) as a condensed QP solved through qpsolvers.
+"""Linear MPC (paper Eq. 5) as a condensed QP, solved by a persistent piqp (default) or any qpsolvers backend.
 
 All three formulations share one error model, a linear time-varying system in deviations
 δ = x − x̄ from a nominal trajectory x̄ with inputs ũ = u − ū:
