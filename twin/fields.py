@@ -9,6 +9,7 @@ passes the same checks and fails with the same one-line `ScenarioError` naming t
 from __future__ import annotations
 
 import contextvars
+import functools
 import math
 import types
 import typing
@@ -159,6 +160,12 @@ def type_name(tp: Any) -> str:
     return {float: "numbers", int: "integers", str: "strings", bool: "booleans"}.get(tp, "tables")
 
 
+@functools.cache
+def _hints(cls: type) -> dict[str, Any]:
+    """The resolved field types of a config class (resolving them is slow; every construction needs them)."""
+    return typing.get_type_hints(cls)
+
+
 class Checked:
     """Base of the frozen config dataclasses: checks (and normalises) every field on construction.
 
@@ -171,7 +178,7 @@ class Checked:
     def __post_init__(self) -> None:
         where = _WHERE.get()
         where = self.SECTION if where is None else where
-        hints = typing.get_type_hints(type(self))
+        hints = _hints(type(self))
         for f in fields(self):  # type: ignore[arg-type]
             if not f.init:
                 continue
