@@ -33,6 +33,7 @@ from twin.models import tracking_error
 from twin.outputs.blueprint import blueprint
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
+from twin.outputs.static_scene import log_static
 from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
 
@@ -40,7 +41,6 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 APP_ID = "conveyor_twin"
-_Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
 ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
 
 
@@ -87,80 +87,9 @@ class RerunRecorder:
         if spawn:
             rec.spawn(default_blueprint=bp)
         self._bounds = (scenario.controller.v_max, scenario.controller.omega_max)
-        rec.log(
-            "meta/scenario",
-            rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/markdown"),
-            static=True,
-        )
-        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        self._z = 2.0 * scene.roller_radius
-        if scene.surface_half is not None:
-            rec.log(
-                "world/surface",
-                rr.Boxes3D(
-                    half_sizes=[[*scene.surface_half, 0.002]],
-                    centers=[[0, 0, -0.002]],
-                    colors=[palette.rgb8(palette.SURFACE)],
-                    fill_mode="solid",
-                ),
-                static=True,
-            )
-        if scene.roller_centers is not None:
-            self._centers = scene.roller_centers
-            self._log_rollers(scene)
-        for j, (ref, geom) in enumerate(zip(references, scene.parcels, strict=True)):
-            color = palette.rgb8(palette.parcel_color(j))
-            strip = np.column_stack([ref.states[:, :2], np.full(ref.steps, self._z + 1e-3)])
-            rec.log(
-                f"world/reference/p{j}",
-                rr.LineStrips3D([strip], colors=[palette.rgb8(palette.REFERENCE)], radii=[-1.0]),
-                static=True,
-            )
-            if geom.half_size is not None:
-                shape: Any = rr.Boxes3D(half_sizes=[geom.half_size], colors=[(*color, 150)], fill_mode="solid")
-            else:
-                shape = rr.Mesh3D(
-                    vertex_positions=geom.vertices, triangle_indices=geom.faces, albedo_factor=(*color, 150)
-                )
-            rec.log(f"world/parcels/p{j}/shape", shape, static=True)
-            for name in ("x", "y", "theta"):
-                rec.log(
-                    f"plots/{name}/p{j}_ref",
-                    rr.SeriesLines(names=f"p{j} reference", colors=[palette.rgb8(palette.REFERENCE_SERIES)]),
-                    static=True,
-                )
-                rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=f"p{j}", colors=[color]), static=True)
-        for name, label in (("v", "v"), ("omega", "ω")):
-            rec.log(
-                f"plots/{name}/bound_hi",
-                rr.SeriesLines(names=f"+{label} bound", colors=[palette.rgb8(palette.BOUND)]),
-                static=True,
-            )
-            rec.log(
-                f"plots/{name}/bound_lo",
-                rr.SeriesLines(names=f"−{label} bound", colors=[palette.rgb8(palette.BOUND)]),
-                static=True,
-            )
+        self._z = log_static(rec, setup, scene)
+        self._centers = scene.roller_centers
         self._saturated = np.zeros((n, 2), dtype=bool)
-
-    def _log_rollers(self, scene: Scene) -> None:
-        c = scene.roller_centers
-        n = len(c)
-        r, half = scene.roller_radius, scene.roller_half_length
-        # every instance needs its own length and radius: a single value is not broadcast
-        common = {
-            "lengths": np.full(n, 2 * half),
-            "radii": np.full(n, r),
-            "rotation_axis_angles": [_Z_TO_Y] * n,
-            "colors": np.tile(palette.rgb8(palette.ROLLER), (n, 1)),
-            "fill_mode": "solid",
-        }
-        if scene.roller_shape == "capsule":
-            # a capsule starts at its first cap centre and extends along +z, turned here onto +y
-            rollers: Any = rr.Capsules3D(translations=c - [0.0, half, 0.0], **common)
-        else:
-            rollers = rr.Cylinders3D(centers=c, **common)
-        self._rec.log("world/rollers", rollers, static=True)
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None:
         if done - self._sent >= self.chunk:
