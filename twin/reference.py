@@ -10,6 +10,7 @@ end of a route.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import warnings
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from twin.errors import ScenarioError
+from twin.inputs import read_text
 from twin.registry import REFERENCES
 from twin.scenario.schema import SPAN, ReferenceConfig
 
@@ -143,29 +145,17 @@ def _fillet_polyline(pts: np.ndarray, radius: float) -> np.ndarray:
     return np.array(dense)
 
 
-MAX_CSV_BYTES = 512 * 2**20  # a reference file larger than this is refused before it is read
-
-
 def _csv_table(path: Path, where: str) -> tuple[list[str], np.ndarray]:
-    """The header and the numbers of a CSV file, one parse (numpy's C reader); Excel's BOM is accepted."""
+    """The header and the numbers of a CSV file, one parse (numpy's C reader)."""
     label = f"{where} = {str(path)!r}"
+    lines = io.StringIO(read_text(path, label))
+    header = [h.strip() for h in next(csv.reader([lines.readline()]), [])]
     try:
-        size = path.stat().st_size
-        if size > MAX_CSV_BYTES:
-            raise ScenarioError(f"{label}: {size / 2**20:.0f} MiB; allowed: at most {MAX_CSV_BYTES // 2**20} MiB")
-        with path.open(encoding="utf-8-sig", newline="") as fh:
-            header = [h.strip() for h in next(csv.reader([fh.readline()]), [])]
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # numpy warns about a file without data rows; counted below
-                data = np.loadtxt(fh, delimiter=",", ndmin=2, dtype=float)
-    except FileNotFoundError:
-        raise ScenarioError(f"{label}: file not found") from None
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"{label}: not UTF-8 text (byte {exc.start})") from None
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # numpy warns about a file without data rows; counted below
+            data = np.loadtxt(lines, delimiter=",", ndmin=2, dtype=float)
     except ValueError as exc:
         raise ScenarioError(f"{label}: unreadable number ({str(exc).splitlines()[0]})") from None
-    except OSError as exc:
-        raise ScenarioError(f"{label}: cannot be read ({exc.strerror})") from None
     repeated = sorted({h for h in header if header.count(h) > 1})
     if repeated:
         raise ScenarioError(f"{label}: column {', '.join(repeated)} appears twice; allowed: each column once")

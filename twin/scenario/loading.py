@@ -15,6 +15,7 @@ from typing import Any
 
 from twin.errors import ScenarioError
 from twin.fields import build
+from twin.inputs import read_text
 from twin.registry import CONTROLLERS
 from twin.scenario.schema import Scenario
 
@@ -35,14 +36,7 @@ def builtin_names() -> list[str]:
 
 def read_toml(path: Path, what: str) -> dict[str, Any]:
     """A TOML file's tables, with one-line errors for a missing, unreadable or malformed file."""
-    try:
-        text = path.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise ScenarioError(f"{what} {str(path)!r}: file not found") from None
-    except UnicodeDecodeError as exc:
-        raise ScenarioError(f"{what} {str(path)!r}: not UTF-8 text (byte {exc.start})") from None
-    except OSError as exc:
-        raise ScenarioError(f"{what} {str(path)!r}: cannot be read ({exc.strerror})") from None
+    text = read_text(path, f"{what} {str(path)!r}")
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
