@@ -1,4 +1,4 @@
-<mujoco model="conveyor_20x20">
+<mujoco model="conveyor_20x20_all">
   <compiler angle="radian" inertiafromgeom="false"/>
 
   <option integrator="implicitfast" cone="elliptic">

@@ -1,4 +1,4 @@
-<mujoco model="conveyor_4x6">
+<mujoco model="conveyor_4x6_all">
   <compiler angle="radian" inertiafromgeom="false"/>
 
   <option integrator="implicitfast" cone="elliptic">

@@ -1,4 +1,4 @@
-<mujoco model="conveyor_8x16">
+<mujoco model="conveyor_8x16_all">
   <compiler angle="radian" inertiafromgeom="false"/>
 
   <option integrator="implicitfast" cone="elliptic">

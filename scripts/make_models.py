@@ -15,13 +15,15 @@ import trimesh
 from twin.cli import main
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
+ALL = "conveyor.rollers=all"
 EXPORTS = {
     "conveyor_4x6.xml": (
         "conveyor",
-        ["conveyor.rows=4", "conveyor.cols=6", "reference.size=[0.1,0.1]", "parcel.size=[0.1,0.1,0.1]"],
+        ["conveyor.rows=4", "conveyor.cols=6", "reference.size=[0.1,0.1]", "parcel.size=[0.1,0.1,0.1]", ALL],
     ),
-    "conveyor_20x20.xml": ("conveyor", []),
-    "two_parcels_8x16.xml": ("two_parcels", []),
+    "conveyor_20x20.xml": ("conveyor", [ALL]),
+    "two_parcels_8x16.xml": ("two_parcels", [ALL]),
+    "conveyor_100x400_pool.xml": ("conveyor", ["conveyor.rows=100", "conveyor.cols=400"]),  # the default: a pool
 }
 
 

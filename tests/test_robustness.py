@@ -197,6 +197,7 @@ def test_dead_rollers_are_drawn_with_the_seed_and_follow_their_mode():
     c = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=5"]))
     assert a.dead.sum() == 40 and np.array_equal(a.dead, b.dead) and not np.array_equal(a.dead, c.dead)
     faulty = ["faults.dead_rollers=[[10,10]]", "faults.dead_mode=stuck", "faults.stuck_steering=[[10,11,0.5]]"]
+    faulty.append("conveyor.rollers=all")  # a body per cell, its faults built in (the pool: test_pool.py)
     plant = ContactPlant(prepare(load_scenario("conveyor", faulty)), np.array([[0.3, 0.3, 0.0]]))
     m = plant.model
     assert m.actuator_biasprm[m.actuator("r10c10_spin").id, 2] == 0.0  # no motor

@@ -3,8 +3,8 @@
 Speed is measured here and never asserted in tests. Each section states what it times:
 - controller step: the whole controller call in the closed loop of `paper` (noise-free), with
   the solver's own time beside it, for ours and for the peers on the same OCP;
-- physics: µs per MuJoCo step and real-time factor with one parcel moving, per grid size, and the
-  model build time (spec + compile);
+- scale: per grid (20 × 20, 80 × 80, 400 × 100) and roller mode (pool, all): model build, cached
+  build, µs per MuJoCo step with one parcel moving, end-to-end real-time factor; the targets;
 - end to end: the default scenario with MPC, IK, PIDs, physics and recording;
 - accuracy: tracking RMS at the chosen timestep against a 4× finer one.
 """
@@ -28,8 +28,6 @@ from twin.outputs.files import write_json
 from twin.outputs.metrics import summary
 from twin.scenario import load_scenario
 from twin.setup import prepare
-
-GRIDS = (10, 20, 40, 80)
 
 
 def _percentiles(samples: np.ndarray) -> dict[str, float | None]:
@@ -78,40 +76,74 @@ def bench_controllers() -> dict[str, Any]:
     return out
 
 
-def bench_physics(steps: int = 50) -> dict[str, Any]:
-    """µs per physics step with a parcel driven in a circle on the middle of each grid size."""
-    from twin.conveyor.mjcf import build_spec
-    from twin.plant.contact import ContactPlant
+SCALE_GRIDS = ((20, 20, ("all", "pool")), (80, 80, ("all", "pool")), (100, 400, ("pool",)))  # rows, cols, modes
+TARGETS = {
+    "physics_ratio_max": 1.3,  # per-step physics of 80 × 80 and 400 × 100 over 20 × 20, pool
+    "rtf_default_pool_min": 25.0,
+    "build_s_max": 0.5,
+    "cached_build_s_max": 0.05,
+    "trajectory_gap_m_max": 1e-3,
+}
 
-    out = {}
-    for n in GRIDS:
-        # the parcel follows a fixed command here; the reference only has to fit the smallest grid
-        scenario = load_scenario("conveyor", [f"conveyor.rows={n}", f"conveyor.cols={n}", "reference.size=[0.1,0.1]"])
-        setup = prepare(scenario)
-        start = np.array([[0.0, 0.0, 0.3]])
-        t0 = time.perf_counter()
-        spec = build_spec(setup, start)
-        t1 = time.perf_counter()
-        spec.compile()
-        t2 = time.perf_counter()
-        plant = ContactPlant(setup, start)
-        u = np.array([[0.3, 0.5]])
-        for k in range(steps):
-            if k == 10:  # past the start-up transient
-                physics0, steps0, wall = *plant.physics_seconds(), time.perf_counter()
-            plant.expect([plant.observe()[0][None]])  # no horizon: only the rollers under the parcel
-            plant.step(u)
-        wall = time.perf_counter() - wall
-        physics, physics_steps = plant.physics_seconds()
-        simulated = (steps - 10) * scenario.controller.ts
-        out[f"{n}x{n}"] = {
-            "rollers": n * n,
-            "spec_s": t1 - t0,
-            "compile_s": t2 - t1,
-            "us_per_physics_step": 1e6 * (physics - physics0) / (physics_steps - steps0),
-            "rtf_physics_and_ik": simulated / wall,
-            "status": str(plant.outcome.status),
-        }
+
+def bench_scale(steps: int = 60) -> dict[str, Any]:
+    """Per grid and roller mode: model build (cold and cached), µs per physics step, end-to-end RTF.
+
+    Physics: one parcel under a fixed command (v = 0.3 m/s, ω = 0.5 rad/s) on the middle of the
+    grid, timed after a 10-step start. End to end: the default scenario's figure-eight on that grid.
+    """
+    from twin.conveyor import mjcf
+    from twin.plant.contact import ContactPlant, pooled_slots
+
+    out: dict[str, Any] = {}
+    for rows, cols, modes in SCALE_GRIDS:
+        for mode in modes:
+            grid = {"conveyor.rows": rows, "conveyor.cols": cols, "conveyor.rollers": mode}
+            setup = prepare(load_scenario("conveyor", grid))
+            pool = pooled_slots(setup) if mode == "pool" else 0
+            mjcf._COMPILED.clear()
+            t0 = time.perf_counter()
+            mjcf.compiled_model(setup, pool=pool)
+            t1 = time.perf_counter()
+            mjcf.compiled_model(setup, pool=pool)
+            t2 = time.perf_counter()
+            plant = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
+            u = np.array([[0.3, 0.5]])
+            for k in range(steps):
+                if k == 10:  # past the start-up transient
+                    physics0, steps0 = plant.physics_seconds()
+                plant.expect([plant.observe()[0][None]])
+                plant.step(u)
+            physics, physics_steps = plant.physics_seconds()
+            e2e = run(setup).metrics
+            out[f"{rows}x{cols} {mode}"] = {
+                "rows": rows,
+                "cols": cols,
+                "mode": mode,
+                "cells": rows * cols,
+                "roller_bodies": plant.bank.size,
+                "build_s": t1 - t0,
+                "cached_build_s": t2 - t1,
+                "us_per_physics_step": 1e6 * (physics - physics0) / (physics_steps - steps0),
+                "rtf_end_to_end": e2e["rtf"],
+                "status": e2e["status"],
+            }
+    base = out["20x20 pool"]["us_per_physics_step"]
+    for row in out.values():
+        row["physics_ratio_to_20x20_pool"] = row["us_per_physics_step"] / base
+    full = run(load_scenario("conveyor", {"conveyor.rollers": "all"}))
+    pooled = run(load_scenario("conveyor", {"conveyor.rollers": "pool"}))
+    gap = np.hypot(*(full.trace.x[..., :2] - pooled.trace.x[..., :2]).transpose(2, 0, 1))
+    pool_rows = [r for r in out.values() if r["mode"] == "pool"]
+    out["targets"] = {
+        "physics_ratio_80x80": out["80x80 pool"]["physics_ratio_to_20x20_pool"],
+        "physics_ratio_400x100": out["100x400 pool"]["physics_ratio_to_20x20_pool"],
+        "rtf_default_pool": out["20x20 pool"]["rtf_end_to_end"],
+        "build_s_max": max(r["build_s"] for r in pool_rows),
+        "cached_build_s_max": max(r["cached_build_s"] for r in out.values() if isinstance(r, dict) and "mode" in r),
+        "trajectory_gap_m": float(gap.max()),
+        "limits": TARGETS,
+    }
     return out
 
 
@@ -205,18 +237,54 @@ def tables(results: dict[str, Any]) -> list[Table]:
             ratio,
             same,
         )
-    phys = Table(title="contact twin, one parcel moving")
-    for col in ("grid", "rollers", "spec build (s)", "compile (s)", "µs / physics step", "RTF (physics + IK)"):
+    scale = results["scale"]
+    phys = Table(title="contact twin at scale: one parcel, roller pool vs a body per cell")
+    for col in ("grid", "rollers", "bodies", "build (s)", "cached (ms)", "µs / physics step", "× 20×20 pool", "RTF"):
         phys.add_column(col, justify="right")
-    for grid, row in results["physics"].items():
+    for name, row in scale.items():
+        if name == "targets":
+            continue
         phys.add_row(
-            grid,
-            str(row["rollers"]),
-            f"{row['spec_s']:.2f}",
-            f"{row['compile_s']:.2f}",
+            name,
+            str(row["cells"]),
+            str(row["roller_bodies"]),
+            f"{row['build_s']:.2f}",
+            f"{1e3 * row['cached_build_s']:.1f}",
             f"{row['us_per_physics_step']:.0f}",
-            f"{row['rtf_physics_and_ik']:.1f}",
+            f"{row['physics_ratio_to_20x20_pool']:.2f}",
+            f"{row['rtf_end_to_end']:.1f}",
         )
+    t = scale["targets"]
+    lim = t["limits"]
+    for label, value, ok in (
+        (
+            "physics 80×80 / 20×20 (pool)",
+            f"{t['physics_ratio_80x80']:.2f}",
+            t["physics_ratio_80x80"] <= lim["physics_ratio_max"],
+        ),
+        (
+            "physics 400×100 / 20×20 (pool)",
+            f"{t['physics_ratio_400x100']:.2f}",
+            t["physics_ratio_400x100"] <= lim["physics_ratio_max"],
+        ),
+        (
+            "RTF, default scenario, pool",
+            f"{t['rtf_default_pool']:.1f}",
+            t["rtf_default_pool"] >= lim["rtf_default_pool_min"],
+        ),
+        ("model build, slowest pool (s)", f"{t['build_s_max']:.3f}", t["build_s_max"] <= lim["build_s_max"]),
+        (
+            "cached build, slowest (s)",
+            f"{t['cached_build_s_max']:.4f}",
+            t["cached_build_s_max"] <= lim["cached_build_s_max"],
+        ),
+        (
+            "pool vs all, max trajectory gap (m)",
+            f"{t['trajectory_gap_m']:.2e}",
+            t["trajectory_gap_m"] <= lim["trajectory_gap_m_max"],
+        ),
+    ):
+        phys.add_row(f"target: {label}", value, "met" if ok else "NOT MET", "", "", "", "", "")
     e2e, acc = results["end_to_end"], results["accuracy"]
     other = Table(title="end to end (default scenario) and accuracy")
     other.add_column("figure")
@@ -240,7 +308,7 @@ def main(out: Path = Path("bench.json")) -> dict[str, Any]:
     results: dict[str, Any] = {"machine": machine()}
     for name, fn in (
         ("controllers", bench_controllers),
-        ("physics", bench_physics),
+        ("scale", bench_scale),
         ("end_to_end", bench_end_to_end),
         ("accuracy", bench_accuracy),
     ):

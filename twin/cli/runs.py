@@ -161,14 +161,19 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_model(args: argparse.Namespace) -> int:
     """Write the MJCF that a contact run of this scenario simulates."""
     from twin.conveyor.mjcf import build_spec
+    from twin.plant.contact import pooled_slots
 
     scenario = load_scenario(args.scenario, scenario_overrides(args))
     check_output_file(args.output, "-o/--output")
     setup = prepare(scenario)
-    spec = build_spec(setup)
+    pool = pooled_slots(setup) if scenario.conveyor.rollers == "pool" else 0
+    spec = build_spec(setup, pool=pool)
     spec.compile()  # the exported file must be a model MuJoCo accepts
     write_atomic(args.output, lambda tmp: tmp.write_text(spec.to_xml()))
-    info(f"wrote {args.output}: {setup.layout.rows} x {setup.layout.cols} rollers, {len(setup.shapes)} parcel(s)")
+    bodies = f"a pool of {pool} roller bodies" if pool else "a roller body per cell"
+    info(
+        f"wrote {args.output}: {setup.layout.rows} x {setup.layout.cols} cells, {bodies}, {len(setup.shapes)} parcel(s)"
+    )
     return 0
 
 

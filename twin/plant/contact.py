@@ -1,8 +1,10 @@
 """The contact-level plant: parcels on a MuJoCo roller grid, moved only through friction.
 
 One control step runs its allocation stage (the inverse kinematics: rollers near each parcel and
-their setpoints, looking ahead along the MPC horizons) and then Ts/dt physics steps inside MuJoCo,
-where the per-joint PIDs track the setpoints. The controllers only ever see the measured poses.
+their setpoints, looking ahead along the MPC horizons), places the pooled roller bodies under and
+around the parcels (conveyor.rollers = "pool"; with "all" every cell has its own body), and then
+runs Ts/dt physics steps inside MuJoCo, where the per-joint PIDs track the setpoints. The
+controllers only ever see the measured poses.
 """
 
 from __future__ import annotations
@@ -14,18 +16,52 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.conveyor.allocation import DriveSet, RollerAllocation
-from twin.conveyor.mjcf import build_spec
+from twin.conveyor.allocation import DriveSet, RollerAllocation, inside
+from twin.conveyor.mjcf import compiled_model
+from twin.conveyor.pool import pool_size
 from twin.models import wrap_angle
 from twin.plant.base import ParcelGeometry, Scene, StepLog
 from twin.plant.camera import Camera
-from twin.plant.mjstate import ParcelBodies, RollerJoints, physics_fault, warning_counts
+from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
+from twin.plant.roller_bank import FullGrid, PooledGrid
+from twin.scenario.schema import ConveyorConfig
 from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
     from twin.setup import Setup
 
 MAX_TILT_DEG = 30.0  # a parcel tilted further has tipped over
+GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
+
+
+def contact_reach(cfg: ConveyorConfig) -> float:
+    """How far outside a footprint a roller's centre can be and still touch the parcel [m]."""
+    return float(np.hypot(0.5 * cfg.roller_length, cfg.roller_radius))
+
+
+def motion_guard(setup: Setup) -> float:
+    """How far a parcel's footprint can move in one control step at the bounds, plus half a pitch [m]."""
+    s = setup.scenario
+    radius = max(shape.radius for shape in setup.shapes)
+    speed = s.controller.v_max + s.controller.omega_max * radius
+    return speed * s.controller.ts + GUARD_PITCHES * s.conveyor.pitch
+
+
+def pooled_slots(setup: Setup) -> int:
+    """The pool size: conveyor.pool_size, or enough for every parcel's reach and lookahead."""
+    s = setup.scenario
+    cfg = s.conveyor
+    if cfg.pool_size:
+        return min(cfg.pool_size, len(setup.layout.centers))
+    ctrl = s.controller
+    reach = max(cfg.drive_margin, contact_reach(cfg) + motion_guard(setup))
+    return pool_size(
+        [shape.radius for shape in setup.shapes],
+        pitch=cfg.pitch,
+        reach=reach,
+        lookahead_length=ctrl.v_max * ctrl.ts * ctrl.horizon if cfg.lookahead else 0.0,
+        cells=len(setup.layout.centers),
+    )
 
 
 class ContactPlant:
@@ -36,18 +72,25 @@ class ContactPlant:
         self._ts = setup.scenario.controller.ts
         self.substeps = setup.scenario.substeps
         self.layout, self.shapes = setup.layout, setup.shapes
-        self.model = build_spec(setup, start_poses).compile()
+        faults = setup.faults
+        stuck = ~np.isnan(faults.stuck_angle)
+        self._healthy = ~faults.dead & ~stuck
+        self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
+        slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
+        self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
         self.parcels = ParcelBodies(self.model, len(self.shapes))
-        self.rollers = RollerJoints(self.model, cfg.rows, cfg.cols)
+        if slots:
+            self.bank: FullGrid | PooledGrid = PooledGrid(self.model, cfg, self.layout, faults, slots)
+        else:
+            self.bank = FullGrid(self.model, cfg)
+            self.data.qpos[self.bank.joints.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
+        self.rollers = self.bank.joints
+        self.pooled = bool(slots)
         self.radius = cfg.roller_radius
-        faults = setup.faults
         self.allocation = RollerAllocation.of(
             self.layout, self.shapes, faults, radius=cfg.roller_radius, margin=cfg.drive_margin, lookahead=cfg.lookahead
         )
-        stuck = ~np.isnan(faults.stuck_angle)
-        self.data.qpos[self.rollers.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
-        self._healthy = ~faults.dead & ~stuck
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
         self._predicted: list[np.ndarray] = [pose[None] for pose in self.observe()]
@@ -80,7 +123,8 @@ class ContactPlant:
         """Geometry read back from the compiled model, so what is drawn is what is simulated."""
         m = self.model
         roller = m.geom(self.rollers.names[0])
-        centers = np.array([m.body(f"{name}_steer").pos for name in self.rollers.names])
+        # every cell, pooled or not, drawn where it is: the grid's centres at the roller axis height
+        centers = np.column_stack([self.layout.centers, np.full(len(self.layout.centers), self.radius)])
         parcels = [self._parcel_geometry(j) for j in range(len(self.shapes))]
         shape = "capsule" if roller.type[0] == mujoco.mjtGeom.mjGEOM_CAPSULE else "cylinder"
         return Scene(
@@ -111,9 +155,17 @@ class ContactPlant:
         u = np.asarray(u, dtype=float)
         poses = self.observe()
         start_pose = self.parcels.body_poses(d)
-        drive = self.allocation(poses, u, self._predicted, self.rollers.angles(d))
-        self.rollers.hold(d, np.setdiff1d(self.driven, drive.cells, assume_unique=True))
-        self.rollers.drive(d, drive.cells, drive.angle, drive.spin)
+        drive = self.allocation(poses, u, self._predicted, self.bank.cell_angles(d))
+        still_driven = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
+        if self.pooled:
+            needed = np.union1d(drive.cells, self.reachable(poses, self.reach + self.guard))
+            fault = self.bank.place(d, needed, d.time)
+            if fault is not None:
+                self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
+                return
+            still_driven = still_driven[~np.isin(still_driven, self.bank.missing(still_driven))]
+        self.rollers.hold(d, self.bank.bodies(still_driven))
+        self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
         self.driven = drive.cells
         start = time.perf_counter()
         mujoco.mj_step(self.model, d, nstep=self.substeps)
@@ -137,7 +189,8 @@ class ContactPlant:
         log = self.log
         log.body_pose.append(start_pose)
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
-        angle, spin = self.rollers.angles(self.data, drive.cells), self.rollers.spins(self.data, drive.cells)
+        bodies = self.bank.bodies(drive.cells)
+        angle, spin = self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
         log.driven.append(drive.cells)
         log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
         log.achieved.append(self.surface_velocity(angle, spin))
@@ -151,8 +204,21 @@ class ContactPlant:
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 
+    def reachable(self, poses: np.ndarray, reach: float) -> np.ndarray:
+        """The cells whose roller could touch a parcel at `poses` (N, 3) grown by `reach` [m]."""
+        cells = []
+        for shape, pose in zip(self.shapes, poses, strict=True):
+            grow = shape.radius + reach
+            near = self.layout.cells_near(pose[:2] - grow, pose[:2] + grow)
+            cells.append(near[inside(self.layout.centers[near], pose, shape, reach)])
+        return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
+
     def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
         fault = physics_fault(self.data, self._warnings)
+        if fault is None and self.pooled:
+            bare = self.bank.missing(self.reachable(poses, self.reach))
+            if len(bare):
+                fault = f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
         if fault is None:
             half = self.layout.half_extent
             for j, pose in enumerate(poses):
@@ -180,4 +246,6 @@ class ContactPlant:
             "physics_us_per_step": 1e6 * self._physics_s / max(self._physics_steps, 1),
             "physics_steps": self._physics_steps,
             "rollers": len(self.layout.centers),
+            "roller_bodies": self.bank.size,
+            "roller_bodies_used_max": getattr(self.bank, "in_use_max", self.bank.size),
         }

@@ -70,38 +70,50 @@ class ParcelBodies:
 
 
 class RollerJoints:
-    """Steering and spin joints and actuators of every cell, by row-major cell index."""
+    """Steering and spin joints and actuators of the roller bodies `names` (cells, or pool slots), by index."""
 
-    def __init__(self, model: mujoco.MjModel, rows: int, cols: int) -> None:
-        self.names = [roller_name(*divmod(i, cols)) for i in range(rows * cols)]
-        steer = np.array([model.joint(f"{nm}_steer").id for nm in self.names])
-        spin = np.array([model.joint(f"{nm}_spin").id for nm in self.names])
+    def __init__(self, model: mujoco.MjModel, names: list[str]) -> None:
+        self.names = names
+        steer = np.array([model.joint(f"{nm}_steer").id for nm in names])
+        spin = np.array([model.joint(f"{nm}_spin").id for nm in names])
         self.steer_qpos, self.steer_dof = model.jnt_qposadr[steer], model.jnt_dofadr[steer]
-        self.spin_dof = model.jnt_dofadr[spin]
+        self.spin_qpos, self.spin_dof = model.jnt_qposadr[spin], model.jnt_dofadr[spin]
+        steer_act = np.array([model.actuator(f"{nm}_steer").id for nm in names])
+        spin_act = np.array([model.actuator(f"{nm}_spin").id for nm in names])
+        self.steer_actuator, self.spin_actuator = steer_act, spin_act
         # with multi-input actuators nu != nactuator: controls are addressed through actuator_ctrladr
-        self.steer_ctrl = model.actuator_ctrladr[[model.actuator(f"{nm}_steer").id for nm in self.names]]
-        self.spin_ctrl = model.actuator_ctrladr[[model.actuator(f"{nm}_spin").id for nm in self.names]]
+        self.steer_ctrl, self.spin_ctrl = model.actuator_ctrladr[steer_act], model.actuator_ctrladr[spin_act]
+        # the steering PID's own state (integrator, slew-limited setpoint) lives in data.act
+        self.steer_actnum = int(model.actuator_actnum[steer_act[0]]) if len(names) else 0
+        self.steer_act = model.actuator_actadr[steer_act][:, None] + np.arange(self.steer_actnum)
+        self.steer_body = np.array([model.body(f"{nm}_steer").id for nm in names])
+        self.geom = np.array([model.geom(nm).id for nm in names])
 
-    def angles(self, data: mujoco.MjData, cells: np.ndarray | slice = slice(None)) -> np.ndarray:
-        """Achieved steer angles [rad] of `cells`."""
-        return data.qpos[self.steer_qpos[cells]]
+    @classmethod
+    def of_grid(cls, model: mujoco.MjModel, rows: int, cols: int) -> RollerJoints:
+        """The roller of every cell, by row-major cell index (rollers = all)."""
+        return cls(model, [roller_name(*divmod(i, cols)) for i in range(rows * cols)])
 
-    def spins(self, data: mujoco.MjData, cells: np.ndarray) -> np.ndarray:
-        """Achieved spin rates [rad/s] of `cells`."""
-        return data.qvel[self.spin_dof[cells]]
+    def angles(self, data: mujoco.MjData, rollers: np.ndarray | slice = slice(None)) -> np.ndarray:
+        """Achieved steer angles [rad] of `rollers`."""
+        return data.qpos[self.steer_qpos[rollers]]
 
-    def drive(self, data: mujoco.MjData, cells: np.ndarray, angle: np.ndarray, spin: np.ndarray) -> None:
-        """Set the setpoints of `cells` and wake the ones asleep (-0.0 wakes a tree and changes nothing else)."""
-        data.ctrl[self.steer_ctrl[cells]] = angle
-        data.ctrl[self.spin_ctrl[cells]] = spin
-        for dofs in (self.steer_dof[cells], self.spin_dof[cells]):
+    def spins(self, data: mujoco.MjData, rollers: np.ndarray) -> np.ndarray:
+        """Achieved spin rates [rad/s] of `rollers`."""
+        return data.qvel[self.spin_dof[rollers]]
+
+    def drive(self, data: mujoco.MjData, rollers: np.ndarray, angle: np.ndarray, spin: np.ndarray) -> None:
+        """Set the setpoints of `rollers` and wake the ones asleep (-0.0 wakes a tree and changes nothing else)."""
+        data.ctrl[self.steer_ctrl[rollers]] = angle
+        data.ctrl[self.spin_ctrl[rollers]] = spin
+        for dofs in (self.steer_dof[rollers], self.spin_dof[rollers]):
             still = dofs[data.qvel[dofs] == 0.0]
             data.qvel[still] = -0.0
 
-    def hold(self, data: mujoco.MjData, cells: np.ndarray) -> None:
-        """Stop the spin of `cells` and hold their current steering angle."""
-        data.ctrl[self.spin_ctrl[cells]] = 0.0
-        data.ctrl[self.steer_ctrl[cells]] = data.qpos[self.steer_qpos[cells]]
+    def hold(self, data: mujoco.MjData, rollers: np.ndarray) -> None:
+        """Stop the spin of `rollers` and hold their current steering angle."""
+        data.ctrl[self.spin_ctrl[rollers]] = 0.0
+        data.ctrl[self.steer_ctrl[rollers]] = data.qpos[self.steer_qpos[rollers]]
 
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:

@@ -18,7 +18,7 @@ from twin.registry import CONTROLLERS, PLANTS, REFERENCES
 
 SPAN = 1e4  # largest coordinate or extent a scenario may name [m]: squares over a run stay finite
 MAX_STEPS = 1_000_000  # longest run [control steps]
-MAX_CELLS = 40_000  # largest grid, rows × cols (a 10 m × 40 m floor at 0.1 m pitch is 100 × 400)
+MAX_CELLS_ALL = 10_000  # largest grid with a body per cell (rollers = "all": 100 × 100 builds in ~20 s)
 _NAME = re.compile(r"[\w][\w .+-]*")
 
 
@@ -135,7 +135,15 @@ class ConveyorConfig(Checked):
     steer_torque: float = spec(0.5, lo=0.0, lo_open=True, hi=1e4, doc="steering motor torque limit [N m]")
     drive_margin: float = spec(0.05, lo=0.0, hi=10.0, doc="rollers this far outside a footprint are driven too [m]")
     lookahead: bool = spec(True, doc="also drive rollers under the MPC's predicted footprints")
-    sleep: bool = spec(True, doc="let idle rollers sleep (MuJoCo island sleeping)")
+    sleep: bool = spec(True, doc="let idle rollers sleep (MuJoCo island sleeping; rollers = all)")
+    rollers: str = spec(
+        "pool",
+        choices=("pool", "all"),
+        doc="pool: roller bodies only where parcels are, placed as they move; all: a body per cell (the reference)",
+    )
+    pool_size: int = spec(
+        0, lo=0, hi=100_000, doc="roller bodies in the pool; 0: from the parcels' sizes and the horizon"
+    )
 
     def check(self, where: str) -> None:
         if self.roller_length > self.pitch:
@@ -148,10 +156,10 @@ class ConveyorConfig(Checked):
                 f"{key(where, 'roller_radius')} = {self.roller_radius}: the diameter exceeds the pitch; "
                 f"allowed: ≤ pitch / 2 ({self.pitch / 2:g})"
             )
-        if self.rows * self.cols > MAX_CELLS:
+        if self.rollers == "all" and self.rows * self.cols > MAX_CELLS_ALL:
             raise ScenarioError(
-                f"{key(where, 'rows')} × {key(where, 'cols')} = {self.rows * self.cols} cells: "
-                f"allowed: at most {MAX_CELLS}"
+                f"{key(where, 'rows')} × {key(where, 'cols')} = {self.rows * self.cols} cells with "
+                f"{key(where, 'rollers')} = 'all': allowed: at most {MAX_CELLS_ALL} (the pool has no such limit)"
             )
 
 
