@@ -39,11 +39,11 @@ def test_the_pool_moves_parcels_as_the_full_grid_does(source):
     assert pool.metrics["roller_bodies_used_max"] < pool.metrics["roller_bodies"] < full.metrics["roller_bodies"]
 
 
-def test_cells_keep_their_state_and_faults_across_the_pool():
+@pytest.mark.parametrize("sleep", [True, False])
+def test_cells_keep_their_state_and_faults_across_the_pool(sleep):
     """Cell states and faults travel with the cells: the pool agrees with the full grid to the last digits.
 
-    With island sleeping off (a sleeping body freezes), and with dead, seized and stuck rollers and
-    a noisy sensor.
+    With dead, seized and stuck rollers and a noisy sensor, with island sleeping on and off.
     """
     faults = {
         "reference.points": 200,
@@ -51,7 +51,7 @@ def test_cells_keep_their_state_and_faults_across_the_pool():
         "faults.dead_mode": "stuck",
         "faults.stuck_steering": [[10, 11, 0.5], [9, 10, -0.3]],
         "faults.pose_noise": [0.002, 0.002, 0.01],
-        "conveyor.sleep": False,
+        "conveyor.sleep": sleep,
     }
     full = run(load_scenario("conveyor", {**faults, "conveyor.rollers": "all"}))
     pool = run(load_scenario("conveyor", {**faults, "conveyor.rollers": "pool"}))
@@ -103,3 +103,18 @@ def test_the_pool_costs_the_same_on_a_400_by_100_floor():
     assert big.model.nbody == small.model.nbody and big.bank.size == small.bank.size  # set by the parcel, not the grid
     m = run(s).metrics
     assert m["status"] == "ok" and m["rollers"] == 40_000 and m["roller_bodies"] == small.bank.size
+
+
+def test_a_parcel_outrunning_its_rollers_stops_the_run(monkeypatch):
+    """With no guard band the pool covers only what touches the parcel now: moving on reaches bare cells."""
+    import twin.plant.contact
+
+    monkeypatch.setattr(twin.plant.contact, "motion_guard", lambda setup: 0.0)
+    plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.0]]))
+    for _ in range(40):
+        plant.expect([plant.observe()[0][None]])
+        plant.step(np.array([[0.5, 0.0]]))
+        if not plant.outcome.ok:
+            break
+    assert plant.outcome.status == "plant_fault"
+    assert "without a roller" in plant.outcome.detail

@@ -57,12 +57,17 @@ def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: flo
 
 @dataclass(frozen=True)
 class DriveSet:
-    """The rollers one control step drives: cell indices (m,), owning parcel (m,), setpoints (m,)."""
+    """The rollers one control step drives: cell indices (m,), owning parcel (m,), setpoints (m,).
+
+    `reach` are the cells within the `reach` distance of a current footprint (asked for by a
+    pooled plant: they need a roller body whether driven or not), sorted; empty when not asked.
+    """
 
     cells: np.ndarray
     owner: np.ndarray
     angle: np.ndarray
     spin: np.ndarray
+    reach: np.ndarray
 
 
 def drive_set(
@@ -78,6 +83,7 @@ def drive_set(
     lookahead: bool,
     spin_dead: np.ndarray | None = None,
     stuck_angle: np.ndarray | None = None,
+    reach: float = 0.0,
 ) -> DriveSet:
     """Assign rollers to parcels and compute their setpoints, looking only at cells near each parcel.
 
@@ -87,14 +93,18 @@ def drive_set(
     a roller with a dead spin motor (`spin_dead`) is still steered along the field, so a
     free-wheeling one rolls with the parcel, but never asked to spin; a roller whose steering is
     stuck at `stuck_angle` (NaN where it steers) spins at the part of the field along its direction.
+    With `reach` > 0 the cells within that distance of a current footprint come back too (`reach`).
     """
     claims = []  # per parcel: (cells, priority, distance, owner)
+    reached = []
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
-        reach = shape.radius + margin
+        grow = shape.radius + max(margin, reach)
         stack = np.vstack([pose[None], horizon])
-        cells = layout.cells_near(stack[:, :2].min(axis=0) - reach, stack[:, :2].max(axis=0) + reach)
+        cells = layout.cells_near(stack[:, :2].min(axis=0) - grow, stack[:, :2].max(axis=0) + grow)
         pts = layout.centers[cells]
+        if reach > 0.0:
+            reached.append(cells[inside(pts, pose, shape, reach)])
         now = inside(pts, pose, shape, margin)
         keep = now | inside(pts, horizon, shape, margin) if len(horizon) else now
         dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
@@ -116,7 +126,8 @@ def drive_set(
         stuck = ~np.isnan(fixed)
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
-    return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin)
+    near = np.unique(np.concatenate(reached)) if reached else np.zeros(0, dtype=int)
+    return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin, reach=near)
 
 
 @dataclass(frozen=True)
@@ -134,6 +145,7 @@ class RollerAllocation:
     lookahead: bool
     spin_dead: np.ndarray | None = None
     stuck_angle: np.ndarray | None = None
+    reach: float = 0.0  # also report the cells this close to a current footprint (pooled rollers)
 
     @classmethod
     def of(
@@ -145,6 +157,7 @@ class RollerAllocation:
         radius: float,
         margin: float,
         lookahead: bool,
+        reach: float = 0.0,
     ) -> RollerAllocation:
         """The stage for a grid; it knows the faults only when the scenario says so (`faults.known`)."""
         stuck = ~np.isnan(faults.stuck_angle)
@@ -156,6 +169,7 @@ class RollerAllocation:
             lookahead,
             spin_dead=faults.dead if faults.known and faults.dead.any() else None,
             stuck_angle=faults.stuck_angle if faults.known and stuck.any() else None,
+            reach=reach,
         )
 
     def __call__(
@@ -174,4 +188,5 @@ class RollerAllocation:
             lookahead=self.lookahead,
             spin_dead=self.spin_dead,
             stuck_angle=self.stuck_angle,
+            reach=self.reach,
         )

@@ -76,6 +76,7 @@ class ContactPlant:
         stuck = ~np.isnan(faults.stuck_angle)
         self._healthy = ~faults.dead & ~stuck
         self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
+        self._radii = np.array([shape.radius for shape in self.shapes])
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
         self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
@@ -89,7 +90,13 @@ class ContactPlant:
         self.pooled = bool(slots)
         self.radius = cfg.roller_radius
         self.allocation = RollerAllocation.of(
-            self.layout, self.shapes, faults, radius=cfg.roller_radius, margin=cfg.drive_margin, lookahead=cfg.lookahead
+            self.layout,
+            self.shapes,
+            faults,
+            radius=cfg.roller_radius,
+            margin=cfg.drive_margin,
+            lookahead=cfg.lookahead,
+            reach=self.reach + self.guard if slots else 0.0,
         )
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
@@ -158,11 +165,12 @@ class ContactPlant:
         drive = self.allocation(poses, u, self._predicted, self.bank.cell_angles(d))
         still_driven = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
         if self.pooled:
-            needed = np.union1d(drive.cells, self.reachable(poses, self.reach + self.guard))
+            needed = np.union1d(drive.cells, drive.reach)
             fault = self.bank.place(d, needed, d.time)
             if fault is not None:
                 self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
                 return
+            self._placed_for = poses
             still_driven = still_driven[~np.isin(still_driven, self.bank.missing(still_driven))]
         self.rollers.hold(d, self.bank.bodies(still_driven))
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
@@ -213,12 +221,21 @@ class ContactPlant:
             cells.append(near[inside(self.layout.centers[near], pose, shape, reach)])
         return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
 
+    def _bare_cells(self, poses: np.ndarray) -> str | None:
+        """Whether a parcel can touch a cell without a roller: only if it moved past the guard band."""
+        moved = np.hypot(*(poses[:, :2] - self._placed_for[:, :2]).T)
+        turned = np.abs(wrap_angle(poses[:, 2] - self._placed_for[:, 2])) * self._radii
+        if np.all(moved + turned <= self.guard):
+            return None  # every cell it can touch was within reach + guard of where the rollers were placed
+        bare = self.bank.missing(self.reachable(poses, self.reach))
+        if len(bare):
+            return f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
+        return None
+
     def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
         fault = physics_fault(self.data, self._warnings)
         if fault is None and self.pooled:
-            bare = self.bank.missing(self.reachable(poses, self.reach))
-            if len(bare):
-                fault = f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
+            fault = self._bare_cells(poses)
         if fault is None:
             half = self.layout.half_extent
             for j, pose in enumerate(poses):

@@ -131,7 +131,7 @@ class PooledGrid:
         fade = np.exp(-idle / tau)
         data.qpos[j.steer_qpos[slots]] = self.angle[cells]
         data.qpos[j.spin_qpos[slots]] = self.spin_angle[cells] + self.spin[cells] * tau * (1.0 - fade)
-        data.qvel[j.steer_dof[slots]] = 0.0
+        data.qvel[j.steer_dof[slots]] = -0.0  # -0.0 wakes a parked roller that fell asleep
         data.qvel[j.spin_dof[slots]] = self.spin[cells] * fade
         data.act[j.steer_act[slots]] = self.act[cells]
         data.ctrl[j.steer_ctrl[slots]] = self.angle[cells]  # an idle cell holds its angle
