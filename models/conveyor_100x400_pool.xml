@@ -1,7 +1,9 @@
 <mujoco model="conveyor_100x400_pool73">
   <compiler angle="radian" inertiafromgeom="false"/>
 
-  <option integrator="implicitfast" cone="elliptic"/>
+  <option integrator="implicitfast" cone="elliptic">
+    <flag sleep="enable"/>
+  </option>
 
   <default>
     <default class="p0smain"/>
@@ -11,7 +13,7 @@
   <worldbody>
     <geom name="surface" size="20 5 0.002" pos="0 0 -0.002" type="box" contype="0" conaffinity="0" rgba="0.2 0.22 0.25 1"/>
     <light name="sun" pos="0 0 3" type="directional"/>
-    <body name="p0s0_steer" pos="21 0 -5">
+    <body name="p0s0_steer" pos="21 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s0_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s0_roll">
@@ -20,7 +22,7 @@
         <geom name="p0s0" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s1_steer" pos="21.1 0 -5">
+    <body name="p0s1_steer" pos="21.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s1_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s1_roll">
@@ -29,7 +31,7 @@
         <geom name="p0s1" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s2_steer" pos="21.2 0 -5">
+    <body name="p0s2_steer" pos="21.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s2_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s2_roll">
@@ -38,7 +40,7 @@
         <geom name="p0s2" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s3_steer" pos="21.3 0 -5">
+    <body name="p0s3_steer" pos="21.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s3_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s3_roll">
@@ -47,7 +49,7 @@
         <geom name="p0s3" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s4_steer" pos="21.4 0 -5">
+    <body name="p0s4_steer" pos="21.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s4_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s4_roll">
@@ -56,7 +58,7 @@
         <geom name="p0s4" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s5_steer" pos="21.5 0 -5">
+    <body name="p0s5_steer" pos="21.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s5_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s5_roll">
@@ -65,7 +67,7 @@
         <geom name="p0s5" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s6_steer" pos="21.6 0 -5">
+    <body name="p0s6_steer" pos="21.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s6_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s6_roll">
@@ -74,7 +76,7 @@
         <geom name="p0s6" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s7_steer" pos="21.7 0 -5">
+    <body name="p0s7_steer" pos="21.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s7_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s7_roll">
@@ -83,7 +85,7 @@
         <geom name="p0s7" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s8_steer" pos="21.8 0 -5">
+    <body name="p0s8_steer" pos="21.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s8_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s8_roll">
@@ -92,7 +94,7 @@
         <geom name="p0s8" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s9_steer" pos="21.9 0 -5">
+    <body name="p0s9_steer" pos="21.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s9_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s9_roll">
@@ -101,7 +103,7 @@
         <geom name="p0s9" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s10_steer" pos="22 0 -5">
+    <body name="p0s10_steer" pos="22 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s10_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s10_roll">
@@ -110,7 +112,7 @@
         <geom name="p0s10" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s11_steer" pos="22.1 0 -5">
+    <body name="p0s11_steer" pos="22.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s11_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s11_roll">
@@ -119,7 +121,7 @@
         <geom name="p0s11" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s12_steer" pos="22.2 0 -5">
+    <body name="p0s12_steer" pos="22.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s12_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s12_roll">
@@ -128,7 +130,7 @@
         <geom name="p0s12" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s13_steer" pos="22.3 0 -5">
+    <body name="p0s13_steer" pos="22.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s13_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s13_roll">
@@ -137,7 +139,7 @@
         <geom name="p0s13" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s14_steer" pos="22.4 0 -5">
+    <body name="p0s14_steer" pos="22.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s14_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s14_roll">
@@ -146,7 +148,7 @@
         <geom name="p0s14" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s15_steer" pos="22.5 0 -5">
+    <body name="p0s15_steer" pos="22.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s15_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s15_roll">
@@ -155,7 +157,7 @@
         <geom name="p0s15" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s16_steer" pos="22.6 0 -5">
+    <body name="p0s16_steer" pos="22.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s16_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s16_roll">
@@ -164,7 +166,7 @@
         <geom name="p0s16" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s17_steer" pos="22.7 0 -5">
+    <body name="p0s17_steer" pos="22.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s17_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s17_roll">
@@ -173,7 +175,7 @@
         <geom name="p0s17" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s18_steer" pos="22.8 0 -5">
+    <body name="p0s18_steer" pos="22.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s18_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s18_roll">
@@ -182,7 +184,7 @@
         <geom name="p0s18" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s19_steer" pos="22.9 0 -5">
+    <body name="p0s19_steer" pos="22.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s19_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s19_roll">
@@ -191,7 +193,7 @@
         <geom name="p0s19" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s20_steer" pos="23 0 -5">
+    <body name="p0s20_steer" pos="23 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s20_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s20_roll">
@@ -200,7 +202,7 @@
         <geom name="p0s20" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s21_steer" pos="23.1 0 -5">
+    <body name="p0s21_steer" pos="23.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s21_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s21_roll">
@@ -209,7 +211,7 @@
         <geom name="p0s21" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s22_steer" pos="23.2 0 -5">
+    <body name="p0s22_steer" pos="23.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s22_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s22_roll">
@@ -218,7 +220,7 @@
         <geom name="p0s22" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s23_steer" pos="23.3 0 -5">
+    <body name="p0s23_steer" pos="23.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s23_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s23_roll">
@@ -227,7 +229,7 @@
         <geom name="p0s23" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s24_steer" pos="23.4 0 -5">
+    <body name="p0s24_steer" pos="23.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s24_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s24_roll">
@@ -236,7 +238,7 @@
         <geom name="p0s24" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s25_steer" pos="23.5 0 -5">
+    <body name="p0s25_steer" pos="23.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s25_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s25_roll">
@@ -245,7 +247,7 @@
         <geom name="p0s25" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s26_steer" pos="23.6 0 -5">
+    <body name="p0s26_steer" pos="23.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s26_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s26_roll">
@@ -254,7 +256,7 @@
         <geom name="p0s26" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s27_steer" pos="23.7 0 -5">
+    <body name="p0s27_steer" pos="23.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s27_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s27_roll">
@@ -263,7 +265,7 @@
         <geom name="p0s27" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s28_steer" pos="23.8 0 -5">
+    <body name="p0s28_steer" pos="23.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s28_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s28_roll">
@@ -272,7 +274,7 @@
         <geom name="p0s28" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s29_steer" pos="23.9 0 -5">
+    <body name="p0s29_steer" pos="23.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s29_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s29_roll">
@@ -281,7 +283,7 @@
         <geom name="p0s29" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s30_steer" pos="24 0 -5">
+    <body name="p0s30_steer" pos="24 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s30_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s30_roll">
@@ -290,7 +292,7 @@
         <geom name="p0s30" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s31_steer" pos="24.1 0 -5">
+    <body name="p0s31_steer" pos="24.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s31_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s31_roll">
@@ -299,7 +301,7 @@
         <geom name="p0s31" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s32_steer" pos="24.2 0 -5">
+    <body name="p0s32_steer" pos="24.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s32_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s32_roll">
@@ -308,7 +310,7 @@
         <geom name="p0s32" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s33_steer" pos="24.3 0 -5">
+    <body name="p0s33_steer" pos="24.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s33_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s33_roll">
@@ -317,7 +319,7 @@
         <geom name="p0s33" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s34_steer" pos="24.4 0 -5">
+    <body name="p0s34_steer" pos="24.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s34_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s34_roll">
@@ -326,7 +328,7 @@
         <geom name="p0s34" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s35_steer" pos="24.5 0 -5">
+    <body name="p0s35_steer" pos="24.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s35_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s35_roll">
@@ -335,7 +337,7 @@
         <geom name="p0s35" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s36_steer" pos="24.6 0 -5">
+    <body name="p0s36_steer" pos="24.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s36_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s36_roll">
@@ -344,7 +346,7 @@
         <geom name="p0s36" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s37_steer" pos="24.7 0 -5">
+    <body name="p0s37_steer" pos="24.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s37_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s37_roll">
@@ -353,7 +355,7 @@
         <geom name="p0s37" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s38_steer" pos="24.8 0 -5">
+    <body name="p0s38_steer" pos="24.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s38_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s38_roll">
@@ -362,7 +364,7 @@
         <geom name="p0s38" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s39_steer" pos="24.9 0 -5">
+    <body name="p0s39_steer" pos="24.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s39_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s39_roll">
@@ -371,7 +373,7 @@
         <geom name="p0s39" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s40_steer" pos="25 0 -5">
+    <body name="p0s40_steer" pos="25 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s40_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s40_roll">
@@ -380,7 +382,7 @@
         <geom name="p0s40" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s41_steer" pos="25.1 0 -5">
+    <body name="p0s41_steer" pos="25.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s41_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s41_roll">
@@ -389,7 +391,7 @@
         <geom name="p0s41" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s42_steer" pos="25.2 0 -5">
+    <body name="p0s42_steer" pos="25.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s42_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s42_roll">
@@ -398,7 +400,7 @@
         <geom name="p0s42" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s43_steer" pos="25.3 0 -5">
+    <body name="p0s43_steer" pos="25.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s43_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s43_roll">
@@ -407,7 +409,7 @@
         <geom name="p0s43" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s44_steer" pos="25.4 0 -5">
+    <body name="p0s44_steer" pos="25.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s44_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s44_roll">
@@ -416,7 +418,7 @@
         <geom name="p0s44" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s45_steer" pos="25.5 0 -5">
+    <body name="p0s45_steer" pos="25.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s45_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s45_roll">
@@ -425,7 +427,7 @@
         <geom name="p0s45" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s46_steer" pos="25.6 0 -5">
+    <body name="p0s46_steer" pos="25.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s46_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s46_roll">
@@ -434,7 +436,7 @@
         <geom name="p0s46" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s47_steer" pos="25.7 0 -5">
+    <body name="p0s47_steer" pos="25.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s47_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s47_roll">
@@ -443,7 +445,7 @@
         <geom name="p0s47" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s48_steer" pos="25.8 0 -5">
+    <body name="p0s48_steer" pos="25.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s48_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s48_roll">
@@ -452,7 +454,7 @@
         <geom name="p0s48" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s49_steer" pos="25.9 0 -5">
+    <body name="p0s49_steer" pos="25.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s49_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s49_roll">
@@ -461,7 +463,7 @@
         <geom name="p0s49" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s50_steer" pos="26 0 -5">
+    <body name="p0s50_steer" pos="26 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s50_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s50_roll">
@@ -470,7 +472,7 @@
         <geom name="p0s50" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s51_steer" pos="26.1 0 -5">
+    <body name="p0s51_steer" pos="26.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s51_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s51_roll">
@@ -479,7 +481,7 @@
         <geom name="p0s51" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s52_steer" pos="26.2 0 -5">
+    <body name="p0s52_steer" pos="26.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s52_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s52_roll">
@@ -488,7 +490,7 @@
         <geom name="p0s52" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s53_steer" pos="26.3 0 -5">
+    <body name="p0s53_steer" pos="26.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s53_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s53_roll">
@@ -497,7 +499,7 @@
         <geom name="p0s53" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s54_steer" pos="26.4 0 -5">
+    <body name="p0s54_steer" pos="26.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s54_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s54_roll">
@@ -506,7 +508,7 @@
         <geom name="p0s54" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s55_steer" pos="26.5 0 -5">
+    <body name="p0s55_steer" pos="26.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s55_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s55_roll">
@@ -515,7 +517,7 @@
         <geom name="p0s55" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s56_steer" pos="26.6 0 -5">
+    <body name="p0s56_steer" pos="26.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s56_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s56_roll">
@@ -524,7 +526,7 @@
         <geom name="p0s56" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s57_steer" pos="26.7 0 -5">
+    <body name="p0s57_steer" pos="26.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s57_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s57_roll">
@@ -533,7 +535,7 @@
         <geom name="p0s57" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s58_steer" pos="26.8 0 -5">
+    <body name="p0s58_steer" pos="26.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s58_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s58_roll">
@@ -542,7 +544,7 @@
         <geom name="p0s58" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s59_steer" pos="26.9 0 -5">
+    <body name="p0s59_steer" pos="26.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s59_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s59_roll">
@@ -551,7 +553,7 @@
         <geom name="p0s59" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s60_steer" pos="27 0 -5">
+    <body name="p0s60_steer" pos="27 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s60_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s60_roll">
@@ -560,7 +562,7 @@
         <geom name="p0s60" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s61_steer" pos="27.1 0 -5">
+    <body name="p0s61_steer" pos="27.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s61_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s61_roll">
@@ -569,7 +571,7 @@
         <geom name="p0s61" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s62_steer" pos="27.2 0 -5">
+    <body name="p0s62_steer" pos="27.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s62_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s62_roll">
@@ -578,7 +580,7 @@
         <geom name="p0s62" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p0s63_steer" pos="27.3 0 -5">
+    <body name="p0s63_steer" pos="27.3 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p0s63_steer" armature="0.001" damping="0.0001"/>
       <body name="p0s63_roll">
@@ -587,7 +589,7 @@
         <geom name="p0s63" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s64_steer" pos="27.4 0 -5">
+    <body name="p1s64_steer" pos="27.4 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s64_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s64_roll">
@@ -596,7 +598,7 @@
         <geom name="p1s64" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s65_steer" pos="27.5 0 -5">
+    <body name="p1s65_steer" pos="27.5 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s65_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s65_roll">
@@ -605,7 +607,7 @@
         <geom name="p1s65" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s66_steer" pos="27.6 0 -5">
+    <body name="p1s66_steer" pos="27.6 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s66_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s66_roll">
@@ -614,7 +616,7 @@
         <geom name="p1s66" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s67_steer" pos="27.7 0 -5">
+    <body name="p1s67_steer" pos="27.7 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s67_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s67_roll">
@@ -623,7 +625,7 @@
         <geom name="p1s67" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s68_steer" pos="27.8 0 -5">
+    <body name="p1s68_steer" pos="27.8 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s68_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s68_roll">
@@ -632,7 +634,7 @@
         <geom name="p1s68" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s69_steer" pos="27.9 0 -5">
+    <body name="p1s69_steer" pos="27.9 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s69_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s69_roll">
@@ -641,7 +643,7 @@
         <geom name="p1s69" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s70_steer" pos="28 0 -5">
+    <body name="p1s70_steer" pos="28 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s70_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s70_roll">
@@ -650,7 +652,7 @@
         <geom name="p1s70" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s71_steer" pos="28.1 0 -5">
+    <body name="p1s71_steer" pos="28.1 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s71_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s71_roll">
@@ -659,7 +661,7 @@
         <geom name="p1s71" size="0.025 0.005" quat="0.707107 -0.707107 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.55 0.57 0.6 1" mass="0"/>
       </body>
     </body>
-    <body name="p1s72_steer" pos="28.2 0 -5">
+    <body name="p1s72_steer" pos="28.2 0 -5" sleep="allowed">
       <inertial pos="0 0 0" mass="0.015" diaginertia="1e-05 1e-05 1e-05"/>
       <joint name="p1s72_steer" armature="0.001" damping="0.0001"/>
       <body name="p1s72_roll">
