@@ -5,6 +5,7 @@ Speed is measured here and never asserted in tests. Each section states what it 
   the solver's own time beside it, for ours and for the peers on the same OCP;
 - scale: per grid (20 × 20, 80 × 80, 400 × 100) and roller mode (pool, all): model build, cached
   build, µs per MuJoCo step with one parcel moving, end-to-end real-time factor; the targets;
+- step profile: where one pooled control step of the default scenario goes, stage by stage;
 - end to end: the default scenario with MPC, IK, PIDs, physics and recording;
 - accuracy: tracking RMS at the chosen timestep against a 4× finer one.
 """
@@ -147,6 +148,57 @@ def bench_scale(steps: int = 60) -> dict[str, Any]:
     return out
 
 
+def bench_step_profile() -> dict[str, Any]:
+    """Where one pooled control step of the default scenario goes: each stage timed inside a whole run.
+
+    The contact plant's stages (allocation = the IK, placement, mj_step, measurement and checks)
+    are timed by wrapping them on the run's plant; the controller by the loop's own step_ms; the
+    recording by a Rerun recorder's streaming calls; the rest is the loop's own bookkeeping.
+    """
+    from twin.outputs.recorder import RerunRecorder
+    from twin.plant import make_plant
+
+    spent: dict[str, float] = {}
+
+    def timed(stage: str, fn: Any) -> Any:
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            start = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                spent[stage] = spent.get(stage, 0.0) + time.perf_counter() - start
+
+        return wrapper
+
+    def instrumented(setup: Any) -> Any:
+        plant = make_plant(setup)
+        plant.allocation = timed("allocation (IK)", plant.allocation)
+        plant.bank.place = timed("pool placement", plant.bank.place)
+        plant._measure = timed("measurement and checks", plant._measure)
+        return plant
+
+    setup = prepare(load_scenario("conveyor"))
+    run(setup)  # warm: the model is compiled and cached
+    with tempfile.TemporaryDirectory() as tmp:
+        recorder = RerunRecorder(path=Path(tmp) / "run.rrd")
+        recorder.update = timed("recording (streamed)", recorder.update)
+        recorder.end = timed("recording (streamed)", recorder.end)
+        result = run(setup, recorder=recorder, plant_factory=instrumented)
+    steps = result.trace.steps
+    physics_s = result.metrics["physics_us_per_step"] * result.metrics["physics_steps"] * 1e-6
+    ms = {
+        "controller (LMPC)": float(result.trace.step_ms.sum()) / steps,
+        "allocation (IK)": 1e3 * spent["allocation (IK)"] / steps,
+        "pool placement": 1e3 * spent["pool placement"] / steps,
+        "mj_step (physics)": 1e3 * physics_s / steps,
+        "measurement and checks": 1e3 * spent["measurement and checks"] / steps,
+        "recording (streamed)": 1e3 * spent.get("recording (streamed)", 0.0) / steps,
+    }
+    total = 1e3 * result.metrics["wall_s"] / steps
+    ms["loop and the rest"] = total - sum(ms.values())
+    return {"ms": ms, "total_ms": total, "rtf": result.metrics["rtf"]}
+
+
 def bench_end_to_end() -> dict[str, Any]:
     """The default scenario through the CLI's pieces: MPC + IK + PID + physics (+ recording)."""
     from twin.outputs.recorder import RerunRecorder
@@ -256,35 +308,56 @@ def tables(results: dict[str, Any]) -> list[Table]:
         )
     t = scale["targets"]
     lim = t["limits"]
-    for label, value, ok in (
+    targets = Table(title="scale targets (issue #11), measured in this run")
+    for col in ("target", "measured", "limit", ""):
+        targets.add_column(col, justify="right")
+    for label, value, limit, ok in (
         (
-            "physics 80×80 / 20×20 (pool)",
+            "physics 80×80 / 20×20, pool",
             f"{t['physics_ratio_80x80']:.2f}",
+            f"≤ {lim['physics_ratio_max']}",
             t["physics_ratio_80x80"] <= lim["physics_ratio_max"],
         ),
         (
-            "physics 400×100 / 20×20 (pool)",
+            "physics 400×100 / 20×20, pool",
             f"{t['physics_ratio_400x100']:.2f}",
+            f"≤ {lim['physics_ratio_max']}",
             t["physics_ratio_400x100"] <= lim["physics_ratio_max"],
         ),
         (
             "RTF, default scenario, pool",
             f"{t['rtf_default_pool']:.1f}",
+            f"≥ {lim['rtf_default_pool_min']}",
             t["rtf_default_pool"] >= lim["rtf_default_pool_min"],
         ),
-        ("model build, slowest pool (s)", f"{t['build_s_max']:.3f}", t["build_s_max"] <= lim["build_s_max"]),
         (
-            "cached build, slowest (s)",
+            "model build, slowest pool [s]",
+            f"{t['build_s_max']:.3f}",
+            f"≤ {lim['build_s_max']}",
+            t["build_s_max"] <= lim["build_s_max"],
+        ),
+        (
+            "cached build, slowest [s]",
             f"{t['cached_build_s_max']:.4f}",
+            f"≤ {lim['cached_build_s_max']}",
             t["cached_build_s_max"] <= lim["cached_build_s_max"],
         ),
         (
-            "pool vs all, max trajectory gap (m)",
-            f"{t['trajectory_gap_m']:.2e}",
+            "pool vs all, trajectory gap [m]",
+            f"{t['trajectory_gap_m']:.1e}",
+            f"≤ {lim['trajectory_gap_m_max']}",
             t["trajectory_gap_m"] <= lim["trajectory_gap_m_max"],
         ),
     ):
-        phys.add_row(f"target: {label}", value, "met" if ok else "NOT MET", "", "", "", "", "")
+        targets.add_row(label, value, limit, "met" if ok else "NOT MET")
+    prof = results["step_profile"]
+    profile = Table(title="one pooled control step on the default scenario [ms]")
+    profile.add_column("stage")
+    profile.add_column("ms / step", justify="right")
+    profile.add_column("share", justify="right")
+    for stage, ms in prof["ms"].items():
+        profile.add_row(stage, f"{ms:.3f}", f"{100 * ms / prof['total_ms']:.0f} %")
+    profile.add_row("total", f"{prof['total_ms']:.3f}", f"RTF {prof['rtf']:.1f}")
     e2e, acc = results["end_to_end"], results["accuracy"]
     other = Table(title="end to end (default scenario) and accuracy")
     other.add_column("figure")
@@ -300,15 +373,16 @@ def tables(results: dict[str, Any]) -> list[Table]:
             f"dt = {1e3 * float(dt):g} ms: RMS error (mm), vs 0.5 ms, RTF",
             f"{1e3 * row['rms_pos']:.2f}, {100 * row['relative_difference']:.1f} % off, {row['rtf']:.1f}",
         )
-    return [ctrl, phys, other]
+    return [ctrl, phys, targets, profile, other]
 
 
 def main(out: Path = Path("bench.json")) -> dict[str, Any]:
-    console = Console()
+    console = Console(width=None if Console().is_terminal else 120)
     results: dict[str, Any] = {"machine": machine()}
     for name, fn in (
         ("controllers", bench_controllers),
         ("scale", bench_scale),
+        ("step_profile", bench_step_profile),
         ("end_to_end", bench_end_to_end),
         ("accuracy", bench_accuracy),
     ):

@@ -44,15 +44,22 @@ def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: fl
     return np.where(still, current_angle, angle), np.where(still, 0.0, spin)
 
 
-def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: float) -> np.ndarray:
-    """Which of `points` (n, 2) lie under the footprint at `pose` (3,) or at any of poses (k, 3), grown by `margin`."""
+def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, *margins: float) -> np.ndarray:
+    """Which of `points` (n, 2) lie under the footprint at `pose` (3,) or at any of poses (k, 3), grown by `margin`.
+
+    Given several margins, one mask (n,) per margin comes back, in a tuple (one projection serves them all).
+    """
     poses = np.atleast_2d(pose)
     normals, offsets = shape.halfplanes
     # edge normals turned into the world frame, for every pose at once: (k, edges, 2)
     c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
     world = np.stack([c * normals[:, 0] - s * normals[:, 1], s * normals[:, 0] + c * normals[:, 1]], axis=-1)
-    limit = offsets + margin + np.einsum("ked,kd->ke", world, poses[:, :2])  # n·(p − P) ≤ d
-    return np.any(np.all(np.einsum("ked,nd->kne", world, points) <= limit[:, None, :], axis=2), axis=0)
+    along = np.einsum("ked,kd->ke", world, poses[:, :2])
+    projected = np.einsum("ked,nd->kne", world, points)
+    masks = tuple(
+        np.any(np.all(projected <= (offsets + margin + along)[:, None, :], axis=2), axis=0) for margin in margins
+    )  # n·(p − P) ≤ d + margin
+    return masks if len(masks) > 1 else masks[0]
 
 
 @dataclass(frozen=True)
@@ -104,16 +111,21 @@ def drive_set(
         cells = layout.cells_near(stack[:, :2].min(axis=0) - grow, stack[:, :2].max(axis=0) + grow)
         pts = layout.centers[cells]
         if reach > 0.0:
-            reached.append(cells[inside(pts, pose, shape, reach)])
-        now = inside(pts, pose, shape, margin)
+            now, near = inside(pts, pose, shape, margin, reach)
+            reached.append(cells[near])
+        else:
+            now = inside(pts, pose, shape, margin)
         keep = now | inside(pts, horizon, shape, margin) if len(horizon) else now
         dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
         claims.append((cells[keep], (~now[keep]).astype(int), dist, np.full(int(keep.sum()), j)))
-    cells, priority, dist, owner = (np.concatenate(parts) for parts in zip(*claims, strict=True))
-    order = np.lexsort((dist, priority, cells))  # by cell, then current-before-predicted, then nearer
-    cells, owner = cells[order], owner[order]
-    _, first = np.unique(cells, return_index=True)
-    cells, owner = cells[first], owner[first]
+    if len(claims) == 1:  # one parcel: its cells are sorted and unique already
+        cells, owner = claims[0][0], claims[0][3]
+    else:
+        cells, priority, dist, owner = (np.concatenate(parts) for parts in zip(*claims, strict=True))
+        order = np.lexsort((dist, priority, cells))  # by cell, then current-before-predicted, then nearer
+        cells, owner = cells[order], owner[order]
+        _, first = np.unique(cells, return_index=True)
+        cells, owner = cells[first], owner[first]
     velocity = np.zeros((len(cells), 2))
     for j in range(len(shapes)):
         mine = owner == j
@@ -126,7 +138,7 @@ def drive_set(
         stuck = ~np.isnan(fixed)
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
-    near = np.unique(np.concatenate(reached)) if reached else np.zeros(0, dtype=int)
+    near = (reached[0] if len(reached) == 1 else np.unique(np.concatenate(reached))) if reached else np.zeros(0, int)
     return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin, reach=near)
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,18 +27,18 @@ class GridLayout:
         gx, gy = np.meshgrid(xs, ys)
         return cls(cfg.rows, cfg.cols, cfg.pitch, np.column_stack([gx.ravel(), gy.ravel()]))
 
-    @property
+    @functools.cached_property
     def half_extent(self) -> np.ndarray:
         """Half width and half height of the surface covered by cells [m]."""
         return 0.5 * self.pitch * np.array([self.cols, self.rows])
 
     def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-        """Indices of the cells whose centres lie in the axis-aligned box [lo, hi] (no scan of the grid)."""
-        c0, r0 = np.floor((lo + self.half_extent) / self.pitch - 0.5).astype(int)
-        c1, r1 = np.ceil((hi + self.half_extent) / self.pitch - 0.5).astype(int)
-        c0, c1 = max(c0, 0), min(c1, self.cols - 1)
-        r0, r1 = max(r0, 0), min(r1, self.rows - 1)
+        """Indices of the cells whose centres lie in the axis-aligned box [lo, hi], row-major (no scan of the grid)."""
+        hx, hy = self.half_extent
+        c0 = max(math.floor((lo[0] + hx) / self.pitch - 0.5), 0)
+        r0 = max(math.floor((lo[1] + hy) / self.pitch - 0.5), 0)
+        c1 = min(math.ceil((hi[0] + hx) / self.pitch - 0.5), self.cols - 1)
+        r1 = min(math.ceil((hi[1] + hy) / self.pitch - 0.5), self.rows - 1)
         if c0 > c1 or r0 > r1:
             return np.zeros(0, dtype=int)
-        rr, cc = np.meshgrid(np.arange(r0, r1 + 1), np.arange(c0, c1 + 1), indexing="ij")
-        return (rr * self.cols + cc).ravel()
+        return (np.arange(r0, r1 + 1)[:, None] * self.cols + np.arange(c0, c1 + 1)).ravel()
