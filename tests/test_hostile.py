@@ -171,6 +171,32 @@ CASES = [
     # 5. sweeps
     *(case(f"sweep-{id}", sweep(), key, {"s.toml": f"{SWEEP}[sample]\nn = 2\n{body}\n"}) for id, key, body in SAMPLES),
     case("sweep-axis-repeat", sweep(), "plant.noise_variance", {"s.toml": SWEEP + AXIS_REPEAT}),
+    # found by a hostile review after the redesign
+    case("model-o-is-a-fifo", ["model", "conveyor", "-o", "{tmp}/pipe"], "not a regular file", {"pipe": os.mkfifo}),
+    case("rrd-is-a-fifo", run(args=("--rrd", "{tmp}/pipe"), rrd=True), "not a regular file", {"pipe": os.mkfifo}),
+    case("csv-is-a-fifo", CSV, "not a regular file", {"ref.csv": os.mkfifo}),
+    case("out-empty", run(out=None, args=("--out", "")), "--out"),
+    case("workers-huge", sweep("--workers", "100000"), "--workers", {"s.toml": SWEEP_OK}),
+    case("name-too-long", run(scenario="{tmp}/s.toml", out=None), "name", {"s.toml": f'name = "{"a" * 300}"\n'}),
+    case(
+        "toml-nested-deep",
+        run(scenario="{tmp}/s.toml"),
+        "nested too deeply",
+        {"s.toml": "a = " + "[" * 5000 + "]" * 5000},
+    ),
+    case("int-too-large", run("controller.v_max=1" + "0" * 400), "controller.v_max"),
+    case("parcel-mass-tiny", run("parcel.mass=1e-300", **CONTACT), "parcel.mass"),
+    case("roller-mass-tiny", run("conveyor.roller_mass=1e-300", **CONTACT), "conveyor.roller_mass"),
+    case("csv-theta-absurd", CSV, "theta", {"ref.csv": "t,x,y,theta\n0,0,0,0\n1,0.1,0,1e300\n"}),
+    case("sweep-n-zero", sweep(), "sample.n", {"s.toml": f"{SWEEP}[sample]\nn = 0\n{NOISE}\n"}),
+    case(
+        "sweep-key-twice",
+        sweep(),
+        "axes.seed",
+        {"s.toml": 'base = "paper"\nset = { seed = 3 }\n[axes]\nseed = [1, 2]\n'},
+    ),
+    case("compare-sets-the-kind", ["compare", "paper", "--set", "controller.kind=nmpc", "--out", "{tmp}/o"], "compare"),
+    case("compare-no-rrd-render", ["compare", "paper", "--no-rrd", "--render", "--out", "{tmp}/o"], "--render"),
     # 7. argparse errors are one line too
     case("argparse-unknown-option", run(args=("--bogus",)), "--bogus"),
     case("argparse-bad-choice", run(args=("--controller", "xyz")), "--controller"),
@@ -213,6 +239,44 @@ def test_plot_refuses_a_damaged_run_folder(damage, args, fragment, run_dir, tmp_
     elif damage == "metrics.json":
         (folder / damage).write_text('{"status": ')
     refused(capsys, tmp_path, ["plot", folder, *args], fragment)
+
+
+def test_plot_refuses_an_empty_trace_and_a_step_on_a_kinematic_run(run_dir, tmp_path, capsys):
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    refused(capsys, tmp_path, ["plot", folder, "--step", "3"], "--step: only a contact run")
+    (folder / "trace.csv").write_text("")
+    refused(capsys, tmp_path, ["plot", folder], "trace.csv: empty")
+
+
+def test_a_run_folder_scenario_json_runs_again(run_dir, tmp_path, capsys):
+    assert cli(["run", run_dir / "scenario.json", "--quiet", "--no-rrd", "--out", tmp_path / "again"]) == 0
+    first, again = (strict_json(d / "metrics.json") for d in (run_dir, tmp_path / "again"))
+    assert again["rms_pos"] == first["rms_pos"] and again["steps"] == first["steps"]
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: twin.load_scenario(123), "expected a built-in name or a file path"),
+        (lambda: twin.load_scenario("paper", 5), "expected a mapping or a list"),
+        (lambda: twin.load_scenario("paper", {"seed"}), "expected a mapping or a list"),
+        (lambda: twin.load_scenario("paper", ["seed=1", 2]), "expected a KEY=VALUE string"),
+        (lambda: twin.run("conveyor"), "run: expected a Scenario"),
+        (lambda: twin.save(None, "x"), "save: expected the Result"),
+        (lambda: twin.run(twin.load_scenario("conveyor"), render_fps=float("nan")), "render_fps = nan"),
+    ],
+)
+def test_the_api_refuses_wrong_types_with_its_own_error(call, message):
+    with pytest.raises(twin.TwinError, match=message):
+        call()
+
+
+def test_numpy_numbers_are_numbers():
+    import numpy as np
+
+    s = twin.load_scenario("paper", {"controller.horizon": np.int64(7), "controller.ts": np.float32(0.05)})
+    assert s.controller.horizon == 7 and type(s.controller.horizon) is int
 
 
 def test_csv_with_a_byte_order_mark_is_accepted(tmp_path, capsys):

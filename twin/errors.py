@@ -13,5 +13,9 @@ class OutputError(TwinError):
     """An output path cannot be written (a file where a folder is needed, no permission, …)."""
 
 
+class WriteError(TwinError):
+    """Writing an output failed after the work was done (a full disk): the run's outputs are incomplete, exit 1."""
+
+
 class TwinWarning(UserWarning):
     """A scenario that will run, but badly (e.g. a reference faster than the input bounds)."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextvars
 import functools
 import math
+import numbers
 import types
 import typing
 from dataclasses import MISSING, field, fields, is_dataclass
@@ -99,14 +100,18 @@ def _scalar(where: str, value: Any, tp: type, meta: dict) -> Any:
             fail(where, value, meta, "a string without NUL characters", "NUL character")
         return value
     if tp is int:
-        if isinstance(value, bool) or not isinstance(value, int):
+        if isinstance(value, bool) or not isinstance(value, numbers.Integral):
             fail(where, value, meta, "integer", "wrong type")
+        value = int(value)  # numpy integers too
         number: float = value
         kind = "integer"
     elif tp is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
             fail(where, value, meta, "number", "wrong type")
-        number = float(value)
+        try:
+            number = float(value)
+        except OverflowError:
+            fail(where, f"{str(value)[:12]}…", meta, "number", "out of range")
         if not math.isfinite(number):
             fail(where, value, meta, "finite number", "not finite")
         value, kind = number, "number"

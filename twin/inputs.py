@@ -12,6 +12,8 @@ MAX_TEXT_BYTES = 512 * 2**20  # a file larger than this is refused before it is 
 def read_text(path: Path, label: str) -> str:
     """The UTF-8 text of `path` (an Excel byte-order mark is dropped); `label` starts every message."""
     try:
+        if path.exists() and not path.is_file() and not path.is_dir():
+            raise ScenarioError(f"{label}: not a regular file")  # a FIFO would block the run for ever
         size = path.stat().st_size
         if size > MAX_TEXT_BYTES:
             raise ScenarioError(f"{label}: {size / 2**20:.0f} MiB; allowed: at most {MAX_TEXT_BYTES // 2**20} MiB")

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from twin.control.base import Controller, align_heading, make_controller
-from twin.errors import TwinWarning
+from twin.errors import TwinError, TwinWarning
 from twin.interrupt import STOP, Interrupted, catching_stops
 from twin.outputs.base import NullRecorder, Recorder
 from twin.outputs.metrics import run_metrics
@@ -73,6 +73,10 @@ def run(
     benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests use
     fakes). `render_fps` adds camera frames (contact plant).
     """
+    if not isinstance(scenario, (Scenario, Setup)):
+        raise TwinError(f"run: expected a Scenario (twin.load_scenario) or a Setup, got {type(scenario).__name__}")
+    if render_fps is not None and not (isinstance(render_fps, (int, float)) and 0 < render_fps < float("inf")):
+        raise TwinError(f"render_fps = {render_fps!r}: allowed: frames per second > 0")
     stage = getattr(progress, "stage", None) or (lambda label: None)
     with catching_stops():
         if not isinstance(scenario, Setup):

@@ -196,6 +196,8 @@ def from_csv(path: Path, ts: float, *, where: str = "reference.path") -> Referen
     xy = np.column_stack([np.interp(grid, t, data[:, 1]), np.interp(grid, t, data[:, 2])])
     if np.max(np.abs(xy)) > SPAN:
         raise ScenarioError(f"{label}: a point lies {np.max(np.abs(xy)):.3g} m out; allowed: |x|, |y| ≤ {SPAN:g} m")
+    if len(cols) == 4 and np.max(np.abs(data[:, 3])) > 1e6:
+        raise ScenarioError(f"{label}: a heading of {np.max(np.abs(data[:, 3])):.3g} rad; allowed: |theta| ≤ 1e6 rad")
     theta = np.interp(grid, t, np.unwrap(data[:, 3])) if len(cols) == 4 else None
     return from_positions(xy, ts, theta)
 

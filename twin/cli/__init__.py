@@ -27,12 +27,19 @@ from twin.cli.batch import cmd_bench, cmd_sweep
 from twin.cli.console import error, warn
 from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
 from twin.cli.viewing import cmd_inspect, cmd_plot, cmd_view
-from twin.errors import TwinError, TwinWarning
+from twin.errors import TwinError, TwinWarning, WriteError
 from twin.interrupt import Interrupted
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
 
-EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 2, 4, 130
+EXIT_STOPPED, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 4, 130
+
+
+def _path(text: str) -> Path:
+    """argparse type of every path option: a non-empty path (argparse would read "" as the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("'': allowed: a path")
+    return Path(text)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -85,35 +92,35 @@ def parser() -> argparse.ArgumentParser:
     p_run = sub.add_parser("run", help="run one scenario: metrics.json, trace.csv, scenario.json and run.rrd")
     _add_scenario_args(p_run)
     p_run.add_argument("--controller", choices=CONTROLLERS.names, help="controller (default: the scenario's)")
-    p_run.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-<controller>-<plant>)")
-    p_run.add_argument("--rrd", type=Path, metavar="PATH", help="recording file (default: OUT/run.rrd)")
+    p_run.add_argument("--out", type=_path, help="output folder (default: runs/<scenario>-<controller>-<plant>)")
+    p_run.add_argument("--rrd", type=_path, metavar="PATH", help="recording file (default: OUT/run.rrd)")
     _add_recording_args(p_run)
     p_run.add_argument("--quiet", action="store_true", help="no progress bar or table")
     p_run.add_argument("--strict", action="store_true", help="end the run at the first failed solve (exit code 3)")
     p_cmp = sub.add_parser("compare", help="every controller on the kinematic and the contact plant, side by side")
     _add_scenario_args(p_cmp)
-    p_cmp.add_argument("--out", type=Path, help="output folder (default: runs/<scenario>-compare)")
+    p_cmp.add_argument("--out", type=_path, help="output folder (default: runs/<scenario>-compare)")
     _add_recording_args(p_cmp)
     p_model = sub.add_parser("model", help="export the scenario's generated MJCF")
     _add_scenario_args(p_model)
-    p_model.add_argument("-o", "--output", type=Path, required=True, help="MJCF file to write")
+    p_model.add_argument("-o", "--output", type=_path, required=True, help="MJCF file to write")
     p_view = sub.add_parser("view", help="open recordings (files or run folders) in the Rerun viewer")
-    p_view.add_argument("paths", nargs="+", type=Path)
+    p_view.add_argument("paths", nargs="+", type=_path)
     p_view.add_argument("--web", action="store_true", help="serve the web viewer instead of opening a window")
     p_inspect = sub.add_parser("inspect", help="print a recording's scenario, metrics and contents")
-    p_inspect.add_argument("rrd", type=Path)
+    p_inspect.add_argument("rrd", type=_path)
     p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")
-    p_plot.add_argument("run_dir", type=Path)
+    p_plot.add_argument("run_dir", type=_path)
     p_plot.add_argument("--step", type=int, help="control step of the roller-field figure (default: sharpest turn)")
     p_sweep = sub.add_parser("sweep", help="run many scenario variants (axes and random draws) in parallel")
     p_sweep.add_argument("sweep_file", metavar="SWEEP", help="a sweep TOML file or a built-in sweep name")
-    p_sweep.add_argument("--out", type=Path, required=True, help="output folder (re-running resumes)")
+    p_sweep.add_argument("--out", type=_path, required=True, help="output folder (re-running resumes)")
     p_sweep.add_argument("--engine", choices=("local", "dask"), default="local", help="default: %(default)s")
     p_sweep.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs (default: cores)")
     p_sweep.add_argument("--scheduler", metavar="ADDRESS", help="join this Dask scheduler (--engine dask)")
     p_sweep.add_argument("--rrd", action="store_true", help="keep a recording per variant")
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
-    p_bench.add_argument("--out", type=Path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
+    p_bench.add_argument("--out", type=_path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return top
 
 
@@ -166,6 +173,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _dispatch(args: argparse.Namespace) -> int:
     try:
         return COMMANDS[args.command](args)
+    except WriteError as exc:
+        error(f"{exc}; the outputs are incomplete")
+        return EXIT_STOPPED
     except TwinError as exc:
         error(str(exc))
         return EXIT_BAD_INPUT

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 from pathlib import Path
 
 from rich.table import Table
@@ -17,8 +18,9 @@ from twin.outputs.files import check_output_dir, check_output_file
 def cmd_sweep(args: argparse.Namespace) -> int:
     from twin.sweep import dask_engine, load_sweep, local_engine, run_sweep
 
-    if args.workers < 1:
-        raise TwinError(f"--workers {args.workers}: allowed: an integer ≥ 1")
+    cap = 4 * (os.cpu_count() or 1)
+    if args.workers < 1 or (args.engine == "local" and args.workers > cap):
+        raise TwinError(f"--workers {args.workers}: allowed: 1 ≤ workers ≤ {cap} (4 × the cores) for --engine local")
     if args.scheduler and args.engine != "dask":
         raise TwinError("--scheduler: only with --engine dask")
     check_output_dir(args.out, "--out")

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from twin.cli.console import console, error, info, progress_bar
-from twin.errors import OutputError, TwinError
+from twin.errors import TwinError, WriteError
 from twin.interrupt import STOP, catching_stops
 from twin.loop import Result, run
 from twin.outputs import save
@@ -76,10 +76,7 @@ def _execute(
             render_fps=args.render if scenario.plant.kind == "contact" else None,
         )
     rrd_path = getattr(args, "rrd", None)
-    try:
-        written = save(result, out, rrd=not args.no_rrd, rrd_path=rrd_path)
-    except OSError as exc:
-        raise OutputError(f"{out}: writing the run's files failed ({exc.strerror or exc})") from None
+    written = save(result, out, rrd=not args.no_rrd, rrd_path=rrd_path)
     if args.plots:
         from twin.outputs.figures import write_figures
 
@@ -125,7 +122,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_compare(args: argparse.Namespace) -> int:
     """Every controller on every plant (or on the one `--plant` names), each run in its own folder."""
     plants = (args.plant,) if args.plant else PLANTS.names
+    if any(item.partition("=")[0].strip() == "controller.kind" for item in args.overrides):
+        raise TwinError("--set controller.kind: twin compare runs every controller; use twin run to pick one")
     first = load_scenario(args.scenario, scenario_overrides(args))
+    if args.render is not None and args.no_rrd and not (args.connect or args.spawn):
+        raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")
     out = args.out or Path("runs") / f"{first.name}-compare"
     check_output_dir(out, "--out")
     metrics: dict[str, dict] = {}
@@ -169,7 +170,10 @@ def cmd_model(args: argparse.Namespace) -> int:
     pool = pooled_slots(setup) if scenario.conveyor.rollers == "pool" else 0
     spec = build_spec(setup, pool=pool)
     spec.compile()  # the exported file must be a model MuJoCo accepts
-    write_atomic(args.output, lambda tmp: tmp.write_text(spec.to_xml()))
+    try:
+        write_atomic(args.output, lambda tmp: tmp.write_text(spec.to_xml()))
+    except OSError as exc:
+        raise WriteError(f"{args.output}: writing the model failed ({exc.strerror or exc})") from None
     bodies = f"a pool of {pool} roller bodies" if pool else "a roller body per cell"
     info(
         f"wrote {args.output}: {setup.layout.rows} x {setup.layout.cols} cells, {bodies}, {len(setup.shapes)} parcel(s)"

@@ -9,7 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from twin.outputs.files import check_output_dir, write_atomic, write_json
+from twin.errors import TwinError, WriteError
+from twin.outputs.files import check_free_space, check_output_dir, write_atomic, write_json
 
 if TYPE_CHECKING:
     from twin.loop import Result
@@ -20,15 +21,25 @@ RUN_FILES = ("metrics.json", "trace.csv", "scenario.json", "run.rrd", "traceback
 def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Path | None = None) -> list[Path]:
     """Write the run's files into `out_dir`; returns the paths written.
 
-    The metrics, trace and scenario come first, so a recording that cannot be written never costs
-    them. A run.rrd left by an earlier run in the folder is removed when `rrd` is false, and
+    The trace, scenario and metrics come first (metrics.json last of them, so a folder holding it
+    holds a whole run), then the recording, which therefore never costs them; a failed write
+    raises WriteError. A run.rrd left by an earlier run in the folder is removed when `rrd` is false, and
     traceback.txt (the traceback of an unexpected error) is written only when there was one.
     """
+    from twin.loop import Result
+
+    if not isinstance(result, Result):
+        raise TwinError(f"save: expected the Result of twin.run, got {type(result).__name__}")
+    if not isinstance(out_dir, (str, Path)):
+        raise TwinError(f"save: out_dir {out_dir!r}: expected a folder path")
     out = Path(out_dir)
     check_output_dir(out, "out_dir")
-    write_json(out / "metrics.json", result.metrics)
-    write_json(out / "scenario.json", result.scenario.to_dict())
-    write_atomic(out / "trace.csv", result.trace.write_csv)
+    try:
+        write_atomic(out / "trace.csv", result.trace.write_csv)
+        write_json(out / "scenario.json", result.scenario.to_dict())
+        write_json(out / "metrics.json", result.metrics)  # last: a folder with metrics.json holds a whole run
+    except OSError as exc:
+        raise WriteError(f"{out}: writing the run's files failed ({exc.strerror or exc})") from None
     written = [out / "metrics.json", out / "trace.csv", out / "scenario.json"]
     if result.error:
         write_atomic(out / "traceback.txt", lambda tmp: tmp.write_text(result.error or ""))
@@ -37,6 +48,9 @@ def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Pat
         (out / "traceback.txt").unlink(missing_ok=True)
     path = rrd_path or out / "run.rrd"
     if rrd:
+        # about 2.2 kB per step and parcel (0.86 MB for the default run), twice over for safety
+        needed = 2 * 2200 * result.trace.steps * max(result.trace.n_parcels, 1) + 2**20
+        check_free_space(path.parent, needed, str(path))
         write_recording(result, path)
         written.append(path)
     elif rrd_path is None:

@@ -48,6 +48,8 @@ def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Setup]:
     if missing:
         raise TwinError(f"{run_dir}: not a run folder (missing {', '.join(missing)})")
     metrics = _read_json(files["metrics.json"])
+    if files["trace.csv"].stat().st_size == 0:
+        raise TwinError(f"{files['trace.csv']}: empty")
     try:
         table = np.genfromtxt(files["trace.csv"], delimiter=",", names=True, dtype=float, ndmin=1)
     except ValueError as exc:
@@ -194,6 +196,8 @@ def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]
         f"{metrics.get('plant', scenario.plant.kind)}"
     )
     contact = metrics.get("plant") == "contact"
+    if field_step is not None and not contact:
+        raise TwinError("--step: only a contact run has a roller-field figure")
     figures = {
         "states.png": states_figure(parcels, title),
         "inputs.png": inputs_figure(parcels, scenario, title),

@@ -6,16 +6,18 @@ import contextlib
 import json
 import math
 import os
+import shutil
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from twin.errors import OutputError
+from twin.errors import OutputError, WriteError
 
 
 def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
     """Call `write(tmp)` on a temporary file beside `path`, then rename it: readers never see half a file."""
+    _refuse_special(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with temporary_beside(path) as tmp:
         write(tmp)
@@ -53,6 +55,19 @@ def write_json(path: Path, data: Any) -> None:
     write_atomic(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
 
 
+def _refuse_special(path: Path, option: str = "") -> None:
+    """A device, FIFO or socket is never replaced by a file (renaming over /dev/null would do just that)."""
+    if path.exists() and not path.is_file() and not path.is_dir():
+        raise OutputError(f"{option + ' ' if option else ''}{path}: not a regular file; allowed: a file name")
+
+
+def check_free_space(folder: Path, needed_bytes: int, what: str) -> None:
+    """Refuse to start writing `what` where fewer than `needed_bytes` are free (a full disk stalls writers)."""
+    free = shutil.disk_usage(_nearest_existing(folder)).free
+    if free < needed_bytes:
+        raise WriteError(f"{what}: {free / 1e6:.1f} MB free in {folder}, about {needed_bytes / 1e6:.1f} MB needed")
+
+
 def _nearest_existing(path: Path) -> Path:
     path = path.absolute()
     while not path.exists() and path != path.parent:
@@ -72,7 +87,8 @@ def check_output_dir(path: Path, option: str) -> None:
 
 
 def check_output_file(path: Path, option: str) -> None:
-    """Refuse a file path that is a folder or lies where it cannot be written, before any work."""
+    """Refuse a file path that is a folder, a device, or lies where it cannot be written, before any work."""
     if path.is_dir():
         raise OutputError(f"{option} {path}: is a folder; allowed: a file name")
+    _refuse_special(path, option)
     check_output_dir(path.parent if str(path.parent) else Path("."), option)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import warnings
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -71,7 +72,9 @@ def read_recording(path: Path) -> Recording:
     if not path.is_file():
         raise TwinError(f"{path}: no such recording")
     try:
-        reader = rc.RrdReader(str(path))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a damaged file's own complaints: the exception below says it
+            reader = rc.RrdReader(str(path))
         chunks = list(reader.store().stream())
         has_blueprint = bool(reader.blueprints())
     except Exception as exc:  # the reader raises its own types for truncated or foreign files

@@ -41,6 +41,7 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 APP_ID = "conveyor_twin"
+FLUSH_TIMEOUT_S = 60.0  # a sink that takes longer (a viewer gone, a stalled disk) is given up
 ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
 
 
@@ -107,7 +108,7 @@ class RerunRecorder:
         level = rr.TextLogLevel.INFO if status == "ok" else rr.TextLogLevel.ERROR
         self._rec.log("events", rr.TextLog(f"run ended after {done} steps: {status}", level=level))
         self._rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(metrics), indent=2)), static=True)
-        self._rec.flush()
+        self._rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
         self._rec.disconnect()
         if self._temporary is not None:
             path = self._targets[0]

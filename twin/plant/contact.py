@@ -9,6 +9,7 @@ controllers only ever see the measured poses.
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
@@ -31,6 +32,10 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 MAX_TILT_DEG = 30.0  # a parcel tilted further has tipped over
+log = logging.getLogger("twin")
+# MuJoCo's own warnings go to our log, not to MUJOCO_LOG.TXT in the current folder: the plant reads
+# the warning counters itself and stops a run that diverges
+mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
 GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
 
 

@@ -7,6 +7,7 @@ and validates; nothing is read until `twin.setup.prepare`.
 
 from __future__ import annotations
 
+import json
 import tomllib
 from collections.abc import Mapping, Sequence
 from importlib import resources
@@ -38,19 +39,28 @@ def read_toml(path: Path, what: str) -> dict[str, Any]:
     """A TOML file's tables, with one-line errors for a missing, unreadable or malformed file."""
     text = read_text(path, f"{what} {str(path)!r}")
     try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"{what} {str(path)!r}: invalid TOML ({exc})") from None
+        return json.loads(text) if path.suffix == ".json" else tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, ValueError) as exc:
+        kind = "JSON" if path.suffix == ".json" else "TOML"
+        raise ScenarioError(f"{what} {str(path)!r}: invalid {kind} ({str(exc).splitlines()[0]})") from None
+    except RecursionError:
+        raise ScenarioError(f"{what} {str(path)!r}: nested too deeply to read") from None
 
 
-def load_raw(source: str) -> tuple[dict[str, Any], Path]:
-    """The raw tables of a built-in name or a TOML path, and the folder relative paths resolve against."""
+def load_raw(source: str | Path) -> tuple[dict[str, Any], Path]:
+    """The raw tables of a built-in name, a TOML file or a run's scenario.json, and the folder paths resolve against."""
+    if not isinstance(source, (str, Path)):
+        raise ScenarioError(f"scenario {source!r}: expected a built-in name or a file path (str)")
+    source = str(source)
     if source in builtin_names():
         return read_toml(builtin_dir() / f"{source}.toml", "scenario"), builtin_dir()
     path = Path(source)
     if not path.is_file():
         raise ScenarioError(f"scenario {source!r}: neither a built-in ({', '.join(builtin_names())}) nor a TOML file")
-    return read_toml(path, "scenario"), path.resolve().parent
+    raw = read_toml(path, "scenario")
+    if not isinstance(raw, dict):
+        raise ScenarioError(f"scenario {source!r}: expected a table of tables")
+    return raw, path.resolve().parent
 
 
 def parse_override(item: str) -> tuple[list[str], Any]:
@@ -76,8 +86,11 @@ def _pairs(overrides: Overrides) -> list[tuple[str, list[str], Any]]:
                 raise ScenarioError(f"override {name!r}: expected a key such as 'plant.kind'")
             out.append((f"{name}={value!r}", [p.strip() for p in name.split(".")], value))
         return out
-    if isinstance(overrides, str):
-        raise ScenarioError(f"overrides {overrides!r}: expected a list of KEY=VALUE strings or a mapping")
+    if isinstance(overrides, (str, bytes)) or not isinstance(overrides, (list, tuple)):
+        raise ScenarioError(f"overrides {overrides!r}: expected a mapping or a list of KEY=VALUE strings")
+    for item in overrides:
+        if not isinstance(item, str):
+            raise ScenarioError(f"override {item!r}: expected a KEY=VALUE string")
     return [(item, *parse_override(item)) for item in overrides]
 
 

@@ -116,7 +116,7 @@ class ConveyorConfig(Checked):
     roller_radius: float = spec(0.025, lo=0.0, lo_open=True, hi=1.0, doc="roller radius [m] (diameter ≤ pitch)")
     roller_length: float = spec(0.06, lo=0.0, lo_open=True, hi=10.0, doc="roller length along its axis [m] (≤ pitch)")
     roller_shape: str = spec("capsule", choices=("capsule", "cylinder"), doc="roller collision shape")
-    roller_mass: float = spec(0.3, lo=0.0, lo_open=True, hi=100.0, doc="mass of one roller [kg]")
+    roller_mass: float = spec(0.3, lo=1e-3, hi=100.0, doc="mass of one roller [kg]")
     friction: float = spec(1.0, lo=0.0, lo_open=True, hi=10.0, doc="roller sliding friction coefficient")
     timestep: float = spec(0.002, lo=1e-5, hi=0.05, doc="physics step dt [s]; must divide Ts exactly")
     armature: float = spec(1e-3, lo=0.0, hi=10.0, doc="reflected motor inertia on each joint [kg m²]")
@@ -168,10 +168,8 @@ class ParcelConfig(Checked):
     """A free body moved only by friction: a box, or a mesh whose mass properties trimesh computes."""
 
     SECTION = "parcel"
-    size: tuple[float, ...] = spec(
-        (0.3, 0.2, 0.15), length=3, lo=0.0, lo_open=True, hi=100.0, doc="box edges (x, y, z) [m]"
-    )
-    mass: float = spec(5.0, lo=0.0, lo_open=True, hi=1e4, doc="mass [kg]")
+    size: tuple[float, ...] = spec((0.3, 0.2, 0.15), length=3, lo=1e-3, hi=100.0, doc="box edges (x, y, z) [m]")
+    mass: float = spec(5.0, lo=1e-3, hi=1e4, doc="mass [kg]")
     friction: float = spec(1.0, lo=0.0, lo_open=True, hi=10.0, doc="sliding friction coefficient")
     mesh: str = spec("", doc="STL/OBJ file; when set it replaces the box (size is then unused)")
     mesh_scale: float = spec(1.0, lo=1e-6, hi=1e6, doc="factor from mesh units to metres")
@@ -221,7 +219,7 @@ class FaultsConfig(Checked):
 class Scenario(Checked):
     """One fully validated experiment; file paths inside it are absolute."""
 
-    name: str = spec("scenario", doc="label used in outputs (letters, digits, space, . _ + -)")
+    name: str = spec("scenario", doc="label used in outputs (letters, digits, space, . _ + -; at most 100)")
     seed: int = spec(0, lo=0, hi=2**63 - 1, doc="seed of every random draw")
     description: str = spec("", doc="free text")
     reference: ReferenceConfig = spec(ReferenceConfig())
@@ -235,10 +233,10 @@ class Scenario(Checked):
     faults: FaultsConfig = spec(FaultsConfig())
 
     def check(self, where: str) -> None:
-        if not _NAME.fullmatch(self.name) or self.name in (".", ".."):
+        if not _NAME.fullmatch(self.name) or self.name in (".", "..") or len(self.name) > 100:
             raise ScenarioError(
                 f"name = {self.name!r}: allowed: letters, digits, spaces and . _ + - "
-                "(no path separators), starting with a letter or digit"
+                "(no path separators), starting with a letter or digit, at most 100 characters"
             )
         if self.plant.kind == "contact":
             ts, dt = self.controller.ts, self.conveyor.timestep

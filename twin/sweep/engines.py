@@ -52,7 +52,7 @@ def local_engine(workers: int) -> Engine:
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     def engine(jobs: list[Job], keep_rrd: bool) -> Iterator[tuple[Variant, dict]]:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        with ProcessPoolExecutor(max_workers=max(1, min(workers, len(jobs)))) as pool:
             futures = {pool.submit(run_variant, j.base, j.overrides, j.out_dir, keep_rrd): j.variant for j in jobs}
             pending = set(futures)
             while pending:

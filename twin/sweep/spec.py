@@ -172,6 +172,11 @@ def load_sweep(source: str | Path, *, progress: Callable[[int, int], None] | Non
                 )
             seen[_same(value)] = value
     n = _whole("sample.n", sample.pop("n", 0 if not sample else 1), 0, MAX_VARIANTS)
+    if n == 0 and any(k != "seed" for k in sample):
+        raise ScenarioError("sample.n = 0: the [sample] table names distributions; allowed: n ≥ 1")
+    for name in axes:
+        if name in fixed:
+            raise ScenarioError(f"axes.{name}: also set in `set`; allowed: a key in one of them")
     rng = np.random.default_rng(_whole("sample.seed", sample.pop("seed", 0), 0, 2**63 - 1))
     count = math.prod(len(v) for v in axes.values()) * max(n, 1)
     if count > MAX_VARIANTS:
