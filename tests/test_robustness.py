@@ -40,6 +40,12 @@ def test_scenarios_that_cannot_run_are_refused_before_the_run(overrides, message
     assert not (tmp_path / "out").exists()  # nothing ran
 
 
+def test_parcels_that_start_inside_one_another_are_refused():
+    with pytest.raises(ScenarioError, match=r"parcels\[0\] and parcels\[1\]: their footprints overlap at the start"):
+        prepare(load_scenario("two_parcels", ["parcels.1.reference.center=[-0.4,0.0]"]))
+    prepare(load_scenario("two_parcels"))  # 0.8 m apart: fine
+
+
 def test_broken_mesh_is_one_clean_line(tmp_path):
     bad = tmp_path / "broken.stl"
     bad.write_text("solid nothing\nendsolid nothing\n")

@@ -86,7 +86,37 @@ def prepare(scenario: Scenario) -> Setup:
             _check_on_surface(scenario, j, layout, shape, ref)
         references.append(ref)
         shapes.append(shape)
+    _check_apart(scenario, references, shapes)
     return Setup(scenario, tuple(references), tuple(shapes), layout, faults, tuple(warnings))
+
+
+def _footprint_at(shape: ParcelShape, pose: np.ndarray) -> np.ndarray:
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    return shape.footprint @ np.array([[c, s], [-s, c]]) + pose[:2]
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two convex polygons (k, 2) overlap (no separating axis among their edge normals)."""
+    for poly in (a, b):
+        edges = np.roll(poly, -1, axis=0) - poly
+        for nx, ny in np.column_stack([edges[:, 1], -edges[:, 0]]):
+            pa, pb = a @ (nx, ny), b @ (nx, ny)
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return False
+    return True
+
+
+def _check_apart(scenario: Scenario, references: list[Reference], shapes: list[ParcelShape]) -> None:
+    """Parcels must not start inside one another (a contact solver cannot separate two bodies in one place)."""
+    outlines = [_footprint_at(shape, ref.states[0]) for shape, ref in zip(shapes, references, strict=True)]
+    for j in range(len(outlines)):
+        for k in range(j):
+            if _overlap(outlines[k], outlines[j]):
+                where = [references[i].states[0, :2].round(3).tolist() for i in (k, j)]
+                raise ScenarioError(
+                    f"parcels[{k}] and parcels[{j}]: their footprints overlap at the start ({where[0]} and "
+                    f"{where[1]} m); allowed: references that start them apart"
+                )
 
 
 def _check_on_surface(scenario: Scenario, j: int, layout: GridLayout, shape: ParcelShape, ref: Reference) -> None:
