@@ -92,6 +92,8 @@ VALUES = st.one_of(
     st.booleans(),
     st.text(max_size=8),
     st.lists(st.floats(-100, 100), max_size=4),
+    st.lists(st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=3), max_size=3),
+    st.integers(-(2**70), 2**70),
 )
 KEYS = st.sampled_from(
     [
@@ -114,13 +116,23 @@ KEYS = st.sampled_from(
         "plant.kind",
         "faults.pose_noise",
         "faults.pose_delay",
+        "faults.stuck_steering",
+        "faults.dead_rollers",
+        "reference.waypoints",
+        "parcel.size",
+        "parcel.mass",
+        "parcel.mesh_scale",
+        "conveyor.pitch",
+        "conveyor.roller_radius",
+        "conveyor.rows",
+        "name",
         "nonsense.key",
         "controller.bogus",
     ]
 )
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(changes=st.dictionaries(KEYS, VALUES, max_size=3))
 def test_generated_scenarios_give_clean_errors_or_runs(changes):
     raw, base = load_raw("paper")
@@ -133,13 +145,15 @@ def test_generated_scenarios_give_clean_errors_or_runs(changes):
         table[leaf] = value
     try:
         scenario = from_dict(raw, base)
+        prepare(scenario)
     except ScenarioError as exc:
         assert "\n" not in str(exc) and str(exc)
         return
     if scenario.reference.points * scenario.controller.horizon > 20_000:
         return  # valid but too long for a property test
     m = run(scenario).metrics
-    assert m["status"] in ("ok",) and np.isfinite(m["rms_pos"])
+    assert m["status"] in ("ok", "solver_failed") and np.isfinite(m["rms_pos"])
+    json.dumps(m, allow_nan=False)  # strict JSON: no value diverged to inf or nan
 
 
 # -- solver failures never crash a run --------------------------------------------------------------------------
