@@ -63,16 +63,17 @@ def test_a_pooled_roller_takes_its_cells_state_and_faults():
     plant = ContactPlant(setup)
     bank, m, d = plant.bank, plant.model, plant.data
     cell = 10 * 20 + 10
-    bank.place(d, np.array([cell, cell + 1]), 0.0)
+    here = plant.observe()
+    bank.place(d, np.array([cell, cell + 1]), 0.0, here)
     dead, healthy = bank.bodies(np.array([cell, cell + 1]))
     j = bank.joints
     assert m.actuator_biasprm[j.spin_actuator[dead], 2] == 0.0 < -m.actuator_biasprm[j.spin_actuator[healthy], 2]
     assert m.dof_damping[j.spin_dof[dead]] == 1e3 and m.dof_damping[j.spin_dof[healthy]] == pytest.approx(1e-4)
     np.testing.assert_allclose(m.body_pos[j.steer_body[dead], :2], setup.layout.centers[cell])
     d.qpos[j.steer_qpos[healthy]] = 0.7  # the cell's roller turned to 0.7 rad …
-    bank.place(d, np.array([cell]), 0.1)  # … leaves the pool …
+    bank.place(d, np.array([cell]), 0.1, here)  # … leaves the pool …
     assert bank.cell_angles(d)[cell + 1] == 0.7 and m.body_pos[j.steer_body[healthy], 2] < 0  # … parked
-    bank.place(d, np.array([cell, cell + 1]), 0.2)  # … and a roller back there holds 0.7 rad again
+    bank.place(d, np.array([cell, cell + 1]), 0.2, here)  # … and a roller back there holds 0.7 rad again
     back = bank.bodies(np.array([cell + 1]))[0]
     assert d.qpos[j.steer_qpos[back]] == 0.7 and d.ctrl[j.steer_ctrl[back]] == 0.7
 
@@ -107,9 +108,9 @@ def test_the_pool_costs_the_same_on_a_400_by_100_floor():
 
 def test_a_parcel_outrunning_its_rollers_stops_the_run(monkeypatch):
     """With no guard band the pool covers only what touches the parcel now: moving on reaches bare cells."""
-    import twin.plant.contact
+    import twin.plant.roller_bank
 
-    monkeypatch.setattr(twin.plant.contact, "motion_guard", lambda setup: 0.0)
+    monkeypatch.setattr(twin.plant.roller_bank, "motion_guard", lambda setup: 0.0)
     plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.0]]))
     for _ in range(40):
         plant.expect([plant.observe()[0][None]])

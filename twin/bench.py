@@ -94,7 +94,8 @@ def bench_scale(steps: int = 60) -> dict[str, Any]:
     grid, timed after a 10-step start. End to end: the default scenario's figure-eight on that grid.
     """
     from twin.conveyor import mjcf
-    from twin.plant.contact import ContactPlant, pooled_slots
+    from twin.plant.contact import ContactPlant
+    from twin.plant.roller_bank import pooled_slots
 
     out: dict[str, Any] = {}
     for rows, cols, modes in SCALE_GRIDS:

@@ -162,7 +162,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_model(args: argparse.Namespace) -> int:
     """Write the MJCF that a contact run of this scenario simulates."""
     from twin.conveyor.mjcf import build_spec
-    from twin.plant.contact import pooled_slots
+    from twin.plant.roller_bank import pooled_slots
 
     scenario = load_scenario(args.scenario, scenario_overrides(args))
     check_output_file(args.output, "-o/--output")

@@ -17,15 +17,13 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.conveyor.allocation import DriveSet, RollerAllocation, inside
+from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import compiled_model
-from twin.conveyor.pool import pool_size
 from twin.models import wrap_angle
 from twin.plant.base import ParcelGeometry, Scene, StepLog
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
-from twin.plant.roller_bank import FullGrid, PooledGrid
-from twin.scenario.schema import ConveyorConfig
+from twin.plant.roller_bank import FullGrid, PooledGrid, pooled_slots
 from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
@@ -36,37 +34,6 @@ log = logging.getLogger("twin")
 # MuJoCo's own warnings go to our log, not to MUJOCO_LOG.TXT in the current folder: the plant reads
 # the warning counters itself and stops a run that diverges
 mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
-GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
-
-
-def contact_reach(cfg: ConveyorConfig) -> float:
-    """How far outside a footprint a roller's centre can be and still touch the parcel [m]."""
-    return float(np.hypot(0.5 * cfg.roller_length, cfg.roller_radius))
-
-
-def motion_guard(setup: Setup) -> float:
-    """How far a parcel's footprint can move in one control step at the bounds, plus half a pitch [m]."""
-    s = setup.scenario
-    radius = max(shape.radius for shape in setup.shapes)
-    speed = s.controller.v_max + s.controller.omega_max * radius
-    return speed * s.controller.ts + GUARD_PITCHES * s.conveyor.pitch
-
-
-def pooled_slots(setup: Setup) -> int:
-    """The pool size: conveyor.pool_size, or enough for every parcel's reach and lookahead."""
-    s = setup.scenario
-    cfg = s.conveyor
-    if cfg.pool_size:
-        return min(cfg.pool_size, len(setup.layout.centers))
-    ctrl = s.controller
-    reach = max(cfg.drive_margin, contact_reach(cfg) + motion_guard(setup))
-    return pool_size(
-        [shape.radius for shape in setup.shapes],
-        pitch=cfg.pitch,
-        reach=reach,
-        lookahead_length=ctrl.v_max * ctrl.ts * ctrl.horizon if cfg.lookahead else 0.0,
-        cells=len(setup.layout.centers),
-    )
 
 
 class ContactPlant:
@@ -80,14 +47,12 @@ class ContactPlant:
         faults = setup.faults
         stuck = ~np.isnan(faults.stuck_angle)
         self._healthy = ~faults.dead & ~stuck
-        self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
-        self._radii = np.array([shape.radius for shape in self.shapes])
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
         self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
         self.parcels = ParcelBodies(self.model, len(self.shapes))
         if slots:
-            self.bank: FullGrid | PooledGrid = PooledGrid(self.model, cfg, self.layout, faults, slots)
+            self.bank: FullGrid | PooledGrid = PooledGrid(self.model, setup, slots)
         else:
             self.bank = FullGrid(self.model, cfg)
             self.data.qpos[self.bank.joints.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
@@ -101,7 +66,7 @@ class ContactPlant:
             radius=cfg.roller_radius,
             margin=cfg.drive_margin,
             lookahead=cfg.lookahead,
-            reach=self.reach + self.guard if slots else 0.0,
+            reach=self.bank.reach + self.bank.guard if slots else 0.0,
         )
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
@@ -171,11 +136,10 @@ class ContactPlant:
         still_driven = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
         if self.pooled:
             needed = np.union1d(drive.cells, drive.reach)
-            fault = self.bank.place(d, needed, d.time)
+            fault = self.bank.place(d, needed, d.time, poses)
             if fault is not None:
                 self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
                 return
-            self._placed_for = poses
             still_driven = still_driven[~np.isin(still_driven, self.bank.missing(still_driven))]
         self.rollers.hold(d, self.bank.bodies(still_driven))
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
@@ -217,30 +181,10 @@ class ContactPlant:
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 
-    def reachable(self, poses: np.ndarray, reach: float) -> np.ndarray:
-        """The cells whose roller could touch a parcel at `poses` (N, 3) grown by `reach` [m]."""
-        cells = []
-        for shape, pose in zip(self.shapes, poses, strict=True):
-            grow = shape.radius + reach
-            near = self.layout.cells_near(pose[:2] - grow, pose[:2] + grow)
-            cells.append(near[inside(self.layout.centers[near], pose, shape, reach)])
-        return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
-
-    def _bare_cells(self, poses: np.ndarray) -> str | None:
-        """Whether a parcel can touch a cell without a roller: only if it moved past the guard band."""
-        moved = np.hypot(*(poses[:, :2] - self._placed_for[:, :2]).T)
-        turned = np.abs(wrap_angle(poses[:, 2] - self._placed_for[:, 2])) * self._radii
-        if np.all(moved + turned <= self.guard):
-            return None  # every cell it can touch was within reach + guard of where the rollers were placed
-        bare = self.bank.missing(self.reachable(poses, self.reach))
-        if len(bare):
-            return f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
-        return None
-
     def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
         fault = physics_fault(self.data, self._warnings)
-        if fault is None and self.pooled:
-            fault = self._bare_cells(poses)
+        if fault is None:
+            fault = self.bank.bare_cells(poses)
         if fault is None:
             half = self.layout.half_extent
             for j, pose in enumerate(poses):

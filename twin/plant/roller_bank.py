@@ -8,15 +8,52 @@ A cell without a roller keeps its state: the steering angle it holds, its spin d
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import mujoco
 import numpy as np
 
-from twin.conveyor.faults import RollerFaults
-from twin.conveyor.layout import GridLayout
+from twin.conveyor.allocation import inside
 from twin.conveyor.mjcf import BRAKE, actuator_rows, parked_position, slot_name
-from twin.conveyor.pool import PoolExhausted, RollerPool
+from twin.conveyor.pool import PoolExhausted, RollerPool, pool_size
+from twin.models import wrap_angle
 from twin.plant.mjstate import RollerJoints
 from twin.scenario.schema import ConveyorConfig
+
+if TYPE_CHECKING:
+    from twin.setup import Setup
+
+GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
+
+
+def contact_reach(cfg: ConveyorConfig) -> float:
+    """How far outside a footprint a roller's centre can be and still touch the parcel [m]."""
+    return float(np.hypot(0.5 * cfg.roller_length, cfg.roller_radius))
+
+
+def motion_guard(setup: Setup) -> float:
+    """How far a parcel's footprint can move in one control step at the bounds, plus half a pitch [m]."""
+    s = setup.scenario
+    radius = max(shape.radius for shape in setup.shapes)
+    speed = s.controller.v_max + s.controller.omega_max * radius
+    return speed * s.controller.ts + GUARD_PITCHES * s.conveyor.pitch
+
+
+def pooled_slots(setup: Setup) -> int:
+    """The pool size: conveyor.pool_size, or enough for every parcel's reach and lookahead."""
+    s = setup.scenario
+    cfg = s.conveyor
+    if cfg.pool_size:
+        return min(cfg.pool_size, len(setup.layout.centers))
+    ctrl = s.controller
+    reach = max(cfg.drive_margin, contact_reach(cfg) + motion_guard(setup))
+    return pool_size(
+        [shape.radius for shape in setup.shapes],
+        pitch=cfg.pitch,
+        reach=reach,
+        lookahead_length=ctrl.v_max * ctrl.ts * ctrl.horizon if cfg.lookahead else 0.0,
+        cells=len(setup.layout.centers),
+    )
 
 
 class FullGrid:
@@ -33,8 +70,12 @@ class FullGrid:
         """The steering angle of every cell [rad]."""
         return self.joints.angles(data)
 
-    def place(self, data: mujoco.MjData, needed: np.ndarray, t: float) -> str | None:
+    def place(self, data: mujoco.MjData, needed: np.ndarray, t: float, poses: np.ndarray) -> str | None:
         """Nothing to place: every cell has its roller."""
+        return None
+
+    def bare_cells(self, poses: np.ndarray) -> str | None:
+        """Every cell has a roller."""
         return None
 
     def missing(self, cells: np.ndarray) -> np.ndarray:
@@ -48,10 +89,12 @@ class FullGrid:
 class PooledGrid:
     """rollers = pool: `size` roller bodies placed (model.body_pos) at the cells that need one."""
 
-    def __init__(
-        self, model: mujoco.MjModel, cfg: ConveyorConfig, layout: GridLayout, faults: RollerFaults, size: int
-    ) -> None:
-        self.model, self.layout, self.size = model, layout, size
+    def __init__(self, model: mujoco.MjModel, setup: Setup, size: int) -> None:
+        cfg, layout, faults = setup.scenario.conveyor, setup.layout, setup.faults
+        self.model, self.layout, self.size, self.shapes = model, layout, size, setup.shapes
+        self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
+        self._radii = np.array([shape.radius for shape in setup.shapes])
+        self._placed_for = setup.start_poses
         self.joints = RollerJoints(model, [slot_name(i) for i in range(size)])
         self.pool = RollerPool(size, len(layout.centers))
         self.in_use_max = 0
@@ -93,8 +136,12 @@ class PooledGrid:
         angles[self.pool.cell_of[busy]] = self.joints.angles(data, np.flatnonzero(busy))
         return angles
 
-    def place(self, data: mujoco.MjData, needed: np.ndarray, t: float) -> str | None:
-        """Put a roller at every cell of `needed` (moving only rollers nothing touches); why not, if it cannot."""
+    def place(self, data: mujoco.MjData, needed: np.ndarray, t: float, poses: np.ndarray) -> str | None:
+        """Put a roller at every cell of `needed` for parcels at `poses` (moving only rollers nothing touches).
+
+        Returns why not, if it cannot.
+        """
+        self._placed_for = poses
         try:
             placement = self.pool.place(needed)
         except PoolExhausted as exc:
@@ -107,6 +154,26 @@ class PooledGrid:
         if len(placement.arrived):
             self._restore(data, placement.arrived, placement.arrived_cells, t)
         self.in_use_max = max(self.in_use_max, self.in_use)
+        return None
+
+    def reachable(self, poses: np.ndarray, reach: float) -> np.ndarray:
+        """The cells whose roller could touch a parcel at `poses` (N, 3) grown by `reach` [m]."""
+        cells = []
+        for shape, pose in zip(self.shapes, poses, strict=True):
+            grow = shape.radius + reach
+            near = self.layout.cells_near(pose[:2] - grow, pose[:2] + grow)
+            cells.append(near[inside(self.layout.centers[near], pose, shape, reach)])
+        return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
+
+    def bare_cells(self, poses: np.ndarray) -> str | None:
+        """Whether a parcel at `poses` can touch a cell without a roller: only if it moved past the guard band."""
+        moved = np.hypot(*(poses[:, :2] - self._placed_for[:, :2]).T)
+        turned = np.abs(wrap_angle(poses[:, 2] - self._placed_for[:, 2])) * self._radii
+        if np.all(moved + turned <= self.guard):
+            return None  # every cell it can touch was within reach + guard of where the rollers were placed
+        bare = self.missing(self.reachable(poses, self.reach))
+        if len(bare):
+            return f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
         return None
 
     def _save(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
