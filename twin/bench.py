@@ -87,6 +87,17 @@ TARGETS = {
 }
 
 
+# (label, measured key in scale.targets, its limit in TARGETS, format, sense)
+TARGET_ROWS = (
+    ("physics 80×80 / 20×20, pool", "physics_ratio_80x80", "physics_ratio_max", ".2f", "≤"),
+    ("physics 400×100 / 20×20, pool", "physics_ratio_400x100", "physics_ratio_max", ".2f", "≤"),
+    ("RTF, default scenario, pool", "rtf_default_pool", "rtf_default_pool_min", ".1f", "≥"),
+    ("model build, slowest pool [s]", "build_s_max", "build_s_max", ".3f", "≤"),
+    ("cached build, slowest [s]", "cached_build_s_max", "cached_build_s_max", ".4f", "≤"),
+    ("pool vs all, trajectory gap [m]", "trajectory_gap_m", "trajectory_gap_m_max", ".1e", "≤"),
+)
+
+
 def bench_scale(steps: int = 60) -> dict[str, Any]:
     """Per grid and roller mode: model build (cold and cached), µs per physics step, end-to-end RTF.
 
@@ -312,45 +323,10 @@ def tables(results: dict[str, Any]) -> list[Table]:
     targets = Table(title="scale targets (issue #11), measured in this run")
     for col in ("target", "measured", "limit", ""):
         targets.add_column(col, justify="right")
-    for label, value, limit, ok in (
-        (
-            "physics 80×80 / 20×20, pool",
-            f"{t['physics_ratio_80x80']:.2f}",
-            f"≤ {lim['physics_ratio_max']}",
-            t["physics_ratio_80x80"] <= lim["physics_ratio_max"],
-        ),
-        (
-            "physics 400×100 / 20×20, pool",
-            f"{t['physics_ratio_400x100']:.2f}",
-            f"≤ {lim['physics_ratio_max']}",
-            t["physics_ratio_400x100"] <= lim["physics_ratio_max"],
-        ),
-        (
-            "RTF, default scenario, pool",
-            f"{t['rtf_default_pool']:.1f}",
-            f"≥ {lim['rtf_default_pool_min']}",
-            t["rtf_default_pool"] >= lim["rtf_default_pool_min"],
-        ),
-        (
-            "model build, slowest pool [s]",
-            f"{t['build_s_max']:.3f}",
-            f"≤ {lim['build_s_max']}",
-            t["build_s_max"] <= lim["build_s_max"],
-        ),
-        (
-            "cached build, slowest [s]",
-            f"{t['cached_build_s_max']:.4f}",
-            f"≤ {lim['cached_build_s_max']}",
-            t["cached_build_s_max"] <= lim["cached_build_s_max"],
-        ),
-        (
-            "pool vs all, trajectory gap [m]",
-            f"{t['trajectory_gap_m']:.1e}",
-            f"≤ {lim['trajectory_gap_m_max']}",
-            t["trajectory_gap_m"] <= lim["trajectory_gap_m_max"],
-        ),
-    ):
-        targets.add_row(label, value, limit, "met" if ok else "NOT MET")
+    for label, measured, limit, fmt, sense in TARGET_ROWS:
+        value, bound = t[measured], lim[limit]
+        ok = value <= bound if sense == "≤" else value >= bound
+        targets.add_row(label, format(value, fmt), f"{sense} {bound}", "met" if ok else "NOT MET")
     prof = results["step_profile"]
     profile = Table(title="one pooled control step on the default scenario [ms]")
     profile.add_column("stage")
