@@ -107,6 +107,12 @@ def parser() -> argparse.ArgumentParser:
     p_view = sub.add_parser("view", help="open recordings (files or run folders) in the Rerun viewer")
     p_view.add_argument("paths", nargs="+", type=_path)
     p_view.add_argument("--web", action="store_true", help="serve the web viewer instead of opening a window")
+    p_view.add_argument("--bind", default="127.0.0.1", help="address the web viewer listens on (default: %(default)s)")
+    p_view.add_argument("--port", type=int, default=9090, help="web page port (default: %(default)s)")
+    p_view.add_argument(
+        "--grpc-port", type=int, default=9876, help="port the page loads the data from (default: %(default)s)"
+    )
+    p_view.add_argument("--open", action="store_true", help="also open a browser on this machine")
     p_inspect = sub.add_parser("inspect", help="print a recording's scenario, metrics and contents")
     p_inspect.add_argument("rrd", type=_path)
     p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")

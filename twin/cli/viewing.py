@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import shutil
+import signal
 import subprocess
 import sys
 from collections.abc import Sequence
@@ -32,12 +34,62 @@ def _recordings(paths: Sequence[Path]) -> list[Path]:
     return files
 
 
+def web_viewer_command(
+    viewer: list[str], files: list[Path], *, bind: str, port: int, grpc_port: int, open_browser: bool
+) -> list[str]:
+    """The Rerun command serving `files` to a browser on `bind` (the web page on `port`, its data on `grpc_port`)."""
+    mode = "--web-viewer" if open_browser else "--serve-web"  # --web-viewer also opens a browser
+    ports = ["--bind", bind, "--web-viewer-port", str(port), "--port", str(grpc_port)]
+    return [*viewer, mode, *ports, *map(str, files)]
+
+
+def web_viewer_url(bind: str, port: int, grpc_port: int) -> str:
+    """The one address to open: the web page, told where its data is."""
+    host = "127.0.0.1" if bind in ("0.0.0.0", "::") else bind
+    return f"http://{host}:{port}/?url=rerun%2Bhttp%3A%2F%2F{host}%3A{grpc_port}%2Fproxy"
+
+
+def _serve(command: list[str]) -> int:
+    """Run the viewer server until it ends, or until twin is stopped (Ctrl-C, SIGTERM): then stop it too."""
+    # its own process group: the `rerun` launcher starts the viewer binary as a child, and both must stop
+    proc = subprocess.Popen(command, start_new_session=True)
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: (_ for _ in ()).throw(KeyboardInterrupt))
+    try:
+        return proc.wait()
+    except KeyboardInterrupt:
+        info("stopping the viewer server")
+        return 0
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+
+
 def cmd_view(args: argparse.Namespace) -> int:
     """Open one or several recordings in the Rerun viewer (several appear side by side in its list)."""
     files = _recordings(args.paths)
     viewer = [sys.executable, "-m", "rerun"] if shutil.which("rerun") is None else [shutil.which("rerun")]
     if args.web:
-        return subprocess.call([*viewer, "--web-viewer", *map(str, files)])
+        for option, port in (("--port", args.port), ("--grpc-port", args.grpc_port)):
+            if not 1 <= port <= 65535:
+                raise TwinError(f"{option} {port}: allowed: 1..65535")
+        if args.port == args.grpc_port:
+            raise TwinError(f"--port {args.port}: the same as --grpc-port; allowed: two different ports")
+        command = web_viewer_command(
+            viewer, files, bind=args.bind, port=args.port, grpc_port=args.grpc_port, open_browser=args.open
+        )
+        url = web_viewer_url(args.bind, args.port, args.grpc_port)
+        info(f"serving {len(files)} recording(s) on {args.bind}; open {url}")
+        if args.bind in ("127.0.0.1", "localhost", "::1"):
+            tunnel = f"-L {args.port}:127.0.0.1:{args.port} -L {args.grpc_port}:127.0.0.1:{args.grpc_port}"
+            info(f"from another machine: ssh {tunnel} THIS_HOST, then open the same address there")
+        info("Ctrl-C stops the server")
+        return _serve(command)
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise TwinError(
             "no display here: use `twin view --web FILE` and open the printed address in a browser, "

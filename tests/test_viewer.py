@@ -1,0 +1,62 @@
+"""`twin view --web`: loopback only by default, the ports it is given, one URL, and no server left behind."""
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+
+from twin.cli.viewing import web_viewer_command, web_viewer_url
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _listening() -> dict[int, str]:
+    """Local port → hex address of the TCP sockets listening on this machine (IPv4)."""
+    out = {}
+    with open("/proc/net/tcp") as fh:
+        for line in fh.readlines()[1:]:
+            local, state = line.split()[1], line.split()[3]
+            if state == "0A":
+                address, port = local.split(":")
+                out[int(port, 16)] = address
+    return out
+
+
+def test_the_command_and_url():
+    command = web_viewer_command(["rerun"], [], bind="127.0.0.1", port=9090, grpc_port=9876, open_browser=False)
+    assert command == ["rerun", "--serve-web", "--bind", "127.0.0.1", "--web-viewer-port", "9090", "--port", "9876"]
+    assert "--web-viewer" in web_viewer_command(["rerun"], [], bind="::", port=1, grpc_port=2, open_browser=True)
+    assert (
+        web_viewer_url("127.0.0.1", 9090, 9876)
+        == "http://127.0.0.1:9090/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A9876%2Fproxy"
+    )
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/net/tcp"), reason="reads the listening sockets from /proc")
+def test_web_viewer_listens_on_loopback_only_and_stops_with_twin(tmp_path):
+    import twin
+
+    twin.save(twin.run(twin.load_scenario("paper", {"reference.points": 20})), tmp_path)
+    port, grpc = _free_port(), _free_port()
+    cmd = [sys.executable, "-m", "twin", "view", "--web", str(tmp_path), "--port", str(port), "--grpc-port", str(grpc)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not {port, grpc} <= set(_listening()):
+            time.sleep(0.2)
+        sockets = _listening()
+        assert sockets.get(port) == sockets.get(grpc) == "0100007F"  # 127.0.0.1, not 0.0.0.0
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        out, _ = proc.communicate(timeout=30)
+    assert f"open http://127.0.0.1:{port}/?url=" in out
+    time.sleep(0.5)
+    assert not {port, grpc} & set(_listening())  # the viewer server stopped with twin
