@@ -127,10 +127,20 @@ def test_plot_writes_the_report_figures(contact_run):
     assert main(["plot", str(contact_run)]) == 0
     import matplotlib.image as mpimg
 
-    for name in ("states.png", "inputs.png", "path.png", "field.png"):
+    for name in ("states.png", "inputs.png", "errors.png", "path.png", "slip.png", "field.png"):
         img = mpimg.imread(contact_run / name)
-        assert img.shape[0] > 400 and img.shape[1] > 500
+        assert img.shape[0] > 300 and img.shape[1] > 500
         assert img[..., :3].std() > 0.05  # something is drawn
+    assert main(["plot", str(contact_run), "--format", "svg", "--dpi", "60"]) == 0
+    assert (contact_run / "errors.svg").read_text().lstrip().startswith("<?xml")
+    assert main(["plot", str(contact_run), "--format", "gif"]) == 2
+
+
+def test_trace_slip_column_is_the_plants(contact_run):
+    rows = _trace(contact_run)
+    slip = np.array([float(r["slip"]) for r in rows])
+    metrics = json.loads((contact_run / "metrics.json").read_text())
+    assert np.sqrt(np.mean(slip**2)) == pytest.approx(metrics["slip_rms"], rel=1e-12)
 
 
 def test_view_without_display_says_how(contact_run, monkeypatch, capsys):

@@ -229,6 +229,8 @@ class _Loop:
             if self.lookahead is not None:
                 self.lookahead.expect(predicted)
             plant.step(u)
+            if len(plant.log.slip) > k:
+                trace.slip[k] = plant.log.slip[k]
             done = k + 1
             self.recorder.update(trace, plant.log, done)
             if self.progress is not None:

@@ -118,6 +118,8 @@ def parser() -> argparse.ArgumentParser:
     p_plot = sub.add_parser("plot", help="write PNG figures (Fig. 3/4/5 layout) from a run folder")
     p_plot.add_argument("run_dir", type=_path)
     p_plot.add_argument("--step", type=int, help="control step of the roller-field figure (default: sharpest turn)")
+    p_plot.add_argument("--format", default="png", help="png (default), pdf or svg")
+    p_plot.add_argument("--dpi", type=int, default=110, help="resolution of raster figures (default: %(default)s)")
     p_sweep = sub.add_parser("sweep", help="run many scenario variants (axes and random draws) in parallel")
     p_sweep.add_argument("sweep_file", metavar="SWEEP", help="a sweep TOML file or a built-in sweep name")
     p_sweep.add_argument("--out", type=_path, required=True, help="output folder (re-running resumes)")

@@ -131,6 +131,6 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
     if args.step is not None and args.step < 0:
         raise TwinError(f"--step {args.step}: allowed: a control step ≥ 0")
-    written = write_figures(args.run_dir, field_step=args.step)
+    written = write_figures(args.run_dir, field_step=args.step, fmt=args.format, dpi=args.dpi)
     info("wrote " + ", ".join(map(str, written)))
     return 0

@@ -24,6 +24,9 @@ from twin.outputs.trace import CSV_COLUMNS
 from twin.scenario import Scenario, from_dict
 from twin.setup import Setup, prepare
 
+FORMATS = ("png", "pdf", "svg")
+_BOUND = palette.hex_color(palette.BOUND)
+
 
 def _color(j: int) -> str:
     return palette.hex_color(palette.parcel_color(j))
@@ -84,25 +87,73 @@ def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
     fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     for j, p in enumerate(parcels):
         for ax, key, label in zip(axes, ("x", "y", "theta"), ("x [m]", "y [m]", "θ [rad]"), strict=True):
-            ax.plot(p["t"], p[f"{key}_ref"], "--", color="0.5", lw=1.2, label=f"p{j} reference" if j == 0 else None)
-            ax.plot(p["t"], p[key], color=_color(j), lw=1.4, label=f"p{j}")
+            ax.plot(p["t"], p[f"{key}_ref"], "--", color="0.5", lw=1.2, label="reference" if j == 0 else None)
+            ax.plot(p["t"], p[key], color=_color(j), lw=1.4, label=_label(j, len(parcels)))
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     return _finish_time_plots(fig, axes, f"{title}: states vs reference")
 
 
+def _label(j: int, n: int, what: str = "") -> str:
+    """A series label: the parcel only when there are several."""
+    who = f"p{j}" if n > 1 else ""
+    return " ".join(part for part in (who, what) if part) or "parcel"
+
+
 def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str) -> plt.Figure:
-    """v and ω with their bounds (Fig. 3b/4b)."""
+    """v and ω scaled to the data, their bounds drawn where they are in view, else named (Fig. 3b/4b)."""
     fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     bounds = (scenario.controller.v_max, scenario.controller.omega_max)
     for ax, key, label, bound in zip(axes, ("v", "omega"), ("v [m/s]", "ω [rad/s]"), bounds, strict=True):
         for j, p in enumerate(parcels):
-            ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=f"p{j}")
-        for sign in (1, -1):
-            ax.axhline(sign * bound, color="#d05050", ls=":", lw=1.2, label="bound" if sign == 1 else None)
+            ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+        peak = max(float(np.max(np.abs(p[key]), initial=0.0)) for p in parcels)
+        span = max(peak, 1e-9) * 1.15
+        if bound <= 3.0 * span:  # a bound close to the data is drawn …
+            span = max(span, bound * 1.1)
+            for sign in (1, -1):
+                ax.axhline(sign * bound, color=_BOUND, ls=":", lw=1.2, label="bound" if sign == 1 else None)
+        else:  # … one far above it is named, so the data is not squashed under it
+            ax.text(
+                0.99,
+                0.95,
+                f"bound ±{bound:g} (off scale)",
+                transform=ax.transAxes,
+                ha="right",
+                va="top",
+                fontsize=8,
+                color=_BOUND,
+            )
+        ax.set_ylim(-span, span)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     return _finish_time_plots(fig, axes, f"{title}: control actions")
+
+
+def errors_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
+    """Position error |e_xy| [mm] and heading error e_θ [deg] over time, on axes of their own."""
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    for j, p in enumerate(parcels):
+        axes[0].plot(p["t"], 1e3 * np.hypot(p["e_x"], p["e_y"]), color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+        axes[1].plot(p["t"], np.degrees(p["e_theta"]), color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+    axes[0].set_ylabel("position error |e| [mm]")
+    axes[1].set_ylabel("heading error e_θ [deg]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    return _finish_time_plots(fig, axes, f"{title}: tracking errors")
+
+
+def slip_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
+    """|commanded − achieved parcel velocity| [mm/s]; the scale leaves out the start-up transient's peak."""
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for j, p in enumerate(parcels):
+        ax.plot(p["t"], 1e3 * p["slip"], color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+    settled = np.concatenate([1e3 * p["slip"][len(p["slip"]) // 20 :] for p in parcels])
+    if settled.size:
+        ax.set_ylim(0.0, max(float(np.percentile(settled, 99.5)) * 1.3, 1e-6))
+    ax.set_ylabel("slip [mm/s]")
+    ax.grid(alpha=0.3)
+    return _finish_time_plots(fig, np.array([ax]), f"{title}: slip (start-up peak off scale)")
 
 
 def _draw_surface(ax: plt.Axes, layout: GridLayout, contact: bool) -> GridLayout | None:
@@ -120,7 +171,7 @@ def path_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str, 
     _draw_surface(ax, setup.layout, contact)
     for j, p in enumerate(parcels):
         ax.plot(p["x_ref"], p["y_ref"], "--", color="0.45", lw=1.0, label="reference" if j == 0 else None)
-        ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=f"p{j} path")
+        ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=_label(j, len(parcels), "path"))
         every = max(len(p["x"]) // 25, 1)
         ax.quiver(
             p["x"][::every],
@@ -186,8 +237,12 @@ def field_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str,
     return fig
 
 
-def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]:
-    """Write states.png, inputs.png, path.png (and field.png for a contact run) into `run_dir`."""
+def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "png", dpi: int = 110) -> list[Path]:
+    """Write states, inputs, errors, path (and field, slip for a contact run) figures into `run_dir`."""
+    if fmt not in FORMATS:
+        raise TwinError(f"--format {fmt}: allowed: one of {'|'.join(FORMATS)}")
+    if not 20 <= dpi <= 1200:
+        raise TwinError(f"--dpi {dpi}: allowed: 20 ≤ dpi ≤ 1200")
     trace, metrics, setup = load_run(run_dir)
     scenario = setup.scenario
     parcels = _per_parcel(trace)
@@ -199,10 +254,13 @@ def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]
     if field_step is not None and not contact:
         raise TwinError("--step: only a contact run has a roller-field figure")
     figures = {
-        "states.png": states_figure(parcels, title),
-        "inputs.png": inputs_figure(parcels, scenario, title),
-        "path.png": path_figure(parcels, setup, title, contact),
+        "states": states_figure(parcels, title),
+        "inputs": inputs_figure(parcels, scenario, title),
+        "errors": errors_figure(parcels, title),
+        "path": path_figure(parcels, setup, title, contact),
     }
+    if contact and "slip" in trace:
+        figures["slip"] = slip_figure(parcels, title)
     if contact:
         # by default the instant of the sharpest turn, where the field differs most from a uniform one
         k = field_step if field_step is not None else int(np.argmax(np.abs(parcels[0]["omega"])))
@@ -210,11 +268,11 @@ def write_figures(run_dir: Path, *, field_step: int | None = None) -> list[Path]
             raise TwinError(
                 f"--step {k}: the run has {len(parcels[0]['t'])} steps; allowed: 0..{len(parcels[0]['t']) - 1}"
             )
-        figures["field.png"] = field_figure(parcels, setup, title, k)
+        figures["field"] = field_figure(parcels, setup, title, k)
     written = []
     for name, fig in figures.items():
-        path = run_dir / name
-        write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=110, format="png"))
+        path = run_dir / f"{name}.{fmt}"
+        write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=dpi, format=fmt))
         plt.close(fig)
         written.append(path)
     return written

@@ -27,6 +27,7 @@ CSV_COLUMNS = (
     "step_ms",
     "solver_ms",
     "solver_ok",
+    "slip",
 )
 
 
@@ -35,7 +36,8 @@ class Trace:
     """Per control step k and parcel j: pose (k, j, 3), reference (k, j, 3), input (k, j, 2), timings.
 
     Poses are stored with θ moved by whole turns next to θ_ref, so the two plot on one axis.
-    `predicted` holds each MPC horizon (k, j, H+1, 3).
+    `predicted` holds each MPC horizon (k, j, H+1, 3); `slip` (k, j) is |commanded − achieved parcel
+    velocity| [m/s] over the step (0 on the kinematic plant, which moves as commanded).
     """
 
     t: np.ndarray
@@ -46,6 +48,7 @@ class Trace:
     solver_ms: np.ndarray
     ok: np.ndarray
     predicted: np.ndarray
+    slip: np.ndarray
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -58,6 +61,7 @@ class Trace:
             solver_ms=np.zeros((steps, n_parcels)),
             ok=np.ones((steps, n_parcels), dtype=bool),
             predicted=np.zeros((steps, n_parcels, horizon + 1, 3)),
+            slip=np.zeros((steps, n_parcels)),
         )
 
     def truncated(self, steps: int) -> Trace:
@@ -95,6 +99,7 @@ class Trace:
         columns["step_ms"] = self.step_ms.reshape(-1)
         columns["solver_ms"] = self.solver_ms.reshape(-1)
         columns["solver_ok"] = self.ok.reshape(-1).astype(int)
+        columns["slip"] = self.slip.reshape(-1)
         assert tuple(columns) == CSV_COLUMNS
         return columns
 
