@@ -172,3 +172,16 @@ def test_render_adds_camera_frames(tmp_path):
     np.testing.assert_array_equal(steps, [0, 2, 4, 6, 8, 10, 12, 14, 16, 18])
     blob = bytes(frames[0][0])
     assert blob[:2] == b"\xff\xd8" and len(blob) > 1000  # a real JPEG, not an empty image
+
+
+def test_progress_without_a_terminal_prints_plain_lines_with_running_figures(tmp_path):
+    """Piped through `cat` or a CI log: the start-up stages, then a line per tenth with RMS, RTF, failed solves."""
+    cmd = [sys.executable, "-m", "twin", "run", "paper", "--no-rrd", "--out", str(tmp_path)]
+    cmd += ["--set", "reference.points=40000", "--set", "reference.laps=20"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = [line for line in proc.stderr.splitlines() if line.startswith("paper: lmpc on kinematic")]
+    assert any("building the kinematic plant" in line for line in lines)
+    steps = [line for line in lines if "/40000 (" in line]
+    assert steps and steps[-1].startswith("paper: lmpc on kinematic: 40000/40000 (100 %")
+    assert all("mm · RTF" in line and "failed solve" in line for line in steps)

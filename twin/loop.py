@@ -31,6 +31,7 @@ from twin.status import OK, Outcome, RunStatus
 
 ProgressFn = Callable[[int, int], None]
 MAX_LOGGED_FAILURES = 10  # solver failures logged one by one; the rest are only counted
+LIVE_EVERY = 10  # steps between updates of a progress's running figures
 log = logging.getLogger("twin")
 
 
@@ -68,7 +69,9 @@ def run(
     SIGTERM ends the run at the next step with status interrupted; a plant fault (a parcel off the
     surface or tipped, diverging physics) with plant_fault; an unexpected exception with error.
     The steps done are kept in every case. Warnings reach the caller through `warnings.warn`
-    (category TwinWarning) as well as `metrics["warnings"]`. `controller_factory` builds one
+    (category TwinWarning) as well as `metrics["warnings"]`. `progress(done, total)` is called
+    after each step; `progress.stage(label)`, if it has one, as each start-up stage begins, and
+    `progress.live(rms_pos=, rtf=, failures=)`, if it has one, every few steps. `controller_factory` builds one
     controller per parcel: any object answering the Controller protocol can be tried (the
     benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests use
     fakes). `render_fps` adds camera frames (contact plant).
@@ -173,6 +176,8 @@ class _Loop:
         self.trace = Trace.allocate(setup.steps, len(setup.references), s.controller.horizon, s.controller.ts)
         self.recorder, self.progress, self.strict = recorder, progress, strict
         self.lookahead = plant if isinstance(plant, Lookahead) else None
+        self.live = getattr(progress, "live", None)  # a progress that shows running figures
+        self.ts = s.controller.ts
         self.done = 0
         self.outcome: Outcome = OK
         self.error: str | None = None
@@ -202,6 +207,8 @@ class _Loop:
         steps, horizon = trace.steps, trace.predicted.shape[2] - 1
         u = np.zeros((len(self.references), 2))
         failures = 0
+        squared = 0.0  # running sum of squared position errors, for the live RMS
+        started = time.perf_counter()
         for k in range(steps):
             true = plant.observe()
             measured = self.sensor.measure(true)
@@ -233,6 +240,12 @@ class _Loop:
                 trace.slip[k] = plant.log.slip[k]
             done = k + 1
             self.recorder.update(trace, plant.log, done)
+            if self.live is not None:
+                squared += float(np.sum((trace.x_ref[k, :, :2] - trace.x[k, :, :2]) ** 2))
+                if done % LIVE_EVERY == 0 or done == steps:
+                    wall = time.perf_counter() - started
+                    rms = (squared / (done * len(self.references))) ** 0.5
+                    self.live(rms_pos=rms, rtf=done * self.ts / wall if wall > 0 else 0.0, failures=failures)
             if self.progress is not None:
                 self.progress(done, steps)
             if not plant.outcome.ok and self.outcome.ok:

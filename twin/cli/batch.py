@@ -9,7 +9,7 @@ from pathlib import Path
 
 from rich.table import Table
 
-from twin.cli.console import console, error, info, progress_bar
+from twin.cli.console import console, error, info, progress_bar, warn
 from twin.errors import TwinError
 from twin.interrupt import STOP
 from twin.outputs.files import check_output_dir, check_output_file
@@ -31,11 +31,27 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         f"sweep {sweep.name!r}: {len(sweep.variants)} variants of {sweep.base!r} "
         f"on {args.engine} ({args.workers} workers)"
     )
+    tally = {"run": 0, "failed": 0}
+
+    def progress(done: int, total: int, metrics: dict | None) -> None:
+        if metrics is not None:  # a variant just finished (None: the count found finished on disk)
+            tally["run"] += 1
+            if metrics.get("status") != "ok":
+                tally["failed"] += 1
+                warn(f"variant {tally['run']} of this run: {metrics.get('status')}: {metrics.get('status_detail', '')}")
+            for message in metrics.get("warnings", []):
+                warn(f"variant {tally['run']} of this run: {message}")
+        running = min(args.workers, total - done)
+        bar.note(f"{running} running · {done} finished · {tally['failed']} failed")
+        bar(done, total)
+
     with progress_bar("variants") as bar:
-        rows = run_sweep(sweep, args.out, engine, keep_rrd=args.rrd, progress=lambda d, t, _m: bar(d, t))
+        rows = run_sweep(sweep, args.out, engine, keep_rrd=args.rrd, progress=progress)
     _print_summary(args.out)
     failed = [r for r in rows if r["status"] != "ok"]
     info(f"wrote {args.out}/results.csv, summary.json, plots/; {len(failed)} of {len(rows)} variants not ok")
+    if tally["failed"]:
+        warn(f"{tally['failed']} of the {tally['run']} variants run now did not end ok (status in results.csv)")
     if STOP.requested and len(rows) < len(sweep.variants):
         done = f"{len(rows)} of {len(sweep.variants)} variants done"
         error(f"sweep stopped by {STOP.signal}: {done}; give the same command again to finish")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -38,38 +39,64 @@ def info(message: str) -> None:
     console.print(Text(message), soft_wrap=True, highlight=False)
 
 
+def live_figures(rms_pos: float, rtf: float, failures: int) -> str:
+    """The running figures of a run, as the progress shows them."""
+    return f"RMS {1e3 * rms_pos:.1f} mm · RTF {rtf:.1f} · {failures} failed solve{'s' if failures != 1 else ''}"
+
+
 class _Plain:
     """Progress without a terminal (CI logs, `| tee`): a line per stage and per tenth of the work."""
 
     def __init__(self, label: str) -> None:
-        self.label, self.next, self.start = label, 0.0, time.perf_counter()
+        self.label, self.next, self.start, self.figures = label, 0.0, time.perf_counter(), ""
 
     def stage(self, what: str) -> None:
         print(f"{self.label}: {what}", file=sys.stderr)
 
+    def note(self, text: str) -> None:
+        """Figures shown with the next progress line."""
+        self.figures = f", {text}"
+
+    def live(self, **figures: float) -> None:
+        self.note(live_figures(**figures))
+
     def __call__(self, done: int, total: int) -> None:
         elapsed = time.perf_counter() - self.start
         if total and elapsed >= PLAIN_AFTER and (done / total >= self.next or done == total):
-            self.next = done / total + PLAIN_EVERY
-            print(f"{self.label}: {done}/{total} ({100 * done / total:.0f} %, {elapsed:.1f} s)", file=sys.stderr)
+            self.next = (math.floor(done / total / PLAIN_EVERY) + 1) * PLAIN_EVERY
+            line = f"{self.label}: {done}/{total} ({100 * done / total:.0f} %, {elapsed:.1f} s{self.figures})"
+            print(line, file=sys.stderr)
 
 
 class _Bar:
-    """Progress on a terminal: the stage in the label while starting, then a bar of steps."""
+    """Progress on a terminal: the stage in the label while starting, then a bar of steps and running figures."""
 
     def __init__(self, bar: Progress, label: str) -> None:
-        self.bar, self.label = bar, label
+        self.bar, self.label, self.figures = bar, label, ""
         self.task = bar.add_task(escape(label), total=None)
 
     def stage(self, what: str) -> None:
         self.bar.update(self.task, description=escape(f"{self.label}: {what}"))
 
+    def note(self, text: str) -> None:
+        """Figures shown beside the label."""
+        self.figures = f" · {text}"
+
+    def live(self, **figures: float) -> None:
+        self.note(live_figures(**figures))
+
     def __call__(self, done: int, total: int) -> None:
-        self.bar.update(self.task, completed=done, total=total, description=escape(self.label))
+        self.bar.update(self.task, completed=done, total=total, description=escape(self.label + self.figures))
 
 
 class _Quiet:
     def stage(self, what: str) -> None:
+        pass
+
+    def note(self, text: str) -> None:
+        pass
+
+    def live(self, **figures: float) -> None:
         pass
 
     def __call__(self, done: int, total: int) -> None:
