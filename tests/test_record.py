@@ -185,3 +185,22 @@ def test_progress_without_a_terminal_prints_plain_lines_with_running_figures(tmp
     steps = [line for line in lines if "/40000 (" in line]
     assert steps and steps[-1].startswith("paper: lmpc on kinematic: 40000/40000 (100 %")
     assert all("mm · RTF" in line and "failed solve" in line for line in steps)
+
+
+def test_the_recording_shows_the_driven_rollers_turning_and_a_legend_and_metrics(contact_run):
+    rec = read_recording(contact_run / "run.rrd")
+    for entity in ("/world/rollers/driven", "/legend", "/meta/report", "/plots/error/position/p0"):
+        assert entity in rec.entities, entity
+    _, quats = rec.column("/world/rollers/driven", "Capsules3D:quaternions")
+    _, arrows = rec.column("/world/field/achieved", "Arrows3D:vectors")
+    assert [len(q) for q in quats] == [len(a) for a in arrows]  # one roller drawn per driven cell, every step
+    q = np.array(quats[-1])
+    # the capsule's axis, turned by its quaternion, lies in the plane and across the achieved velocity
+    x, y, z, w = q.T
+    axis = np.column_stack([2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)])
+    v = np.array(arrows[-1])[:, :2]
+    moving = np.hypot(v[:, 0], v[:, 1]) > 1e-3
+    np.testing.assert_allclose(axis[:, 2], 0.0, atol=1e-6)
+    np.testing.assert_allclose(np.sum(axis[moving, :2] * v[moving], axis=1), 0.0, atol=1e-5)
+    assert rec.text("/meta/report").startswith("**status: ok**") and "‖e_x‖₂" in rec.text("/meta/report")
+    assert "commanded" in rec.text("/legend") and "achieved" in rec.text("/legend")

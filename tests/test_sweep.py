@@ -138,3 +138,21 @@ def test_a_bad_axis_value_is_refused_before_anything_runs(tmp_path, capsys):
         load_sweep(_write(tmp_path, "[sample]\nn = 2\nx = { gamma = [1, 2] }\n", "bad.toml"))
     with pytest.raises(ScenarioError, match="bogus: unknown sweep key"):
         load_sweep(_write(tmp_path, "bogus = 1\n", "bogus.toml"))
+
+
+def test_the_sweep_command_reports_failed_variants_and_their_warnings(tmp_path, capsys, monkeypatch):
+    csv_path = tmp_path / "route.csv"
+    csv_path.write_text("t,x,y\n0,0,0\n1,1,0\n2,2,1\n")
+    fixed = f'{{ "reference.kind" = "csv", "reference.path" = "{csv_path}" }}'
+    text = f'base = "paper"\nset = {fixed}\n[axes]\nseed = [1, 2]\n'
+    sweep = _write(tmp_path, text)
+    fast = _write(tmp_path, 'base = "paper"\nset = { "reference.points" = 30 }\n[axes]\nseed = [1, 2]\n', "fast.toml")
+    assert main(["sweep", str(fast), "--out", str(tmp_path / "fast"), "--workers", "1"]) == 0
+    assert capsys.readouterr().err.count("warning: variant") == 4  # each variant's two speed warnings
+    loaded = load_sweep(sweep)
+    csv_path.unlink()  # valid when checked, gone when run
+    monkeypatch.setattr("twin.sweep.load_sweep", lambda *a, **k: loaded)
+    assert main(["sweep", str(sweep), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
+    err = capsys.readouterr().err
+    assert err.count("warning: variant") == 2 and "error: ScenarioError" in err
+    assert "2 of the 2 variants run now did not end ok" in err

@@ -9,6 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from twin.errors import TwinError, WriteError
 from twin.outputs.files import check_free_space, check_output_dir, write_atomic, write_json
 
@@ -62,6 +64,8 @@ def write_recording(result: Result, path: Path, *, recording_id: str | None = No
     """The run as a Rerun recording at `path` (written to a temporary name and renamed)."""
     from twin.outputs.recorder import RerunRecorder
 
-    recorder = RerunRecorder(path=path, recording_id=recording_id or path.parent.name)
+    slip = result.trace.slip[len(result.trace.slip) // 20 :]  # past the start-up spike
+    slip_range = (0.0, max(float(np.percentile(slip, 99.5)) * 1.3, 1e-6)) if slip.size and slip.any() else None
+    recorder = RerunRecorder(path=path, recording_id=recording_id or path.parent.name, slip_range=slip_range)
     recorder.begin(result.setup, result.scene, camera=bool(result.log.frames))
     recorder.end(result.trace, result.log, result.metrics)

@@ -1,4 +1,8 @@
-"""The recording's default layout: a top-down 3-D view beside plots grouped like the paper's Fig. 3/4."""
+"""The recording's default layout: a top-down 3-D view beside plots grouped like the paper's Fig. 3/4.
+
+Every time series runs on `sim_time` [s]; errors are split into position [m] and heading [rad];
+a legend says what the colours of the 3-D view mean, and a tab holds the metrics and scenario.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +10,39 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from twin import palette
 
-def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *, camera: bool = False) -> rrb.Blueprint:
-    """Top-down 3-D view beside plots grouped like the paper's Fig. 3/4; parcels translucent so the field shows."""
+TIMELINE = "sim_time"
+
+
+def legend(camera: bool) -> str:
+    """What the 3-D view shows, in the words a user needs (a Markdown text panel)."""
+    lines = [
+        "**Conveyor view**",
+        "- orange arrows: **commanded** roller surface velocity (0.5 s of travel per arrow)",
+        "- blue arrows: **achieved** roller surface velocity",
+        "- yellow line: the MPC's **predicted horizon**",
+        "- rollers under and around a parcel turn to their steering angle; their colour is the spin "
+        "(grey idle → orange at the speed bound)",
+        "- grey line: the reference; dots: the parcel's trail up to the time cursor",
+    ]
+    if camera:
+        lines.append("- below: the MuJoCo camera")
+    return "\n".join(lines)
+
+
+def blueprint(
+    n_parcels: int,
+    surface_half: np.ndarray | None,
+    extent: float,
+    *,
+    camera: bool = False,
+    slip_range: tuple[float, float] | None = None,
+) -> rrb.Blueprint:
+    """Top-down 3-D view and legend beside tabs of plots; parcels translucent so the field shows.
+
+    `slip_range` [m/s] fixes the slip plot's axis (a start-up spike would flatten the rest).
+    """
     if surface_half is not None:
         extent = max(extent, float(np.max(surface_half)))
     eye = rrb.EyeControls3D(
@@ -17,7 +51,7 @@ def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *,
     whole_run = rrb.VisibleTimeRanges(
         [
             rrb.VisibleTimeRange(
-                "step", start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative()
+                TIMELINE, start=rrb.TimeRangeBoundary.infinite(), end=rrb.TimeRangeBoundary.cursor_relative()
             )
         ]
     )
@@ -34,6 +68,10 @@ def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *,
             rrb.TimeSeriesView(origin=f"/plots/{s}", name=name)
             for s, name in (("x", "x vs x_ref [m]"), ("y", "y vs y_ref [m]"), ("theta", "θ vs θ_ref [rad]"))
         ),
+        rrb.TimeSeriesView(
+            origin="/plots/error", contents=["+ /plots/error/position/**"], name="tracking error |e| [m]"
+        ),
+        row_shares=[3, 3, 3, 2],
         name="States vs reference",
     )
     inputs = rrb.Vertical(
@@ -41,18 +79,48 @@ def blueprint(n_parcels: int, surface_half: np.ndarray | None, extent: float, *,
         rrb.TimeSeriesView(origin="/plots/omega", name="ω and bounds [rad/s]"),
         name="Control actions",
     )
+    slip_axis = rrb.ScalarAxis(range=slip_range) if slip_range else None
     errors = rrb.Vertical(
-        rrb.TimeSeriesView(origin="/plots/error", name="errors e = x_ref − x"),
-        rrb.TimeSeriesView(origin="/plots/slip", name="slip and roller error [m/s]"),
-        rrb.TimeSeriesView(origin="/plots/timing", name="controller step [ms]"),
+        rrb.TimeSeriesView(
+            origin="/plots/error",
+            contents=["+ /plots/error/e_x/**", "+ /plots/error/e_y/**", "+ /plots/error/position/**"],
+            name="position errors e_x, e_y, |e| [m]",
+        ),
+        rrb.TimeSeriesView(
+            origin="/plots/error", contents=["+ /plots/error/e_theta/**"], name="heading error e_θ [rad]"
+        ),
+        rrb.TimeSeriesView(origin="/plots/slip", name="slip and roller speed error [m/s]", axis_y=slip_axis),
+        rrb.TimeSeriesView(origin="/plots/timing", name="controller step and solver [ms]"),
         name="Errors, slip, timing",
     )
-    right = rrb.Vertical(
-        rrb.Tabs(states, inputs, errors), rrb.TextLogView(origin="/events", name="Events"), row_shares=[4, 1]
+    report = rrb.Horizontal(
+        rrb.TextDocumentView(origin="/meta/report", name="Metrics (Table II and more)"),
+        rrb.TextDocumentView(origin="/meta/scenario", name="Scenario"),
+        name="Metrics and scenario",
     )
-    # open at the end of the run: the whole trail is on screen and the plots are complete
-    time = rrb.TimePanel(timeline="step", play_state="following", state="collapsed")
-    left: rrb.View | rrb.Container = view3d
+    right = rrb.Vertical(
+        rrb.Tabs(states, inputs, errors, report), rrb.TextLogView(origin="/events", name="Events"), row_shares=[6, 1]
+    )
+    left: rrb.View | rrb.Container = rrb.Vertical(
+        view3d, rrb.TextDocumentView(origin="/legend", name="Legend"), row_shares=[5, 1]
+    )
     if camera:
-        left = rrb.Vertical(view3d, rrb.Spatial2DView(origin="/camera", name="MuJoCo camera"), row_shares=[3, 2])
+        left = rrb.Vertical(
+            view3d,
+            rrb.TextDocumentView(origin="/legend", name="Legend"),
+            rrb.Spatial2DView(origin="/camera", name="MuJoCo camera"),
+            row_shares=[6, 2, 4],
+        )
+    # open at the end of the run: the whole trail is on screen and the plots are complete
+    time = rrb.TimePanel(timeline=TIMELINE, play_state="following", state="collapsed")
     return rrb.Blueprint(rrb.Horizontal(left, right, column_shares=[3, 2]), time, collapse_panels=True)
+
+
+SERIES_COLORS = {
+    "e_x": palette.rgb8((0.35, 0.55, 0.8)),
+    "e_y": palette.rgb8((0.5, 0.75, 0.45)),
+    "e_theta": palette.rgb8((0.8, 0.45, 0.45)),
+    "position": palette.rgb8((0.9, 0.9, 0.9)),
+    "step_ms": palette.rgb8((0.35, 0.55, 0.8)),
+    "solver_ms": palette.rgb8((1.0, 0.6, 0.2)),
+}

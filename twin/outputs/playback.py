@@ -50,6 +50,10 @@ class Recording:
         order = np.argsort(steps, kind="stable")
         return np.asarray(steps)[order], [values[i] for i in order]
 
+    def text(self, entity: str) -> str | None:
+        """The static text document logged on `entity` (the legend, the metrics report, …), if any."""
+        return _static_text(self._chunks, entity)
+
     def scalars(self, entity: str) -> tuple[np.ndarray, np.ndarray]:
         """(steps, values) of a Scalars series."""
         steps, values = self.column(entity, "Scalars:scalars")

@@ -33,6 +33,7 @@ from twin.models import tracking_error
 from twin.outputs.blueprint import blueprint
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
+from twin.outputs.report import metrics_markdown
 from twin.outputs.static_scene import log_static
 from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
@@ -60,8 +61,10 @@ class RerunRecorder:
         spawn: bool = False,
         chunk: int = 50,
         recording_id: str | None = None,
+        slip_range: tuple[float, float] | None = None,
     ) -> None:
-        self.chunk = chunk
+        """`slip_range` fixes the slip plot's axis [m/s] (known when a finished run is written)."""
+        self.chunk, self._slip_range = chunk, slip_range
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
         self._targets = (path, connect, spawn)
         self._temporary: contextlib.ExitStack | None = None
@@ -77,7 +80,7 @@ class RerunRecorder:
         scenario, references = setup.scenario, setup.references
         n = len(scene.parcels)
         span = max(float(np.max(np.abs(ref.states[:, :2]))) for ref in references) * 1.3
-        bp = blueprint(n, scene.surface_half, span, camera=camera)
+        bp = blueprint(n, scene.surface_half, span, camera=camera, slip_range=self._slip_range)
         path, connect, spawn = self._targets
         if path is not None:
             self._temporary = contextlib.ExitStack()
@@ -88,8 +91,9 @@ class RerunRecorder:
         if spawn:
             rec.spawn(default_blueprint=bp)
         self._bounds = (scenario.controller.v_max, scenario.controller.omega_max)
-        self._z = log_static(rec, setup, scene)
+        self._z = log_static(rec, setup, scene, camera=camera)
         self._centers = scene.roller_centers
+        self._roller = scene
         self._saturated = np.zeros((n, 2), dtype=bool)
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None:
@@ -108,6 +112,9 @@ class RerunRecorder:
         level = rr.TextLogLevel.INFO if status == "ok" else rr.TextLogLevel.ERROR
         self._rec.log("events", rr.TextLog(f"run ended after {done} steps: {status}", level=level))
         self._rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(metrics), indent=2)), static=True)
+        self._rec.log(
+            "meta/report", rr.TextDocument(metrics_markdown(metrics), media_type="text/markdown"), static=True
+        )
         self._rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
         self._rec.disconnect()
         if self._temporary is not None:
@@ -148,6 +155,8 @@ class RerunRecorder:
                 rec.send_columns(f"plots/{name}/p{j}_ref", index, rr.Scalars.columns(scalars=trace.x_ref[a:b, j, k]))
             for k, name in enumerate(("e_x", "e_y", "e_theta")):
                 rec.send_columns(f"plots/error/{name}/p{j}", index, rr.Scalars.columns(scalars=err[:, j, k]))
+            position = np.hypot(err[:, j, 0], err[:, j, 1])
+            rec.send_columns(f"plots/error/position/p{j}", index, rr.Scalars.columns(scalars=position))
             rec.send_columns(f"plots/v/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 0]))
             rec.send_columns(f"plots/omega/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 1]))
             rec.send_columns(f"plots/timing/step_ms/p{j}", index, rr.Scalars.columns(scalars=trace.step_ms[a:b, j]))
@@ -168,6 +177,7 @@ class RerunRecorder:
                 rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
 
     def _send_field(self, index: list, log: StepLog, a: int, b: int) -> None:
+        """Fig. 5 at every step: commanded and achieved surface velocity arrows at the driven rollers."""
         counts = [len(cells) for cells in log.driven[a:b]]
         cells = np.concatenate(log.driven[a:b]) if sum(counts) else np.zeros(0, dtype=int)
         origins = np.column_stack([self._centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
@@ -180,6 +190,38 @@ class RerunRecorder:
             cols = rr.Arrows3D.columns(vectors=vectors, origins=origins, colors=[color] * len(vec)).partition(counts)
             self._rec.send_columns(f"world/field/{name}", index, cols)
         self._rec.send_columns("plots/slip/roller_error", index, rr.Scalars.columns(scalars=log.roller_error[a:b]))
+        if len(log.roller_angle) >= b:
+            self._send_rollers(index, log, a, b, cells, counts)
+
+    def _send_rollers(self, index: list, log: StepLog, a: int, b: int, cells: np.ndarray, counts: list[int]) -> None:
+        """The driven rollers as they are: turned to their achieved steering angle, coloured by their spin."""
+        scene = self._roller
+        angle = np.concatenate(log.roller_angle[a:b]) if sum(counts) else np.zeros(0)
+        spin = np.concatenate(log.roller_spin[a:b]) if sum(counts) else np.zeros(0)
+        half = np.sin(0.5 * angle), np.cos(0.5 * angle)
+        # q = q_z(φ) ⊗ q_x(−90°): the capsule's z axis onto y, then the steering angle about z (xyzw)
+        c45 = np.sqrt(0.5)
+        quats = np.column_stack([-c45 * half[1], -c45 * half[0], c45 * half[0], c45 * half[1]])
+        axis = np.column_stack([-np.sin(angle), np.cos(angle), np.zeros(len(angle))])
+        centers = self._centers[cells]
+        speed = np.abs(spin) * scene.roller_radius
+        level = np.sqrt(np.clip(speed / max(self._bounds[0], 1e-9), 0.0, 1.0))[:, None]
+        colors = (1 - level) * np.array(palette.rgb8(palette.ROLLER)) + level * np.array(
+            palette.rgb8(palette.COMMANDED)
+        )
+        n = len(cells)
+        common = {
+            "quaternions": quats,
+            "lengths": np.full(n, 2 * scene.roller_half_length),
+            "radii": np.full(n, 1.08 * scene.roller_radius),  # just over the idle roller drawn beneath
+            "colors": colors.astype(np.uint8),
+            "fill_mode": ["solid"] * n,
+        }
+        if scene.roller_shape == "capsule":
+            columns = rr.Capsules3D.columns(translations=centers - scene.roller_half_length * axis, **common)
+        else:
+            columns = rr.Cylinders3D.columns(centers=centers, **common)
+        self._rec.send_columns("world/rollers/driven", index, columns.partition(counts))
 
     def _at(self, trace: Trace, k: int) -> None:
         """Log what follows at control step k (both timelines)."""

@@ -37,6 +37,25 @@ def _fmt(value: Any) -> str:
     return f"{value:d}" if isinstance(value, int) else f"{value:.4g}"
 
 
+def metrics_markdown(metrics: Mapping[str, Any]) -> str:
+    """The run's status and indices as a Markdown table (the recording's metrics panel)."""
+    status = f"**status: {metrics.get('status', '?')}**"
+    if metrics.get("status_detail"):
+        status += f" — {metrics['status_detail']}"
+    rows = TABLE_II + EXTRA_ROWS + tuple(r for r in CONTACT_ROWS if r[1] in metrics)
+    lines = [status, "", "| index | value |", "|---|---|"]
+    lines += [f"| {label} | {_fmt(metrics[key])} |" for label, key in rows if key in metrics]
+    if "step_ms" in metrics:
+        lines.append(
+            f"| step time median / p95 (ms) | {metrics['step_ms']['median']:.3f} / {metrics['step_ms']['p95']:.3f} |"
+        )
+    if "rtf" in metrics:
+        lines.append(f"| real-time factor | {metrics['rtf']:.1f} |")
+    for warning in metrics.get("warnings", []):
+        lines.append(f"\n⚠ {warning}")
+    return "\n".join(lines)
+
+
 def metrics_table(title: str, runs: Mapping[str, Mapping[str, Any]]) -> Table:
     """One column per run (label → metrics.json content), rows in the order of Table II first."""
     table = Table(title=title)

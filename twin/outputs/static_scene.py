@@ -9,6 +9,7 @@ import numpy as np
 import rerun as rr
 
 from twin import palette
+from twin.outputs.blueprint import SERIES_COLORS, legend
 from twin.plant.base import Scene
 
 if TYPE_CHECKING:
@@ -17,12 +18,20 @@ if TYPE_CHECKING:
 _Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
 
 
-def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene) -> float:
+def series_name(j: int, n: int, what: str = "") -> str:
+    """A plot series' name: the parcel only when there are several (no `p0` on a single-parcel run)."""
+    who = f"p{j}" if n > 1 else ""
+    return " ".join(part for part in (who, what) if part)
+
+
+def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: bool = False) -> float:
     """Log the static entities of a run; returns the height of the roller tops [m] (where paths are drawn)."""
     scenario, references = setup.scenario, setup.references
+    n = len(references)
+    rec.log("legend", rr.TextDocument(legend(camera), media_type="text/markdown"), static=True)
     rec.log(
         "meta/scenario",
-        rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/markdown"),
+        rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/plain"),
         static=True,
     )
     rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
@@ -53,13 +62,28 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene) -> float:
         else:
             shape = rr.Mesh3D(vertex_positions=geom.vertices, triangle_indices=geom.faces, albedo_factor=(*color, 150))
         rec.log(f"world/parcels/p{j}/shape", shape, static=True)
-        for name in ("x", "y", "theta"):
+        for name, label in (("x", "x"), ("y", "y"), ("theta", "θ")):
             rec.log(
                 f"plots/{name}/p{j}_ref",
-                rr.SeriesLines(names=f"p{j} reference", colors=[palette.rgb8(palette.REFERENCE_SERIES)]),
+                rr.SeriesLines(
+                    names=series_name(j, n, f"{label} reference"), colors=[palette.rgb8(palette.REFERENCE_SERIES)]
+                ),
                 static=True,
             )
-            rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=f"p{j}", colors=[color]), static=True)
+            rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=series_name(j, n, label), colors=[color]), static=True)
+        for name, label in (("e_x", "e_x"), ("e_y", "e_y"), ("e_theta", "e_θ"), ("position", "|e|")):
+            style = rr.SeriesLines(names=series_name(j, n, label), colors=[SERIES_COLORS[name] if n == 1 else color])
+            rec.log(f"plots/error/{name}/p{j}", style, static=True)
+        for name, label in (("v", "v"), ("omega", "ω"), ("slip", "slip")):
+            rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=series_name(j, n, label), colors=[color]), static=True)
+        for name, label in (("step_ms", "controller step"), ("solver_ms", "solver")):
+            style = rr.SeriesLines(names=series_name(j, n, label), colors=[SERIES_COLORS[name]])
+            rec.log(f"plots/timing/{name}/p{j}", style, static=True)
+    rec.log(
+        "plots/slip/roller_error",
+        rr.SeriesLines(names="roller speed error (RMS)", colors=[palette.rgb8(palette.ACHIEVED)]),
+        static=True,
+    )
     for name, label in (("v", "v"), ("omega", "ω")):
         rec.log(
             f"plots/{name}/bound_hi",

@@ -50,6 +50,8 @@ class StepLog:
     achieved: list[np.ndarray] = field(default_factory=list)  # (m, 2) achieved surface velocity [m/s]
     slip: list[np.ndarray] = field(default_factory=list)  # (N,) |commanded − achieved parcel velocity|
     roller_error: list[float] = field(default_factory=list)  # RMS roller surface-speed error [m/s]
+    roller_angle: list[np.ndarray] = field(default_factory=list)  # (m,) achieved steer angle of each driven roller
+    roller_spin: list[np.ndarray] = field(default_factory=list)  # (m,) achieved spin rate [rad/s] of each
     frames: list[tuple[int, np.ndarray]] = field(default_factory=list)  # (step, RGB image) with --render
 
 

@@ -169,6 +169,8 @@ class ContactPlant:
         bodies = self.bank.bodies(drive.cells)
         angle, spin = self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
         log.driven.append(drive.cells)
+        log.roller_angle.append(angle)
+        log.roller_spin.append(spin)
         log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
         log.achieved.append(self.surface_velocity(angle, spin))
         # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
