@@ -49,6 +49,8 @@ BAD = [
     (["reference.kind=spiral"], "reference.kind = 'spiral': allowed: one of figure8|circle|route|csv"),
     (["controller.lmpc.solver=nosuch"], "controller.lmpc.solver = 'nosuch': not an installed QP backend"),
     (["bogus=1"], "bogus: unknown key"),
+    (["reference.path=route.csv"], "has no effect with reference.kind = 'figure8'; allowed: with kind = csv"),
+    (["reference.kind=circle", "reference.turn_radius=1"], "has no effect with reference.kind = 'circle'"),
 ]
 
 

@@ -148,7 +148,9 @@ class RerunRecorder:
             rec.send_columns(
                 f"world/mpc/p{j}",
                 index,
-                rr.LineStrips3D.columns(strips=strips, colors=[palette.rgb8(palette.HORIZON)] * (b - a)),
+                rr.LineStrips3D.columns(
+                    strips=strips, colors=[palette.rgb8(palette.HORIZON)] * (b - a), radii=[-2.5] * (b - a)
+                ),
             )
             for k, name in enumerate(("x", "y", "theta")):
                 rec.send_columns(f"plots/{name}/p{j}", index, rr.Scalars.columns(scalars=trace.x[a:b, j, k]))

@@ -18,7 +18,7 @@ from twin.errors import ScenarioError
 from twin.fields import build
 from twin.inputs import read_text
 from twin.registry import CONTROLLERS
-from twin.scenario.schema import Scenario
+from twin.scenario.schema import REFERENCE_KEYS, Scenario
 
 PATH_KEYS = ("path", "mesh")  # string values that name files
 DEFAULT_SCENARIO = "conveyor"
@@ -175,6 +175,26 @@ def _check_parcel_tables(raw: dict[str, Any]) -> None:
                 raise ScenarioError(f"parcels[{i}].reference: missing; each [[parcels]] entry needs its own reference")
 
 
+def _check_overrides_take_effect(scenario: Scenario, overrides: Overrides) -> None:
+    """An override of a reference key its kind does not read is refused: it would silently do nothing.
+
+    (A file may hold keys for other kinds, so that switching `kind` with an override works.)
+    """
+    for label, keys, _ in _pairs(overrides):
+        if keys[0] == "reference" and len(keys) == 2:
+            ref, where = scenario.reference, "reference"
+        elif keys[0] == "parcels" and len(keys) == 4 and keys[2] == "reference" and keys[1].isdigit():
+            ref, where = scenario.parcels[int(keys[1])].reference, f"parcels.{keys[1]}.reference"
+        else:
+            continue
+        if keys[-1] not in REFERENCE_KEYS[ref.kind]:
+            readers = [k for k, used in REFERENCE_KEYS.items() if keys[-1] in used]
+            raise ScenarioError(
+                f"--set {label!r}: has no effect with {where}.kind = {ref.kind!r}; "
+                f"allowed: with kind = {' or '.join(readers)}"
+            )
+
+
 def _resolve_paths(raw: Any, base: Path) -> None:
     """Make the file paths of every table absolute against `base` (pure string work, no I/O)."""
     if isinstance(raw, dict):
@@ -206,4 +226,6 @@ def load_scenario(source: str = DEFAULT_SCENARIO, overrides: Overrides = None) -
     or a list of `KEY=VALUE` strings as `--set` takes them (VALUE read as TOML).
     """
     raw, base = load_raw(source)
-    return from_dict(apply_overrides(raw, overrides), base)
+    scenario = from_dict(apply_overrides(raw, overrides), base)
+    _check_overrides_take_effect(scenario, overrides)
+    return scenario

@@ -22,6 +22,15 @@ MAX_CELLS_ALL = 10_000  # largest grid with a body per cell (rollers = "all": 10
 _NAME = re.compile(r"[\w][\w .+-]*")
 
 
+# the reference keys each kind reads; a key given for a kind that ignores it is refused (it would do nothing)
+REFERENCE_KEYS = {
+    "figure8": {"kind", "points", "center", "size", "laps"},
+    "circle": {"kind", "points", "center", "size", "laps"},
+    "route": {"kind", "points", "center", "size", "turn_radius", "waypoints"},
+    "csv": {"kind", "path"},
+}
+
+
 @dataclass(frozen=True)
 class ReferenceConfig(Checked):
     """Which path the parcel must follow; shapes are scaled into `size` around `center` [m]."""
