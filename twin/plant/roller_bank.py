@@ -95,6 +95,7 @@ class PooledGrid:
         self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
         self._radii = np.array([shape.radius for shape in setup.shapes])
         self._placed_for = setup.start_poses
+        self._needed = np.zeros(0, dtype=int)  # the cells placed for last step (sorted)
         self.joints = RollerJoints(model, [slot_name(i) for i in range(size)])
         self.pool = RollerPool(size, len(layout.centers))
         self.in_use_max = 0
@@ -142,10 +143,13 @@ class PooledGrid:
         Returns why not, if it cannot.
         """
         self._placed_for = poses
+        if len(needed) == len(self._needed) and np.array_equal(needed, self._needed):
+            return None  # the same cells as last step: nothing moves
         try:
             placement = self.pool.place(needed)
         except PoolExhausted as exc:
             return f"roller pool exhausted: {exc}; set conveyor.pool_size higher"
+        self._needed = needed
         if len(placement.released):
             touching = np.isin(data.contact.geom[: data.ncon], self.joints.geom[placement.released]).any()
             if touching:
