@@ -34,6 +34,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     tally = {"run": 0, "failed": 0}
 
     def progress(done: int, total: int, metrics: dict | None) -> None:
+        if metrics is None and done:
+            info(f"{done} of {total} variants already finished in {args.out}: not run again")
         if metrics is not None:  # a variant just finished (None: the count found finished on disk)
             tally["run"] += 1
             if metrics.get("status") != "ok":

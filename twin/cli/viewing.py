@@ -101,7 +101,8 @@ def cmd_view(args: argparse.Namespace) -> int:
 def cmd_inspect(args: argparse.Namespace) -> int:
     from twin.outputs.playback import read_recording
 
-    rec = read_recording(args.rrd)
+    path = args.rrd / "run.rrd" if args.rrd.is_dir() else args.rrd  # a run folder: its recording
+    rec = read_recording(path)
     scen = rec.scenario
     info(f"{args.rrd}: scenario {scen.get('name', '?')!r} — {scen.get('description', '')}")
     if scen:

@@ -84,6 +84,11 @@ def check_output_dir(path: Path, option: str) -> None:
         raise OutputError(f"{option} {path}: {base} is a file, so the folder cannot be made")
     if not os.access(base, os.W_OK | os.X_OK):
         raise OutputError(f"{option} {path}: {base} is not writable")
+    try:  # a real write: access() says yes to root on a read-only mount
+        with tempfile.TemporaryFile(dir=base):
+            pass
+    except OSError as exc:
+        raise OutputError(f"{option} {path}: {base} cannot be written ({exc.strerror})") from None
 
 
 def check_output_file(path: Path, option: str) -> None:
