@@ -98,17 +98,19 @@ TARGET_ROWS = (
 )
 
 
-def bench_scale(steps: int = 60) -> dict[str, Any]:
+def bench_scale(steps: int = 25) -> dict[str, Any]:
     """Per grid and roller mode: model build (cold and cached), µs per physics step, end-to-end RTF.
 
-    Physics: one parcel under a fixed command (v = 0.3 m/s, ω = 0.5 rad/s) on the middle of the
-    grid, timed after a 10-step start. End to end: the default scenario's figure-eight on that grid.
+    Physics: one parcel under a fixed command (v = 0.3 m/s, ω = 1 rad/s) on the middle of the
+    grid, in stretches taken in turn on every grid (the first one dropped), the best of three.
+    End to end: the default scenario's figure-eight on that grid, the better of two runs.
     """
     from twin.conveyor import mjcf
     from twin.plant.contact import ContactPlant
     from twin.plant.roller_bank import pooled_slots
 
     out: dict[str, Any] = {}
+    plants: dict[str, Any] = {}
     for rows, cols, modes in SCALE_GRIDS:
         for mode in modes:
             grid = {"conveyor.rows": rows, "conveyor.cols": cols, "conveyor.rollers": mode}
@@ -120,27 +122,34 @@ def bench_scale(steps: int = 60) -> dict[str, Any]:
             t1 = time.perf_counter()
             mjcf.compiled_model(setup, pool=pool)
             t2 = time.perf_counter()
-            plant = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
-            u = np.array([[0.3, 0.5]])
-            for k in range(steps):
-                if k == 10:  # past the start-up transient
-                    physics0, steps0 = plant.physics_seconds()
-                plant.expect([plant.observe()[0][None]])
-                plant.step(u)
-            physics, physics_steps = plant.physics_seconds()
-            e2e = run(setup).metrics
-            out[f"{rows}x{cols} {mode}"] = {
+            name = f"{rows}x{cols} {mode}"
+            plants[name] = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
+            e2e = max((run(setup).metrics for _ in range(2)), key=lambda m: m["rtf"])
+            out[name] = {
                 "rows": rows,
                 "cols": cols,
                 "mode": mode,
                 "cells": rows * cols,
-                "roller_bodies": plant.bank.size,
+                "roller_bodies": plants[name].bank.size,
                 "build_s": t1 - t0,
                 "cached_build_s": t2 - t1,
-                "us_per_physics_step": 1e6 * (physics - physics0) / (physics_steps - steps0),
                 "rtf_end_to_end": e2e["rtf"],
                 "status": e2e["status"],
             }
+    # physics: stretches taken in turn on every plant (these machines drift; the minimum is the cost)
+    u = np.array([[0.3, 1.0]])  # a 0.3 m circle: it stays on the smallest grid for the whole run
+    per_step: dict[str, list[float]] = {name: [] for name in plants}
+    for stretch in range(4):
+        for name, plant in plants.items():
+            physics0, steps0 = plant.physics_seconds()
+            for _ in range(steps):
+                plant.expect([plant.observe()[0][None]])
+                plant.step(u)
+            physics, physics_steps = plant.physics_seconds()
+            if stretch:  # the first stretch is the start-up
+                per_step[name].append((physics - physics0) / (physics_steps - steps0))
+    for name, samples in per_step.items():
+        out[name]["us_per_physics_step"] = 1e6 * min(samples)
     base = out["20x20 pool"]["us_per_physics_step"]
     for row in out.values():
         row["physics_ratio_to_20x20_pool"] = row["us_per_physics_step"] / base
