@@ -40,6 +40,23 @@ def test_the_command_and_url():
     )
 
 
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--bind", "nonsense"], "--bind 'nonsense': allowed: an IP address"),
+        (["--port", "0"], "--port 0: allowed: 1..65535"),
+        (["--port", "9000", "--grpc-port", "9000"], "the same as --grpc-port"),
+    ],
+)
+def test_bad_web_viewer_options_are_one_line(options, message, tmp_path, capsys):
+    from twin.cli import main
+
+    (tmp_path / "run.rrd").write_bytes(b"")
+    assert main(["view", "--web", str(tmp_path), *options]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+
+
 @pytest.mark.skipif(not os.path.exists("/proc/net/tcp"), reason="reads the listening sockets from /proc")
 def test_web_viewer_listens_on_loopback_only_and_stops_with_twin(tmp_path):
     import twin

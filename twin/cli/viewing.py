@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import ipaddress
 import os
 import shutil
 import signal
@@ -78,6 +79,10 @@ def cmd_view(args: argparse.Namespace) -> int:
         for option, port in (("--port", args.port), ("--grpc-port", args.grpc_port)):
             if not 1 <= port <= 65535:
                 raise TwinError(f"{option} {port}: allowed: 1..65535")
+        try:
+            ipaddress.ip_address("127.0.0.1" if args.bind == "localhost" else args.bind)
+        except ValueError:
+            raise TwinError(f"--bind {args.bind!r}: allowed: an IP address, e.g. 127.0.0.1 or 0.0.0.0") from None
         if args.port == args.grpc_port:
             raise TwinError(f"--port {args.port}: the same as --grpc-port; allowed: two different ports")
         command = web_viewer_command(
