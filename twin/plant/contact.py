@@ -57,7 +57,6 @@ class ContactPlant:
             self.bank = FullGrid(self.model, cfg)
             self.data.qpos[self.bank.joints.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
         self.rollers = self.bank.joints
-        self.pooled = bool(slots)
         self.radius = cfg.roller_radius
         self.allocation = RollerAllocation.of(
             self.layout,
@@ -133,15 +132,13 @@ class ContactPlant:
         poses = self.observe()
         start_pose = self.parcels.body_poses(d)
         drive = self.allocation(poses, u, self._predicted, self.bank.cell_angles(d))
-        still_driven = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
-        if self.pooled:
-            needed = np.union1d(drive.cells, drive.reach)
-            fault = self.bank.place(d, needed, d.time, poses)
-            if fault is not None:
-                self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
-                return
-            still_driven = still_driven[~np.isin(still_driven, self.bank.missing(still_driven))]
-        self.rollers.hold(d, self.bank.bodies(still_driven))
+        fault = self.bank.place(d, np.union1d(drive.cells, drive.reach), d.time, poses)
+        if fault is not None:
+            self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
+            return
+        # rollers driven last step and not now hold their angle (those that left the pool are parked)
+        released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
+        self.rollers.hold(d, self.bank.bodies(self.bank.placed(released)))
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
         self.driven = drive.cells
         start = time.perf_counter()
@@ -215,5 +212,5 @@ class ContactPlant:
             "physics_steps": self._physics_steps,
             "rollers": len(self.layout.centers),
             "roller_bodies": self.bank.size,
-            "roller_bodies_used_max": getattr(self.bank, "in_use_max", self.bank.size),
+            "roller_bodies_used_max": self.bank.in_use_max,
         }

@@ -61,7 +61,7 @@ class FullGrid:
 
     def __init__(self, model: mujoco.MjModel, cfg: ConveyorConfig) -> None:
         self.joints = RollerJoints.of_grid(model, cfg.rows, cfg.cols)
-        self.size = len(self.joints.names)
+        self.size = self.in_use_max = len(self.joints.names)
 
     def bodies(self, cells: np.ndarray) -> np.ndarray:
         return cells
@@ -74,16 +74,13 @@ class FullGrid:
         """Nothing to place: every cell has its roller."""
         return None
 
+    def placed(self, cells: np.ndarray) -> np.ndarray:
+        """Those of `cells` that have a roller: all of them."""
+        return cells
+
     def bare_cells(self, poses: np.ndarray) -> str | None:
         """Every cell has a roller."""
         return None
-
-    def missing(self, cells: np.ndarray) -> np.ndarray:
-        return np.zeros(0, dtype=int)
-
-    @property
-    def in_use(self) -> int:
-        return self.size
 
 
 class PooledGrid:
@@ -129,6 +126,10 @@ class PooledGrid:
     def missing(self, cells: np.ndarray) -> np.ndarray:
         """Those of `cells` that have no roller now."""
         return np.asarray(cells)[self.pool.slot_of[cells] < 0]
+
+    def placed(self, cells: np.ndarray) -> np.ndarray:
+        """Those of `cells` that have a roller now."""
+        return np.asarray(cells)[self.pool.slot_of[cells] >= 0]
 
     def cell_angles(self, data: mujoco.MjData) -> np.ndarray:
         """The steering angle of every cell [rad]: live where a roller stands, held elsewhere."""
