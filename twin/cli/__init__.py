@@ -23,6 +23,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from twin.cli import codes
 from twin.cli.batch import cmd_bench, cmd_sweep
 from twin.cli.console import error, warn
 from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
@@ -31,8 +32,6 @@ from twin.errors import TwinError, TwinWarning, WriteError
 from twin.interrupt import Interrupted
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
-
-EXIT_STOPPED, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 4, 130
 
 
 def _path(text: str) -> Path:
@@ -47,7 +46,7 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         error(f"{message} (see: {self.prog} --help)")
-        raise SystemExit(EXIT_BAD_INPUT)
+        raise SystemExit(codes.BAD_INPUT)
 
 
 def _add_scenario_args(p: argparse.ArgumentParser) -> None:
@@ -162,7 +161,7 @@ def _internal_error() -> int:
         fh.write(traceback.format_exc())
     exc = sys.exc_info()[1]
     error(f"internal error ({type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}); traceback in {path}")
-    return EXIT_INTERNAL
+    return codes.INTERNAL
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -183,13 +182,13 @@ def _dispatch(args: argparse.Namespace) -> int:
         return COMMANDS[args.command](args)
     except WriteError as exc:
         error(f"{exc}; the outputs are incomplete")
-        return EXIT_STOPPED
+        return codes.STOPPED
     except TwinError as exc:
         error(str(exc))
-        return EXIT_BAD_INPUT
+        return codes.BAD_INPUT
     except (KeyboardInterrupt, Interrupted) as exc:
         error(f"interrupted{f': {exc}' if str(exc) else ''}; nothing was written")
-        return EXIT_INTERRUPTED
+        return codes.INTERRUPTED
     except Exception:
         return _internal_error()
     finally:

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from rich.table import Table
 
+from twin.cli import codes
 from twin.cli.console import console, error, info, progress_bar, warn
 from twin.errors import TwinError
 from twin.interrupt import STOP
@@ -57,7 +58,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if STOP.requested and len(rows) < len(sweep.variants):
         done = f"{len(rows)} of {len(sweep.variants)} variants done"
         error(f"sweep stopped by {STOP.signal}: {done}; give the same command again to finish")
-        return 1
+        return codes.STOPPED
     return 0
 
 

@@ -8,6 +8,7 @@ import re
 import sys
 from pathlib import Path
 
+from twin.cli import codes
 from twin.cli.console import console, error, info, progress_bar
 from twin.errors import TwinError, WriteError
 from twin.interrupt import STOP, catching_stops
@@ -21,7 +22,6 @@ from twin.setup import prepare
 from twin.status import RunStatus
 
 _CONNECT = re.compile(r"rerun\+https?://[^\s/:]+(:\d{1,5})?(/\S*)?")
-EXIT_STOPPED, EXIT_STRICT = 1, 3
 
 
 def scenario_overrides(args: argparse.Namespace, **chosen: str | None) -> list[str]:
@@ -87,14 +87,12 @@ def _execute(
 def exit_code(result: Result) -> int:
     status = result.outcome.status
     if status is RunStatus.OK:
-        return 0
+        return codes.OK
     if status is RunStatus.SOLVER_FAILED and "--strict" in result.outcome.detail:
-        return EXIT_STRICT
+        return codes.STRICT
     if status is RunStatus.ERROR:
-        from twin.cli import EXIT_INTERNAL
-
-        return EXIT_INTERNAL
-    return EXIT_STOPPED
+        return codes.INTERNAL
+    return codes.STOPPED
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -155,7 +153,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         info(f"see the runs side by side: twin view {out}")
     if STOP.requested:
         error(f"compare stopped by {STOP.signal} after {len(metrics)} run(s); their outputs are saved")
-        return EXIT_STOPPED
+        return codes.STOPPED
     return code
 
 

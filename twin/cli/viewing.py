@@ -50,11 +50,15 @@ def web_viewer_url(bind: str, port: int, grpc_port: int) -> str:
     return f"http://{host}:{port}/?url=rerun%2Bhttp%3A%2F%2F{host}%3A{grpc_port}%2Fproxy"
 
 
+def _stop_on_sigterm(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt  # SIGTERM stops the server as Ctrl-C does
+
+
 def _serve(command: list[str]) -> int:
     """Run the viewer server until it ends, or until twin is stopped (Ctrl-C, SIGTERM): then stop it too."""
     # its own process group: the `rerun` launcher starts the viewer binary as a child, and both must stop
     proc = subprocess.Popen(command, start_new_session=True)
-    previous = signal.signal(signal.SIGTERM, lambda signum, frame: (_ for _ in ()).throw(KeyboardInterrupt))
+    previous = signal.signal(signal.SIGTERM, _stop_on_sigterm)
     try:
         return proc.wait()
     except KeyboardInterrupt:

@@ -10,6 +10,12 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 
+def series_name(j: int, n: int, what: str = "") -> str:
+    """A plot series' name: the parcel only when there are several (no `p0` on a single-parcel run)."""
+    who = f"p{j}" if n > 1 else ""
+    return " ".join(part for part in (who, what) if part) or "parcel"
+
+
 class Recorder(Protocol):
     """What the closed loop tells a recorder: the run's setup and scene, each step, and the end."""
 

@@ -19,6 +19,7 @@ from twin import palette
 from twin.conveyor.allocation import inside, rigid_field
 from twin.conveyor.layout import GridLayout
 from twin.errors import TwinError
+from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
 from twin.outputs.trace import CSV_COLUMNS
 from twin.scenario import Scenario, from_dict
@@ -88,16 +89,10 @@ def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
     for j, p in enumerate(parcels):
         for ax, key, label in zip(axes, ("x", "y", "theta"), ("x [m]", "y [m]", "θ [rad]"), strict=True):
             ax.plot(p["t"], p[f"{key}_ref"], "--", color="0.5", lw=1.2, label="reference" if j == 0 else None)
-            ax.plot(p["t"], p[key], color=_color(j), lw=1.4, label=_label(j, len(parcels)))
+            ax.plot(p["t"], p[key], color=_color(j), lw=1.4, label=series_name(j, len(parcels)))
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     return _finish_time_plots(fig, axes, f"{title}: states vs reference")
-
-
-def _label(j: int, n: int, what: str = "") -> str:
-    """A series label: the parcel only when there are several."""
-    who = f"p{j}" if n > 1 else ""
-    return " ".join(part for part in (who, what) if part) or "parcel"
 
 
 def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str) -> plt.Figure:
@@ -106,7 +101,7 @@ def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, titl
     bounds = (scenario.controller.v_max, scenario.controller.omega_max)
     for ax, key, label, bound in zip(axes, ("v", "omega"), ("v [m/s]", "ω [rad/s]"), bounds, strict=True):
         for j, p in enumerate(parcels):
-            ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+            ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=series_name(j, len(parcels)))
         peak = max(float(np.max(np.abs(p[key]), initial=0.0)) for p in parcels)
         span = max(peak, 1e-9) * 1.15
         if bound <= 3.0 * span:  # a bound close to the data is drawn …
@@ -134,8 +129,10 @@ def errors_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
     """Position error |e_xy| [mm] and heading error e_θ [deg] over time, on axes of their own."""
     fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     for j, p in enumerate(parcels):
-        axes[0].plot(p["t"], 1e3 * np.hypot(p["e_x"], p["e_y"]), color=_color(j), lw=1.2, label=_label(j, len(parcels)))
-        axes[1].plot(p["t"], np.degrees(p["e_theta"]), color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+        axes[0].plot(
+            p["t"], 1e3 * np.hypot(p["e_x"], p["e_y"]), color=_color(j), lw=1.2, label=series_name(j, len(parcels))
+        )
+        axes[1].plot(p["t"], np.degrees(p["e_theta"]), color=_color(j), lw=1.2, label=series_name(j, len(parcels)))
     axes[0].set_ylabel("position error |e| [mm]")
     axes[1].set_ylabel("heading error e_θ [deg]")
     for ax in axes:
@@ -147,7 +144,7 @@ def slip_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
     """|commanded − achieved parcel velocity| [mm/s]; the scale leaves out the start-up transient's peak."""
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for j, p in enumerate(parcels):
-        ax.plot(p["t"], 1e3 * p["slip"], color=_color(j), lw=1.2, label=_label(j, len(parcels)))
+        ax.plot(p["t"], 1e3 * p["slip"], color=_color(j), lw=1.2, label=series_name(j, len(parcels)))
     settled = np.concatenate([1e3 * p["slip"][len(p["slip"]) // 20 :] for p in parcels])
     if settled.size:
         ax.set_ylim(0.0, max(float(np.percentile(settled, 99.5)) * 1.3, 1e-6))
@@ -171,7 +168,7 @@ def path_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str, 
     _draw_surface(ax, setup.layout, contact)
     for j, p in enumerate(parcels):
         ax.plot(p["x_ref"], p["y_ref"], "--", color="0.45", lw=1.0, label="reference" if j == 0 else None)
-        ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=_label(j, len(parcels), "path"))
+        ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=series_name(j, len(parcels), "path"))
         every = max(len(p["x"]) // 25, 1)
         ax.quiver(
             p["x"][::every],

@@ -82,9 +82,7 @@ def check_output_dir(path: Path, option: str) -> None:
     base = _nearest_existing(path)
     if not base.is_dir():
         raise OutputError(f"{option} {path}: {base} is a file, so the folder cannot be made")
-    if not os.access(base, os.W_OK | os.X_OK):
-        raise OutputError(f"{option} {path}: {base} is not writable")
-    try:  # a real write: access() says yes to root on a read-only mount
+    try:  # a real write, not access(): that says yes to root on a read-only mount
         with tempfile.TemporaryFile(dir=base):
             pass
     except OSError as exc:

@@ -9,6 +9,7 @@ import numpy as np
 import rerun as rr
 
 from twin import palette
+from twin.outputs.base import series_name
 from twin.outputs.blueprint import SERIES_COLORS, legend
 from twin.plant.base import Scene
 
@@ -16,12 +17,6 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 _Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
-
-
-def series_name(j: int, n: int, what: str = "") -> str:
-    """A plot series' name: the parcel only when there are several (no `p0` on a single-parcel run)."""
-    who = f"p{j}" if n > 1 else ""
-    return " ".join(part for part in (who, what) if part)
 
 
 def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: bool = False) -> float:
