@@ -16,10 +16,20 @@ import qpsolvers
 
 
 class QPBackend(Protocol):
-    """min ½ xᵀPx + qᵀx s.t. lb ≤ x ≤ ub; returns x (None when no solution was found) and the solve time [ms]."""
+    """min ½ xᵀPx + qᵀx s.t. lb ≤ x ≤ ub and G x ≤ h (when given).
+
+    Returns x (None when no solution was found) and the solve time [ms].
+    """
 
     def solve(
-        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        initvals: np.ndarray | None,
+        G: np.ndarray | None = None,
+        h: np.ndarray | None = None,
     ) -> tuple[np.ndarray | None, float]: ...
 
 
@@ -36,9 +46,16 @@ class QpsolversBackend:
         self.name = name
 
     def solve(
-        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        initvals: np.ndarray | None,
+        G: np.ndarray | None = None,
+        h: np.ndarray | None = None,
     ) -> tuple[np.ndarray | None, float]:
-        problem = qpsolvers.Problem(P=P, q=q, lb=lb, ub=ub)
+        problem = qpsolvers.Problem(P=P, q=q, G=G, h=h, lb=lb, ub=ub)
         start = time.perf_counter()
         try:
             solution = qpsolvers.solve_problem(problem, solver=self.name, initvals=initvals)
@@ -49,25 +66,36 @@ class QpsolversBackend:
 
 
 class PersistentPiqp:
-    """One piqp dense solver, set up on the first call and updated in place afterwards."""
+    """One piqp dense solver, set up on the first call and updated in place while the sizes stay the same."""
 
     def __init__(self) -> None:
         import piqp
 
         self._piqp = piqp
         self._solver: piqp.DenseSolver | None = None
+        self._shape: tuple[int, int] = (0, 0)  # (variables, inequality rows) the solver was set up for
 
     def solve(
-        self, P: np.ndarray, q: np.ndarray, lb: np.ndarray, ub: np.ndarray, initvals: np.ndarray | None
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        initvals: np.ndarray | None,
+        G: np.ndarray | None = None,
+        h: np.ndarray | None = None,
     ) -> tuple[np.ndarray | None, float]:
         start = time.perf_counter()
         p_fortran = P.T if P.flags.c_contiguous else np.asfortranarray(P)  # P is symmetric: its transpose is P
-        if self._solver is None:
+        rows = {} if G is None else {"G": np.asfortranarray(G), "h_u": h}
+        shape = (len(q), 0 if G is None else len(G))
+        if self._solver is None or shape != self._shape:
             self._solver = self._piqp.DenseSolver()
             self._solver.settings.verbose = False
-            self._solver.setup(p_fortran, q, x_l=lb, x_u=ub)
+            self._solver.setup(p_fortran, q, x_l=lb, x_u=ub, **rows)
+            self._shape = shape
         else:
-            self._solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub)
+            self._solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub, **rows)
         status = self._solver.solve()
         elapsed = 1e3 * (time.perf_counter() - start)
         if status != self._piqp.PIQP_SOLVED:
