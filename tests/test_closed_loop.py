@@ -53,7 +53,7 @@ def test_noise_is_a_variance_along_E():
     plant = KinematicPlant(np.zeros((1, 3)), ts=0.05, noise_variance=0.0011, seed=3)
     poses = []
     for _ in range(20000):
-        plant.step(np.zeros((1, 2)))
+        plant.step(np.zeros((1, 3)))
         poses.append(plant.observe()[0])
     inc = np.diff(np.array(poses), axis=0)
     assert np.var(inc[:, 0]) == pytest.approx(0.0011, rel=0.05)

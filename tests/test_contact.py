@@ -28,7 +28,7 @@ def test_uniform_field_moves_the_parcel_at_the_commanded_velocity(shape):
         prepare(load_scenario("conveyor", [f"conveyor.roller_shape={shape}"])), np.array([[-0.5, -0.3, heading]])
     )
     step = 0.05 * speed * np.array([np.cos(heading), np.sin(heading), 0.0])
-    poses = _drive(plant, np.array([[speed, 0.0]]), 40, step)
+    poses = _drive(plant, np.array([[speed, 0.0, 0.0]]), 40, step)
     moved = poses[-1] - poses[10]  # settled after 0.5 s; measured over 1.5 s
     assert np.hypot(*moved[:2]) / 1.5 == pytest.approx(speed, rel=0.02)
     assert np.degrees(np.arctan2(moved[1], moved[0])) == pytest.approx(30.0, abs=1.0)
@@ -36,7 +36,7 @@ def test_uniform_field_moves_the_parcel_at_the_commanded_velocity(shape):
 
 def test_rotation_field_turns_the_parcel_at_the_commanded_rate():
     plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.3]]))
-    poses = _drive(plant, np.array([[0.0, 1.0]]), 40, np.array([0.0, 0.0, 0.05]))
+    poses = _drive(plant, np.array([[0.0, 0.0, 1.0]]), 40, np.array([0.0, 0.0, 0.05]))
     rate = (np.unwrap(poses[:, 2])[-1] - np.unwrap(poses[:, 2])[10]) / 1.5
     assert rate == pytest.approx(1.0, rel=0.02)
     assert np.hypot(*poses[-1, :2]) < 1e-3  # turning in place
@@ -99,15 +99,15 @@ def test_mesh_parcel_mass_properties_and_motion():
     # MuJoCo stores principal moments, so compare them sorted
     expected = sorted([3.0 * (3 * 0.1**2 + 0.12**2) / 12] * 2 + [0.5 * 3.0 * 0.1**2])
     np.testing.assert_allclose(sorted(body.inertia), expected, rtol=0.03)
-    poses = _drive(plant, np.array([[0.3, 0.0]]), 20, np.array([0.015, 0.0, 0.0]))
+    poses = _drive(plant, np.array([[0.3, 0.0, 0.0]]), 20, np.array([0.015, 0.0, 0.0]))
     assert (poses[-1, 0] - poses[5, 0]) / 0.75 == pytest.approx(0.3, rel=0.03)
 
 
 @pytest.mark.parametrize(
     ("overrides", "start", "command", "status"),
     [
-        ([], (0.7, 0.0, 0.0), (0.5, 0.0), "parcel 0 left the surface at (1.0"),
-        (["parcel.size=[0.12,0.12,0.6]", "parcel.mass=2"], (0.0, 0.0, 0.0), (1.0, 0.0), "parcel 0 tipped over"),
+        ([], (0.7, 0.0, 0.0), (0.5, 0.0, 0.0), "parcel 0 left the surface at (1.0"),
+        (["parcel.size=[0.12,0.12,0.6]", "parcel.mass=2"], (0.0, 0.0, 0.0), (1.0, 0.0, 0.0), "parcel 0 tipped over"),
     ],
 )
 def test_physics_faults_stop_the_plant_with_a_clear_status(overrides, start, command, status):

@@ -11,7 +11,7 @@ from twin.scenario import ParcelConfig, load_scenario
 
 coord = st.floats(-1.0, 1.0)
 pose_st = st.tuples(coord, coord, st.floats(-10.0, 10.0))
-cmd_st = st.tuples(st.floats(-1.0, 1.0), st.floats(-2.0, 2.0))
+cmd_st = st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-2.0, 2.0))  # (v_x, v_y, ω)
 
 
 @given(pose=pose_st, u=cmd_st, q=st.lists(st.tuples(coord, coord), min_size=2, max_size=12))
@@ -20,18 +20,19 @@ def test_field_is_a_rigid_motion(pose, u, q):
     vel = rigid_field(points, np.array(pose), np.array(u))
     # for any two points, v2 − v1 = ω ẑ × (Q2 − Q1)
     d = points[1:] - points[0]
-    expected = u[1] * np.column_stack([-d[:, 1], d[:, 0]])
+    expected = u[2] * np.column_stack([-d[:, 1], d[:, 0]])
     np.testing.assert_allclose(vel[1:] - vel[0], expected, atol=1e-12)
-    # at the parcel's own reference point the field is v along the heading
+    # at the parcel's own reference point the field is (v_x, v_y) turned from the parcel frame
     at_p = rigid_field(np.array([pose[:2]]), np.array(pose), np.array(u))[0]
-    np.testing.assert_allclose(at_p, u[0] * np.array([np.cos(pose[2]), np.sin(pose[2])]), atol=1e-12)
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    np.testing.assert_allclose(at_p, [u[0] * c - u[1] * s, u[0] * s + u[1] * c], atol=1e-12)
 
 
 def test_field_matches_the_paper_eq4_as_printed():
-    pose, u = np.array([0.3, -0.2, 0.7]), np.array([0.4, 1.3])
+    pose, u = np.array([0.3, -0.2, 0.7]), np.array([0.4, 0.0, 1.3])  # a unicycle twist: v_y = 0
     q = np.array([[0.5, 0.1]])
     vp = u[0] * np.array([np.cos(pose[2]), np.sin(pose[2])])
-    eq4 = vp + np.array([pose[1] - q[0, 1], -pose[0] + q[0, 0]]) * u[1]
+    eq4 = vp + np.array([pose[1] - q[0, 1], -pose[0] + q[0, 0]]) * u[2]
     np.testing.assert_allclose(rigid_field(q, pose, u)[0], eq4)
 
 
@@ -68,7 +69,7 @@ def test_two_parcels_never_share_a_roller_and_current_footprint_wins():
         layout,
         shapes,
         poses,
-        np.array([[1.0, 0.0], [0.0, 0.0]]),
+        np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),
         predicted,
         np.zeros(400),
         radius=0.025,

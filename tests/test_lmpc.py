@@ -21,6 +21,11 @@ def _window(k: int = 37, horizon: int = 5):
     return REF.window(k, horizon)
 
 
+def _unicycle(twist):
+    """The unicycle's inputs (v, ω) of reference twists (v_x, v_y, ω)."""
+    return twist[:, [0, 2]]
+
+
 @pytest.mark.parametrize("formulation", ["paper", "tracking", "delta_u"])
 def test_active_bounds_hold_and_backends_agree(formulation):
     # a reference twice as fast as the bound allows keeps the v bound active
@@ -74,8 +79,8 @@ def test_structured_condensing_equals_the_plain_recursion(formulation, horizon):
         np.testing.assert_array_equal(qp.u_nominal, np.tile(u_prev, horizon))
     else:
         x_nom = states
-        a, b = linearize(states[:-1], inputs, 0.05)
-        c = euler_step(states[:-1], inputs, 0.05) - states[1:]
+        a, b = linearize(states[:-1], _unicycle(inputs), 0.05)
+        c = euler_step(states[:-1], _unicycle(inputs), 0.05) - states[1:]
     free, gamma = _condense_plainly(a, b, c, x - x_nom[0])
     np.testing.assert_allclose(qp.free[1:] - x_nom[1:], free.reshape(-1, 3), atol=1e-12)
     np.testing.assert_allclose(qp.gamma[3:], gamma, atol=1e-12)
@@ -119,8 +124,8 @@ def test_tracking_qp_equals_riccati_solution(horizon):
     qp = ctrl.build_qp(x, states, inputs)
     sol, _ = ctrl.solve_qp(qp)
     assert np.all(sol > qp.lb + 1e-3) and np.all(sol < qp.ub - 1e-3)  # bounds inactive
-    a, b = linearize(states[:-1], inputs, 0.05)
-    c = euler_step(states[:-1], inputs, 0.05) - states[1:]
+    a, b = linearize(states[:-1], _unicycle(inputs), 0.05)
+    c = euler_step(states[:-1], _unicycle(inputs), 0.05) - states[1:]
     lq = _lq_tracking(a, b, c, np.diag([1e3, 1e3, 1e3]), np.diag([0.1, 1e-3]), x - states[0])
     np.testing.assert_allclose(sol.reshape(-1, 2), lq, atol=1e-6)
 
@@ -158,7 +163,7 @@ def test_prediction_matches_nonlinear_rollout_to_first_order():
 class _FailingBackend:
     """A QP backend that never finds a solution."""
 
-    def solve(self, P, q, lb, ub, initvals):
+    def solve(self, P, q, lb, ub, initvals, G=None, h=None):
         return None, 0.0
 
 
@@ -172,4 +177,4 @@ def test_warm_start_and_shift_fallback():
     assert not cold.ok and cold.status == "no solution; fallback: stop" and np.all(cold.u == 0.0)
     second = failing.step(states[1], *_window(38))
     assert not second.ok and second.status == "no solution; fallback: shifted previous plan"
-    assert np.all(np.abs(second.u) <= [10.0, 4.0])
+    assert np.all(np.abs(second.u) <= [10.0, 0.0, 4.0])

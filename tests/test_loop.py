@@ -35,8 +35,8 @@ class FakeController:
         if self.k == self.explode:
             raise ValueError("boom")
         self.seen.append((np.array(x), ref_states[0].copy()))
-        u = np.array([1.0 + self.k / 100, 0.0])
-        predicted = np.tile(x, (self.horizon + 1, 1)) + self.k
+        u = np.array([1.0 + self.k / 100, 0.0, 0.0])
+        predicted = np.tile(x[:3], (self.horizon + 1, 1)) + self.k
         ok = self.k not in self.fail
         self.k += 1
         return ControlResult(u=u, predicted=predicted, ok=ok, solver_ms=0.5, status="solved" if ok else "failed")
@@ -59,6 +59,9 @@ class FakePlant:
     def observe(self):
         return self.x.copy()
 
+    def twists(self):
+        return np.zeros_like(self.x)
+
     def step(self, u):
         self.commands.append(np.array(u))
         self.log.body_pose.append(planar_body_pose(self.x))
@@ -80,7 +83,7 @@ class FakePlant:
 def _run(setup, controller=None, plant=None, **kwargs):
     controllers = []
 
-    def make_controller(cfg):
+    def make_controller(cfg, model):
         controllers.append(controller or FakeController())
         return controllers[-1]
 

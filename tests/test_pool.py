@@ -114,7 +114,7 @@ def test_a_parcel_outrunning_its_rollers_stops_the_run(monkeypatch):
     plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.0]]))
     for _ in range(40):
         plant.expect([plant.observe()[0][None]])
-        plant.step(np.array([[0.5, 0.0]]))
+        plant.step(np.array([[0.5, 0.0, 0.0]]))
         if not plant.outcome.ok:
             break
     assert plant.outcome.status == "plant_fault"

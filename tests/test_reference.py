@@ -10,8 +10,8 @@ from twin.errors import ScenarioError
 def test_circle_feed_forward_is_analytic():
     ref = refs.circle(801, 0.05, center=(1.0, 2.0), size=(10.0, 10.0), laps=1.0)
     speed = 5.0 * 2 * np.pi / 40.0
-    np.testing.assert_allclose(ref.inputs[:, 0], speed, rtol=1e-4)
-    np.testing.assert_allclose(ref.inputs[:, 1], speed / 5.0, rtol=1e-4)
+    np.testing.assert_allclose(ref.twist[:, 0], speed, rtol=1e-4)
+    np.testing.assert_allclose(ref.twist[:, 2], speed / 5.0, rtol=1e-4)
     np.testing.assert_allclose(np.hypot(ref.states[:, 0] - 1.0, ref.states[:, 1] - 2.0), 5.0, atol=1e-12)
     assert ref.states[-1, 2] - ref.states[0, 2] == pytest.approx(2 * np.pi, abs=1e-6)  # unwrapped tangent
 
@@ -27,20 +27,20 @@ def test_figure8_default_stays_inside_paper_bounds():
 
 def test_route_is_constant_speed_with_rounded_right_angles():
     ref = refs.route(800, 0.05, waypoints=refs.default_route((0.0, 0.0), (20.0, 10.0)), turn_radius=2.0)
-    v = ref.inputs[5:-5, 0]
+    v = ref.twist[5:-5, 0]
     assert np.ptp(v) / np.mean(v) < 0.01
     assert ref.states[-1, 2] - ref.states[0, 2] == pytest.approx(np.pi, abs=1e-3)  # two left turns
     # on the arcs, ω = v / r
-    assert np.max(ref.inputs[:, 1]) == pytest.approx(np.mean(v) / 2.0, rel=0.08)
+    assert np.max(ref.twist[:, 2]) == pytest.approx(np.mean(v) / 2.0, rel=0.08)
 
 
 def test_window_holds_last_pose_with_zero_input():
     ref = refs.circle(10, 0.05, center=(0.0, 0.0), size=(2.0, 2.0), laps=1.0)
     states, inputs = ref.window(8, 5)
-    assert states.shape == (6, 3) and inputs.shape == (5, 2)
+    assert states.shape == (6, 3) and inputs.shape == (5, 3)
     np.testing.assert_array_equal(states[2:], np.repeat(ref.states[-1:], 4, axis=0))
     np.testing.assert_array_equal(inputs[2:], 0.0)
-    np.testing.assert_array_equal(inputs[:2], ref.inputs[8:10])
+    np.testing.assert_array_equal(inputs[:2], ref.twist[8:10])
 
 
 def test_csv_resampled_onto_control_grid(tmp_path):
@@ -50,7 +50,7 @@ def test_csv_resampled_onto_control_grid(tmp_path):
     ref = refs.from_csv(path, 0.1)
     assert ref.steps == 21
     np.testing.assert_allclose(ref.states[:, 0], 0.2 * np.arange(21), atol=1e-12)
-    np.testing.assert_allclose(ref.inputs[:, 0], np.sqrt(5.0), rtol=1e-9)
+    np.testing.assert_allclose(ref.twist[:, 0], np.sqrt(5.0), rtol=1e-9)
     np.testing.assert_allclose(ref.states[:, 2], np.arctan2(-1, 2), atol=1e-12)
 
 
@@ -59,7 +59,7 @@ def test_csv_theta_column_is_used(tmp_path):
     path.write_text("t,x,y,theta\n0,0,0,0\n1,0,0,1\n")
     ref = refs.from_csv(path, 0.5)
     np.testing.assert_allclose(ref.states[:, 2], [0.0, 0.5, 1.0])
-    np.testing.assert_allclose(ref.inputs[:, 1], 1.0)
+    np.testing.assert_allclose(ref.twist[:, 2], 1.0)
 
 
 @pytest.mark.parametrize(

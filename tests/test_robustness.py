@@ -241,7 +241,7 @@ def test_known_stuck_steering_spins_along_its_angle():
         layout,
         [box_shape(ParcelConfig())],
         pose[None],
-        np.array([[0.4, 0.0]]),
+        np.array([[0.4, 0.0, 0.0]]),
         [pose[None]],
         np.zeros(400),
         radius=0.025,
@@ -261,11 +261,13 @@ def test_pose_noise_and_delay_reach_the_controller_only():
     from twin.sensor import PoseSensor
 
     sensor = PoseSensor(FaultsConfig(pose_delay=2), seed=0)
-    seen = [sensor.measure(np.full((1, 3), k, dtype=float))[0, 0] for k in range(5)]
-    assert seen == [0.0, 0.0, 0.0, 1.0, 2.0]
+    seen = [sensor.measure(np.full((1, 3), k, dtype=float), np.full((1, 3), -k, dtype=float))[0] for k in range(5)]
+    assert [s[0] for s in seen] == [0.0, 0.0, 0.0, 1.0, 2.0]
+    assert [s[3] for s in seen] == [0.0, 0.0, 0.0, -1.0, -2.0]  # the twist is delayed with the pose
     noisy = PoseSensor(FaultsConfig(pose_noise=(0.01, 0.01, 0.0)), seed=0)
-    draws = np.array([noisy.measure(np.zeros((1, 3)))[0] for _ in range(4000)])
+    draws = np.array([noisy.measure(np.zeros((1, 3)), np.ones((1, 3)))[0] for _ in range(4000)])
     assert draws[:, 0].std() == pytest.approx(0.01, rel=0.05) and np.all(draws[:, 2] == 0.0)
+    assert np.all(draws[:, 3:] == 1.0)  # and carries no noise
     clean = run(load_scenario("paper", ["plant.noise_variance=0", "reference.points=200"])).metrics
     delayed = run(
         load_scenario("paper", ["plant.noise_variance=0", "reference.points=200", "faults.pose_delay=3"])
@@ -339,8 +341,8 @@ def test_mujoco_instability_warnings_stop_the_plant():
     from twin.plant.contact import ContactPlant
 
     plant = ContactPlant(prepare(load_scenario("conveyor")), np.array([[0.0, 0.0, 0.0]]))
-    plant.step(np.array([[0.1, 0.0]]))
+    plant.step(np.array([[0.1, 0.0, 0.0]]))
     assert plant.outcome.ok
     plant.data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)].number += 1  # as mj_step does when it diverges
-    plant.step(np.array([[0.1, 0.0]]))
+    plant.step(np.array([[0.1, 0.0, 0.0]]))
     assert plant.outcome.status == "plant_fault" and plant.outcome.detail == "physics unstable (bad qacc)"

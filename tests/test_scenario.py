@@ -46,7 +46,7 @@ BAD = [
     (["controller.lmpc.q=[1,nan,1]"], "controller.lmpc.q[1] = nan: not finite"),
     (["controller.nmpc.r=[1]"], "controller.nmpc.r = [1]: wrong length"),
     (["plant.noise_variance=-1"], "plant.noise_variance = -1.0: out of range"),
-    (["reference.kind=spiral"], "reference.kind = 'spiral': allowed: one of figure8|circle|route|csv"),
+    (["reference.kind=spiral"], "reference.kind = 'spiral': allowed: one of figure8|circle|lane_change|route|csv"),
     (["controller.lmpc.solver=nosuch"], "controller.lmpc.solver = 'nosuch': not an installed QP backend"),
     (["bogus=1"], "bogus: unknown key"),
     (["reference.path=route.csv"], "has no effect with reference.kind = 'figure8'; allowed: with kind = csv"),

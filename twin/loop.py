@@ -19,6 +19,7 @@ import numpy as np
 
 from twin.control.base import Controller, align_heading, make_controller
 from twin.errors import TwinError, TwinWarning
+from twin.models import ParcelModel
 from twin.interrupt import STOP, Interrupted, catching_stops
 from twin.outputs.base import NullRecorder, Recorder
 from twin.outputs.metrics import run_metrics
@@ -59,7 +60,7 @@ def run(
     progress: ProgressFn | None = None,
     strict: bool = False,
     render_fps: float | None = None,
-    controller_factory: Callable[[ControllerConfig], Controller] = make_controller,
+    controller_factory: Callable[[ControllerConfig, ParcelModel], Controller] = make_controller,
     plant_factory: Callable[[Setup], Plant] = make_plant,
 ) -> Result:
     """Run the scenario to the end of its longest reference, or until it has to stop.
@@ -71,8 +72,8 @@ def run(
     The steps done are kept in every case. Warnings reach the caller through `warnings.warn`
     (category TwinWarning) as well as `metrics["warnings"]`. `progress(done, total)` is called
     after each step; `progress.stage(label)`, if it has one, as each start-up stage begins, and
-    `progress.live(rms_pos=, rtf=, failures=)`, if it has one, every few steps. `controller_factory` builds one
-    controller per parcel: any object answering the Controller protocol can be tried (the
+    `progress.live(rms_pos=, rtf=, failures=)`, if it has one, every few steps. `controller_factory(cfg, model)` builds
+    one controller per parcel (`model`: its ParcelModel, with the parcel's friction limits): any object answering the Controller protocol can be tried (the
     benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests use
     fakes). `render_fps` adds camera frames (contact plant).
     """
@@ -88,7 +89,7 @@ def run(
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
         stage(f"building {len(setup.references)} {setup.scenario.controller.kind.upper()} controller(s)")
-        controllers = [controller_factory(setup.scenario.controller) for _ in setup.references]
+        controllers = [controller_factory(setup.scenario.controller, setup.model(j)) for j in range(len(setup.references))]
         cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind == "contact" else ""
         stage(f"building the {setup.scenario.plant.kind} plant{cells}")
         plant = plant_factory(setup)
@@ -205,13 +206,13 @@ class _Loop:
     def _steps(self) -> None:
         trace, plant = self.trace, self.plant
         steps, horizon = trace.steps, trace.predicted.shape[2] - 1
-        u = np.zeros((len(self.references), 2))
+        u = np.zeros((len(self.references), 3))
         failures = 0
         squared = 0.0  # running sum of squared position errors, for the live RMS
         started = time.perf_counter()
         for k in range(steps):
             true = plant.observe()
-            measured = self.sensor.measure(true)
+            measured = self.sensor.measure(true, plant.twists())
             predicted = []
             for j, (ref, ctrl) in enumerate(zip(self.references, self.controllers, strict=True)):
                 ref_states, ref_inputs = ref.window(k, horizon)
@@ -238,6 +239,8 @@ class _Loop:
             plant.step(u)
             if len(plant.log.slip) > k:
                 trace.slip[k] = plant.log.slip[k]
+            if len(plant.log.residual) > k:
+                trace.allocation_residual[k] = plant.log.residual[k]
             done = k + 1
             self.recorder.update(trace, plant.log, done)
             if self.live is not None:

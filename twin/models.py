@@ -1,19 +1,34 @@
-"""The parcel as a unicycle: state (x, y, θ), input (v, ω) — paper Eqs. 1–3.
+"""What a controller assumes about a parcel: its kinematics (unicycle or holonomic) and its dynamics.
 
-The rates f(x, u) are written once (`unicycle_rates`) over whatever array library is passed in,
-and serve numpy (the kinematic plant, the tests) and CasADi (the MPCs' symbolic models) alike.
-The numpy functions accept a single state (3,) / input (2,) or a batch (n, 3) / (n, 2).
+- ``unicycle`` (the paper's Eqs. 1–3): state (x, y, θ), input (v, ω), ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω.
+- ``holonomic``: the same state, input the parcel-frame twist (v_x, v_y, ω),
+  ẋ = v_x cos θ − v_y sin θ, ẏ = v_x sin θ + v_y cos θ, θ̇ = ω: the rigid field of the rollers can move
+  a parcel sideways as easily as forwards.
+- ``friction`` dynamics add the parcel's own twist ν (in the input's components) to the state; the
+  input is the commanded surface twist u, which drags the parcel by friction. Over one control step
+  the parcel's twist ramps from ν to u (ν⁺ = u), so the pose advances with the mean (ν + u)/2, and
+  the ramp must stay within what friction can deliver: |u − ν| ≤ (a_max, α_max)·Ts, with
+  a_max = μ g on the translation and α_max = μ m g r̄ / I_zz on the rotation (r̄ the mean distance of
+  the footprint from its centre: uniform pressure). Translation and rotation are bounded separately,
+  not by one shared friction budget: an approximation on the safe side only while one of them is small.
+
+The rates are written once over whatever array library is passed in (numpy or CasADi).
+The twist every plant takes is always (v_x, v_y, ω) in the parcel frame; the unicycle's v_y is 0.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-NX = 3
-NU = 2
+NX = 3  # the pose (x, y, θ)
+NU = 2  # the unicycle's input (v, ω)
+GRAVITY = 9.81  # [m/s²]
+KINDS = ("unicycle", "holonomic")
+DYNAMICS = ("kinematic", "friction")
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
@@ -33,29 +48,35 @@ def unicycle_rates(theta: Any, v: Any, omega: Any, lib: Any) -> tuple[Any, Any, 
     return v * lib.cos(theta), v * lib.sin(theta), omega
 
 
+def twist_rates(theta: Any, vx: Any, vy: Any, omega: Any, lib: Any) -> tuple[Any, Any, Any]:
+    """(ẋ, ẏ, θ̇) of a parcel-frame twist (v_x, v_y, ω): the holonomic model's rates."""
+    c, s = lib.cos(theta), lib.sin(theta)
+    return vx * c - vy * s, vx * s + vy * c, omega
+
+
 def dynamics(x: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Continuous-time f(x, u) on numpy arrays (..., 3), (..., 2)."""
+    """Continuous-time unicycle f(x, u) on numpy arrays (..., 3), (..., 2)."""
     x = np.asarray(x, dtype=float)
     u = np.asarray(u, dtype=float)
     return np.stack(unicycle_rates(x[..., 2], u[..., 0], u[..., 1], np), axis=-1)
 
 
-def symbolic_dynamics(x: Any, u: Any) -> Any:
-    """Continuous-time f(x, u) on CasADi column vectors (3,), (2,)."""
-    import casadi as ca
-
-    return ca.vertcat(*unicycle_rates(x[2], u[0], u[1], ca))
+def twist_step(x: np.ndarray, twist: np.ndarray, ts: float) -> np.ndarray:
+    """Forward-Euler step of poses (..., 3) under parcel-frame twists (..., 3) (Eq. 2 for v_y = 0)."""
+    x = np.asarray(x, dtype=float)
+    t = np.asarray(twist, dtype=float)
+    return x + ts * np.stack(twist_rates(x[..., 2], t[..., 0], t[..., 1], t[..., 2], np), axis=-1)
 
 
 def euler_step(x: np.ndarray, u: np.ndarray, ts: float) -> np.ndarray:
-    """Forward-Euler discretisation x(k+1) = x(k) + Ts f(x(k), u(k)) (Eq. 2)."""
+    """Forward-Euler discretisation of the unicycle x(k+1) = x(k) + Ts f(x(k), u(k)) (Eq. 2)."""
     return np.asarray(x, dtype=float) + ts * dynamics(x, u)
 
 
 def linearize(x: np.ndarray, u: np.ndarray, ts: float) -> tuple[np.ndarray, np.ndarray]:
-    """Jacobians A = ∂F/∂x, B = ∂F/∂u of the Euler step at (x, u) (Eq. 3).
+    """Jacobians A = ∂F/∂x, B = ∂F/∂u of the unicycle's Euler step at (x, u) (Eq. 3).
 
-    Returns A (..., 3, 3) and B (..., 3, 2).
+    Returns A (..., 3, 3) and B (..., 3, 2): the textbook recursion the tests check the MPC against.
     """
     x = np.asarray(x, dtype=float)
     u = np.asarray(u, dtype=float)
@@ -78,3 +99,98 @@ def tracking_error(x_ref: np.ndarray, x: np.ndarray) -> np.ndarray:
     e = np.asarray(x_ref, dtype=float) - np.asarray(x, dtype=float)
     e[..., 2] = wrap_angle(e[..., 2])
     return e
+
+
+@dataclass(frozen=True)
+class ParcelModel:
+    """The model one controller predicts with: kind, dynamics, and the friction limits of its parcel."""
+
+    kind: str = "unicycle"
+    dynamics: str = "kinematic"
+    accel_max: float = math.inf  # μ g [m/s²] (friction dynamics)
+    alpha_max: float = math.inf  # [rad/s²] (friction dynamics)
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS or self.dynamics not in DYNAMICS:
+            raise ValueError(
+                f"ParcelModel({self.kind!r}, {self.dynamics!r}): allowed kinds {KINDS}, dynamics {DYNAMICS}"
+            )
+
+    @property
+    def nu(self) -> int:
+        """Input size: (v, ω) or (v_x, v_y, ω)."""
+        return 2 if self.kind == "unicycle" else 3
+
+    @property
+    def nx(self) -> int:
+        """State size: the pose, plus the parcel's twist with friction dynamics."""
+        return NX + (self.nu if self.dynamics == "friction" else 0)
+
+    @property
+    def twist_index(self) -> list[int]:
+        """Which twist components (v_x, v_y, ω) the inputs are."""
+        return [0, 2] if self.kind == "unicycle" else [0, 1, 2]
+
+    def inputs(self, twist: np.ndarray) -> np.ndarray:
+        """The model's inputs (..., nu) of parcel-frame twists (..., 3) (a unicycle drops v_y)."""
+        return np.asarray(twist)[..., self.twist_index]
+
+    def twist(self, u: np.ndarray) -> np.ndarray:
+        """The parcel-frame twist (3,) of an input (nu,): what every plant takes."""
+        out = np.zeros(3)
+        out[self.twist_index] = u
+        return out
+
+    def rate_limits(self, ts: float) -> np.ndarray:
+        """Largest change of each input over one step that friction allows (nu,) [m/s, rad/s]."""
+        lim = [self.accel_max * ts] * (self.nu - 1) + [self.alpha_max * ts]
+        return np.array(lim)
+
+    def pose_rates(self, x: Any, u: Any, lib: Any) -> Any:
+        """(ẋ, ẏ, θ̇) of the pose x under inputs u (CasADi or numpy column)."""
+        if self.kind == "unicycle":
+            return unicycle_rates(x[2], u[0], u[1], lib)
+        return twist_rates(x[2], u[0], u[1], u[2], lib)
+
+    def step_function(self, ts: float, method: str = "euler", substeps: int = 1) -> Any:
+        """CasADi F(x, u) → x⁺ over one control step: Euler (the paper's Eq. 2) or `substeps` RK4 steps.
+
+        With friction dynamics the pose moves under the mean of the parcel's twist and the
+        command, and the twist becomes the command (see the module docstring).
+        """
+        import casadi as ca
+
+        x, u = ca.SX.sym("x", self.nx), ca.SX.sym("u", self.nu)
+        pose = x[:NX]
+        drive = 0.5 * (x[NX:] + u) if self.dynamics == "friction" else u
+
+        def f(p: Any) -> Any:
+            return ca.vertcat(*self.pose_rates(p, drive, ca))
+
+        if method == "euler":
+            nxt = pose + ts * f(pose)
+        else:
+            h = ts / substeps
+            nxt = pose
+            for _ in range(substeps):
+                k1 = f(nxt)
+                k2 = f(nxt + h / 2 * k1)
+                k3 = f(nxt + h / 2 * k2)
+                k4 = f(nxt + h * k3)
+                nxt = nxt + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if self.dynamics == "friction":
+            nxt = ca.vertcat(nxt, u)
+        return ca.Function("F", [x, u], [nxt])
+
+    def state(self, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
+        """The model state (nx,) from a pose (3,) and the parcel's measured twist (3,)."""
+        if self.dynamics == "kinematic":
+            return np.asarray(pose, dtype=float)[:NX].copy()
+        return np.concatenate([np.asarray(pose, dtype=float)[:NX], self.inputs(twist)])
+
+    def reference_states(self, ref_states: np.ndarray, ref_inputs: np.ndarray) -> np.ndarray:
+        """Reference states (H+1, nx): the poses, plus the twist the parcel has there (friction dynamics)."""
+        if self.dynamics == "kinematic":
+            return ref_states
+        held = np.vstack([ref_inputs[:1], ref_inputs])  # ν(i) = u(i−1); at i = 0 the current reference input
+        return np.hstack([ref_states, held])

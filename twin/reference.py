@@ -1,10 +1,12 @@
-"""Reference trajectories on the control grid, with the heading and (v, ω) feed-forward they imply.
+"""Reference trajectories on the control grid, with the heading and the twist feed-forward they imply.
 
-Every reference is a sequence of positions sampled every Ts; θ_ref is the unwrapped tangent and
-(v_ref, ω_ref) follow from second-order finite differences, so built-in shapes and imported CSV
-paths are treated identically. Past its last point a reference holds its final pose with zero
-velocity: the MPC horizon then asks the parcel to stop there, which is what a conveyor does at the
-end of a route.
+Every reference is a sequence of positions sampled every Ts; the heading θ_ref is the unwrapped
+tangent (`reference.heading = "tangent"`), a constant (`"fixed"`, `reference.theta`) or a CSV file's
+theta column (`"csv"`); the parcel-frame twist (v_x, v_y, ω)_ref follows from second-order finite
+differences, so built-in shapes and imported CSV paths are treated identically. Along the tangent
+v_y is 0 (a unicycle can follow it); a fixed heading asks for sideways motion (a holonomic parcel
+can). Past its last point a reference holds its final pose with zero velocity: the MPC horizon
+then asks the parcel to stop there, which is what a conveyor does at the end of a route.
 """
 
 from __future__ import annotations
@@ -29,31 +31,35 @@ _STILL_SPEED = 1e-9  # below this speed [m/s] the tangent is undefined and the h
 
 @dataclass(frozen=True)
 class Reference:
-    """A sampled reference: `states` (n, 3) = (x, y, θ) and `inputs` (n, 2) = (v, ω) every `ts` s."""
+    """A sampled reference: `states` (n, 3) = (x, y, θ) and `twist` (n, 3) = (v_x, v_y, ω) every `ts` s.
+
+    The twist is in the parcel frame (v_x along the heading, v_y to its left).
+    """
 
     ts: float
     states: np.ndarray
-    inputs: np.ndarray
+    twist: np.ndarray
 
     @property
     def steps(self) -> int:
         return len(self.states)
 
     def window(self, k: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
-        """States k … k+H (H+1, 3) and inputs k … k+H−1 (H, 2), held at the last pose past the end."""
+        """States k … k+H (H+1, 3) and twists k … k+H−1 (H, 3), held at the last pose past the end."""
         idx = np.minimum(np.arange(k, k + horizon + 1), self.steps - 1)
         states = self.states[idx]
-        inputs = self.inputs[idx[:-1]].copy()
-        inputs[np.arange(k, k + horizon) >= self.steps] = 0.0
-        return states, inputs
+        twist = self.twist[idx[:-1]].copy()
+        twist[np.arange(k, k + horizon) >= self.steps] = 0.0
+        return states, twist
 
     def peak_speed(self) -> tuple[float, float]:
-        """Largest |v_ref| [m/s] and |ω_ref| [rad/s] along the reference."""
-        return float(np.max(np.abs(self.inputs[:, 0]))), float(np.max(np.abs(self.inputs[:, 1])))
+        """Largest speed |(v_x, v_y)|_ref [m/s] and |ω_ref| [rad/s] along the reference."""
+        speed = np.hypot(self.twist[:, 0], self.twist[:, 1])
+        return float(np.max(speed)), float(np.max(np.abs(self.twist[:, 2])))
 
 
-def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | None = None) -> Reference:
-    """Derive θ (unwrapped tangent unless given), v and ω from positions `xy` (n, 2) sampled every `ts`."""
+def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | float | None = None) -> Reference:
+    """Derive θ (the unwrapped tangent unless given: one per point, or one constant) and the twist."""
     xy = np.asarray(xy, dtype=float)
     edge = 2 if len(xy) >= 3 else 1
     vel = np.gradient(xy, ts, axis=0, edge_order=edge)
@@ -71,27 +77,57 @@ def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | None = None) -
             heading = heading[idx]
         theta = np.unwrap(heading)
     else:
-        theta = np.unwrap(np.asarray(theta, dtype=float))
+        theta = np.unwrap(np.broadcast_to(np.asarray(theta, dtype=float), (len(xy),)))
     omega = np.gradient(theta, ts, edge_order=edge)
-    # signed speed along the heading, so a reference driven backwards keeps its sign
-    v = vel[:, 0] * np.cos(theta) + vel[:, 1] * np.sin(theta)
-    return Reference(ts=ts, states=np.column_stack([xy, theta]), inputs=np.column_stack([v, omega]))
+    # the velocity in the parcel frame: a reference driven backwards keeps its sign
+    c, s = np.cos(theta), np.sin(theta)
+    v = vel[:, 0] * c + vel[:, 1] * s
+    v_y = -vel[:, 0] * s + vel[:, 1] * c
+    return Reference(ts=ts, states=np.column_stack([xy, theta]), twist=np.column_stack([v, v_y, omega]))
 
 
-def figure8(n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float) -> Reference:
+Heading = np.ndarray | float | None  # per point, constant, or None for the tangent
+
+
+def figure8(
+    n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float, theta: Heading = None
+) -> Reference:
     """Lemniscate of Gerono spanning `size` (width, height), one crossing at `center`."""
     phase = 2.0 * np.pi * laps * np.arange(n) / (n - 1)
     x = center[0] + 0.5 * size[0] * np.sin(phase)
     y = center[1] + 0.5 * size[1] * np.sin(2.0 * phase)
-    return from_positions(np.column_stack([x, y]), ts)
+    return from_positions(np.column_stack([x, y]), ts, theta)
 
 
-def circle(n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float) -> Reference:
+def circle(
+    n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], laps: float, theta: Heading = None
+) -> Reference:
     """Counter-clockwise ellipse of diameters `size`, starting at its lowest point."""
     phase = -0.5 * np.pi + 2.0 * np.pi * laps * np.arange(n) / (n - 1)
     x = center[0] + 0.5 * size[0] * np.cos(phase)
     y = center[1] + 0.5 * size[1] * np.sin(phase)
-    return from_positions(np.column_stack([x, y]), ts)
+    return from_positions(np.column_stack([x, y]), ts, theta)
+
+
+def lane_change(
+    n: int, ts: float, *, center: tuple[float, float], size: tuple[float, float], shifts: int, theta: Heading = 0.0
+) -> Reference:
+    """A straight run along x across size[0] with `shifts` lateral shifts of size[1], alternating up and down.
+
+    The run is cut into 2·shifts + 1 equal parts: straight, shift, straight, …; each shift follows
+    a quintic smoothstep (no jump in lateral speed or acceleration), at constant forward speed.
+    """
+    tau = np.linspace(0.0, 1.0, n)
+    x = center[0] + size[0] * (tau - 0.5)
+    part = tau * (2 * shifts + 1)
+    done = np.clip(np.floor(part / 2.0 + 0.5), 0, shifts)  # shifts completed (or under way) so far
+    within = np.clip(part - (2.0 * done - 1.0), 0.0, 1.0)  # progress through the current shift part
+    blend = within**3 * (10.0 - 15.0 * within + 6.0 * within**2)
+    # levels alternate between the bottom (even) and the top (odd) of the band
+    start_level = np.mod(done - 1, 2)  # level before the current shift
+    level = np.where(done == 0, 0.0, start_level + (1.0 - 2.0 * start_level) * blend)
+    y = center[1] + size[1] * (level - 0.5)
+    return from_positions(np.column_stack([x, y]), ts, theta)
 
 
 def default_route(center: tuple[float, float], size: tuple[float, float]) -> np.ndarray:
@@ -101,7 +137,7 @@ def default_route(center: tuple[float, float], size: tuple[float, float]) -> np.
     return np.array([[cx - hw, cy - hh], [cx + hw, cy - hh], [cx + hw, cy + hh], [cx - hw, cy + hh]])
 
 
-def route(n: int, ts: float, *, waypoints: np.ndarray, turn_radius: float) -> Reference:
+def route(n: int, ts: float, *, waypoints: np.ndarray, turn_radius: float, theta: Heading = None) -> Reference:
     """Straight segments through `waypoints` joined by circular fillets of `turn_radius`, at constant speed."""
     pts = np.asarray(waypoints, dtype=float)
     corners = _fillet_polyline(pts, turn_radius)
@@ -109,7 +145,7 @@ def route(n: int, ts: float, *, waypoints: np.ndarray, turn_radius: float) -> Re
     s = np.concatenate([[0.0], np.cumsum(seg)])
     target = np.linspace(0.0, s[-1], n)
     xy = np.column_stack([np.interp(target, s, corners[:, 0]), np.interp(target, s, corners[:, 1])])
-    return from_positions(xy, ts)
+    return from_positions(xy, ts, theta)
 
 
 def _fillet_polyline(pts: np.ndarray, radius: float) -> np.ndarray:
@@ -164,8 +200,14 @@ def _csv_table(path: Path, where: str) -> tuple[list[str], np.ndarray]:
     return header, data
 
 
-def from_csv(path: Path, ts: float, *, where: str = "reference.path") -> Reference:
-    """Read `t,x,y[,theta]` rows at any spacing and resample them linearly onto the Ts grid."""
+def from_csv(
+    path: Path, ts: float, *, where: str = "reference.path", heading: str = "auto", theta: float = 0.0
+) -> Reference:
+    """Read `t,x,y[,theta]` rows at any spacing and resample them linearly onto the Ts grid.
+
+    The heading is the file's theta column (heading = csv, or auto when the column is there), the
+    path's tangent, or the constant `theta` (heading = fixed).
+    """
     from twin.scenario.schema import MAX_STEPS
 
     label = f"{where} = {str(path)!r}"
@@ -198,25 +240,40 @@ def from_csv(path: Path, ts: float, *, where: str = "reference.path") -> Referen
         raise ScenarioError(f"{label}: a point lies {np.max(np.abs(xy)):.3g} m out; allowed: |x|, |y| ≤ {SPAN:g} m")
     if len(cols) == 4 and np.max(np.abs(data[:, 3])) > 1e6:
         raise ScenarioError(f"{label}: a heading of {np.max(np.abs(data[:, 3])):.3g} rad; allowed: |theta| ≤ 1e6 rad")
-    theta = np.interp(grid, t, np.unwrap(data[:, 3])) if len(cols) == 4 else None
-    return from_positions(xy, ts, theta)
+    if heading == "csv" and len(cols) < 4:
+        raise ScenarioError(f"{label}: reference.heading = 'csv' needs a theta column; the header has none")
+    if heading == "fixed":
+        return from_positions(xy, ts, theta)
+    use_column = len(cols) == 4 and heading in ("csv", "auto")
+    return from_positions(xy, ts, np.interp(grid, t, np.unwrap(data[:, 3])) if use_column else None)
+
+
+def _heading(cfg: ReferenceConfig, auto: str = "tangent") -> float | None:
+    """The constant heading of a shape (heading = fixed), or None for its tangent; `auto` is the kind's default."""
+    mode = auto if cfg.heading == "auto" else cfg.heading
+    return cfg.theta if mode == "fixed" else None
 
 
 def figure8_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    return figure8(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)
+    return figure8(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps, theta=_heading(cfg))
 
 
 def circle_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    return circle(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps)
+    return circle(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps, theta=_heading(cfg))
+
+
+def lane_change_reference(cfg: ReferenceConfig, ts: float) -> Reference:
+    theta = _heading(cfg, auto="fixed")
+    return lane_change(cfg.points, ts, center=cfg.center, size=cfg.size, shifts=cfg.shifts, theta=theta)
 
 
 def route_reference(cfg: ReferenceConfig, ts: float) -> Reference:
     waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(cfg.center, cfg.size)
-    return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius)
+    return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius, theta=_heading(cfg))
 
 
 def csv_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    return from_csv(Path(cfg.path), ts)
+    return from_csv(Path(cfg.path), ts, heading=cfg.heading, theta=cfg.theta)
 
 
 def build_reference(cfg: ReferenceConfig, ts: float, where: str = "reference") -> Reference:

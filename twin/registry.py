@@ -71,6 +71,7 @@ REFERENCES = Registry(
     "reference",
     Entry("figure8", "twin.reference:figure8_reference", "lemniscate of Gerono spanning size"),
     Entry("circle", "twin.reference:circle_reference", "ellipse of diameters size"),
+    Entry("lane_change", "twin.reference:lane_change_reference", "straight run with lateral shifts of size[1]"),
     Entry("route", "twin.reference:route_reference", "straight segments through waypoints with fillets"),
     Entry("csv", "twin.reference:csv_reference", "a CSV file t,x,y[,theta]"),
 )

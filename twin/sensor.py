@@ -1,4 +1,4 @@
-"""The pose measurement the controllers see: the plant's pose with optional noise and delay."""
+"""The measurement the controllers see: the plant's pose (with optional noise) and twist, with optional delay."""
 
 from __future__ import annotations
 
@@ -10,10 +10,12 @@ from twin.scenario.schema import FaultsConfig
 
 
 class PoseSensor:
-    """Gaussian noise σ = faults.pose_noise per component, then a delay of faults.pose_delay steps.
+    """Gaussian noise σ = faults.pose_noise per pose component, then a delay of faults.pose_delay steps.
 
-    Until the delay has filled, the oldest measurement (the initial pose) is repeated. The noise has
-    its own random stream, so switching it on does not change the plant's disturbance draws.
+    The parcel's twist (what a tracking camera's velocity estimate gives; the friction-aware
+    controllers read it) is delayed with the pose, without noise of its own. Until the delay has
+    filled, the oldest measurement (the initial state) is repeated. The noise has its own random
+    stream, so switching it on does not change the plant's disturbance draws.
     """
 
     def __init__(self, faults: FaultsConfig, seed: int) -> None:
@@ -21,10 +23,10 @@ class PoseSensor:
         self._rng = np.random.default_rng([seed, 1])
         self._queue: deque[np.ndarray] = deque(maxlen=faults.pose_delay + 1)
 
-    def measure(self, poses: np.ndarray) -> np.ndarray:
-        """The pose (N, 3) the controllers receive this step."""
-        measured = np.array(poses, dtype=float)
+    def measure(self, poses: np.ndarray, twists: np.ndarray) -> np.ndarray:
+        """What the controllers receive this step: (N, 6) pose and parcel-frame twist (v_x, v_y, ω)."""
+        measured = np.hstack([poses, twists]).astype(float)
         if self._sigma.any():
-            measured += self._sigma * self._rng.standard_normal(measured.shape)
+            measured[:, :3] += self._sigma * self._rng.standard_normal(poses.shape)
         self._queue.append(measured)
         return self._queue[0]

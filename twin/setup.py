@@ -20,6 +20,7 @@ from twin.conveyor.faults import RollerFaults, roller_faults
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape, parcel_shape
 from twin.errors import ScenarioError
+from twin.models import ParcelModel
 from twin.reference import Reference, build_reference
 from twin.scenario.schema import ReferenceConfig, Scenario
 
@@ -34,6 +35,15 @@ class Setup:
     layout: GridLayout
     faults: RollerFaults
     warnings: tuple[str, ...]
+
+    def model(self, j: int) -> ParcelModel:
+        """What parcel j's controller predicts with: the scenario's model and dynamics, its friction limits."""
+        ctrl = self.scenario.controller
+        return ParcelModel(ctrl.model, ctrl.dynamics, *self.friction_limits(j))
+
+    def friction_limits(self, j: int) -> tuple[float, float]:
+        """(a_max [m/s²], α_max [rad/s²]) of parcel j on these rollers."""
+        return self.shapes[j].friction_limits(self.scenario.conveyor.friction)
 
     @property
     def start_poses(self) -> np.ndarray:
@@ -56,7 +66,7 @@ def _file_version(path: str) -> int:
 @functools.lru_cache(maxsize=64)
 def _cached_reference(cfg: ReferenceConfig, ts: float, where: str, _version: int) -> Reference:
     ref = build_reference(cfg, ts, where)
-    ref.states.flags.writeable = ref.inputs.flags.writeable = False  # shared between runs
+    ref.states.flags.writeable = ref.twist.flags.writeable = False  # shared between runs
     return ref
 
 

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from twin.models import wrap_scalar
+from twin.models import ParcelModel, wrap_scalar
 from twin.registry import CONTROLLERS
 
 if TYPE_CHECKING:
@@ -16,7 +16,7 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class ControlResult:
-    """One solve: the input to apply (2,), the predicted states (H+1, 3), and how the solve went."""
+    """One solve: the surface twist to apply (v_x, v_y, ω) (3,), the predicted poses (H+1, 3), how it went."""
 
     u: np.ndarray
     predicted: np.ndarray
@@ -26,7 +26,7 @@ class ControlResult:
 
 
 class Controller(Protocol):
-    """Maps the measured pose and a reference window to the next input (v, ω)."""
+    """Maps the measured pose (and twist) and a reference window to the next surface twist."""
 
     horizon: int
 
@@ -34,7 +34,11 @@ class Controller(Protocol):
         """Forget warm starts and the previous input (a new run starts with u = 0)."""
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        """x (3,) measured pose; ref_states (H+1, 3) from now on; ref_inputs (H, 2)."""
+        """The twist to apply now.
+
+        x: the measured pose (3,), or pose and parcel-frame twist (6,); ref_states (H+1, 3) from now
+        on; ref_inputs: the reference twists (H, 3) = (v_x, v_y, ω).
+        """
 
 
 def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:
@@ -44,9 +48,26 @@ def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:
     return out
 
 
-def make_controller(cfg: ControllerConfig) -> Controller:
-    """The controller `cfg.kind` names (see `twin.registry.CONTROLLERS`), built once: each step is only the solve."""
-    return CONTROLLERS.load(cfg.kind)(cfg)
+def model_state(model: ParcelModel, x: np.ndarray, u_prev: np.ndarray) -> np.ndarray:
+    """The model state (nx,) of a measurement x: the pose, plus (friction dynamics) the parcel's twist.
+
+    The twist is the measured one when x carries it (6,), else the controller's own last input
+    (what the model says the parcel moves at).
+    """
+    x = np.asarray(x, dtype=float)
+    if model.dynamics == "kinematic":
+        return x[:3]
+    twist = x[3:6] if len(x) >= 6 else model.twist(u_prev)
+    return model.state(x[:3], twist)
+
+
+def make_controller(cfg: ControllerConfig, model: ParcelModel | None = None) -> Controller:
+    """The controller `cfg.kind` names (see `twin.registry.CONTROLLERS`), built once: each step is only the solve.
+
+    `model` is what it predicts with (the setup derives one per parcel, with that parcel's friction
+    limits); by default the kind and dynamics `cfg` names, without friction limits.
+    """
+    return CONTROLLERS.load(cfg.kind)(cfg, model or ParcelModel(cfg.model, cfg.dynamics))
 
 
 def outcome(solved: bool, solver_ms: float, budget_ms: float, *, has_plan: bool) -> tuple[bool, str]:

@@ -14,6 +14,12 @@ All three formulations share one error model, a linear time-varying system in de
 - ``delta_u``: the tracking model with R replaced by a penalty on Δu (paper Sec. V).
 
 The bounds G u ≤ b of Eq. 5 are box bounds on u itself (|v| ≤ v̄, |ω| ≤ ω̄), shifted into ũ.
+Any other model (`twin.models.ParcelModel`) uses the same code: the holonomic model's speed bound
+|(v_x, v_y)| ≤ v̄ is the inscribed regular octagon (8 rows per stage: never faster than v̄, at
+least cos(π/8) v̄ ≈ 0.92 v̄ in any direction), and friction dynamics bound each input's change
+from the parcel's twist, |u(i) − ν(i)| ≤ (a_max, α_max) Ts (the translation again as an octagon
+for the holonomic model). These rows are affine in ũ through the prediction, so they condense
+exactly into G ũ ≤ h.
 
 The condensing (linearization, Γ, P, q) is written once as a CasADi expression and evaluated per
 step through CasADi's buffer interface, which costs well under a microsecond: in plain numpy the
@@ -27,42 +33,79 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading, outcome
+from twin.control.base import ControlResult, align_heading, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
-from twin.models import NU, NX, symbolic_dynamics
+from twin.models import NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
 
 @dataclass(frozen=True)
 class CondensedQP:
-    """min ½ ũᵀPũ + qᵀũ s.t. lb ≤ ũ ≤ ub, plus what maps ũ back to inputs and predicted states."""
+    """min ½ ũᵀPũ + qᵀũ s.t. lb ≤ ũ ≤ ub and G ũ ≤ h, plus what maps ũ back to inputs and predicted states."""
 
     P: np.ndarray
     q: np.ndarray
     lb: np.ndarray
     ub: np.ndarray
-    u_nominal: np.ndarray  # ū (2H,): u = ũ + ū
-    free: np.ndarray  # predicted states (H+1, 3) at ũ = 0
-    gamma: np.ndarray  # (3(H+1), 2H): predicted states = free + gamma ũ
+    u_nominal: np.ndarray  # ū (nu·H,): u = ũ + ū
+    free: np.ndarray  # predicted states (H+1, nx) at ũ = 0
+    gamma: np.ndarray  # (nx(H+1), nu·H): predicted states = free + gamma ũ
+    G: np.ndarray | None = None  # (rows, nu·H) general inequality rows; None for a box-only model
+    h: np.ndarray | None = None
 
     def predict(self, u_tilde: np.ndarray) -> np.ndarray:
-        """Predicted states (H+1, 3) of the linear model under ũ (2H,)."""
-        return self.free + (self.gamma @ u_tilde).reshape(-1, NX)
+        """Predicted states (H+1, nx) of the linear model under ũ (nu·H,)."""
+        return self.free + (self.gamma @ u_tilde).reshape(len(self.free), -1)
 
 
-def condensing_function(cfg: ControllerConfig) -> ca.Function:
-    """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ) for `cfg.lmpc.formulation`.
+def octagon(vx: ca.SX, vy: ca.SX, radius: float) -> list[tuple[ca.SX, float]]:
+    """Rows n_k·(vx, vy) ≤ r cos(π/8) of the regular octagon inscribed in the circle of `radius`."""
+    reach = radius * np.cos(np.pi / 8)
+    return [(np.cos(a) * vx + np.sin(a) * vy, reach) for a in np.arange(8) * np.pi / 4]
 
-    x0 is the measured pose (heading already next to θ_ref), (x_lin, u_prev) the previous pose and
-    input, x_ref (3, H+1) and u_ref (2, H) the reference window, all column-major.
+
+def input_rows(model: ParcelModel, cfg: ControllerConfig, u: ca.SX, state: ca.SX) -> list[tuple[ca.SX, float]]:
+    """The (expression ≤ bound) rows one stage adds beyond the input box: speed polygon, friction limits."""
+    rows = []
+    if model.kind == "holonomic":
+        rows += octagon(u[0], u[1], cfg.v_max)
+    if model.dynamics == "friction":
+        change = u - state[NX:]
+        lim = model.rate_limits(cfg.ts)
+        if model.kind == "holonomic":
+            rows += octagon(change[0], change[1], lim[0]) if np.isfinite(lim[0]) else []
+        elif np.isfinite(lim[0]):
+            rows += [(change[0], lim[0]), (-change[0], lim[0])]
+        if np.isfinite(lim[-1]):
+            rows += [(change[-1], lim[-1]), (-change[-1], lim[-1])]
+    return rows
+
+
+def input_weights(model: ParcelModel, weights: tuple[float, ...]) -> list[float]:
+    """(v, ω) weights spread over the model's inputs: the holonomic model weighs v_x and v_y alike."""
+    return list(weights) if model.nu == 2 else [weights[0], weights[0], weights[1]]
+
+
+def input_bounds(model: ParcelModel, cfg: ControllerConfig) -> list[float]:
+    """The box |u| ≤ ū of one stage (the octagon of `input_rows` bounds the holonomic speed itself)."""
+    return [cfg.v_max, cfg.omega_max] if model.nu == 2 else [cfg.v_max, cfg.v_max, cfg.omega_max]
+
+
+def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None) -> ca.Function:
+    """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ[, G, h]) for `cfg.lmpc.formulation`.
+
+    x0 is the measured state (heading already next to θ_ref), (x_lin, u_prev) the previous state and
+    input, x_ref (nx, H+1) and u_ref (nu, H) the reference window, all column-major.
     """
-    h, ts, form = cfg.horizon, cfg.ts, cfg.lmpc.formulation
-    x0, x_lin, u_prev = ca.SX.sym("x0", NX), ca.SX.sym("x_lin", NX), ca.SX.sym("u_prev", NU)
-    x_ref, u_ref = ca.SX.sym("x_ref", NX, h + 1), ca.SX.sym("u_ref", NU, h)
-    xs, us = ca.SX.sym("x", NX), ca.SX.sym("u", NU)
-    f = xs + ts * symbolic_dynamics(xs, us)  # the Euler step (Eq. 2)
+    model = model or ParcelModel()
+    nx, nu = model.nx, model.nu
+    h, form = cfg.horizon, cfg.lmpc.formulation
+    x0, x_lin, u_prev = ca.SX.sym("x0", nx), ca.SX.sym("x_lin", nx), ca.SX.sym("u_prev", nu)
+    x_ref, u_ref = ca.SX.sym("x_ref", nx, h + 1), ca.SX.sym("u_ref", nu, h)
+    xs, us = ca.SX.sym("x", nx), ca.SX.sym("u", nu)
+    f = model.step_function(cfg.ts, "euler")(xs, us)  # the Euler step (Eq. 2)
     jac = ca.Function("euler_jacobians", [xs, us], [f, ca.jacobian(f, xs), ca.jacobian(f, us)])
-    u_tilde = ca.SX.sym("u_tilde", NU * h)
+    u_tilde = ca.SX.sym("u_tilde", nu * h)
     if form == "paper":
         x_nom = ca.repmat(x_lin, 1, h + 1)
         u_nom = ca.repmat(u_prev, 1, h)
@@ -77,26 +120,28 @@ def condensing_function(cfg: ControllerConfig) -> ca.Function:
     delta = x0 - x_nom[:, 0]
     predicted = [x0]
     cost = 0
-    q = ca.diag(ca.DM(cfg.lmpc.q))
+    q = ca.diag(ca.DM(cfg.q))
+    u_abs = ca.vec(u_nom) + u_tilde
+    rows = []
     for i, (a_i, b_i, c_i) in enumerate(stages):
-        delta = a_i @ delta + b_i @ u_tilde[NU * i : NU * (i + 1)] + c_i
+        rows += input_rows(model, cfg, u_abs[nu * i : nu * (i + 1)], predicted[-1])
+        delta = a_i @ delta + b_i @ u_tilde[nu * i : nu * (i + 1)] + c_i
         x_i = x_nom[:, i + 1] + delta
         predicted.append(x_i)
-        err = x_i - x_ref[:, i + 1]
+        err = x_i[:NX] - x_ref[:NX, i + 1]
         cost += ca.bilin(q, err, err)
-    u_abs = ca.vec(u_nom) + u_tilde
     if form == "delta_u":
-        du = u_abs - ca.vertcat(u_prev, u_abs[: NU * (h - 1)])
-        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(cfg.lmpc.r_delta), h, 1)), du, du)
+        du = u_abs - ca.vertcat(u_prev, u_abs[: nu * (h - 1)])
+        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(input_weights(model, cfg.lmpc.r_delta)), h, 1)), du, du)
     else:
-        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(cfg.lmpc.r), h, 1)), u_tilde, u_tilde)
+        cost += ca.bilin(ca.diag(ca.repmat(ca.DM(input_weights(model, cfg.lmpc.r)), h, 1)), u_tilde, u_tilde)
     hess, grad = ca.hessian(cost, u_tilde)
-    zero = ca.DM.zeros(NU * h)
+    zero = ca.DM.zeros(nu * h)
     grad0 = ca.substitute(grad, u_tilde, zero)
     pred = ca.vertcat(*predicted)
     pred0 = ca.substitute(pred, u_tilde, zero)
     gamma = ca.jacobian(pred, u_tilde)  # exact: the prediction is affine in ũ
-    u_max = ca.DM(np.tile([cfg.v_max, cfg.omega_max], h))
+    u_max = ca.DM(np.tile(input_bounds(model, cfg), h))
     u_flat = ca.vec(u_nom)
     outputs = [
         ca.densify(hess),
@@ -108,36 +153,38 @@ def condensing_function(cfg: ControllerConfig) -> ca.Function:
         ca.densify(gamma),
     ]
     names = ["P", "q", "lb", "ub", "u_nom", "free", "gamma_t"]
+    if rows:
+        g = ca.vertcat(*(expr for expr, _ in rows))
+        bound = ca.DM([limit for _, limit in rows])
+        outputs += [ca.densify(ca.jacobian(g, u_tilde)), ca.densify(bound - ca.substitute(g, u_tilde, zero))]
+        names += ["G", "h"]
     return ca.Function(
         "lmpc_qp", [x0, x_lin, u_prev, x_ref, u_ref], outputs, ["x0", "x_lin", "u_prev", "x_ref", "u_ref"], names
     )
 
 
 class LinearMPC:
-    """Paper Eq. 5 with a selectable formulation; the QP expression is generated once."""
+    """Paper Eq. 5 with a selectable formulation and parcel model; the QP expression is generated once."""
 
-    def __init__(self, cfg: ControllerConfig, *, backend: QPBackend | None = None) -> None:
+    def __init__(
+        self, cfg: ControllerConfig, model: ParcelModel | None = None, *, backend: QPBackend | None = None
+    ) -> None:
         """`backend` replaces the one `cfg.lmpc.solver` names (tests use a failing one)."""
+        self.model = model = model or ParcelModel()
         self.horizon = h = cfg.horizon
         self._budget = cfg.time_budget_ms
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
         self._backend = backend or make_backend(self.solver)
-        self._fn = condensing_function(cfg)
+        self._fn = condensing_function(cfg, model)
+        nx, nu = model.nx, model.nu
         # persistent buffers the CasADi buffer interface reads and writes in place; CasADi is
-        # column-major, so a C-ordered (cols, rows) array holds a (rows, cols) matrix: Γ arrives as Γᵀ
-        self._x0, self._x_lin, self._u_prev_buf = np.zeros(NX), np.zeros(NX), np.zeros(NU)
-        self._x_ref, self._u_ref = np.zeros((h + 1, NX)), np.zeros((h, NU))  # C order = CasADi's (3, H+1)
-        n = NU * h
-        self._out = [
-            np.zeros((n, n)),
-            np.zeros(n),
-            np.zeros(n),
-            np.zeros(n),
-            np.zeros(n),
-            np.zeros((h + 1, NX)),
-            np.zeros((n, NX * (h + 1))),
-        ]
+        # column-major, so a C-ordered (cols, rows) array holds a (rows, cols) matrix: Γ and G arrive transposed
+        self._x0, self._x_lin, self._u_prev_buf = np.zeros(nx), np.zeros(nx), np.zeros(nu)
+        self._x_ref, self._u_ref = np.zeros((h + 1, nx)), np.zeros((h, nu))  # C order = CasADi's (nx, H+1)
+        shapes = [self._fn.size_out(i) for i in range(self._fn.n_out())]
+        self._out = [np.zeros((cols, rows) if cols > 1 else rows) for rows, cols in shapes]
+        self._out[5] = np.zeros((h + 1, nx))  # the free prediction, one row per stage
         self._buffer, self._eval = self._fn.buffer()
         for i, arr in enumerate((self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref)):
             self._buffer.set_arg(i, memoryview(arr))
@@ -146,7 +193,7 @@ class LinearMPC:
         self.reset()
 
     def reset(self) -> None:
-        self._u_prev = np.zeros(NU)
+        self._u_prev = np.zeros(self.model.nu)
         self._x_prev: np.ndarray | None = None
         self._plan: np.ndarray | None = None
 
@@ -154,36 +201,42 @@ class LinearMPC:
         self,
         x: np.ndarray,
         ref_states: np.ndarray,
-        ref_inputs: np.ndarray,
+        ref_twist: np.ndarray,
         *,
         previous: tuple[np.ndarray, np.ndarray] | None = None,
         copy: bool = True,
     ) -> CondensedQP:
-        """The condensed QP for measured pose `x` (3,) and the reference window (H+1, 3), (H, 2).
+        """The condensed QP for measured state `x` (pose (3,), plus the twist (3,) for friction dynamics).
 
-        `previous` = (pose, input) of the previous step, where the paper formulation linearises and
-        Δu starts (default: what this controller saw and applied last). With `copy=False` the QP's
-        arrays are the controller's buffers, valid until the next build.
+        `ref_states` (H+1, 3) and `ref_twist` (H, 3) are the reference window; `previous` = (state,
+        input) of the previous step, where the paper formulation linearises and Δu starts (default:
+        what this controller saw and applied last). With `copy=False` the QP's arrays are the
+        controller's buffers, valid until the next build.
         """
+        model = self.model
         x_prev, u_prev = previous if previous is not None else (self._x_prev, self._u_prev)
         theta_ref = float(ref_states[0, 2])
-        self._x0[:] = align_heading(x, theta_ref)
-        self._x_lin[:] = self._x0 if x_prev is None else align_heading(x_prev, theta_ref)
+        self._x0[:] = align_heading(model_state(model, x, self._u_prev), theta_ref)
+        self._x_lin[:] = self._x0 if x_prev is None else align_heading(model_state(model, x_prev, u_prev), theta_ref)
         self._u_prev_buf[:] = u_prev
-        self._x_ref[:] = ref_states
+        ref_inputs = model.inputs(ref_twist)
+        self._x_ref[:] = model.reference_states(ref_states, ref_inputs)
         self._u_ref[:] = ref_inputs
         self._eval()
-        p, q, lb, ub, u_nom, free, gamma_t = (arr.copy() for arr in self._out) if copy else self._out
-        return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T)
+        out = [arr.copy() for arr in self._out] if copy else self._out
+        p, q, lb, ub, u_nom, free, gamma_t = out[:7]
+        g, h = (out[7].T, out[8]) if len(out) > 7 else (None, None)
+        return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T, G=g, h=h)
 
     def solve_qp(self, qp: CondensedQP, initvals: np.ndarray | None = None) -> tuple[np.ndarray | None, float]:
-        """ũ* (2H,) or None when the backend finds no solution, and the solve time [ms]."""
-        return self._backend.solve(qp.P, qp.q, qp.lb, qp.ub, initvals)
+        """ũ* (nu·H,) or None when the backend finds no solution, and the solve time [ms]."""
+        return self._backend.solve(qp.P, qp.q, qp.lb, qp.ub, initvals, qp.G, qp.h)
 
-    def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        qp = self.build_qp(x, ref_states, ref_inputs, copy=False)  # used up within this step
+    def step(self, x: np.ndarray, ref_states: np.ndarray, ref_twist: np.ndarray) -> ControlResult:
+        nu = self.model.nu
+        qp = self.build_qp(x, ref_states, ref_twist, copy=False)  # used up within this step
         u_nom = qp.u_nominal
-        warm = None if self._plan is None else np.concatenate([self._plan[NU:], self._plan[-NU:]]) - u_nom
+        warm = None if self._plan is None else np.concatenate([self._plan[nu:], self._plan[-nu:]]) - u_nom
         u_tilde, solver_ms = self.solve_qp(qp, warm)
         ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=warm is not None)
         if not ok:
@@ -191,7 +244,8 @@ class LinearMPC:
         plan = u_tilde + u_nom
         self._plan = plan
         self._x_prev = np.array(x, dtype=float)
-        self._u_prev = plan[:NU].copy()
+        self._u_prev = plan[:nu].copy()
+        predicted = qp.predict(u_tilde)[:, :NX]
         return ControlResult(
-            u=plan[:NU].copy(), predicted=qp.predict(u_tilde), ok=ok, solver_ms=solver_ms, status=status
+            u=self.model.twist(plan[:nu]), predicted=predicted, ok=ok, solver_ms=solver_ms, status=status
         )

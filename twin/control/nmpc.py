@@ -7,7 +7,10 @@ trapezoidal rule on the shooting grid for the state error,
     Ts · Σ_{i=0..H} c_i e_iᵀ Q e_i,   c_0 = c_H = ½, else 1,
 
 and exactly for the input term, since u is held constant over each interval: Ts · Σ u_iᵀ R u_i.
-As in the paper, R weighs u itself, not its deviation from the reference.
+As in the paper, R weighs u itself, not its deviation from the reference. Other parcel models
+(`twin.models.ParcelModel`) add path constraints per stage, exact where the LMPC uses polygons:
+the holonomic speed v_x² + v_y² ≤ v̄², and with friction dynamics the change from the parcel's
+twist, |u − ν| ≤ (a_max, α_max) Ts (the translation as a disc for the holonomic model).
 """
 
 from __future__ import annotations
@@ -17,8 +20,9 @@ import time
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading, outcome
-from twin.models import NU, NX, symbolic_dynamics
+from twin.control.base import ControlResult, align_heading, model_state, outcome
+from twin.control.lmpc import input_bounds, input_weights
+from twin.models import NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
 _SQP_OPTIONS = {
@@ -71,43 +75,58 @@ def _buffered(fn: ca.Function, inputs: dict[str, np.ndarray], outputs: dict[str,
 
 def unicycle_rk4(ts: float, steps: int) -> ca.Function:
     """F(x, u): `steps` classic RK4 steps of Eq. 1 over one interval of `ts` [s]."""
-    x = ca.SX.sym("x", NX)
-    u = ca.SX.sym("u", NU)
-    f = ca.Function("f", [x, u], [symbolic_dynamics(x, u)])
-    h = ts / steps
-    xk = x
-    for _ in range(steps):
-        k1 = f(xk, u)
-        k2 = f(xk + h / 2 * k1, u)
-        k3 = f(xk + h / 2 * k2, u)
-        k4 = f(xk + h * k3, u)
-        xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("F", [x, u], [xk])
+    return ParcelModel().step_function(ts, "rk4", steps)
+
+
+def path_constraints(model: ParcelModel, cfg: ControllerConfig, x: ca.SX, u: ca.SX) -> list[tuple[ca.SX, float]]:
+    """The (expression ≤ bound) rows of one stage beyond the input box (none for the paper's unicycle)."""
+    rows = []
+    if model.kind == "holonomic":
+        rows.append((u[0] ** 2 + u[1] ** 2, cfg.v_max**2))
+    if model.dynamics == "friction":
+        change = u - x[NX:]
+        lim = model.rate_limits(cfg.ts)
+        if np.isfinite(lim[0]) and model.kind == "holonomic":
+            rows.append((change[0] ** 2 + change[1] ** 2, lim[0] ** 2))
+        elif np.isfinite(lim[0]):
+            rows += [(change[0], lim[0]), (-change[0], lim[0])]
+        if np.isfinite(lim[-1]):
+            rows += [(change[-1], lim[-1]), (-change[-1], lim[-1])]
+    return rows
 
 
 class NonlinearMPC:
     """Paper Eq. 6 solved by `cfg.nmpc.solver`; the NLP and its derivatives are generated once."""
 
-    def __init__(self, cfg: ControllerConfig) -> None:
+    def __init__(self, cfg: ControllerConfig, model: ParcelModel | None = None) -> None:
+        self.model = model = model or ParcelModel()
+        nx, nu = model.nx, model.nu
         self.horizon = h = cfg.horizon
         self._budget = cfg.time_budget_ms
         self.solver_name = cfg.nmpc.solver
-        step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
-        q = ca.diag(ca.DM(cfg.nmpc.q))
-        r = ca.diag(ca.DM(cfg.nmpc.r))
-        xs = [ca.SX.sym(f"x{i}", NX) for i in range(h + 1)]
-        us = [ca.SX.sym(f"u{i}", NU) for i in range(h)]
-        x_init = ca.SX.sym("x_init", NX)
+        step = model.step_function(cfg.ts, "rk4", cfg.nmpc.rk4_steps)
+        q = ca.diag(ca.DM(cfg.q))
+        r = ca.diag(ca.DM(input_weights(model, cfg.nmpc.r)))
+        xs = [ca.SX.sym(f"x{i}", nx) for i in range(h + 1)]
+        us = [ca.SX.sym(f"u{i}", nu) for i in range(h)]
+        x_init = ca.SX.sym("x_init", nx)
         x_ref = ca.SX.sym("x_ref", NX, h + 1)
         cost = 0
         for i in range(h + 1):
-            e = x_ref[:, i] - xs[i]
+            e = x_ref[:, i] - xs[i][:NX]
             weight = 0.5 if i in (0, h) else 1.0
             cost += cfg.ts * weight * ca.bilin(q, e, e)
-        g = [xs[0] - x_init]
+        # per stage: the path rows, then the gap to the next state (the order fatrop's structure detection reads)
+        g, upper, equality = [xs[0] - x_init], [0.0] * nx, [True] * nx
         for i in range(h):
             cost += cfg.ts * ca.bilin(r, us[i], us[i])
+            for expr, bound in path_constraints(model, cfg, xs[i], us[i]):
+                g.append(expr)
+                upper.append(bound)
+                equality.append(False)
             g.append(xs[i + 1] - step(xs[i], us[i]))  # gap-closing form fatrop detects
+            upper += [0.0] * nx
+            equality += [True] * nx
         w = []
         for i in range(h):
             w += [xs[i], us[i]]
@@ -116,54 +135,62 @@ class NonlinearMPC:
         opts = {
             "sqpmethod": {**_SQP_OPTIONS, "max_iter": cfg.nmpc.max_iter},
             "ipopt": {**_IPOPT_OPTIONS, "ipopt.max_iter": cfg.nmpc.max_iter},
-            "fatrop": {**_FATROP_OPTIONS, "fatrop.max_iter": cfg.nmpc.max_iter, "equality": [True] * (NX * (h + 1))},
+            "fatrop": {**_FATROP_OPTIONS, "fatrop.max_iter": cfg.nmpc.max_iter, "equality": equality},
         }[self.solver_name]
         self._solver = ca.nlpsol("nmpc", self.solver_name, nlp, opts)
-        stage = NX + NU
-        self._n_w = stage * h + NX
-        self._u_index = np.concatenate([np.arange(stage * i + NX, stage * i + stage) for i in range(h)])
-        self._x_index = np.concatenate([np.arange(stage * i, stage * i + NX) for i in range(h + 1)])
+        stage = nx + nu
+        self._stage = stage
+        self._n_w = stage * h + nx
+        self._u_index = np.concatenate([np.arange(stage * i + nx, stage * i + stage) for i in range(h)])
+        self._x_index = np.concatenate([np.arange(stage * i, stage * i + nx) for i in range(h + 1)])
         # The solver is called through CasADi's buffer interface: a plain call converts every
         # argument to DM and costs ~40 µs, more than a warm-started SQP solve itself.
         self._in = {name: np.zeros(self._solver.nnz_in(name)) for name in self._solver.name_in()}
         self._out = {name: np.zeros(self._solver.nnz_out(name)) for name in self._solver.name_out()}
         self._in["lbx"][:], self._in["ubx"][:] = -np.inf, np.inf
-        self._in["lbx"][self._u_index] = np.tile([-cfg.v_max, -cfg.omega_max], h)
-        self._in["ubx"][self._u_index] = np.tile([cfg.v_max, cfg.omega_max], h)
+        u_max = np.tile(input_bounds(model, cfg), h)
+        self._in["lbx"][self._u_index] = -u_max
+        self._in["ubx"][self._u_index] = u_max
+        is_eq = np.array(equality)
+        self._in["ubg"][:] = upper
+        self._in["lbg"][:] = np.where(is_eq, 0.0, -np.inf)
         self._eval = _buffered(self._solver, self._in, self._out)
         # buffered calls report no solver stats, so convergence is checked on the KKT conditions
         w_sym, p_sym = nlp["x"], nlp["p"]
         lam_g, lam_x = ca.SX.sym("lam_g", nlp["g"].numel()), ca.SX.sym("lam_x", w_sym.numel())
         grad_l = ca.gradient(cost + ca.dot(lam_g, nlp["g"]), w_sym) + lam_x
-        kkt = ca.Function(
-            "nmpc_kkt", [w_sym, p_sym, lam_g, lam_x], [ca.mmax(ca.fabs(nlp["g"])), ca.mmax(ca.fabs(grad_l))]
-        )
+        excess = nlp["g"] - ca.DM(upper)  # > 0: a violated row
+        violation = ca.if_else(ca.DM(is_eq), ca.fabs(excess), ca.fmax(excess, 0))
+        kkt = ca.Function("nmpc_kkt", [w_sym, p_sym, lam_g, lam_x], [ca.mmax(violation), ca.mmax(ca.fabs(grad_l))])
         self._kkt_out = {"o0": np.zeros(1), "o1": np.zeros(1)}
         self._kkt = _buffered(
             kkt,
             {"i0": self._out["x"], "i1": self._in["p"], "i2": self._out["lam_g"], "i3": self._out["lam_x"]},
             self._kkt_out,
         )
+        self._u_prev = np.zeros(nu)
         self.reset()
 
     def reset(self) -> None:
         self._w: np.ndarray | None = None
+        self._u_prev = np.zeros(self.model.nu)
         self._in["lam_g0"][:] = 0.0
         self._in["lam_x0"][:] = 0.0
 
     def solve(self, x: np.ndarray, ref_states: np.ndarray) -> tuple[np.ndarray, float, bool, float]:
-        """Solve once from pose `x` (3,) against ref_states (H+1, 3): (w*, cost, converged, solve ms)."""
-        x0 = align_heading(x, ref_states[0, 2])
+        """Solve once from measurement `x` against ref_states (H+1, 3): (w*, cost, converged, solve ms)."""
+        nx = self.model.nx
+        x0 = align_heading(model_state(self.model, x, self._u_prev), ref_states[0, 2])
         w0 = self._in["x0"]
         if self._w is None:
             w0[:] = 0.0
-            w0[self._x_index] = ref_states.reshape(-1)
-            w0[:NX] = x0
+            w0[self._x_index] = np.hstack([ref_states, np.zeros((len(ref_states), nx - NX))]).reshape(-1)
+            w0[:nx] = x0
         else:
             w0[:] = self._shifted(self._w)
         p = self._in["p"]
-        p[:NX] = x0
-        p[NX:] = ref_states.reshape(-1)
+        p[:nx] = x0
+        p[nx:] = ref_states.reshape(-1)
         start = time.perf_counter()
         self._eval()
         elapsed = 1e3 * (time.perf_counter() - start)
@@ -176,11 +203,9 @@ class NonlinearMPC:
             self._in["lam_x0"][:] = self._out["lam_x"]
         return w, cost, ok, elapsed
 
-    @staticmethod
-    def _shifted(w: np.ndarray) -> np.ndarray:
+    def _shifted(self, w: np.ndarray) -> np.ndarray:
         """Drop the first stage and repeat the last input and state: the usual MPC warm start."""
-        stage = NX + NU
-        return np.concatenate([w[stage:], w[-stage:]])
+        return np.concatenate([w[self._stage :], w[-self._stage :]])
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
         w, _, solved, solver_ms = self.solve(x, ref_states)
@@ -189,7 +214,11 @@ class NonlinearMPC:
             w = self._shifted(self._w)
         elif not ok:  # stop where the parcel is
             w = np.zeros(self._n_w)
-            w[self._x_index] = np.tile(x, self.horizon + 1)
+            still = np.zeros(self.model.nx)  # at the measured pose, not moving
+            still[:NX] = np.asarray(x, dtype=float)[:NX]
+            w[self._x_index] = np.tile(still, self.horizon + 1)
         self._w = w
-        u = w[self._u_index[:NU]].copy()
-        return ControlResult(u=u, predicted=w[self._x_index].reshape(-1, NX), ok=ok, solver_ms=solver_ms, status=status)
+        u = w[self._u_index[: self.model.nu]].copy()
+        self._u_prev = u
+        predicted = w[self._x_index].reshape(-1, self.model.nx)[:, :NX]
+        return ControlResult(u=self.model.twist(u), predicted=predicted, ok=ok, solver_ms=solver_ms, status=status)

@@ -2,7 +2,8 @@
 
 Both solve exactly the problem of `NonlinearMPC` (RK4 multiple shooting, trapezoidal state cost,
 R on u, box bounds) — one with CasADi's `Opti` + ipopt as a plain user would write it, one with
-do-mpc (optional: `pip install conveyor-twin[bench]`). They answer the Controller protocol.
+do-mpc (optional: `pip install conveyor-twin[bench]`). They answer the Controller protocol, for the
+paper's model only (the unicycle with kinematic dynamics).
 """
 
 from __future__ import annotations
@@ -14,16 +15,23 @@ import numpy as np
 
 from twin.control.base import ControlResult, align_heading
 from twin.control.nmpc import unicycle_rk4
-from twin.models import NU, NX
+from twin.models import NU, NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
 _IPOPT = {"print_level": 0, "sb": "yes", "tol": 1e-10}
+PAPER_MODEL = ParcelModel()
+
+
+def _paper_model_only(model: ParcelModel | None) -> None:
+    if model not in (None, PAPER_MODEL):
+        raise ValueError(f"the peer NMPCs implement the paper's unicycle only, not {model}")
 
 
 class OptiNMPC:
     """Paper Eq. 6 in `casadi.Opti` with ipopt, warm-started from the shifted previous solution."""
 
-    def __init__(self, cfg: ControllerConfig) -> None:
+    def __init__(self, cfg: ControllerConfig, model: ParcelModel | None = None) -> None:
+        _paper_model_only(model)
         self.horizon = h = cfg.horizon
         step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
         q, r = ca.diag(ca.DM(cfg.nmpc.q)), ca.diag(ca.DM(cfg.nmpc.r))
@@ -49,7 +57,7 @@ class OptiNMPC:
         self._guess: tuple[np.ndarray, np.ndarray] | None = None
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        x0 = align_heading(x, ref_states[0, 2])
+        x0 = align_heading(np.asarray(x)[:NX], ref_states[0, 2])
         opti = self._opti
         opti.set_value(self._x0, x0)
         opti.set_value(self._ref, ref_states.T)
@@ -70,16 +78,21 @@ class OptiNMPC:
         elapsed = 1e3 * (time.perf_counter() - start)
         self._guess = (xs, us) if ok else None
         return ControlResult(
-            u=us[:, 0].copy(), predicted=xs.T.copy(), ok=ok, solver_ms=elapsed, status="solved" if ok else "failed"
+            u=PAPER_MODEL.twist(us[:, 0]),
+            predicted=xs.T.copy(),
+            ok=ok,
+            solver_ms=elapsed,
+            status="solved" if ok else "failed",
         )
 
 
 class DoMpcNMPC:
     """The same OCP in do-mpc: a discrete model with the RK4 step, lterm/mterm giving the trapezoid."""
 
-    def __init__(self, cfg: ControllerConfig) -> None:
+    def __init__(self, cfg: ControllerConfig, model: ParcelModel | None = None) -> None:
         import do_mpc
 
+        _paper_model_only(model)
         self.horizon = h = cfg.horizon
         step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
         model = do_mpc.model.Model("discrete")
@@ -120,7 +133,7 @@ class DoMpcNMPC:
         self._started = False
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
-        x0 = align_heading(x, ref_states[0, 2])
+        x0 = align_heading(np.asarray(x)[:NX], ref_states[0, 2])
         self._window[:] = ref_states
         if not self._started:
             self._mpc.x0 = x0
@@ -134,5 +147,9 @@ class DoMpcNMPC:
             np.asarray(self._mpc.opt_x_num["_x", :, 0, 0]).reshape(-1, NX) if ok else np.tile(x0, (self.horizon + 1, 1))
         )
         return ControlResult(
-            u=u, predicted=predicted[: self.horizon + 1], ok=ok, solver_ms=elapsed, status="solved" if ok else "failed"
+            u=PAPER_MODEL.twist(u),
+            predicted=predicted[: self.horizon + 1],
+            ok=ok,
+            solver_ms=elapsed,
+            status="solved" if ok else "failed",
         )

@@ -1,11 +1,11 @@
 """Roller allocation, the inverse kinematics stage (paper Eq. 4, Sec. IV-E): parcel (v, ω) → roller setpoints.
 
-A parcel moving as a rigid body with speed v along its heading θ and turn rate ω has, at a
-point Q of its footprint, the velocity
+A parcel moving as a rigid body with the parcel-frame twist (v_x, v_y, ω) — the unicycle's v_y is
+0 — has, at a point Q of its footprint, the velocity
 
-    v_Q = v (cos θ, sin θ) + ω ẑ × (Q − P) = (v cos θ − ω (Q_y − P_y), v sin θ + ω (Q_x − P_x)),
+    v_Q = v_P + ω ẑ × (Q − P),   v_P = R(θ) (v_x, v_y),
 
-which is the paper's Eq. 4 as printed: (P_y − Q_y, −P_x + Q_x)·θ̇ equals ω ẑ × (Q − P).
+which for v_y = 0 is the paper's Eq. 4 as printed: (P_y − Q_y, −P_x + Q_x)·θ̇ equals ω ẑ × (Q − P).
 A roller delivers v_Q with steer angle φ = atan2(v_Q,y, v_Q,x) and spin s = |v_Q| / r, or
 equivalently with φ + π and −s; the equivalent nearest the current angle is chosen, so a
 steering setpoint never moves by more than π/2.
@@ -24,11 +24,17 @@ from twin.conveyor.parcels import ParcelShape
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 
 
-def rigid_field(points: np.ndarray, pose: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under u = (v, ω)."""
-    v, omega = u
+def centre_velocity(pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
+    """World-frame velocity (2,) of the parcel's centre under its parcel-frame twist (v_x, v_y, ω)."""
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    return np.array([twist[0] * c - twist[1] * s, twist[0] * s + twist[1] * c])
+
+
+def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
+    """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under its twist (3,)."""
+    v_p, omega = centre_velocity(pose, twist), twist[2]
     rel = points - pose[:2]
-    return np.column_stack([v * np.cos(pose[2]) - omega * rel[:, 1], v * np.sin(pose[2]) + omega * rel[:, 0]])
+    return np.column_stack([v_p[0] - omega * rel[:, 1], v_p[1] + omega * rel[:, 0]])
 
 
 def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -187,7 +193,7 @@ class RollerAllocation:
     def __call__(
         self, poses: np.ndarray, commands: np.ndarray, predicted: list[np.ndarray], current_angle: np.ndarray
     ) -> DriveSet:
-        """Rollers and setpoints for parcels at `poses` (N, 3) under `commands` (N, 2)."""
+        """Rollers and setpoints for parcels at `poses` (N, 3) under twist `commands` (N, 3)."""
         return drive_set(
             self.layout,
             list(self.shapes),

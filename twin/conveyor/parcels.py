@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from twin.errors import ScenarioError
+from twin.models import GRAVITY
 from twin.scenario.schema import ParcelConfig
 
 
@@ -33,6 +34,24 @@ class ParcelShape:
     def radius(self) -> float:
         """Largest footprint distance from the centre of mass."""
         return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))
+
+    @functools.cached_property
+    def mean_radius(self) -> float:
+        """Mean distance of the footprint's area from the centre [m]: the lever arm of uniform-pressure friction."""
+        lo, hi = self.footprint.min(axis=0), self.footprint.max(axis=0)
+        axes = [np.linspace(a, b, 101)[:-1] + 0.005 * (b - a) for a, b in zip(lo, hi, strict=True)]  # cell centres
+        pts = np.stack(np.meshgrid(*axes), axis=-1).reshape(-1, 2)
+        normals, offsets = self.halfplanes
+        inside = np.all(pts @ normals.T <= offsets, axis=1)
+        return float(np.mean(np.hypot(pts[inside, 0], pts[inside, 1])))
+
+    def friction_limits(self, roller_friction: float) -> tuple[float, float]:
+        """Largest accelerations friction gives the parcel: a_max = μ g [m/s²], α_max = μ m g r̄ / I_zz [rad/s²].
+
+        μ is the parcel–roller pair friction, the smaller of the two coefficients (as in the MJCF's pairs).
+        """
+        mu = min(roller_friction, self.friction)
+        return mu * GRAVITY, mu * self.mass * GRAVITY * self.mean_radius / float(self.inertia[2, 2])
 
     @functools.cached_property
     def halfplanes(self) -> tuple[np.ndarray, np.ndarray]:

@@ -75,7 +75,7 @@ def blueprint(
         name="States vs reference",
     )
     inputs = rrb.Vertical(
-        rrb.TimeSeriesView(origin="/plots/v", name="v and bounds [m/s]"),
+        rrb.TimeSeriesView(origin="/plots/v", name="v (and v_y, holonomic) and bounds [m/s]"),
         rrb.TimeSeriesView(origin="/plots/omega", name="ω and bounds [rad/s]"),
         name="Control actions",
     )

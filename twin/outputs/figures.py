@@ -199,7 +199,7 @@ def field_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str,
         pose = np.array([p["x"][k], p["y"][k], p["theta"][k]])
         under = inside(layout.centers, pose, shape, setup.scenario.conveyor.drive_margin)
         pts = layout.centers[under]
-        vel = rigid_field(pts, pose, np.array([p["v"][k], p["omega"][k]]))
+        vel = rigid_field(pts, pose, np.array([p["v"][k], p["v_y"][k], p["omega"][k]]))
         # the fastest roller's arrow spans one pitch
         scale = max(float(np.max(np.hypot(vel[:, 0], vel[:, 1]), initial=0.0)), 1e-9) / layout.pitch
         ax.quiver(

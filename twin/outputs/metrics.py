@@ -48,7 +48,8 @@ def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: in
     sel = slice(None) if parcel is None else slice(parcel, parcel + 1)
     err = trace.errors[:, sel].reshape(-1, 3)
     u = trace.u[:, sel]
-    v, omega = u[..., 0].reshape(-1), u[..., 1].reshape(-1)
+    v, v_y, omega = u[..., 0].reshape(-1), u[..., 1].reshape(-1), u[..., 2].reshape(-1)
+    speed = np.hypot(v, v_y)
     pos = np.hypot(err[:, 0], err[:, 1])
     # total variation counts the first move from the initial input u = 0 (paper Sec. IV-A)
     du = np.abs(np.diff(u, axis=0, prepend=np.zeros_like(u[:1])))
@@ -64,10 +65,11 @@ def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: in
         "rms_theta": float(np.sqrt(np.mean(err[:, 2] ** 2))) if pos.size else 0.0,
         "max_abs_v": float(np.max(np.abs(v))) if v.size else 0.0,
         "max_abs_omega": float(np.max(np.abs(omega))) if v.size else 0.0,
-        "sat_v": float(np.sum(at_bound(v, v_max)) / n),
+        "max_abs_v_y": float(np.max(np.abs(v_y))) if v.size else 0.0,
+        "sat_v": float(np.sum(at_bound(speed, v_max)) / n),
         "sat_omega": float(np.sum(at_bound(omega, omega_max)) / n),
         "tv_v": float(du[..., 0].sum()),
-        "tv_omega": float(du[..., 1].sum()),
+        "tv_omega": float(du[..., 2].sum()),
     }
 
 

@@ -73,6 +73,7 @@ class RerunRecorder:
         self._z = 0.0
         self._centers: np.ndarray | None = None
         self._bounds = (0.0, 0.0)
+        self._lateral = False
         self._saturated: np.ndarray | None = None
 
     def begin(self, setup: Setup, scene: Scene, *, camera: bool = False) -> None:
@@ -91,6 +92,7 @@ class RerunRecorder:
         if spawn:
             rec.spawn(default_blueprint=bp)
         self._bounds = (scenario.controller.v_max, scenario.controller.omega_max)
+        self._lateral = scenario.controller.model == "holonomic"
         self._z = log_static(rec, setup, scene, camera=camera)
         self._centers = scene.roller_centers
         self._roller = scene
@@ -160,7 +162,9 @@ class RerunRecorder:
             position = np.hypot(err[:, j, 0], err[:, j, 1])
             rec.send_columns(f"plots/error/position/p{j}", index, rr.Scalars.columns(scalars=position))
             rec.send_columns(f"plots/v/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 0]))
-            rec.send_columns(f"plots/omega/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 1]))
+            rec.send_columns(f"plots/omega/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 2]))
+            if self._lateral:  # a holonomic command: its lateral speed beside v
+                rec.send_columns(f"plots/v/p{j}_y", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 1]))
             rec.send_columns(f"plots/timing/step_ms/p{j}", index, rr.Scalars.columns(scalars=trace.step_ms[a:b, j]))
             rec.send_columns(f"plots/timing/solver_ms/p{j}", index, rr.Scalars.columns(scalars=trace.solver_ms[a:b, j]))
             rec.send_columns(f"plots/solver_ok/p{j}", index, rr.Scalars.columns(scalars=trace.ok[a:b, j].astype(float)))
@@ -238,7 +242,8 @@ class RerunRecorder:
                 msgs = []
                 if not trace.ok[k, j]:
                     msgs.append((f"parcel {j}: solver failed, fallback applied", rr.TextLogLevel.WARN))
-                at = at_bound(trace.u[k, j], bounds)
+                u = trace.u[k, j]
+                at = at_bound(np.array([np.hypot(u[0], u[1]), u[2]]), bounds)
                 for i, label in enumerate(("v", "ω")):
                     if at[i] and not self._saturated[j, i]:
                         msgs.append((f"parcel {j}: {label} saturated at its bound", rr.TextLogLevel.INFO))

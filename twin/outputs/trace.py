@@ -28,16 +28,20 @@ CSV_COLUMNS = (
     "solver_ms",
     "solver_ok",
     "slip",
+    "v_y",
+    "allocation_residual",
 )
 
 
 @dataclass
 class Trace:
-    """Per control step k and parcel j: pose (k, j, 3), reference (k, j, 3), input (k, j, 2), timings.
+    """Per control step k and parcel j: pose (k, j, 3), reference (k, j, 3), twist (k, j, 3), timings.
 
     Poses are stored with θ moved by whole turns next to θ_ref, so the two plot on one axis.
+    `u` is the commanded surface twist (v, v_y, ω) in the parcel frame (v_y = 0 for the unicycle).
     `predicted` holds each MPC horizon (k, j, H+1, 3); `slip` (k, j) is |commanded − achieved parcel
-    velocity| [m/s] over the step (0 on the kinematic plant, which moves as commanded).
+    velocity| [m/s] at the end of the step (0 on the kinematic plant without friction dynamics);
+    `allocation_residual` (k, j) the part of the twist the rollers could not deliver [m/s] (qp allocation).
     """
 
     t: np.ndarray
@@ -49,6 +53,7 @@ class Trace:
     ok: np.ndarray
     predicted: np.ndarray
     slip: np.ndarray
+    allocation_residual: np.ndarray
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -56,12 +61,13 @@ class Trace:
             t=ts * np.arange(steps),
             x=np.zeros((steps, n_parcels, 3)),
             x_ref=np.zeros((steps, n_parcels, 3)),
-            u=np.zeros((steps, n_parcels, 2)),
+            u=np.zeros((steps, n_parcels, 3)),
             step_ms=np.zeros((steps, n_parcels)),
             solver_ms=np.zeros((steps, n_parcels)),
             ok=np.ones((steps, n_parcels), dtype=bool),
             predicted=np.zeros((steps, n_parcels, horizon + 1, 3)),
             slip=np.zeros((steps, n_parcels)),
+            allocation_residual=np.zeros((steps, n_parcels)),
         )
 
     def truncated(self, steps: int) -> Trace:
@@ -93,13 +99,15 @@ class Trace:
             columns[name] = self.x[..., i].reshape(-1)
         for i, name in enumerate(("x_ref", "y_ref", "theta_ref")):
             columns[name] = self.x_ref[..., i].reshape(-1)
-        columns["v"], columns["omega"] = self.u[..., 0].reshape(-1), self.u[..., 1].reshape(-1)
+        columns["v"], columns["omega"] = self.u[..., 0].reshape(-1), self.u[..., 2].reshape(-1)
         for i, name in enumerate(("e_x", "e_y", "e_theta")):
             columns[name] = err[..., i].reshape(-1)
         columns["step_ms"] = self.step_ms.reshape(-1)
         columns["solver_ms"] = self.solver_ms.reshape(-1)
         columns["solver_ok"] = self.ok.reshape(-1).astype(int)
         columns["slip"] = self.slip.reshape(-1)
+        columns["v_y"] = self.u[..., 1].reshape(-1)
+        columns["allocation_residual"] = self.allocation_residual.reshape(-1)
         assert tuple(columns) == CSV_COLUMNS
         return columns
 

@@ -49,6 +49,7 @@ class StepLog:
     commanded: list[np.ndarray] = field(default_factory=list)  # (m, 2) commanded surface velocity [m/s]
     achieved: list[np.ndarray] = field(default_factory=list)  # (m, 2) achieved surface velocity [m/s]
     slip: list[np.ndarray] = field(default_factory=list)  # (N,) |commanded − achieved parcel velocity|
+    residual: list[np.ndarray] = field(default_factory=list)  # (N,) twist the rollers could not deliver (qp)
     roller_error: list[float] = field(default_factory=list)  # RMS roller surface-speed error [m/s]
     roller_angle: list[np.ndarray] = field(default_factory=list)  # (m,) achieved steer angle of each driven roller
     roller_spin: list[np.ndarray] = field(default_factory=list)  # (m,) achieved spin rate [rad/s] of each
@@ -63,7 +64,7 @@ def planar_body_pose(poses: np.ndarray) -> np.ndarray:
 
 
 class Plant(Protocol):
-    """Advances N parcels by one control period under commands u (N, 2); reports poses (N, 3)."""
+    """Advances N parcels by one control period under surface twists u (N, 3); reports poses and twists."""
 
     outcome: Outcome  # ok, or why the run must stop (a plant fault)
     log: StepLog
@@ -71,8 +72,11 @@ class Plant(Protocol):
     def observe(self) -> np.ndarray:
         """True poses (N, 3) = (x [m], y [m], θ [rad]); the sensor turns them into measurements."""
 
+    def twists(self) -> np.ndarray:
+        """True parcel-frame twists (N, 3) = (v_x [m/s], v_y [m/s], ω [rad/s])."""
+
     def step(self, u: np.ndarray) -> None:
-        """Apply u (N, 2) for one control period."""
+        """Apply the commanded surface twists u (N, 3) = (v_x, v_y, ω) in each parcel's frame for one period."""
 
     def metrics(self) -> dict[str, float | int]:
         """Plant-specific figures for metrics.json (empty for a plant with nothing to add)."""

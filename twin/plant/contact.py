@@ -87,6 +87,13 @@ class ContactPlant:
     def observe(self) -> np.ndarray:
         return self.parcels.poses(self.data)
 
+    def twists(self) -> np.ndarray:
+        """Parcel-frame (v_x, v_y, ω) of every parcel, from MuJoCo's velocities."""
+        vel = self.parcels.velocities(self.data)
+        theta = self.observe()[:, 2]
+        c, s = np.cos(theta), np.sin(theta)
+        return np.column_stack([c * vel[:, 0] + s * vel[:, 1], -s * vel[:, 0] + c * vel[:, 1], vel[:, 2]])
+
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
         self._predicted = list(predicted)
@@ -159,7 +166,8 @@ class ContactPlant:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
         vel = self.parcels.velocities(self.data)
         poses = self.observe()
-        commanded = np.column_stack([u[:, 0] * np.cos(poses[:, 2]), u[:, 0] * np.sin(poses[:, 2])])
+        c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+        commanded = np.column_stack([u[:, 0] * c - u[:, 1] * s, u[:, 0] * s + u[:, 1] * c])
         log = self.log
         log.body_pose.append(start_pose)
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))

@@ -1,4 +1,10 @@
-"""The paper's simulation model (Eq. 7): the Euler step plus E·w, one scalar w ~ N(0, σ²) per step."""
+"""The paper's simulation model (Eq. 7): the Euler step plus E·w, one scalar w ~ N(0, σ²) per step.
+
+With `plant.dynamics = "friction"` the parcels are dragged instead: each keeps its own velocity,
+which moves toward the commanded surface velocity with at most the friction accelerations
+(a_max = μ g, α_max from the footprint, `ParcelShape.friction_limits`), integrated in sub-steps
+of Ts/10; the rollers' field is held from the start of the step, as on the contact plant.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.errors import TwinError
-from twin.models import euler_step
+from twin.models import twist_step
 from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
 from twin.status import OK, Outcome
 
@@ -15,10 +21,11 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 E = np.array([1.0, 1.0, 0.1])  # disturbance direction of Eq. 7
+FRICTION_SUBSTEPS = 10  # integration steps per control step of the friction dynamics
 
 
 class KinematicPlant:
-    """N independent unicycles; each gets its own draw of w every step (σ² is a variance)."""
+    """N independent parcels; each gets its own draw of w every step (σ² is a variance)."""
 
     def __init__(
         self,
@@ -29,11 +36,15 @@ class KinematicPlant:
         seed: int,
         geometry: list[ParcelGeometry] | None = None,
         heights: np.ndarray | None = None,
+        friction_limits: np.ndarray | None = None,
     ) -> None:
+        """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics."""
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
         n = len(self._x)
         self._geometry = geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n
         self._heights = np.full(n, 0.075) if heights is None else np.asarray(heights, dtype=float)
+        self._limits = None if friction_limits is None else np.asarray(friction_limits, dtype=float).reshape(n, 2)
+        self._velocity = np.zeros((n, 3))  # world-frame (ẋ, ẏ, ω) the parcels move at
         self.log = StepLog()
         self._ts = ts
         self._sigma = float(np.sqrt(noise_variance))
@@ -42,8 +53,11 @@ class KinematicPlant:
 
     @classmethod
     def from_setup(cls, setup: Setup) -> KinematicPlant:
-        """The scenario's parcels at their start poses, with its noise and seed."""
+        """The scenario's parcels at their start poses, with its noise, seed and dynamics."""
         s = setup.scenario
+        limits = None
+        if s.plant.dynamics == "friction":
+            limits = np.array([setup.friction_limits(j) for j in range(len(setup.shapes))])
         return cls(
             setup.start_poses,
             ts=s.controller.ts,
@@ -51,21 +65,52 @@ class KinematicPlant:
             seed=s.seed,
             geometry=[ParcelGeometry(shape.half_size, shape.vertices, shape.faces) for shape in setup.shapes],
             heights=np.array([shape.bottom for shape in setup.shapes]),
+            friction_limits=limits,
         )
 
     def observe(self) -> np.ndarray:
         return self._x.copy()
 
+    def twists(self) -> np.ndarray:
+        c, s = np.cos(self._x[:, 2]), np.sin(self._x[:, 2])
+        vx, vy = self._velocity[:, 0], self._velocity[:, 1]
+        return np.column_stack([c * vx + s * vy, -s * vx + c * vy, self._velocity[:, 2]])
+
     def step(self, u: np.ndarray) -> None:
         pose = planar_body_pose(self._x)
         pose[:, 2] = self._heights  # resting on the plane z = 0
-        self._x = euler_step(self._x, np.asarray(u, dtype=float).reshape(-1, 2), self._ts)
+        u = np.asarray(u, dtype=float).reshape(-1, 3)
+        if self._limits is None:
+            moved = twist_step(self._x, u, self._ts)
+            self._velocity = (moved - self._x) / self._ts
+            self._x = moved
+        else:
+            self._drag(u)
         if self._sigma > 0.0:
             self._x += self._sigma * self._rng.standard_normal((len(self._x), 1)) * E
         self.log.body_pose.append(pose)  # logged once the step is complete
 
+    def _drag(self, u: np.ndarray) -> None:
+        """Friction dynamics: velocities move toward the surface's at ≤ (a_max, α_max); slip is what is left."""
+        c, s = np.cos(self._x[:, 2]), np.sin(self._x[:, 2])
+        target = np.column_stack([c * u[:, 0] - s * u[:, 1], s * u[:, 0] + c * u[:, 1], u[:, 2]])
+        dt = self._ts / FRICTION_SUBSTEPS
+        reach_lin, reach_ang = self._limits[:, 0] * dt, self._limits[:, 1] * dt
+        for _ in range(FRICTION_SUBSTEPS):
+            before = self._velocity.copy()
+            gap = target[:, :2] - self._velocity[:, :2]
+            norm = np.hypot(gap[:, 0], gap[:, 1])
+            scale = np.minimum(1.0, reach_lin / np.maximum(norm, 1e-300))[:, None]
+            self._velocity[:, :2] += scale * gap
+            self._velocity[:, 2] += np.clip(target[:, 2] - self._velocity[:, 2], -reach_ang, reach_ang)
+            self._x += 0.5 * dt * (before + self._velocity)  # the velocity ramps linearly within a sub-step
+        self.log.slip.append(np.hypot(*(target[:, :2] - self._velocity[:, :2]).T))
+
     def metrics(self) -> dict[str, float | int]:
-        return {}
+        if not self.log.slip:
+            return {}
+        slip = np.concatenate(self.log.slip)
+        return {"slip_rms": float(np.sqrt(np.mean(slip**2))), "slip_max": float(np.max(slip))}
 
     def enable_camera(self, fps: float) -> None:
         raise TwinError("--render: camera frames need the contact plant (--plant contact)")

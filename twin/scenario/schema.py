@@ -14,6 +14,7 @@ from typing import Any
 
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
+from twin.models import DYNAMICS, KINDS
 from twin.registry import CONTROLLERS, PLANTS, REFERENCES
 
 SPAN = 1e4  # largest coordinate or extent a scenario may name [m]: squares over a run stay finite
@@ -23,12 +24,15 @@ _NAME = re.compile(r"[\w][\w .+-]*")
 
 
 # the reference keys each kind reads; a key given for a kind that ignores it is refused (it would do nothing)
+_HEADING_KEYS = {"heading", "theta"}
 REFERENCE_KEYS = {
-    "figure8": {"kind", "points", "center", "size", "laps"},
-    "circle": {"kind", "points", "center", "size", "laps"},
-    "route": {"kind", "points", "center", "size", "turn_radius", "waypoints"},
-    "csv": {"kind", "path"},
+    "figure8": {"kind", "points", "center", "size", "laps"} | _HEADING_KEYS,
+    "circle": {"kind", "points", "center", "size", "laps"} | _HEADING_KEYS,
+    "lane_change": {"kind", "points", "center", "size", "shifts"} | _HEADING_KEYS,
+    "route": {"kind", "points", "center", "size", "turn_radius", "waypoints"} | _HEADING_KEYS,
+    "csv": {"kind", "path"} | _HEADING_KEYS,
 }
+HEADINGS = ("auto", "tangent", "fixed", "csv")
 
 
 @dataclass(frozen=True)
@@ -44,6 +48,14 @@ class ReferenceConfig(Checked):
         (20.0, 10.0), length=2, lo=0.0, lo_open=True, hi=SPAN, doc="shape extent (width, height) [m]"
     )
     laps: float = spec(1.0, lo=0.0, lo_open=True, hi=100.0, doc="laps of figure8/circle over the run")
+    shifts: int = spec(1, lo=1, hi=1000, doc="lane_change: lateral shifts of size[1] along the run")
+    heading: str = spec(
+        "auto",
+        choices=HEADINGS,
+        doc="tangent: along the path; fixed: theta; csv: the file's theta column; auto: csv's column if any, "
+        "fixed for lane_change, else tangent",
+    )
+    theta: float = spec(0.0, lo=-1e3, hi=1e3, doc="the constant heading for heading = fixed [rad]")
     turn_radius: float = spec(2.0, lo=0.0, lo_open=True, hi=SPAN, doc="route fillet radius [m]")
     waypoints: tuple[tuple[float, ...], ...] = spec(
         (),
@@ -55,6 +67,11 @@ class ReferenceConfig(Checked):
     )
 
     def check(self, where: str) -> None:
+        if self.heading == "csv" and self.kind != "csv":
+            raise ScenarioError(
+                f"{key(where, 'heading')} = 'csv': kind = {self.kind!r} has no theta column; "
+                "allowed: csv only with kind = csv (tangent, fixed or auto otherwise)"
+            )
         if self.kind == "csv" and not self.path:
             raise ScenarioError(f"{key(where, 'path')}: missing; kind = csv needs a CSV file with header t,x,y[,theta]")
         if self.waypoints and len(self.waypoints) < 2:
@@ -82,6 +99,45 @@ class _ControllerShared(Checked):
     time_budget_ms: float = spec(
         0.0, lo=0.0, hi=1e6, doc="a solve slower than this counts as failed and falls back [ms]; 0: no budget"
     )
+    model: str = spec(
+        "unicycle", choices=KINDS, doc="unicycle: input (v, ω) (the paper's); holonomic: the twist (v_x, v_y, ω)"
+    )
+    dynamics: str = spec(
+        "kinematic",
+        choices=DYNAMICS,
+        doc="kinematic: the parcel moves as commanded; friction: its twist is a state the rollers drag at ≤ μ g",
+    )
+    tolerance: tuple[float, ...] = spec(
+        (),
+        max_length=2,
+        lo=1e-9,
+        hi=1e3,
+        doc="[position m, heading rad] errors weighed alike (Bryson: Q = diag(1/p², 1/p², 1/h²)) for every kind; "
+        "empty: the kind's q",
+    )
+
+    def check(self, where: str) -> None:
+        if not self.tolerance:
+            return
+        if len(self.tolerance) != 2:
+            raise ScenarioError(
+                f"{key(where, 'tolerance')} = {list(self.tolerance)}: allowed: [position m, heading rad] or []"
+            )
+        for name, entry in CONTROLLERS.items():
+            table = getattr(self, name, None)
+            if table is not None and hasattr(table, "q") and table.q != entry.table().q:
+                raise ScenarioError(
+                    f"{key(where, 'tolerance')} and {key(where, name + '.q')} are both set; "
+                    "allowed: one of them (tolerance = [] to weigh with q)"
+                )
+
+    @property
+    def q(self) -> tuple[float, ...]:
+        """The state-error weights (x, y, θ) of the selected kind: from `tolerance` when it is set."""
+        if self.tolerance:
+            pos, heading = self.tolerance
+            return (pos**-2, pos**-2, heading**-2)
+        return self.table.q
 
     @property
     def table(self) -> Any:
@@ -111,6 +167,11 @@ class PlantConfig(Checked):
     kind: str = spec("kinematic", choices=PLANTS.names, doc="plant")
     noise_variance: float = spec(
         0.0011, lo=0.0, hi=1.0, doc="σ² of the scalar disturbance w (Eq. 7, kinematic plant); 0 disables"
+    )
+    dynamics: str = spec(
+        "kinematic",
+        choices=DYNAMICS,
+        doc="kinematic plant: moves as commanded, or (friction) dragged toward the command at ≤ μ g",
     )
 
 
@@ -152,6 +213,15 @@ class ConveyorConfig(Checked):
     )
     pool_size: int = spec(
         0, lo=0, hi=100_000, doc="roller bodies in the pool; 0: from the parcels' sizes and the horizon"
+    )
+    allocation: str = spec(
+        "rigid",
+        choices=("rigid", "qp"),
+        doc="rigid: each roller at the parcel's rigid field; qp: the velocities that best deliver the twist "
+        "within speed limits and known faults",
+    )
+    roller_speed_max: float = spec(
+        0.0, lo=0.0, hi=1e3, doc="largest roller surface speed [m/s] (allocation = qp); 0: no limit"
     )
 
     def check(self, where: str) -> None:
