@@ -19,8 +19,8 @@ import numpy as np
 
 from twin.control.base import Controller, align_heading, make_controller
 from twin.errors import TwinError, TwinWarning
-from twin.models import ParcelModel
 from twin.interrupt import STOP, Interrupted, catching_stops
+from twin.models import ParcelModel
 from twin.outputs.base import NullRecorder, Recorder
 from twin.outputs.metrics import run_metrics
 from twin.outputs.trace import Trace
@@ -72,10 +72,11 @@ def run(
     The steps done are kept in every case. Warnings reach the caller through `warnings.warn`
     (category TwinWarning) as well as `metrics["warnings"]`. `progress(done, total)` is called
     after each step; `progress.stage(label)`, if it has one, as each start-up stage begins, and
-    `progress.live(rms_pos=, rtf=, failures=)`, if it has one, every few steps. `controller_factory(cfg, model)` builds
-    one controller per parcel (`model`: its ParcelModel, with the parcel's friction limits): any object answering the Controller protocol can be tried (the
-    benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests use
-    fakes). `render_fps` adds camera frames (contact plant).
+    `progress.live(rms_pos=, rtf=, failures=)`, if it has one, every few steps.
+    `controller_factory(cfg, model)` builds one controller per parcel (`model`: its ParcelModel,
+    with the parcel's friction limits): any object answering the Controller protocol can be tried
+    (the benchmark runs its peers this way), and `plant_factory` the plant (the loop's own tests
+    use fakes). `render_fps` adds camera frames (contact plant).
     """
     if not isinstance(scenario, (Scenario, Setup)):
         raise TwinError(f"run: expected a Scenario (twin.load_scenario) or a Setup, got {type(scenario).__name__}")
@@ -89,7 +90,8 @@ def run(
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
         stage(f"building {len(setup.references)} {setup.scenario.controller.kind.upper()} controller(s)")
-        controllers = [controller_factory(setup.scenario.controller, setup.model(j)) for j in range(len(setup.references))]
+        cfg = setup.scenario.controller
+        controllers = [controller_factory(cfg, setup.model(j)) for j in range(len(setup.references))]
         cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind == "contact" else ""
         stage(f"building the {setup.scenario.plant.kind} plant{cells}")
         plant = plant_factory(setup)
