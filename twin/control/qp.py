@@ -1,9 +1,14 @@
-"""QP backends for the LMPC: a persistent piqp solver (the default), and any qpsolvers backend.
+"""QP backends for the LMPC and the roller allocation: piqp and daqp called directly, any qpsolvers backend.
 
 qpsolvers builds a new backend problem on every call, which costs more than the solve of a
-10-variable QP. For the default backend the same piqp dense solver is therefore set up once and
-only updated afterwards (called directly, not through qpsolvers); every other installed backend
+10-variable QP. piqp's dense solver is therefore set up once and only updated afterwards, and
+daqp (a dual active-set method) is called through its own binding; every other installed backend
 goes through `qpsolvers.solve_problem`. The tests check that all of them return the same solution.
+
+`auto` (the default) picks by structure: piqp for a QP with box bounds only (the paper's unicycle:
+~25 µs), daqp once it has general rows (the holonomic speed polygon, the friction rate limits, the
+allocation's speed limits), where piqp's interior point pays for every row in every iteration
+(measured on the lane change, 15 variables and 40 rows: daqp 9 µs, piqp 82 µs, same optimum).
 """
 
 from __future__ import annotations
@@ -103,14 +108,63 @@ class PersistentPiqp:
         return _accepted(self._solver.result.x, lb, ub), elapsed
 
 
-PERSISTENT = {"piqp": PersistentPiqp}  # backends kept alive between solves; the rest go through qpsolvers
+class DirectDaqp:
+    """daqp through its own binding: G x ≤ h rows after the simple bounds, no setup to keep."""
+
+    def __init__(self) -> None:
+        import daqp
+
+        self._daqp = daqp
+
+    def solve(
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        initvals: np.ndarray | None,
+        G: np.ndarray | None = None,
+        h: np.ndarray | None = None,
+    ) -> tuple[np.ndarray | None, float]:
+        start = time.perf_counter()
+        n = len(q)
+        rows = np.zeros((0, n)) if G is None else np.ascontiguousarray(G)
+        upper = ub if h is None else np.concatenate([ub, h])
+        lower = lb if h is None else np.concatenate([lb, np.full(len(h), -1e30)])
+        sense = np.zeros(len(upper), dtype=np.intc)
+        x, _, flag, _ = self._daqp.solve(np.ascontiguousarray(P), q, rows, upper, lower, sense)
+        elapsed = 1e3 * (time.perf_counter() - start)
+        return (_accepted(np.asarray(x), lb, ub) if flag > 0 else None), elapsed  # 1 optimal, 2 soft optimal
+
+
+class AutoBackend:
+    """piqp for a box-only QP, daqp once there are general rows (see the module docstring)."""
+
+    def __init__(self) -> None:
+        self._box, self._rows = PersistentPiqp(), DirectDaqp()
+
+    def solve(
+        self,
+        P: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        initvals: np.ndarray | None,
+        G: np.ndarray | None = None,
+        h: np.ndarray | None = None,
+    ) -> tuple[np.ndarray | None, float]:
+        backend = self._box if G is None or len(G) == 0 else self._rows
+        return backend.solve(P, q, lb, ub, initvals, G, h)
+
+
+DIRECT = {"auto": AutoBackend, "piqp": PersistentPiqp, "daqp": DirectDaqp}  # called without qpsolvers
 
 
 def qp_backends() -> tuple[str, ...]:
-    """Every QP backend name a scenario may choose: the persistent ones, then qpsolvers' installed ones."""
-    return (*PERSISTENT, *sorted(set(qpsolvers.available_solvers) - set(PERSISTENT)))
+    """Every QP backend name a scenario may choose: the direct ones, then qpsolvers' other installed ones."""
+    return (*DIRECT, *sorted(set(qpsolvers.available_solvers) - set(DIRECT)))
 
 
 def make_backend(name: str) -> QPBackend:
-    """The persistent solver where there is one, qpsolvers for every other backend name."""
-    return PERSISTENT[name]() if name in PERSISTENT else QpsolversBackend(name)
+    """The direct solver where there is one, qpsolvers for every other backend name."""
+    return DIRECT[name]() if name in DIRECT else QpsolversBackend(name)

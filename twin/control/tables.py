@@ -20,7 +20,10 @@ class LmpcConfig(Checked):
     SECTION = "controller.lmpc"
     q: tuple[float, ...] = spec((1e3, 1e3, 1e3), length=3, lo=0.0, hi=1e12, doc="state-error weights (x, y, θ)")
     r: tuple[float, ...] = spec((0.1, 1e-3), length=2, lo=0.0, hi=1e12, doc="input weights (v, ω)")
-    solver: str = spec("piqp", doc="piqp (persistent, default) or any installed qpsolvers backend")
+    solver: str = spec(
+        "auto",
+        doc="auto: piqp for box bounds only, daqp with polygon/rate rows; piqp | daqp (direct) or a qpsolvers backend",
+    )
     formulation: str = spec(
         "paper",
         choices=("paper", "tracking", "delta_u"),
@@ -31,8 +34,8 @@ class LmpcConfig(Checked):
     )
 
     def check(self, where: str) -> None:
-        if self.solver == "piqp":
-            return  # a dependency: always there (and checking it would import every backend)
+        if self.solver in ("auto", "piqp", "daqp"):
+            return  # dependencies: always there (and checking them would import every backend)
         from twin.control.qp import qp_backends
 
         names = qp_backends()
