@@ -13,6 +13,8 @@ import warnings
 from twin import load_scenario, run
 from twin.outputs.metrics import TIMING_KEYS
 
+# Recorded before the redesign of issue 10; tests/data/baseline_metrics.json has since pinned each SI case to
+# what it was recorded on as the defaults moved: conveyor.rollers=all (issue 11), controller.tolerance=[] (issue 12).
 CASES = {
     "paper-lmpc": ("paper", ["controller.kind=lmpc"]),
     "paper-nmpc": ("paper", ["controller.kind=nmpc"]),

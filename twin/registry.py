@@ -13,7 +13,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from twin.control.tables import LmpcConfig, NmpcConfig
+from twin.control.tables import FeedforwardConfig, LmpcConfig, NmpcConfig
 
 
 @dataclass(frozen=True)
@@ -59,6 +59,12 @@ CONTROLLERS = Registry(
     "controller",
     Entry("lmpc", "twin.control.lmpc:LinearMPC", "linear MPC, a condensed QP (paper Eq. 5)", LmpcConfig),
     Entry("nmpc", "twin.control.nmpc:NonlinearMPC", "nonlinear MPC, RK4 multiple shooting (paper Eq. 6)", NmpcConfig),
+    Entry(
+        "feedforward",
+        "twin.control.feedforward:FeedforwardController",
+        "reference feed-forward plus PD on the pose error (the paper's classical baseline)",
+        FeedforwardConfig,
+    ),
 )
 
 PLANTS = Registry(

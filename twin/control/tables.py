@@ -56,3 +56,15 @@ class NmpcConfig(Checked):
     solver: str = spec("sqpmethod", choices=NMPC_SOLVERS, doc="sqpmethod (qrqp, fast) | ipopt (reference) | fatrop")
     rk4_steps: int = spec(1, lo=1, hi=50, doc="RK4 steps per shooting interval")
     max_iter: int = spec(100, lo=1, hi=10_000, doc="solver iteration limit")
+
+
+@dataclass(frozen=True)
+class FeedforwardConfig(Checked):
+    """Reference feed-forward plus PD on the parcel-frame pose error (see twin.control.feedforward)."""
+
+    SECTION = "controller.feedforward"
+    kp: tuple[float, ...] = spec((4.0, 4.0, 4.0), length=3, lo=0.0, hi=1e6, doc="P gains on (e_x, e_y, e_θ) [1/s]")
+    kd: tuple[float, ...] = spec((0.1, 0.1, 0.1), length=3, lo=0.0, hi=1e6, doc="D gains on the error rates (x, y, θ)")
+    lateral: float = spec(
+        40.0, lo=0.0, hi=1e6, doc="unicycle only: ω += lateral · v_ref · e_y, Kanayama's k_y [1/m²] (replaces kp y)"
+    )

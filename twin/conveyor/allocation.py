@@ -20,6 +20,7 @@ import numpy as np
 from twin.conveyor.faults import RollerFaults
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
+from twin.conveyor.qp_allocation import QpAllocator
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 
@@ -81,6 +82,68 @@ class DriveSet:
     angle: np.ndarray
     spin: np.ndarray
     reach: np.ndarray
+    residual: np.ndarray | None = None  # (N,) twist each parcel's rollers cannot deliver [m/s] (qp)
+    solve_ms: float = 0.0  # time in the allocation QPs this step [ms]
+
+
+class QpStage:
+    """The QP allocation's state across steps: the solver and every cell's last surface velocity.
+
+    Per parcel, the rollers under its current footprint are the QP's variables (footprint weight 1;
+    a free-wheeling dead one weight 0: it resists little along its rolling direction) and a seized
+    one is held at zero in the fit; rollers only in the drive margin or under the lookahead keep
+    the rigid field, scaled into the speed limit.
+    """
+
+    def __init__(
+        self,
+        points: np.ndarray,
+        *,
+        speed_max: float,
+        seized: np.ndarray | None = None,
+        freewheeling: np.ndarray | None = None,
+        stuck: np.ndarray | None = None,
+    ) -> None:
+        """`points` (n, 2) every cell's centre; the masks (n,) are the known faults (None: none)."""
+        self.allocator = QpAllocator(speed_max=speed_max, solver="auto")
+        self.points = points
+        self.speed_max = speed_max
+        self.seized, self.freewheeling, self.stuck = seized, freewheeling, stuck
+        self.last = np.full((len(points), 2), np.nan)
+
+    def solve(
+        self,
+        cells: np.ndarray,
+        under: np.ndarray,
+        pose: np.ndarray,
+        twist: np.ndarray,
+        shape: ParcelShape,
+        rigid: np.ndarray,
+    ) -> tuple[np.ndarray, float, float]:
+        """Velocities (m, 2) of one parcel's `cells` (`under`: beneath its footprint), the residual and solve ms."""
+        velocity = rigid.copy()
+        if np.isfinite(self.speed_max):
+            speed = np.hypot(rigid[:, 0], rigid[:, 1])
+            velocity *= np.minimum(1.0, self.speed_max / np.maximum(speed, 1e-300))[:, None]
+        idx = cells[under]
+        if not len(idx):
+            return velocity, 0.0, 0.0
+        world = np.array([*centre_velocity(pose, twist), twist[2]])
+        weights = np.ones(len(idx)) if self.freewheeling is None else (~self.freewheeling[idx]).astype(float)
+        dead = None if self.seized is None else self.seized[idx]
+        result = self.allocator.allocate(
+            self.points[idx],
+            pose[:2],
+            weights,
+            world,
+            shape.gyration,
+            dead=dead,
+            stuck_angle=None if self.stuck is None else self.stuck[idx],
+            previous=self.last[idx],
+        )
+        velocity[under] = result.velocity
+        self.last[cells] = velocity
+        return velocity, result.residual, result.solve_ms
 
 
 def drive_set(
@@ -97,6 +160,7 @@ def drive_set(
     spin_dead: np.ndarray | None = None,
     stuck_angle: np.ndarray | None = None,
     reach: float = 0.0,
+    qp: QpStage | None = None,
 ) -> DriveSet:
     """Assign rollers to parcels and compute their setpoints, looking only at cells near each parcel.
 
@@ -107,9 +171,12 @@ def drive_set(
     free-wheeling one rolls with the parcel, but never asked to spin; a roller whose steering is
     stuck at `stuck_angle` (NaN where it steers) spins at the part of the field along its direction.
     With `reach` > 0 the cells within that distance of a current footprint come back too (`reach`).
+    With a `qp` stage the surface velocities of the rollers under each footprint are its solution
+    instead of the rigid field (the steering and spin of every roller then follow from them alike).
     """
     claims = []  # per parcel: (cells, priority, distance, owner)
     reached = []
+    under = []  # per parcel: the cells beneath its footprint (qp)
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
         grow = shape.radius + max(margin, reach)
@@ -124,6 +191,8 @@ def drive_set(
         keep = now | inside(pts, horizon, shape, margin) if len(horizon) else now
         dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
         claims.append((cells[keep], (~now[keep]).astype(int), dist, np.full(int(keep.sum()), j)))
+        if qp is not None:
+            under.append(cells[inside(pts, pose, shape, 0.0)])
     if len(claims) == 1:  # one parcel: its cells are sorted and unique already
         cells, owner = claims[0][0], claims[0][3]
     else:
@@ -133,9 +202,16 @@ def drive_set(
         _, first = np.unique(cells, return_index=True)
         cells, owner = cells[first], owner[first]
     velocity = np.zeros((len(cells), 2))
+    residual, solve_ms = np.zeros(len(shapes)), 0.0
     for j in range(len(shapes)):
         mine = owner == j
         velocity[mine] = rigid_field(layout.centers[cells[mine]], poses[j], commands[j])
+        if qp is not None:
+            beneath = np.isin(cells[mine], under[j], assume_unique=True)
+            velocity[mine], residual[j], ms = qp.solve(
+                cells[mine], beneath, poses[j], commands[j], shapes[j], velocity[mine]
+            )
+            solve_ms += ms
     angle, spin = roller_setpoints(velocity, current_angle[cells], radius)
     if spin_dead is not None:
         spin[spin_dead[cells]] = 0.0
@@ -145,7 +221,15 @@ def drive_set(
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
     near = (reached[0] if len(reached) == 1 else np.unique(np.concatenate(reached))) if reached else np.zeros(0, int)
-    return DriveSet(cells=cells, owner=owner, angle=angle, spin=spin, reach=near)
+    return DriveSet(
+        cells=cells,
+        owner=owner,
+        angle=angle,
+        spin=spin,
+        reach=near,
+        residual=residual if qp is not None else None,
+        solve_ms=solve_ms,
+    )
 
 
 @dataclass(frozen=True)
@@ -164,6 +248,7 @@ class RollerAllocation:
     spin_dead: np.ndarray | None = None
     stuck_angle: np.ndarray | None = None
     reach: float = 0.0  # also report the cells this close to a current footprint (pooled rollers)
+    qp: QpStage | None = None  # conveyor.allocation = "qp"
 
     @classmethod
     def of(
@@ -176,9 +261,25 @@ class RollerAllocation:
         margin: float,
         lookahead: bool,
         reach: float = 0.0,
+        method: str = "rigid",
+        speed_max: float = 0.0,
     ) -> RollerAllocation:
-        """The stage for a grid; it knows the faults only when the scenario says so (`faults.known`)."""
+        """The stage for a grid; it knows the faults only when the scenario says so (`faults.known`).
+
+        `method` = "qp" solves for the surface velocities (within `speed_max` [m/s], 0: none).
+        """
         stuck = ~np.isnan(faults.stuck_angle)
+        qp = None
+        if method == "qp":
+            dead = faults.dead if faults.known and faults.dead.any() else None
+            seized = dead if faults.dead_mode == "stuck" else None
+            qp = QpStage(
+                layout.centers,
+                speed_max=speed_max or np.inf,
+                seized=seized,
+                freewheeling=dead if seized is None else None,
+                stuck=faults.stuck_angle if faults.known and stuck.any() else None,
+            )
         return cls(
             layout,
             shapes,
@@ -188,6 +289,7 @@ class RollerAllocation:
             spin_dead=faults.dead if faults.known and faults.dead.any() else None,
             stuck_angle=faults.stuck_angle if faults.known and stuck.any() else None,
             reach=reach,
+            qp=qp,
         )
 
     def __call__(
@@ -207,4 +309,5 @@ class RollerAllocation:
             spin_dead=self.spin_dead,
             stuck_angle=self.stuck_angle,
             reach=self.reach,
+            qp=self.qp,
         )

@@ -36,14 +36,24 @@ class ParcelShape:
         return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))
 
     @functools.cached_property
-    def mean_radius(self) -> float:
-        """Mean distance of the footprint's area from the centre [m]: the lever arm of uniform-pressure friction."""
+    def _area_radii(self) -> np.ndarray:
+        """Distances from the centre of a 100 × 100 grid of cell centres covering the footprint's area [m]."""
         lo, hi = self.footprint.min(axis=0), self.footprint.max(axis=0)
-        axes = [np.linspace(a, b, 101)[:-1] + 0.005 * (b - a) for a, b in zip(lo, hi, strict=True)]  # cell centres
+        axes = [np.linspace(a, b, 101)[:-1] + 0.005 * (b - a) for a, b in zip(lo, hi, strict=True)]
         pts = np.stack(np.meshgrid(*axes), axis=-1).reshape(-1, 2)
         normals, offsets = self.halfplanes
-        inside = np.all(pts @ normals.T <= offsets, axis=1)
-        return float(np.mean(np.hypot(pts[inside, 0], pts[inside, 1])))
+        pts = pts[np.all(pts @ normals.T <= offsets, axis=1)]
+        return np.hypot(pts[:, 0], pts[:, 1])
+
+    @property
+    def mean_radius(self) -> float:
+        """Mean distance of the footprint's area from the centre [m]: the lever arm of uniform-pressure friction."""
+        return float(np.mean(self._area_radii))
+
+    @property
+    def gyration(self) -> float:
+        """The footprint's radius of gyration about its centre [m]: turns ω into the rim speed it causes."""
+        return float(np.sqrt(np.mean(self._area_radii**2)))
 
     def friction_limits(self, roller_friction: float) -> tuple[float, float]:
         """Largest accelerations friction gives the parcel: a_max = μ g [m/s²], α_max = μ m g r̄ / I_zz [rad/s²].

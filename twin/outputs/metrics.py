@@ -13,7 +13,7 @@ import numpy as np
 from twin.outputs.trace import Trace
 
 # metrics that measure the machine rather than the run: they differ between identical reruns
-TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step"})
+TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step", "allocation_ms"})
 _AT_BOUND = 1e-6  # relative tolerance for counting a step as saturated
 
 

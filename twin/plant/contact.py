@@ -20,6 +20,7 @@ import numpy as np
 from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import compiled_model
 from twin.models import wrap_angle
+from twin.outputs.metrics import summary
 from twin.plant.base import ParcelGeometry, Scene, StepLog
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
@@ -66,7 +67,10 @@ class ContactPlant:
             margin=cfg.drive_margin,
             lookahead=cfg.lookahead,
             reach=self.bank.reach + self.bank.guard if slots else 0.0,
+            method=cfg.allocation,
+            speed_max=cfg.roller_speed_max,
         )
+        self._allocation_ms: list[float] = []
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
         self._predicted: list[np.ndarray] = [pose[None] for pose in self.observe()]
@@ -171,6 +175,9 @@ class ContactPlant:
         log = self.log
         log.body_pose.append(start_pose)
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
+        if drive.residual is not None:
+            log.residual.append(drive.residual)
+            self._allocation_ms.append(drive.solve_ms)
         bodies = self.bank.bodies(drive.cells)
         angle, spin = self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
         log.driven.append(drive.cells)
@@ -221,4 +228,17 @@ class ContactPlant:
             "rollers": len(self.layout.centers),
             "roller_bodies": self.bank.size,
             "roller_bodies_used_max": self.bank.in_use_max,
+            **self._allocation_metrics(),
+        }
+
+    def _allocation_metrics(self) -> dict[str, float]:
+        """The QP allocation's shortfall and solve time (conveyor.allocation = "qp"); nothing for the rigid field."""
+        if not self.log.residual:
+            return {}
+        residual = np.concatenate(self.log.residual)
+        per_parcel = np.array(self._allocation_ms) / len(self.shapes)
+        return {
+            "allocation_residual_rms": float(np.sqrt(np.mean(residual**2))),
+            "allocation_residual_max": float(np.max(residual)),
+            "allocation_ms": summary(per_parcel),
         }
