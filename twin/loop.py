@@ -149,6 +149,8 @@ def _metrics(setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: f
     return {
         "scenario": s.name,
         "controller": s.controller.kind,
+        "model": s.controller.model,
+        "dynamics": s.controller.dynamics,
         "plant": s.plant.kind,
         "status": str(outcome.status),
         "status_detail": outcome.detail,

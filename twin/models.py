@@ -5,12 +5,14 @@
   ẋ = v_x cos θ − v_y sin θ, ẏ = v_x sin θ + v_y cos θ, θ̇ = ω: the rigid field of the rollers can move
   a parcel sideways as easily as forwards.
 - ``friction`` dynamics add the parcel's own twist ν (in the input's components) to the state; the
-  input is the commanded surface twist u, which drags the parcel by friction. Over one control step
-  the parcel's twist ramps from ν to u (ν⁺ = u), so the pose advances with the mean (ν + u)/2, and
-  the ramp must stay within what friction can deliver: |u − ν| ≤ (a_max, α_max)·Ts, with
-  a_max = μ g on the translation and α_max = μ m g r̄ / I_zz on the rotation (r̄ the mean distance of
-  the footprint from its centre: uniform pressure). Translation and rotation are bounded separately,
-  not by one shared friction budget: an approximation on the safe side only while one of them is small.
+  input is the commanded surface twist u, which drags the parcel by friction: its twist moves
+  toward u at the friction acceleration a until it has reached it, which it must within the step,
+  |Δ| = |u − ν| ≤ a·Ts (a = a_max = μ g on the translation, α_max = μ m g r̄ / I_zz on the rotation,
+  r̄ the mean distance of the footprint from its centre: uniform pressure). The ramp takes
+  τ = |Δ|/a, so over the step the pose advances with the twist u − Δ|Δ| / (2 a Ts): the command
+  itself when it changes little (the kinematic model), the mean (ν + u)/2 at the full friction
+  acceleration; then ν⁺ = u. Translation and rotation are bounded separately, not by one shared
+  friction budget: an approximation on the safe side only while one of them is small.
 
 The rates are written once over whatever array library is passed in (numpy or CasADi).
 The twist every plant takes is always (v_x, v_y, ω) in the parcel frame; the unicycle's v_y is 0.
@@ -155,14 +157,14 @@ class ParcelModel:
     def step_function(self, ts: float, method: str = "euler", substeps: int = 1) -> Any:
         """CasADi F(x, u) → x⁺ over one control step: Euler (the paper's Eq. 2) or `substeps` RK4 steps.
 
-        With friction dynamics the pose moves under the mean of the parcel's twist and the
-        command, and the twist becomes the command (see the module docstring).
+        With friction dynamics the pose moves under the twist the friction ramp gives on average
+        over the step, and the twist becomes the command (see the module docstring).
         """
         import casadi as ca
 
         x, u = ca.SX.sym("x", self.nx), ca.SX.sym("u", self.nu)
         pose = x[:NX]
-        drive = 0.5 * (x[NX:] + u) if self.dynamics == "friction" else u
+        drive = self._ramp_mean(x[NX:], u, ts, ca) if self.dynamics == "friction" else u
 
         def f(p: Any) -> Any:
             return ca.vertcat(*self.pose_rates(p, drive, ca))
@@ -181,6 +183,19 @@ class ParcelModel:
         if self.dynamics == "friction":
             nxt = ca.vertcat(nxt, u)
         return ca.Function("F", [x, u], [nxt])
+
+    def _ramp_mean(self, nu: Any, u: Any, ts: float, ca: Any) -> Any:
+        """The mean twist u − Δ|Δ|/(2 a Ts) over a step in which friction ramps the parcel from ν to u."""
+        change = u - nu
+        lin, ang = self.rate_limits(ts)[0], self.rate_limits(ts)[-1]
+        tiny = 1e-12  # keeps |Δ| differentiable at Δ = 0
+        if self.kind == "holonomic":
+            size = ca.sqrt(change[0] ** 2 + change[1] ** 2 + tiny)
+            lag = [change[0] * size / (2 * lin), change[1] * size / (2 * lin)]
+        else:
+            lag = [change[0] * ca.sqrt(change[0] ** 2 + tiny) / (2 * lin)]
+        lag.append(change[-1] * ca.sqrt(change[-1] ** 2 + tiny) / (2 * ang))
+        return u - ca.vertcat(*lag)
 
     def state(self, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
         """The model state (nx,) from a pose (3,) and the parcel's measured twist (3,)."""

@@ -99,6 +99,11 @@ def parser() -> argparse.ArgumentParser:
     p_cmp = sub.add_parser("compare", help="every controller on the kinematic and the contact plant, side by side")
     _add_scenario_args(p_cmp)
     p_cmp.add_argument("--out", type=_path, help="output folder (default: runs/<scenario>-compare)")
+    p_cmp.add_argument(
+        "--models",
+        action="store_true",
+        help="also every parcel model and dynamics (unicycle|holonomic × kinematic|friction) for each controller",
+    )
     _add_recording_args(p_cmp)
     p_model = sub.add_parser("model", help="export the scenario's generated MJCF")
     _add_scenario_args(p_model)

@@ -15,7 +15,7 @@ from twin.interrupt import STOP, catching_stops
 from twin.loop import Result, run
 from twin.outputs import save
 from twin.outputs.files import check_output_dir, check_output_file, write_atomic, write_json
-from twin.outputs.report import metrics_table
+from twin.outputs.report import metrics_table, summary_table
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import Scenario, load_scenario
 from twin.setup import prepare
@@ -117,11 +117,21 @@ def cmd_run(args: argparse.Namespace) -> int:
     return code
 
 
+MODELS = (("unicycle", "kinematic"), ("holonomic", "kinematic"), ("unicycle", "friction"), ("holonomic", "friction"))
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
-    """Every controller on every plant (or on the one `--plant` names), each run in its own folder."""
+    """Every controller on every plant (or on the one `--plant` names), each run in its own folder.
+
+    With `--models` every controller runs with every parcel model and dynamics too.
+    """
     plants = (args.plant,) if args.plant else PLANTS.names
-    if any(item.partition("=")[0].strip() == "controller.kind" for item in args.overrides):
+    chosen = {item.partition("=")[0].strip() for item in args.overrides}
+    if "controller.kind" in chosen:
         raise TwinError("--set controller.kind: twin compare runs every controller; use twin run to pick one")
+    if args.models and chosen & {"controller.model", "controller.dynamics"}:
+        raise TwinError("--set controller.model/dynamics: twin compare --models runs every model; drop one of them")
+    models = MODELS if args.models else ((None, None),)
     first = load_scenario(args.scenario, scenario_overrides(args))
     if args.render is not None and args.no_rrd and not (args.connect or args.spawn):
         raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")
@@ -132,22 +142,33 @@ def cmd_compare(args: argparse.Namespace) -> int:
     with catching_stops():
         for plant in plants:
             for kind in CONTROLLERS.names:
-                scenario = load_scenario(
-                    args.scenario, scenario_overrides(args, plant_kind=plant, controller_kind=kind)
-                )
-                if plant == "contact" or args.render is None:
-                    check_recording_options(args, scenario)
-                label = f"{kind.upper()} {plant}"
-                folder = out / label.lower().replace(" ", "-")
-                result, _ = _execute(scenario, args, folder, f"{scenario.name}: {label}", quiet=False)
-                metrics[label] = result.metrics
-                code = max(code, exit_code(result))
+                for model, dynamics in models:
+                    overrides = scenario_overrides(
+                        args,
+                        plant_kind=plant,
+                        controller_kind=kind,
+                        controller_model=model,
+                        controller_dynamics=dynamics,
+                    )
+                    scenario = load_scenario(args.scenario, overrides)
+                    if plant == "contact" or args.render is None:
+                        check_recording_options(args, scenario)
+                    label = f"{kind.upper()} {f'{model}/{dynamics} ' if model else ''}{plant}"
+                    folder = out / label.lower().replace(" ", "-").replace("/", "-")
+                    result, _ = _execute(scenario, args, folder, f"{scenario.name}: {label}", quiet=False)
+                    metrics[label] = result.metrics
+                    code = max(code, exit_code(result))
+                    if STOP.requested:
+                        break
                 if STOP.requested:
                     break
             if STOP.requested:
                 break
     write_json(out / "compare.json", metrics)
-    console.print(metrics_table(f"{first.name}: Table II layout, kinematic vs contact", metrics))
+    if args.models:
+        console.print(summary_table(f"{first.name}: every controller × model × dynamics", metrics))
+    else:
+        console.print(metrics_table(f"{first.name}: Table II layout, kinematic vs contact", metrics))
     info(f"wrote {out}/compare.json and one folder per run")
     if not args.no_rrd:
         info(f"see the runs side by side: twin view {out}")

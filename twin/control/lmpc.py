@@ -19,7 +19,10 @@ Any other model (`twin.models.ParcelModel`) uses the same code: the holonomic mo
 least cos(π/8) v̄ ≈ 0.92 v̄ in any direction), and friction dynamics bound each input's change
 from the parcel's twist, |u(i) − ν(i)| ≤ (a_max, α_max) Ts (the translation again as an octagon
 for the holonomic model). These rows are affine in ũ through the prediction, so they condense
-exactly into G ũ ≤ h.
+exactly into G ũ ≤ h. With friction dynamics the ``paper`` formulation linearises along the
+reference like ``tracking`` (R still on u − u_r): linearised at the previous point, the lag term
+of the friction ramp made the input ring at half the control rate (conveyor, kinematic plant:
+28.8 mm RMS against 2.5 mm along the reference).
 
 The condensing (linearization, Γ, P, q) is written once as a CasADi expression and evaluated per
 step through CasADi's buffer interface, which costs well under a microsecond: in plain numpy the
@@ -100,6 +103,8 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
     model = model or ParcelModel()
     nx, nu = model.nx, model.nu
     h, form = cfg.horizon, cfg.lmpc.formulation
+    if form == "paper" and model.dynamics == "friction":
+        form = "tracking"  # see the module docstring
     x0, x_lin, u_prev = ca.SX.sym("x0", nx), ca.SX.sym("x_lin", nx), ca.SX.sym("u_prev", nu)
     x_ref, u_ref = ca.SX.sym("x_ref", nx, h + 1), ca.SX.sym("u_ref", nu, h)
     xs, us = ca.SX.sym("x", nx), ca.SX.sym("u", nu)

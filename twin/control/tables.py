@@ -27,7 +27,8 @@ class LmpcConfig(Checked):
     formulation: str = spec(
         "paper",
         choices=("paper", "tracking", "delta_u"),
-        doc="paper: linearised at the previous point; tracking: along the reference; delta_u: tracking with R on Δu",
+        doc="paper: linearised at the previous point (friction dynamics: along the reference); tracking: along "
+        "the reference; delta_u: tracking with R on Δu",
     )
     r_delta: tuple[float, ...] = spec(
         (1.0, 0.1), length=2, lo=0.0, hi=1e12, doc="Δu weights (v, ω) for formulation = delta_u"

@@ -28,6 +28,15 @@ CONTACT_ROWS = (
     ("roller speed error RMS (m/s)", "roller_speed_error_rms"),
     ("max tilt (deg)", "tilt_max_deg"),
     ("physics step (µs)", "physics_us_per_step"),
+    ("allocation residual RMS (m/s)", "allocation_residual_rms"),
+)
+# one row per run: the figures that tell models and controllers apart (twin compare --models)
+SUMMARY_COLUMNS = (
+    ("RMS pos (mm)", "rms_pos", 1e3),
+    ("max pos (mm)", "max_pos", 1e3),
+    ("RMS θ (deg)", "rms_theta", 57.29577951308232),
+    ("slip max (m/s)", "slip_max", 1.0),
+    ("fails", "solver_failures", 1),
 )
 
 
@@ -35,6 +44,39 @@ def _fmt(value: Any) -> str:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return str(value)
     return f"{value:d}" if isinstance(value, int) else f"{value:.4g}"
+
+
+def summary_table(title: str, runs: Mapping[str, Mapping[str, Any]]) -> Table:
+    """One row per run (label → metrics), the tracking figures as columns: fits many runs on a terminal."""
+    table = Table(title=title)
+    for name in ("controller", "model", "dynamics", "plant"):
+        table.add_column(name)
+    for name, _, _ in SUMMARY_COLUMNS:
+        table.add_column(name, justify="right")
+    table.add_column("step median (ms)", justify="right")
+    table.add_column("status")
+    for m in runs.values():
+        cells = [_short(m[key] * scale) if key in m else "—" for _, key, scale in SUMMARY_COLUMNS]
+        names = (m["controller"], m["model"], m["dynamics"], m["plant"])
+        table.add_row(*names, *cells, f"{m['step_ms']['median']:.3f}", str(m["status"]))
+    return table
+
+
+def _short(value: float) -> str:
+    """Three significant figures at most, no exponent below 1e5: table cells that stay narrow."""
+    return f"{value:d}" if isinstance(value, int) else f"{value:.3g}" if abs(value) < 1e5 else f"{value:.2e}"
+
+
+def summary_markdown(runs: Mapping[str, Mapping[str, Any]]) -> str:
+    """`summary_table` as Markdown (the README's model comparison tables)."""
+    head = ["controller", "model", "dynamics", "plant", *(name for name, _, _ in SUMMARY_COLUMNS)]
+    head += ["step median (ms)", "status"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for m in runs.values():
+        cells = [m["controller"], m["model"], m["dynamics"], m["plant"]]
+        cells += [_short(m[key] * scale) if key in m else "—" for _, key, scale in SUMMARY_COLUMNS]
+        lines.append("| " + " | ".join(cells) + f" | {m['step_ms']['median']:.3f} | {m['status']} |")
+    return "\n".join(lines)
 
 
 def metrics_markdown(metrics: Mapping[str, Any]) -> str:

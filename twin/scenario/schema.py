@@ -117,6 +117,12 @@ class _ControllerShared(Checked):
     )
 
     def check(self, where: str) -> None:
+        nmpc = getattr(self, "nmpc", None)
+        if nmpc is not None and nmpc.solver == "fatrop" and (self.model, self.dynamics) != ("unicycle", "kinematic"):
+            raise ScenarioError(
+                f"{key(where, 'nmpc.solver')} = 'fatrop': its structure detection covers the paper's unicycle "
+                f"only, not model = {self.model!r} with dynamics = {self.dynamics!r}; allowed: sqpmethod or ipopt"
+            )
         if not self.tolerance:
             return
         if len(self.tolerance) != 2:
