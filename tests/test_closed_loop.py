@@ -131,4 +131,16 @@ def test_compare_prints_table_ii(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "LMPC" in text and "NMPC" in text and "‖e_θ‖₂" in text
     both = json.loads((tmp_path / "compare.json").read_text())
-    assert set(both) == {"LMPC kinematic", "NMPC kinematic"}
+    assert set(both) == {"LMPC kinematic", "NMPC kinematic", "FEEDFORWARD kinematic"}
+
+
+def test_compare_models_runs_every_controller_with_every_model(tmp_path, capsys):
+    args = ["compare", "conveyor", "--plant", "kinematic", "--models", "--no-rrd", "--out", str(tmp_path)]
+    assert main([*args, "--set", "reference.points=60"]) == 0
+    runs = json.loads((tmp_path / "compare.json").read_text())
+    assert len(runs) == 12 and "LMPC holonomic/friction kinematic" in runs
+    combos = {(m["controller"], m["model"], m["dynamics"]) for m in runs.values()}
+    assert len(combos) == 12
+    assert (tmp_path / "nmpc-holonomic-friction-kinematic" / "trace.csv").is_file()
+    assert "every controller × model × dynamics" in capsys.readouterr().out
+    assert main([*args, "--set", "controller.model=holonomic"]) == 2  # --models runs every model itself

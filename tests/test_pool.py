@@ -98,8 +98,9 @@ def test_compiled_models_are_cached_and_copied():
 
 
 def test_the_pool_costs_the_same_on_a_400_by_100_floor():
-    s = load_scenario("conveyor", {"conveyor.rows": 100, "conveyor.cols": 400, "reference.points": 60})
-    small = ContactPlant(prepare(load_scenario("conveyor", {"reference.points": 60})))
+    short = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
+    s = load_scenario("conveyor", {"conveyor.rows": 100, "conveyor.cols": 400, **short})
+    small = ContactPlant(prepare(load_scenario("conveyor", short)))
     big = ContactPlant(prepare(s))
     assert big.model.nbody == small.model.nbody and big.bank.size == small.bank.size  # set by the parcel, not the grid
     m = run(s).metrics

@@ -62,6 +62,39 @@ def test_csv_theta_column_is_used(tmp_path):
     np.testing.assert_allclose(ref.twist[:, 2], 1.0)
 
 
+def test_csv_heading_can_be_fixed_or_the_tangent_and_csv_needs_the_column(tmp_path):
+    path = tmp_path / "line.csv"
+    path.write_text("t,x,y,theta\n0,0,0,0.3\n1,1,0,0.3\n")
+    np.testing.assert_allclose(refs.from_csv(path, 0.5).states[:, 2], 0.3)  # auto: the file's column
+    np.testing.assert_allclose(refs.from_csv(path, 0.5, heading="tangent").states[:, 2], 0.0)
+    fixed = refs.from_csv(path, 0.5, heading="fixed", theta=1.0)
+    np.testing.assert_allclose(fixed.states[:, 2], 1.0)
+    # a heading across the path: the reference twist is sideways in the parcel frame
+    np.testing.assert_allclose(fixed.twist[:, :2], np.tile([np.cos(1.0), -np.sin(1.0)], (3, 1)), atol=1e-12)
+    bare = tmp_path / "bare.csv"
+    bare.write_text("t,x,y\n0,0,0\n1,1,0\n")
+    with pytest.raises(ScenarioError, match="heading = 'csv' needs a theta column"):
+        refs.from_csv(bare, 0.5, heading="csv")
+
+
+@pytest.mark.parametrize("shifts", [1, 2, 3])
+def test_lane_change_shifts_by_the_lane_width_at_a_fixed_heading(shifts):
+    ref = refs.lane_change(601, 0.05, center=(0.5, 0.2), size=(1.5, 0.3), shifts=shifts, theta=0.0)
+    x, y = ref.states[:, 0], ref.states[:, 1]
+    np.testing.assert_allclose(np.diff(x), 1.5 / 600, rtol=1e-9)  # constant forward speed
+    assert (x[0], x[-1]) == pytest.approx((-0.25, 1.25))
+    assert y.min() == pytest.approx(0.05) and y.max() == pytest.approx(0.35)  # a band of size[1] about the centre
+    levels = np.round((y - 0.05) / 0.3, 9)
+    assert np.sum(np.abs(np.diff(levels[::50])) > 0) >= shifts  # it changes lane `shifts` times
+    assert y[-1] == pytest.approx(0.05 + 0.3 * (shifts % 2))
+    np.testing.assert_array_equal(ref.states[:, 2], 0.0)
+    np.testing.assert_allclose(ref.twist[:, 2], 0.0)
+    # the lateral speed integrates to the shifts and is continuous (quintic smoothstep: no jump)
+    vy = ref.twist[:, 1]
+    np.testing.assert_allclose(np.cumsum(vy[:-1] + vy[1:]) * 0.025, y[1:] - y[0], atol=2e-4)
+    assert np.max(np.abs(np.diff(ref.twist[:, 1]))) < 0.01
+
+
 @pytest.mark.parametrize(
     ("text", "message"),
     [

@@ -51,6 +51,23 @@ BAD = [
     (["bogus=1"], "bogus: unknown key"),
     (["reference.path=route.csv"], "has no effect with reference.kind = 'figure8'; allowed: with kind = csv"),
     (["reference.kind=circle", "reference.turn_radius=1"], "has no effect with reference.kind = 'circle'"),
+    (["reference.kind=circle", "reference.shifts=2"], "has no effect with reference.kind = 'circle'"),
+    (["reference.heading=csv"], "reference.heading = 'csv': kind = 'figure8' has no theta column"),
+    (["controller.model=car"], "controller.model = 'car': allowed: one of unicycle|holonomic"),
+    (["controller.dynamics=slip"], "controller.dynamics = 'slip': allowed: one of kinematic|friction"),
+    (["controller.tolerance=[0.01]"], "controller.tolerance = [0.01]: allowed: [position m, heading rad] or []"),
+    (["controller.tolerance=[0.01,0]"], "controller.tolerance[1] = 0.0: out of range"),
+    (
+        ["controller.tolerance=[0.01,0.1]", "controller.lmpc.q=[1,1,1]"],
+        "controller.tolerance and controller.lmpc.q are both set; allowed: one of them",
+    ),
+    (
+        ["controller.kind=nmpc", "controller.nmpc.solver=fatrop", "controller.model=holonomic"],
+        "controller.nmpc.solver = 'fatrop': its structure detection covers the paper's unicycle only",
+    ),
+    (["conveyor.allocation=lp"], "conveyor.allocation = 'lp': allowed: one of rigid|qp"),
+    (["conveyor.roller_speed_max=-1"], "conveyor.roller_speed_max = -1.0: out of range"),
+    (["plant.dynamics=wet"], "plant.dynamics = 'wet': allowed: one of kinematic|friction"),
 ]
 
 
