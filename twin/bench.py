@@ -12,11 +12,14 @@ Speed is measured here and never asserted in tests. Each section states what it 
 
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import platform
 import tempfile
 import time
 import warnings
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -289,6 +292,50 @@ def machine() -> dict[str, str]:
     }
 
 
+@contextlib.contextmanager
+def _quiet_log() -> Iterator[None]:
+    """Solver-failure lines are counted in the metrics; the benchmark's own table is the output here."""
+    logger = logging.getLogger("twin")
+    level = logger.level
+    logger.setLevel(logging.ERROR)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
+
+
+MODEL_TARGETS_MS = {"lmpc": 0.060, "nmpc": 0.3}  # issue 12: controller step with holonomic/friction models
+ALLOCATION_TARGET_MS = 0.100  # issue 12: QP allocation per control step and parcel
+
+
+def bench_models() -> dict[str, Any]:
+    """Controller steps per model and dynamics on the default path (kinematic plant), and the QP allocation's cost.
+
+    The paper's unicycle is measured in the same run, so the ratios hold on any machine.
+    """
+    lane = {"plant.kind": "kinematic"}
+    out: dict[str, Any] = {}
+    for kind in ("lmpc", "nmpc", "feedforward"):
+        for model in ("unicycle", "holonomic"):
+            for dynamics in ("kinematic", "friction"):
+                over = {**lane, "controller.kind": kind, "controller.model": model, "controller.dynamics": dynamics}
+                with warnings.catch_warnings(), _quiet_log():
+                    warnings.simplefilter("ignore")
+                    m = run(load_scenario("conveyor", over)).metrics
+                out[f"{kind} {model}/{dynamics}"] = {
+                    "step_ms": m["step_ms"],
+                    "solver_ms": m["solver_ms"],
+                    "rms_pos": m["rms_pos"],
+                    "failures": m["solver_failures"],
+                }
+    for alloc in ("rigid", "qp"):
+        m = run(load_scenario("conveyor", {"conveyor.allocation": alloc})).metrics
+        out[f"contact allocation {alloc}"] = {"step_ms": m["step_ms"], "rtf": m["rtf"], "rms_pos": m["rms_pos"]}
+        if alloc == "qp":
+            out[f"contact allocation {alloc}"]["allocation_ms"] = m["allocation_ms"]
+    return out
+
+
 def tables(results: dict[str, Any]) -> list[Table]:
     ctrl = Table(title="controller step, closed loop on `paper` (ms)")
     for col in ("controller", "median", "p95", "p99", "max", "solver median", "ours / peer", "same optimum"):
@@ -359,7 +406,43 @@ def tables(results: dict[str, Any]) -> list[Table]:
             f"dt = {1e3 * float(dt):g} ms: RMS error (mm), vs 0.5 ms, RTF",
             f"{1e3 * row['rms_pos']:.2f}, {100 * row['relative_difference']:.1f} % off, {row['rtf']:.1f}",
         )
-    return [ctrl, phys, targets, profile, other]
+    return [ctrl, phys, targets, profile, other, models_table(results["models"])]
+
+
+def models_table(models: dict[str, Any]) -> Table:
+    """The `bench_models` figures with the issue's targets."""
+    per_model = Table(title="controller step by parcel model, `conveyor` on the kinematic plant (ms)")
+    for col in ("controller / model", "step median", "p95", "× unicycle", "RMS pos (mm)", "fails", "target"):
+        per_model.add_column(col, justify="right")
+    for name, row in models.items():
+        if name.startswith("contact"):
+            continue
+        kind = name.split()[0]
+        base = models[f"{kind} unicycle/kinematic"]["step_ms"]["median"]
+        median = row["step_ms"]["median"]
+        limit = MODEL_TARGETS_MS.get(kind) if "unicycle/kinematic" not in name else None
+        verdict = "" if limit is None else f"≤ {limit} ms: {'met' if median <= limit else 'NOT MET'}"
+        per_model.add_row(
+            name,
+            f"{median:.4f}",
+            f"{row['step_ms']['p95']:.4f}",
+            f"{median / base:.2f}",
+            f"{1e3 * row['rms_pos']:.2f}",
+            str(row["failures"]),
+            verdict,
+        )
+    qp = models["contact allocation qp"]
+    alloc_ms = qp["allocation_ms"]["median"]
+    per_model.add_row(
+        "QP allocation per parcel (contact)",
+        f"{alloc_ms:.4f}",
+        f"{qp['allocation_ms']['p95']:.4f}",
+        f"RTF {qp['rtf']:.1f} vs {models['contact allocation rigid']['rtf']:.1f} rigid",
+        f"{1e3 * qp['rms_pos']:.2f}",
+        "",
+        f"≤ {ALLOCATION_TARGET_MS} ms: {'met' if alloc_ms <= ALLOCATION_TARGET_MS else 'NOT MET'}",
+    )
+    return per_model
 
 
 def main(out: Path = Path("bench.json")) -> dict[str, Any]:
@@ -371,6 +454,7 @@ def main(out: Path = Path("bench.json")) -> dict[str, Any]:
         ("step_profile", bench_step_profile),
         ("end_to_end", bench_end_to_end),
         ("accuracy", bench_accuracy),
+        ("models", bench_models),
     ):
         with console.status(f"benchmark: {name}"):
             results[name] = fn()

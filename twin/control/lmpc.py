@@ -36,9 +36,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading, model_state, outcome
+from twin.control.base import ControlResult, align_heading, outcome
 from twin.control.qp import QPBackend, make_backend
-from twin.models import NX, ParcelModel
+from twin.models import NX, ParcelModel, wrap_scalar
 from twin.scenario.schema import ControllerConfig
 
 
@@ -161,8 +161,9 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
     if rows:
         g = ca.vertcat(*(expr for expr, _ in rows))
         bound = ca.DM([limit for _, limit in rows])
-        outputs += [ca.densify(ca.jacobian(g, u_tilde)), ca.densify(bound - ca.substitute(g, u_tilde, zero))]
-        names += ["G", "h"]
+        # Gᵀ, so that the column-major buffer holds G row by row (the C order the solvers take)
+        outputs += [ca.densify(ca.jacobian(g, u_tilde).T), ca.densify(bound - ca.substitute(g, u_tilde, zero))]
+        names += ["G_t", "h"]
     return ca.Function(
         "lmpc_qp", [x0, x_lin, u_prev, x_ref, u_ref], outputs, ["x0", "x_lin", "u_prev", "x_ref", "u_ref"], names
     )
@@ -190,6 +191,8 @@ class LinearMPC:
         shapes = [self._fn.size_out(i) for i in range(self._fn.n_out())]
         self._out = [np.zeros((cols, rows) if cols > 1 else rows) for rows, cols in shapes]
         self._out[5] = np.zeros((h + 1, nx))  # the free prediction, one row per stage
+        self._uses_previous_pose = cfg.lmpc.formulation == "paper" and model.dynamics == "kinematic"
+        self._input_index = np.array(model.twist_index)
         self._buffer, self._eval = self._fn.buffer()
         for i, arr in enumerate((self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref)):
             self._buffer.set_arg(i, memoryview(arr))
@@ -221,16 +224,25 @@ class LinearMPC:
         model = self.model
         x_prev, u_prev = previous if previous is not None else (self._x_prev, self._u_prev)
         theta_ref = float(ref_states[0, 2])
-        self._x0[:] = align_heading(model_state(model, x, self._u_prev), theta_ref)
-        self._x_lin[:] = self._x0 if x_prev is None else align_heading(model_state(model, x_prev, u_prev), theta_ref)
+        x = np.asarray(x, dtype=float)
+        self._x0[:NX] = x[:NX]
+        self._x0[2] = theta_ref + wrap_scalar(float(x[2]) - theta_ref)  # the heading next to θ_ref
+        if model.dynamics == "friction":  # the measured twist, or without one what was applied last
+            self._x0[NX:] = x[NX:][self._input_index] if len(x) >= 2 * NX else self._u_prev
+        if self._uses_previous_pose and x_prev is not None:
+            self._x_lin[:] = align_heading(np.asarray(x_prev, dtype=float)[:3], theta_ref)
+        else:  # the first step, or a formulation that linearises along the reference (x_lin unused)
+            self._x_lin[:] = self._x0
         self._u_prev_buf[:] = u_prev
-        ref_inputs = model.inputs(ref_twist)
-        self._x_ref[:] = model.reference_states(ref_states, ref_inputs)
-        self._u_ref[:] = ref_inputs
+        self._u_ref[:] = ref_twist[:, self._input_index]
+        self._x_ref[:, :3] = ref_states
+        if model.dynamics == "friction":  # the twist the parcel has at each reference state (`reference_states`)
+            self._x_ref[1:, 3:] = self._u_ref
+            self._x_ref[0, 3:] = self._u_ref[0]
         self._eval()
         out = [arr.copy() for arr in self._out] if copy else self._out
         p, q, lb, ub, u_nom, free, gamma_t = out[:7]
-        g, h = (out[7].T, out[8]) if len(out) > 7 else (None, None)
+        g, h = (out[7], out[8]) if len(out) > 7 else (None, None)
         return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T, G=g, h=h)
 
     def solve_qp(self, qp: CondensedQP, initvals: np.ndarray | None = None) -> tuple[np.ndarray | None, float]:

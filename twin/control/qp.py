@@ -39,9 +39,9 @@ class QPBackend(Protocol):
 
 
 def _accepted(x: np.ndarray | None, lb: np.ndarray, ub: np.ndarray) -> np.ndarray | None:
-    if x is None or not np.all(np.isfinite(x)):
+    if x is None or not np.isfinite(x).all():
         return None
-    return np.clip(x, lb, ub)  # interior-point solutions sit a hair inside or outside the box
+    return np.minimum(np.maximum(x, lb), ub)  # interior-point solutions sit a hair inside or outside the box
 
 
 class QpsolversBackend:
@@ -115,6 +115,8 @@ class DirectDaqp:
         import daqp
 
         self._daqp = daqp
+        self._sense: np.ndarray | None = None
+        self._upper = self._lower = np.zeros(0)
 
     def solve(
         self,
@@ -127,12 +129,16 @@ class DirectDaqp:
         h: np.ndarray | None = None,
     ) -> tuple[np.ndarray | None, float]:
         start = time.perf_counter()
-        n = len(q)
+        n, m = len(q), 0 if G is None else len(G)
+        if self._sense is None or len(self._sense) != n + m:  # buffers kept while the sizes stay
+            self._sense = np.zeros(n + m, dtype=np.intc)
+            self._upper, self._lower = np.empty(n + m), np.full(n + m, -1e30)
+        upper, lower = self._upper, self._lower
+        upper[:n], lower[:n] = ub, lb
+        if m:
+            upper[n:] = h
         rows = np.zeros((0, n)) if G is None else np.ascontiguousarray(G)
-        upper = ub if h is None else np.concatenate([ub, h])
-        lower = lb if h is None else np.concatenate([lb, np.full(len(h), -1e30)])
-        sense = np.zeros(len(upper), dtype=np.intc)
-        x, _, flag, _ = self._daqp.solve(np.ascontiguousarray(P), q, rows, upper, lower, sense)
+        x, _, flag, _ = self._daqp.solve(np.ascontiguousarray(P), q, rows, upper, lower, self._sense)
         elapsed = 1e3 * (time.perf_counter() - start)
         return (_accepted(np.asarray(x), lb, ub) if flag > 0 else None), elapsed  # 1 optimal, 2 soft optimal
 
