@@ -218,3 +218,14 @@ def test_qp_allocation_reports_what_a_speed_limit_cannot_deliver(tmp_path):
         result.metrics["allocation_residual_rms"], rel=1e-9
     )
     assert all(float(r["v_y"]) == 0.0 for r in rows)  # the unicycle never commands sideways
+
+
+def test_qp_allocation_carries_a_parcel_over_seized_rollers():
+    """30 % of the rollers seized: the healthy ones under the parcel make up for them (seed 0; 10 in the README)."""
+    from twin import run
+
+    faults = {"faults.dead_rollers": 0.3, "faults.dead_mode": "stuck"}
+    rigid = run(load_scenario("conveyor", faults)).metrics
+    qp = run(load_scenario("conveyor", {**faults, "conveyor.allocation": "qp"})).metrics
+    assert qp["status"] == "ok" and qp["rms_pos"] <= 0.7 * rigid["rms_pos"]
+    assert qp["allocation_residual_rms"] < 0.05  # what the command asks stays deliverable nearly always

@@ -23,6 +23,10 @@ from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
+# The QP's pull towards the rollers' last velocities (QpAllocator's default is 1e-2): at 1e-2 the twist
+# trailed every change of command, which cost free-wheeling faults 1.8 -> 3.7 mm RMS against rigid; at
+# 1e-4 they match rigid (1.9 mm) and seized rollers do as well as before (conveyor, seeds 0-4).
+CHANGE_WEIGHT = 1e-4
 
 
 def centre_velocity(pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
@@ -105,7 +109,7 @@ class QpStage:
         stuck: np.ndarray | None = None,
     ) -> None:
         """`points` (n, 2) every cell's centre; the masks (n,) are the known faults (None: none)."""
-        self.allocator = QpAllocator(speed_max=speed_max, solver="auto")
+        self.allocator = QpAllocator(speed_max=speed_max, change_weight=CHANGE_WEIGHT, solver="auto")
         self.points = points
         self.speed_max = speed_max
         self.seized, self.freewheeling, self.stuck = seized, freewheeling, stuck
