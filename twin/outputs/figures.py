@@ -96,10 +96,13 @@ def states_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figur
 
 
 def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, title: str) -> plt.Figure:
-    """v and ω scaled to the data, their bounds drawn where they are in view, else named (Fig. 3b/4b)."""
-    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
-    bounds = (scenario.controller.v_max, scenario.controller.omega_max)
-    for ax, key, label, bound in zip(axes, ("v", "omega"), ("v [m/s]", "ω [rad/s]"), bounds, strict=True):
+    """v (and v_y, holonomic) and ω scaled to the data, their bounds drawn where in view, else named (Fig. 3b/4b)."""
+    ctrl = scenario.controller
+    rows = [("v", "v [m/s]", ctrl.v_max), ("omega", "ω [rad/s]", ctrl.omega_max)]
+    if ctrl.model == "holonomic":
+        rows.insert(1, ("v_y", "v_y [m/s]", ctrl.v_max))
+    fig, axes = plt.subplots(len(rows), 1, figsize=(8, 2.5 * len(rows)), sharex=True)
+    for ax, (key, label, bound) in zip(axes, rows, strict=True):
         for j, p in enumerate(parcels):
             ax.step(p["t"], p[key], where="post", color=_color(j), lw=1.2, label=series_name(j, len(parcels)))
         peak = max(float(np.max(np.abs(p[key]), initial=0.0)) for p in parcels)
@@ -109,12 +112,12 @@ def inputs_figure(parcels: list[dict[str, np.ndarray]], scenario: Scenario, titl
             for sign in (1, -1):
                 ax.axhline(sign * bound, color=_BOUND, ls=":", lw=1.2, label="bound" if sign == 1 else None)
         else:  # … one far above it is named, so the data is not squashed under it
-            ax.text(
-                0.99,
+            ax.text(  # top left: the legend takes the top right
+                0.01,
                 0.95,
                 f"bound ±{bound:g} (off scale)",
                 transform=ax.transAxes,
-                ha="right",
+                ha="left",
                 va="top",
                 fontsize=8,
                 color=_BOUND,
