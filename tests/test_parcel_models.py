@@ -229,3 +229,36 @@ def test_qp_allocation_carries_a_parcel_over_seized_rollers():
     qp = run(load_scenario("conveyor", {**faults, "conveyor.allocation": "qp"})).metrics
     assert qp["status"] == "ok" and qp["rms_pos"] <= 0.7 * rigid["rms_pos"]
     assert qp["allocation_residual_rms"] < 0.05  # what the command asks stays deliverable nearly always
+
+
+def test_kinematic_plant_reports_the_twist_it_moved_with():
+    plant = KinematicPlant(np.zeros((1, 3)), ts=0.05, noise_variance=0.0, seed=0)
+    plant.step(np.array([[0.3, 0.0, 1.3]]))  # turning: the end heading differs from the start's
+    np.testing.assert_array_equal(plant.twists(), [[0.3, 0.0, 1.3]])
+
+
+def test_what_a_model_or_the_rollers_cannot_give_is_a_warning():
+    from twin import prepare
+
+    unicycle = prepare(load_scenario("lane_change", {"controller.model": "unicycle"})).warnings
+    assert any("which a unicycle cannot follow" in w for w in unicycle)
+    assert not prepare(load_scenario("lane_change")).warnings
+    limited = {"conveyor.allocation": "qp", "conveyor.roller_speed_max": 0.3}
+    warned = prepare(load_scenario("conveyor", limited)).warnings
+    assert any("above conveyor.roller_speed_max = 0.3" in w for w in warned)
+
+
+def test_plot_reads_a_trace_written_before_v_y_existed(tmp_path):
+    import csv
+
+    from twin import run, save
+    from twin.outputs.figures import load_run
+
+    save(run(load_scenario("conveyor", {"plant.kind": "kinematic", "reference.points": 20})), tmp_path, rrd=False)
+    rows = list(csv.DictReader((tmp_path / "trace.csv").open()))
+    with (tmp_path / "trace.csv").open("w", newline="") as fh:  # the columns of an older run
+        writer = csv.DictWriter(fh, fieldnames=[k for k in rows[0] if k not in ("v_y", "allocation_residual")])
+        writer.writeheader()
+        writer.writerows({k: v for k, v in r.items() if k in writer.fieldnames} for r in rows)
+    trace, _, _ = load_run(tmp_path)
+    assert np.all(trace["v_y"] == 0.0) and len(trace["v_y"]) == 20

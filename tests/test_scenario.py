@@ -68,6 +68,18 @@ BAD = [
     (["conveyor.allocation=lp"], "conveyor.allocation = 'lp': allowed: one of rigid|qp"),
     (["conveyor.roller_speed_max=-1"], "conveyor.roller_speed_max = -1.0: out of range"),
     (["plant.dynamics=wet"], "plant.dynamics = 'wet': allowed: one of kinematic|friction"),
+    (["conveyor.roller_speed_max=0.2"], "has no effect with conveyor.allocation = 'rigid'; allowed: with allocation"),
+    (["plant.kind=contact", "plant.dynamics=friction"], "plant.dynamics = 'friction': has no effect on the contact"),
+    (["reference.theta=1"], "reference.theta = 1: has no effect with heading = 'auto' on kind = 'figure8'"),
+    (["reference.kind=lane_change", "reference.shifts=100"], "reference.points = 800: too few for 100 shift(s)"),
+    (
+        ["controller.kind=feedforward", "controller.model=holonomic", "controller.feedforward.lateral=3"],
+        "controller.feedforward.lateral = 3: has no effect with model = 'holonomic'",
+    ),
+    (
+        ["controller.kind=feedforward", "controller.feedforward.kd=[1,0,0]"],
+        "controller.feedforward.kp[0] = 4, kd[0] = 1: an unstable loop at ts = 0.05 s",
+    ),
 ]
 
 

@@ -152,6 +152,7 @@ def _metrics(setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: f
         "model": s.controller.model,
         "dynamics": s.controller.dynamics,
         "plant": s.plant.kind,
+        "plant_dynamics": s.plant.dynamics,
         "status": str(outcome.status),
         "status_detail": outcome.detail,
         "complete": outcome.ok,

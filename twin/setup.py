@@ -92,12 +92,33 @@ def prepare(scenario: Scenario) -> Setup:
             warnings.append(
                 f"{where}: the reference needs {w_peak:.3g} rad/s, above controller.omega_max = {ctrl.omega_max}"
             )
+        warnings += _model_warnings(scenario, where, ref, shape)
         if scenario.plant.kind == "contact":
             _check_on_surface(scenario, j, layout, shape, ref)
         references.append(ref)
         shapes.append(shape)
     _check_apart(scenario, references, shapes)
     return Setup(scenario, tuple(references), tuple(shapes), layout, faults, tuple(warnings))
+
+
+def _model_warnings(scenario: Scenario, where: str, ref: Reference, shape: ParcelShape) -> list[str]:
+    """What the model or the rollers cannot give the reference: they run, but track it as well as they can."""
+    out = []
+    lateral = float(np.max(np.abs(ref.twist[:, 1])))
+    if scenario.controller.model == "unicycle" and lateral > 1e-3:
+        out.append(
+            f"{where}: the heading leaves the path's tangent (up to {lateral:.3g} m/s sideways), which a unicycle "
+            "cannot follow; controller.model = 'holonomic' can"
+        )
+    limit = scenario.conveyor.roller_speed_max
+    if scenario.conveyor.allocation == "qp" and limit > 0.0:
+        rim = np.hypot(ref.twist[:, 0], ref.twist[:, 1]) + np.abs(ref.twist[:, 2]) * shape.radius
+        if rim.max() > limit:
+            out.append(
+                f"{where}: its rollers must reach {rim.max():.3g} m/s, above conveyor.roller_speed_max = {limit:g}; "
+                "the allocation reports the shortfall (allocation_residual)"
+            )
+    return out
 
 
 def _footprint_at(shape: ParcelShape, pose: np.ndarray) -> np.ndarray:

@@ -130,7 +130,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if "controller.kind" in chosen:
         raise TwinError("--set controller.kind: twin compare runs every controller; use twin run to pick one")
     if args.models and chosen & {"controller.model", "controller.dynamics"}:
-        raise TwinError("--set controller.model/dynamics: twin compare --models runs every model; drop one of them")
+        raise TwinError(
+            "--set controller.model/dynamics: twin compare --models runs every model and dynamics itself; "
+            "allowed: --models or those --set keys, not both"
+        )
     models = MODELS if args.models else ((None, None),)
     first = load_scenario(args.scenario, scenario_overrides(args))
     if args.render is not None and args.no_rrd and not (args.connect or args.spawn):

@@ -51,6 +51,8 @@ class FeedforwardController:
         dx, dy = ref[0] - pose[0], ref[1] - pose[1]
         error = np.array([c * dx + s * dy, -s * dx + c * dy, wrap_scalar(ref[2] - pose[2])])
         rate = np.zeros(3) if self._error is None else (error - self._error) / self._ts
+        if self._error is not None:  # the heading error's change, not a jump of 2π where it wraps
+            rate[2] = wrap_scalar(error[2] - self._error[2]) / self._ts
         self._error = error
         kp, kd = self._kp, self._kd
         if self.model.kind == "unicycle":

@@ -19,8 +19,8 @@ Any other model (`twin.models.ParcelModel`) uses the same code: the holonomic mo
 least cos(π/8) v̄ ≈ 0.92 v̄ in any direction), and friction dynamics bound each input's change
 from the parcel's twist, |u(i) − ν(i)| ≤ (a_max, α_max) Ts (the translation again as an octagon
 for the holonomic model). These rows are affine in ũ through the prediction, so they condense
-exactly into G ũ ≤ h. With friction dynamics the ``paper`` formulation linearises along the
-reference like ``tracking`` (R still on u − u_r): linearised at the previous point, the lag term
+exactly into G ũ ≤ h. With friction dynamics the ``paper`` formulation is ``tracking`` (linearised
+along the reference, R on u − u_ref): linearised at the previous point, the lag term
 of the friction ramp made the input ring at half the control rate (conveyor, kinematic plant:
 28.8 mm RMS against 2.5 mm along the reference).
 

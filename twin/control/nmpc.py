@@ -7,7 +7,10 @@ trapezoidal rule on the shooting grid for the state error,
     Ts · Σ_{i=0..H} c_i e_iᵀ Q e_i,   c_0 = c_H = ½, else 1,
 
 and exactly for the input term, since u is held constant over each interval: Ts · Σ u_iᵀ R u_i.
-As in the paper, R weighs u itself, not its deviation from the reference. Other parcel models
+As in the paper, R weighs u itself, not its deviation from the reference; with friction dynamics
+Ts (u − ν)ᵀ R_c (u − ν) (`r_change`) also weighs the change each step asks of friction: without it
+sqpmethod's solutions rang at half the control rate and a third of the solves on a lane change
+failed (R_c = 30: start from rest 13 → 2 failures of 65, conveyor 9 → 0 of 400). Other parcel models
 (`twin.models.ParcelModel`) add path constraints per stage, exact where the LMPC uses polygons:
 the holonomic speed v_x² + v_y² ≤ v̄², and with friction dynamics the change from the parcel's
 twist, |u − ν| ≤ (a_max, α_max) Ts (the translation as a disc for the holonomic model).
@@ -107,6 +110,7 @@ class NonlinearMPC:
         step = model.step_function(cfg.ts, "rk4", cfg.nmpc.rk4_steps)
         q = ca.diag(ca.DM(cfg.q))
         r = ca.diag(ca.DM(input_weights(model, cfg.nmpc.r)))
+        r_change = ca.diag(ca.DM(input_weights(model, cfg.nmpc.r_change)))
         xs = [ca.SX.sym(f"x{i}", nx) for i in range(h + 1)]
         us = [ca.SX.sym(f"u{i}", nu) for i in range(h)]
         x_init = ca.SX.sym("x_init", nx)
@@ -120,6 +124,9 @@ class NonlinearMPC:
         g, upper, equality = [xs[0] - x_init], [0.0] * nx, [True] * nx
         for i in range(h):
             cost += cfg.ts * ca.bilin(r, us[i], us[i])
+            if model.dynamics == "friction":
+                change = us[i] - xs[i][NX:]
+                cost += cfg.ts * ca.bilin(r_change, change, change)
             for expr, bound in path_constraints(model, cfg, xs[i], us[i]):
                 g.append(expr)
                 upper.append(bound)

@@ -57,6 +57,13 @@ class NmpcConfig(Checked):
     solver: str = spec("sqpmethod", choices=NMPC_SOLVERS, doc="sqpmethod (qrqp, fast) | ipopt (reference) | fatrop")
     rk4_steps: int = spec(1, lo=1, hi=50, doc="RK4 steps per shooting interval")
     max_iter: int = spec(100, lo=1, hi=10_000, doc="solver iteration limit")
+    r_change: tuple[float, ...] = spec(
+        (30.0, 30.0),
+        length=2,
+        lo=0.0,
+        hi=1e12,
+        doc="friction dynamics: weights (v, ω) on the change u − ν each step asks of friction",
+    )
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ from twin.conveyor.layout import GridLayout
 from twin.errors import TwinError
 from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
-from twin.outputs.trace import CSV_COLUMNS
+from twin.outputs.trace import ADDED_COLUMNS, CSV_COLUMNS
 from twin.scenario import Scenario, from_dict
 from twin.setup import Setup, prepare
 
@@ -59,11 +59,12 @@ def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Setup]:
     except ValueError as exc:
         raise TwinError(f"{files['trace.csv']}: unreadable ({str(exc).splitlines()[0]})") from None
     names = table.dtype.names or ()
-    if set(CSV_COLUMNS) - set(names):
-        raise TwinError(
-            f"{files['trace.csv']}: not a trace (missing {', '.join(sorted(set(CSV_COLUMNS) - set(names)))})"
-        )
+    absent = set(CSV_COLUMNS) - set(names) - set(ADDED_COLUMNS)
+    if absent:
+        raise TwinError(f"{files['trace.csv']}: not a trace (missing {', '.join(sorted(absent))})")
     trace = {name: np.atleast_1d(table[name]) for name in names}
+    for name in ADDED_COLUMNS:  # a run written before they existed
+        trace.setdefault(name, np.zeros_like(trace["t"]))
     if len(trace["t"]) == 0 or not np.all(np.isfinite(trace["t"])):
         raise TwinError(f"{files['trace.csv']}: holds no steps to plot")
     scenario: Scenario = from_dict(_read_json(files["scenario.json"]), run_dir)

@@ -57,6 +57,7 @@ def tracking_metrics(trace: Trace, *, v_max: float, omega_max: float, parcel: in
     return {
         "norm_v": float(np.linalg.norm(v)),
         "norm_omega": float(np.linalg.norm(omega)),
+        "norm_v_y": float(np.linalg.norm(v_y)),
         "norm_ex": float(np.linalg.norm(err[:, 0])),
         "norm_ey": float(np.linalg.norm(err[:, 1])),
         "norm_etheta": float(np.linalg.norm(err[:, 2])),

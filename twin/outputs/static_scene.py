@@ -71,6 +71,9 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
             rec.log(f"plots/error/{name}/p{j}", style, static=True)
         for name, label in (("v", "v"), ("omega", "ω"), ("slip", "slip")):
             rec.log(f"plots/{name}/p{j}", rr.SeriesLines(names=series_name(j, n, label), colors=[color]), static=True)
+        if scenario.controller.model == "holonomic":  # the lateral speed beside v, in the colour of the e_y series
+            style = rr.SeriesLines(names=series_name(j, n, "v_y"), colors=[SERIES_COLORS["e_y"] if n == 1 else color])
+            rec.log(f"plots/v/p{j}_y", style, static=True)
         for name, label in (("step_ms", "controller step"), ("solver_ms", "solver")):
             style = rr.SeriesLines(names=series_name(j, n, label), colors=[SERIES_COLORS[name]])
             rec.log(f"plots/timing/{name}/p{j}", style, static=True)

@@ -31,6 +31,7 @@ CSV_COLUMNS = (
     "v_y",
     "allocation_residual",
 )
+ADDED_COLUMNS = ("v_y", "allocation_residual")  # since issue 12; older traces lack them, and they were 0 there
 
 
 @dataclass

@@ -44,7 +44,8 @@ class KinematicPlant:
         self._geometry = geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n
         self._heights = np.full(n, 0.075) if heights is None else np.asarray(heights, dtype=float)
         self._limits = None if friction_limits is None else np.asarray(friction_limits, dtype=float).reshape(n, 2)
-        self._velocity = np.zeros((n, 3))  # world-frame (ẋ, ẏ, ω) the parcels move at
+        self._velocity = np.zeros((n, 3))  # world-frame (ẋ, ẏ, ω) the parcels move at (friction dynamics)
+        self._twist = np.zeros((n, 3))  # the parcel-frame twist they moved with over the last step
         self.log = StepLog()
         self._ts = ts
         self._sigma = float(np.sqrt(noise_variance))
@@ -72,6 +73,9 @@ class KinematicPlant:
         return self._x.copy()
 
     def twists(self) -> np.ndarray:
+        """The twist commanded last (kinematic dynamics: what the parcels moved with), or the dragged velocity now."""
+        if self._limits is None:
+            return self._twist.copy()
         c, s = np.cos(self._x[:, 2]), np.sin(self._x[:, 2])
         vx, vy = self._velocity[:, 0], self._velocity[:, 1]
         return np.column_stack([c * vx + s * vy, -s * vx + c * vy, self._velocity[:, 2]])
@@ -81,9 +85,8 @@ class KinematicPlant:
         pose[:, 2] = self._heights  # resting on the plane z = 0
         u = np.asarray(u, dtype=float).reshape(-1, 3)
         if self._limits is None:
-            moved = twist_step(self._x, u, self._ts)
-            self._velocity = (moved - self._x) / self._ts
-            self._x = moved
+            self._x = twist_step(self._x, u, self._ts)
+            self._twist = u.copy()
         else:
             self._drag(u)
         if self._sigma > 0.0:

@@ -66,7 +66,22 @@ class ReferenceConfig(Checked):
         doc="route corners [[x, y], ...]; empty: a U route filling size",
     )
 
+    @property
+    def fixed_heading(self) -> bool:
+        """Whether the heading is the constant `theta` (heading = fixed, or auto on a lane change)."""
+        return self.heading == "fixed" or (self.heading == "auto" and self.kind == "lane_change")
+
     def check(self, where: str) -> None:
+        if self.theta != 0.0 and not self.fixed_heading:
+            raise ScenarioError(
+                f"{key(where, 'theta')} = {self.theta:g}: has no effect with heading = {self.heading!r} "
+                f"on kind = {self.kind!r}; allowed: with heading = 'fixed'"
+            )
+        if self.kind == "lane_change" and self.points < 5 * (2 * self.shifts + 1):
+            raise ScenarioError(
+                f"{key(where, 'points')} = {self.points}: too few for {self.shifts} shift(s); "
+                f"allowed: at least 5 points per straight and shift, ≥ {5 * (2 * self.shifts + 1)}"
+            )
         if self.heading == "csv" and self.kind != "csv":
             raise ScenarioError(
                 f"{key(where, 'heading')} = 'csv': kind = {self.kind!r} has no theta column; "
@@ -112,11 +127,29 @@ class _ControllerShared(Checked):
         max_length=2,
         lo=1e-9,
         hi=1e3,
-        doc="[position m, heading rad] errors weighed alike (Bryson: Q = diag(1/p², 1/p², 1/h²)) for every kind; "
-        "empty: the kind's q",
+        doc="[position m, heading rad] errors weighed alike (Bryson: Q = diag(1/p², 1/p², 1/h²)) by the MPCs; "
+        "empty: each kind's q",
     )
 
     def check(self, where: str) -> None:
+        feedforward = getattr(self, "feedforward", None)
+        if (
+            self.kind == "feedforward"
+            and self.model == "holonomic"
+            and feedforward is not None
+            and feedforward.lateral != type(feedforward)().lateral
+        ):
+            raise ScenarioError(
+                f"{key(where, 'feedforward.lateral')} = {feedforward.lateral:g}: has no effect with "
+                "model = 'holonomic' (its lateral gain is kp[1]); allowed: with model = 'unicycle'"
+            )
+        if self.kind == "feedforward" and feedforward is not None:
+            for i, (p, d) in enumerate(zip(feedforward.kp, feedforward.kd, strict=True)):
+                if not (d < 1.0 and p * self.ts + 2.0 * d < 2.0):
+                    raise ScenarioError(
+                        f"{key(where, 'feedforward')}.kp[{i}] = {p:g}, kd[{i}] = {d:g}: an unstable loop at "
+                        f"ts = {self.ts:g} s; allowed: kd < 1 and kp·ts + 2·kd < 2"
+                    )
         nmpc = getattr(self, "nmpc", None)
         if nmpc is not None and nmpc.solver == "fatrop" and (self.model, self.dynamics) != ("unicycle", "kinematic"):
             raise ScenarioError(
@@ -231,6 +264,11 @@ class ConveyorConfig(Checked):
     )
 
     def check(self, where: str) -> None:
+        if self.roller_speed_max > 0.0 and self.allocation == "rigid":
+            raise ScenarioError(
+                f"{key(where, 'roller_speed_max')} = {self.roller_speed_max:g}: has no effect with "
+                f"{key(where, 'allocation')} = 'rigid'; allowed: with allocation = 'qp'"
+            )
         if self.roller_length > self.pitch:
             raise ScenarioError(
                 f"{key(where, 'roller_length')} = {self.roller_length}: longer than the pitch; "
@@ -322,6 +360,11 @@ class Scenario(Checked):
             raise ScenarioError(
                 f"name = {self.name!r}: allowed: letters, digits, spaces and . _ + - "
                 "(no path separators), starting with a letter or digit, at most 100 characters"
+            )
+        if self.plant.kind == "contact" and self.plant.dynamics != "kinematic":
+            raise ScenarioError(
+                f"plant.dynamics = {self.plant.dynamics!r}: has no effect on the contact plant (its friction is "
+                "MuJoCo's); allowed: with plant.kind = 'kinematic'"
             )
         if self.plant.kind == "contact":
             ts, dt = self.controller.ts, self.conveyor.timestep
