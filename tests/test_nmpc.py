@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from twin.control.nmpc import NonlinearMPC, unicycle_rk4
+from twin.models import ParcelModel
 from twin.reference import figure8
 from twin.scenario import load_scenario
 
@@ -47,3 +48,16 @@ def test_bounds_and_shifted_warm_start():
     res = ctrl.step(states[0] + np.array([1.0, 0.0, 0.0]), states, inputs)
     assert res.ok and abs(res.u[0]) <= 0.5 + 1e-9 and abs(res.u[0]) == pytest.approx(0.5, abs=1e-6)
     assert res.predicted.shape == (6, 3)
+
+
+def test_the_benchmark_peer_reaches_our_optimum_in_the_loop():
+    """CasADi Opti + ipopt on the same OCP, driven through twin.run as the benchmark does."""
+    from twin import run
+    from twin.control.peers import OptiNMPC
+
+    scenario = load_scenario("paper", ["controller.kind=nmpc", "plant.noise_variance=0", "reference.points=30"])
+    ours = run(scenario).metrics
+    peer = run(scenario, controller_factory=OptiNMPC).metrics
+    assert peer["status"] == "ok" and peer["rms_pos"] == pytest.approx(ours["rms_pos"], rel=1e-6, abs=1e-9)
+    with pytest.raises(ValueError, match="the paper's unicycle only"):
+        OptiNMPC(scenario.controller, ParcelModel("holonomic"))

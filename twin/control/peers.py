@@ -23,7 +23,7 @@ PAPER_MODEL = ParcelModel()
 
 
 def _paper_model_only(model: ParcelModel | None) -> None:
-    if model not in (None, PAPER_MODEL):
+    if model is not None and (model.kind, model.dynamics) != (PAPER_MODEL.kind, PAPER_MODEL.dynamics):
         raise ValueError(f"the peer NMPCs implement the paper's unicycle only, not {model}")
 
 
