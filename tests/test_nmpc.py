@@ -55,7 +55,8 @@ def test_the_benchmark_peer_reaches_our_optimum_in_the_loop():
     from twin import run
     from twin.control.peers import OptiNMPC
 
-    scenario = load_scenario("paper", ["controller.kind=nmpc", "plant.noise_variance=0", "reference.points=30"])
+    at_speed = ["reference.points=60", "reference.laps=0.075"]  # 3 s of the default path, at its speed
+    scenario = load_scenario("paper", ["controller.kind=nmpc", "plant.noise_variance=0", *at_speed])
     ours = run(scenario).metrics
     peer = run(scenario, controller_factory=OptiNMPC).metrics
     assert peer["status"] == "ok" and peer["rms_pos"] == pytest.approx(ours["rms_pos"], rel=1e-6, abs=1e-9)
