@@ -140,7 +140,7 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
                 "status": e2e["status"],
             }
     # physics: stretches taken in turn on every plant (these machines drift; the minimum is the cost)
-    u = np.array([[0.3, 1.0]])  # a 0.3 m circle: it stays on the smallest grid for the whole run
+    u = np.array([[0.3, 0.0, 1.0]])  # a 0.3 m circle: it stays on the smallest grid for the whole run
     per_step: dict[str, list[float]] = {name: [] for name in plants}
     for stretch in range(4):
         for name, plant in plants.items():
