@@ -70,6 +70,18 @@ def twist_step(x: np.ndarray, twist: np.ndarray, ts: float) -> np.ndarray:
     return x + ts * np.stack(twist_rates(x[..., 2], t[..., 0], t[..., 1], t[..., 2], np), axis=-1)
 
 
+def held_rollout(pose: np.ndarray, twist: np.ndarray, ts: float, steps: int) -> np.ndarray:
+    """Poses (steps+1, 3) of Euler steps under one held twist, in plain floats (numpy per step costs more here)."""
+    x, y, th = (float(v) for v in pose[:3])
+    vx, vy, omega = (float(v) for v in twist)
+    out = [(x, y, th)]
+    for _ in range(steps):
+        c, s = math.cos(th), math.sin(th)
+        x, y, th = x + ts * (vx * c - vy * s), y + ts * (vx * s + vy * c), th + ts * omega
+        out.append((x, y, th))
+    return np.array(out)
+
+
 def euler_step(x: np.ndarray, u: np.ndarray, ts: float) -> np.ndarray:
     """Forward-Euler discretisation of the unicycle x(k+1) = x(k) + Ts f(x(k), u(k)) (Eq. 2)."""
     return np.asarray(x, dtype=float) + ts * dynamics(x, u)

@@ -26,6 +26,7 @@ from typing import NoReturn
 from twin.cli import codes
 from twin.cli.batch import cmd_bench, cmd_sweep
 from twin.cli.console import error, warn
+from twin.cli.evaluation import cmd_evaluate
 from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
 from twin.cli.viewing import cmd_inspect, cmd_plot, cmd_view
 from twin.errors import TwinError, TwinWarning, WriteError
@@ -131,6 +132,11 @@ def parser() -> argparse.ArgumentParser:
     p_sweep.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel runs (default: cores)")
     p_sweep.add_argument("--scheduler", metavar="ADDRESS", help="join this Dask scheduler (--engine dask)")
     p_sweep.add_argument("--rrd", action="store_true", help="keep a recording per variant")
+    p_eval = sub.add_parser("evaluate", help="score a policy (mpc, zero, module:callable) in a Gymnasium env")
+    p_eval.add_argument("policy", help="mpc | zero | module:callable (called with the env, returns obs -> action)")
+    p_eval.add_argument("--env", default="twin/Tracking-v0", help="environment id (default: %(default)s)")
+    p_eval.add_argument("--episodes", type=int, default=1, help="episodes, seeded seed, seed + 1, ... (default: 1)")
+    _add_scenario_args(p_eval)
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
     p_bench.add_argument("--out", type=_path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return top
@@ -145,6 +151,7 @@ COMMANDS = {
     "plot": cmd_plot,
     "sweep": cmd_sweep,
     "bench": cmd_bench,
+    "evaluate": cmd_evaluate,
 }
 
 

@@ -23,7 +23,7 @@ import math
 import numpy as np
 
 from twin.control.base import ControlResult, model_state
-from twin.models import NX, ParcelModel, wrap_scalar
+from twin.models import NX, ParcelModel, held_rollout, wrap_scalar
 from twin.scenario.schema import ControllerConfig
 
 
@@ -64,18 +64,9 @@ class FeedforwardController:
             u = np.array([ce * ff[0] - se * ff[1], se * ff[0] + ce * ff[1], ff[2]]) + kp * error + kd * rate
         u = self._bounded(u, model_state(self.model, x, self.model.inputs(self._u)))
         self._u = u
-        return ControlResult(u=u, predicted=self._rollout(pose, u), ok=True, solver_ms=0.0, status="solved")
-
-    def _rollout(self, pose: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """Poses (H+1, 3) under the held twist u, Euler steps in plain floats (numpy per step costs more here)."""
-        x, y, th = (float(v) for v in pose)
-        vx, vy, omega = (float(v) for v in u)
-        out = [(x, y, th)]
-        for _ in range(self.horizon):
-            c, s = math.cos(th), math.sin(th)
-            x, y, th = x + self._ts * (vx * c - vy * s), y + self._ts * (vx * s + vy * c), th + self._ts * omega
-            out.append((x, y, th))
-        return np.array(out)
+        return ControlResult(
+            u=u, predicted=held_rollout(pose, u, self._ts, self.horizon), ok=True, solver_ms=0.0, status="solved"
+        )
 
     def _bounded(self, u: np.ndarray, state: np.ndarray) -> np.ndarray:
         """u within the speed and turn-rate bounds and, with friction dynamics, the one-step change friction allows."""

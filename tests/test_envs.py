@@ -1,0 +1,152 @@
+"""twin/Tracking-v0: the Gymnasium contract, seeding, the MPC through the env, vectorisation, `twin evaluate`."""
+
+import importlib.util
+import os
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import twin
+import twin.envs  # registers the environments
+from twin.cli import main
+from twin.envs import MpcPolicy, evaluate
+
+SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
+
+
+def _env(overrides=None, **kwargs):
+    return gymnasium.make("twin/Tracking-v0", scenario="conveyor", overrides=overrides or SHORT, **kwargs)
+
+
+def test_check_env_passes_on_the_kinematic_plant():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # Gymnasium's advice on unbounded observations and physical action units
+        check_env(_env(plant="kinematic").unwrapped)
+
+
+def test_check_env_and_rendering_on_the_contact_plant(tmp_path):
+    """In a subprocess: the camera needs MUJOCO_GL chosen before MuJoCo is imported."""
+    code = (
+        "import warnings, gymnasium, twin.envs\n"
+        "from gymnasium.utils.env_checker import check_env\n"
+        "warnings.simplefilter('ignore')\n"
+        f"env = gymnasium.make('twin/Tracking-v0', overrides={SHORT!r}, plant='contact')\n"
+        "check_env(env.unwrapped)\n"
+        f"env = gymnasium.make('twin/Tracking-v0', overrides={SHORT!r}, render_mode='rgb_array')\n"
+        "env.reset(seed=0); env.step(env.action_space.sample() * 0)\n"
+        "frame = env.render(); print(frame.shape, frame.dtype, int(frame.std() > 5))\n"
+    )
+    gl = {**os.environ, "MUJOCO_GL": "egl"}
+    out = subprocess.run([sys.executable, "-c", code], env=gl, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.split("\n")[-2] == "(480, 640, 3) uint8 1"
+
+
+@pytest.mark.parametrize("plant", ["kinematic", "contact"])
+def test_same_seed_same_episode(plant):
+    env = _env(plant=plant, overrides={**SHORT, "plant.noise_variance": 0.0011, "faults.pose_noise": [0.001, 0, 0]})
+    actions = np.random.default_rng(3).uniform(-0.3, 0.3, size=(20, 2)).astype(np.float32)
+    runs = []
+    for _ in range(2):
+        obs, _ = env.reset(seed=7)
+        seen = [obs]
+        rewards = []
+        for a in actions:
+            obs, r, *_ = env.step(a)
+            seen.append(obs)
+            rewards.append(r)
+        runs.append((np.array(seen), np.array(rewards)))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    env.reset(seed=8)
+    if plant == "kinematic":  # the plant's noise is seeded per episode
+        env.step(actions[0])
+        assert not np.array_equal(env.step(actions[1])[0], runs[0][0][2])
+
+
+def test_mpc_through_the_env_reproduces_twin_run_on_the_kinematic_plant():
+    scenario = twin.load_scenario("conveyor", {**SHORT, "plant.kind": "kinematic"})
+    env = gymnasium.make("twin/Tracking-v0", scenario=scenario)
+    episode = evaluate(env, MpcPolicy(env), 1, seed=scenario.seed)[0]
+    ref = twin.run(scenario).metrics
+    assert episode["steps"] == ref["steps"] == 60
+    for key in ("rms_pos", "max_pos", "rms_theta", "norm_v", "norm_omega"):
+        assert episode[key] == pytest.approx(ref[key], rel=1e-6, abs=1e-12), key
+
+
+def test_observation_is_the_error_twist_and_reference_ahead_in_the_parcel_frame():
+    env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"})
+    obs, _ = env.reset(seed=0)
+    h = env.unwrapped.horizon
+    assert obs.shape == (6 + 6 * h,) and np.allclose(obs[:6], 0.0)  # on the reference, at rest
+    ref = env.unwrapped.reference
+    first = ref.states[1]  # the next reference pose, seen from the start pose
+    c, s = np.cos(ref.states[0, 2]), np.sin(ref.states[0, 2])
+    d = first[:2] - ref.states[0, :2]
+    expected = [c * d[0] + s * d[1], -s * d[0] + c * d[1], first[2] - ref.states[0, 2]]
+    np.testing.assert_allclose(obs[6:9], expected, atol=1e-6)
+    np.testing.assert_allclose(obs[6 + 3 * h : 6 + 3 * h + 3], ref.twist[0], atol=1e-6)
+    _, reward, _, _, info = env.step(np.array([0.0, 0.0], dtype=np.float32))
+    assert reward == pytest.approx(sum(info["reward_terms"].values())) and reward < 0.0  # standing still falls behind
+
+
+def test_holonomic_actions_and_termination_off_the_surface():
+    env = gymnasium.make("twin/Tracking-v0", scenario="lane_change", plant="kinematic")
+    assert env.action_space.shape == (3,)
+    env.reset(seed=0)
+    done, steps, info = False, 0, {}
+    while not done:
+        _, _, terminated, truncated, info = env.step(np.array([0.0, 1.0, 0.0], dtype=np.float32))  # sideways, fast
+        done, steps = terminated or truncated, steps + 1
+    assert terminated and info["status"] == "plant_fault" and steps < 50 and "left the surface" in info["status_detail"]
+
+
+@pytest.mark.parametrize("mode", ["sync", "async"])
+def test_make_vec_runs_two_envs(mode):
+    envs = gymnasium.make_vec(
+        "twin/Tracking-v0", num_envs=2, vectorization_mode=mode, overrides={**SHORT, "plant.kind": "kinematic"}
+    )
+    obs, _ = envs.reset(seed=[1, 2])
+    assert obs.shape == (2, envs.single_observation_space.shape[0])
+    for _ in range(5):
+        obs, rewards, terminated, _, _ = envs.step(np.zeros((2, 2), dtype=np.float32))
+    assert rewards.shape == (2,) and not terminated.any()
+    envs.close()
+
+
+def test_twin_evaluate_prints_the_mean_return(capsys, tmp_path):
+    args = ["--plant", "kinematic", "--set", "reference.points=60", "--set", "reference.laps=0.15"]
+    assert main(["evaluate", "mpc", "--env", "twin/Tracking-v0", "--episodes", "2", *args]) == 0
+    out = capsys.readouterr()
+    assert "mean return" in out.out + out.err and "RMS position" in out.out + out.err
+    assert main(["evaluate", "zero", "--episodes", "1", *args]) == 0
+    assert main(["evaluate", "nosuch:thing", *args]) == 2
+    assert main(["evaluate", "mpc", "--env", "CartPole-v1", *args]) == 2
+    assert main(["evaluate", "mpc", "--episodes", "0", *args]) == 2
+
+
+def test_an_episode_can_be_recorded(tmp_path):
+    from twin.outputs.playback import read_recording
+
+    env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"}, record=tmp_path)
+    evaluate(env, MpcPolicy(env), 1)
+    path = tmp_path / "episode-0000.rrd"
+    assert path.is_file()
+    recording = read_recording(path)
+    assert recording.scenario["name"] == "conveyor" and recording.metrics["steps"] == 60
+
+
+def test_the_ppo_example_imports_and_steps():
+    spec = importlib.util.spec_from_file_location("train_ppo", Path(__file__).parents[1] / "examples" / "train_ppo.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    env = module.make_env()
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    env.step(env.action_space.sample())

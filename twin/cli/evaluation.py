@@ -1,0 +1,46 @@
+"""`twin evaluate`: score a policy (the MPC, zero, or any `module:callable`) in a Gymnasium environment."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from twin.cli.console import console, info
+from twin.errors import TwinError
+from twin.scenario import load_scenario
+
+EPISODE_COLUMNS = ("return", "rms_pos", "max_pos", "rms_theta", "steps")
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    """Episodes seeded seed, seed + 1, …; prints each episode and the mean return and metrics."""
+    import gymnasium
+    from rich.table import Table
+
+    from twin.envs import evaluate, load_policy
+
+    if args.episodes < 1:
+        raise TwinError(f"--episodes {args.episodes}: allowed: 1 or more")
+    if args.env not in gymnasium.registry or not args.env.startswith("twin/"):
+        names = ", ".join(name for name in gymnasium.registry if name.startswith("twin/"))
+        raise TwinError(f"--env {args.env!r}: not a twin environment; allowed: {names}")
+    load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
+    env = gymnasium.make(args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant)
+    policy = load_policy(args.policy, env)
+    episodes = evaluate(env, policy, args.episodes, seed=args.seed or 0)
+    env.close()
+    table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
+    for name in ("episode", "seed", *EPISODE_COLUMNS, "status"):
+        table.add_column(name, justify="right")
+    for i, ep in enumerate(episodes):
+        cells = [f"{ep[k]:.4g}" if isinstance(ep[k], float) else str(ep[k]) for k in EPISODE_COLUMNS]
+        table.add_row(str(i), str(ep["seed"]), *cells, str(ep["status"]))
+    console.print(table)
+    mean = {k: float(np.mean([ep[k] for ep in episodes])) for k in EPISODE_COLUMNS}
+    info(
+        f"mean return {mean['return']:.6g} over {len(episodes)} episode(s); "
+        f"RMS position {1e3 * mean['rms_pos']:.3f} mm, max {1e3 * mean['max_pos']:.3f} mm, "
+        f"RMS heading {np.degrees(mean['rms_theta']):.3f} deg"
+    )
+    return 0

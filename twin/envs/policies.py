@@ -1,0 +1,80 @@
+"""Policies scored by the same episode loop: the project's MPC, a zero command, or any `module:callable`."""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from twin.control.base import make_controller
+from twin.errors import TwinError
+
+Policy = Callable[[np.ndarray], np.ndarray]
+
+
+class MpcPolicy:
+    """The scenario's own controller (LMPC, NMPC or feed-forward) acting in a `twin/Tracking-v0` env.
+
+    It reads what `twin run`'s loop gives a controller — the measured pose and twist and the
+    reference window, the information the observation carries in the parcel frame — so on the
+    same scenario it reproduces `twin run` (the kinematic plant exactly; on the contact plant the
+    env's lookahead is the held command, not the MPC's horizon).
+    """
+
+    def __init__(self, env: gym.Env) -> None:
+        self.env = env.unwrapped
+        if not hasattr(self.env, "controller_inputs"):
+            raise TwinError(f"MpcPolicy: {type(self.env).__name__} is not a twin/Tracking-v0 environment")
+        self.controller = make_controller(self.env.scenario.controller, self.env.model)
+        self._k = -1
+
+    def __call__(self, observation: np.ndarray) -> np.ndarray:
+        if self.env.k <= self._k:  # a new episode started: forget warm starts
+            self.controller.reset()
+        self._k = self.env.k
+        x, ref_states, ref_twist = self.env.controller_inputs()
+        result = self.controller.step(x, ref_states, ref_twist)
+        return self.env.model.inputs(result.u).astype(np.float32)
+
+
+def zero_policy(env: gym.Env) -> Policy:
+    """Command nothing: the parcel stays where it is (the floor any learned policy must beat)."""
+    shape = env.action_space.shape
+
+    def act(observation: np.ndarray) -> np.ndarray:
+        return np.zeros(shape, dtype=np.float32)
+
+    return act
+
+
+def load_policy(name: str, env: gym.Env) -> Policy:
+    """`mpc`, `zero`, or `module:callable` — a callable taking the env and returning `policy(obs) -> action`."""
+    if name == "mpc":
+        return MpcPolicy(env)
+    if name == "zero":
+        return zero_policy(env)
+    module, _, attribute = name.partition(":")
+    if not module or not attribute:
+        raise TwinError(f"policy {name!r}: allowed: mpc, zero, or module:callable")
+    try:
+        factory: Any = getattr(importlib.import_module(module), attribute)
+    except (ImportError, AttributeError) as exc:
+        raise TwinError(f"policy {name!r}: cannot import ({type(exc).__name__}: {exc})") from None
+    return factory(env)
+
+
+def evaluate(env: gym.Env, policy: Policy, episodes: int, seed: int = 0) -> list[dict[str, Any]]:
+    """Run `episodes` seeded episodes (seed, seed + 1, …): per episode the return and the tracking metrics."""
+    out = []
+    for i in range(episodes):
+        obs, _ = env.reset(seed=seed + i)
+        total, done, info = 0.0, False, {}
+        while not done:
+            obs, reward, terminated, truncated, info = env.step(policy(obs))
+            total += float(reward)
+            done = terminated or truncated
+        out.append({"seed": seed + i, "return": total, "status": info.get("status"), **info["episode_metrics"]})
+    return out

@@ -1,0 +1,250 @@
+"""`twin/Tracking-v0`: one parcel on a scenario's reference, as a Gymnasium environment.
+
+Each step is one control period of `twin run`: the plant's pose goes through the scenario's sensor,
+the action is the commanded twist, the plant (kinematic or contact) advances by Ts. The episode
+ends with the reference (truncated) or when the parcel leaves the surface or tips (terminated).
+
+- action: the command within the scenario's bounds, (v, ω) for the unicycle model or
+  (v_x, v_y, ω) for the holonomic one; a holonomic speed above v_max is scaled back to v_max;
+- observation (float32, 6 + 6·Hp): the pose error in the parcel frame (e_x, e_y, e_θ), the
+  parcel's measured twist (v_x, v_y, ω), the next Hp reference poses in the parcel frame
+  (dx, dy, dθ each) and the reference twists over those steps (Hp = controller.horizon);
+- reward: −(|e_xy|²/p² + e_θ²/h² + effort · Σ (u_i/ū_i)²) after the step, with (p, h) the
+  scenario's `controller.tolerance` (3 mm and 0.03 rad when it has none); the terms are in `info`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import sys
+from pathlib import Path
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+
+from twin.control.base import align_heading
+from twin.errors import TwinError
+from twin.models import ParcelModel, held_rollout, wrap_scalar
+from twin.outputs.metrics import tracking_metrics
+from twin.outputs.trace import Trace
+from twin.plant import Lookahead, make_plant
+from twin.scenario import load_scenario
+from twin.scenario.schema import Scenario
+from twin.sensor import PoseSensor
+from twin.setup import Setup, prepare
+from twin.status import Outcome, RunStatus
+
+DEFAULT_TOLERANCE = (0.003, 0.03)  # [m, rad] when the scenario states none
+if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
+    os.environ.setdefault("MUJOCO_GL", "egl")  # headless training machines render through EGL (as `--render`)
+
+
+class TrackingEnv(gym.Env):
+    """One parcel of `scenario` tracking its reference; `plant` overrides the scenario's plant kind."""
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
+
+    def __init__(
+        self,
+        scenario: str | Scenario = "conveyor",
+        overrides: dict[str, Any] | list[str] | None = None,
+        plant: str | None = None,
+        render_mode: str | None = None,
+        record: str | Path | None = None,
+        effort: float = 1e-3,
+    ) -> None:
+        """`record`: a folder where every finished episode is written as `episode-NNNN.rrd`."""
+        if isinstance(scenario, Scenario):
+            if overrides:
+                raise TwinError("TrackingEnv: overrides apply to a scenario name or file, not to a loaded Scenario")
+            base = (
+                scenario
+                if plant is None
+                else dataclasses.replace(scenario, plant=dataclasses.replace(scenario.plant, kind=plant))
+            )
+        else:
+            extra = {} if plant is None else {"plant.kind": plant}
+            if isinstance(overrides, list):
+                base = load_scenario(scenario, [*overrides, *(f"{k}={v}" for k, v in extra.items())])
+            else:
+                base = load_scenario(scenario, {**(overrides or {}), **extra})
+        if len(base.parcel_list) != 1:
+            raise TwinError(
+                f"twin/Tracking-v0: one parcel per episode; scenario {base.name!r} has {len(base.parcel_list)}"
+            )
+        if render_mode not in (None, "rgb_array"):
+            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array'")
+        if render_mode == "rgb_array" and base.plant.kind != "contact":
+            raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
+        self.scenario, self.render_mode, self.effort = base, render_mode, effort
+        # camera frames come from MuJoCo: only the contact plant renders
+        self.metadata = {**self.metadata, "render_modes": ["rgb_array"] if base.plant.kind == "contact" else []}
+        self._record = Path(record) if record is not None else None
+        self._episodes = 0
+        ctrl = base.controller
+        self.model = ParcelModel(ctrl.model, ctrl.dynamics)
+        bounds = np.array(
+            [ctrl.v_max, ctrl.omega_max] if self.model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
+        )
+        self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
+        self._bounds = bounds
+        self.horizon = ctrl.horizon
+        size = 6 + 6 * self.horizon
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
+        self._tolerance = ctrl.tolerance or DEFAULT_TOLERANCE
+        self._setups: dict[int, Setup] = {}
+        self._camera = None
+        self.plant = None
+
+    # --- Gymnasium API ---
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
+        super().reset(seed=seed)
+        episode_seed = int(self.np_random.integers(2**31)) if seed is None else int(seed)
+        self.setup = self._setup_for(episode_seed)
+        self.reference = self.setup.references[0]
+        self.plant = make_plant(self.setup)
+        self._sensor = PoseSensor(self.setup.scenario.faults, episode_seed)
+        self._lookahead = self.plant if isinstance(self.plant, Lookahead) else None
+        self.trace = Trace.allocate(self.reference.steps, 1, self.horizon, self.setup.scenario.controller.ts)
+        self.k = 0
+        self._left: Outcome | None = None
+        self._measure()
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+        return self._observation(), {"k": 0, "seed": episode_seed}
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
+        if self.plant is None:
+            raise TwinError("step() before reset()")
+        u = self.model.twist(np.clip(np.asarray(action, dtype=float).reshape(-1), -self._bounds, self._bounds))
+        speed = math.hypot(u[0], u[1])
+        if speed > self._bounds[0]:  # the holonomic speed bound is a disc
+            u[:2] *= self._bounds[0] / speed
+        k, ts = self.k, self.setup.scenario.controller.ts
+        trace = self.trace
+        trace.x[k, 0] = align_heading(self._true, self._ref_states[0, 2])
+        trace.x_ref[k, 0] = self._ref_states[0]
+        trace.u[k, 0] = u
+        if self._lookahead is not None:  # the held command rolled out: the rollers the plant pre-steers
+            predicted = held_rollout(self._true, u, ts, self.horizon)
+            trace.predicted[k, 0] = predicted
+            self._lookahead.expect([predicted])
+        else:
+            trace.predicted[k, 0] = self._true
+        self.plant.step(u[None])
+        if len(self.plant.log.slip) > k:
+            trace.slip[k] = self.plant.log.slip[k]
+        if len(self.plant.log.residual) > k:
+            trace.allocation_residual[k] = self.plant.log.residual[k]
+        self.k = k + 1
+        terminated = not self.plant.outcome.ok or self._off_surface()
+        truncated = not terminated and self.k >= self.reference.steps
+        if not (terminated or truncated):
+            self._measure()
+        error = self._error(self.plant.observe()[0], self.reference.states[min(self.k, self.reference.steps - 1)])
+        pos, head = self._tolerance
+        terms = {
+            "position": -float(error[0] ** 2 + error[1] ** 2) / pos**2,
+            "heading": -float(error[2] ** 2) / head**2,
+            "effort": -self.effort * float(np.sum((self.model.inputs(u) / self._bounds) ** 2)),
+        }
+        info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
+        if terminated:
+            info["status_detail"] = self._outcome.detail
+        if terminated or truncated:
+            info["episode_metrics"] = self.episode_metrics()
+            self._write_recording(info["episode_metrics"])
+        observation = self._observation() if not (terminated or truncated) else self._last_observation
+        return observation, sum(terms.values()), terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array" or self.plant is None:
+            return None
+        if self._camera is None:
+            from twin.plant.camera import Camera
+
+            self._camera = Camera(self.plant.model, extent=float(np.max(self.setup.layout.half_extent)))
+        return self._camera.render(self.plant.data)
+
+    def close(self) -> None:
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+
+    # --- what the MPC policy and the metrics read ---
+
+    def controller_inputs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """What `twin run`'s loop hands a controller now: the measurement (6,), reference poses and twists."""
+        return self._measured.copy(), self._ref_states.copy(), self._ref_twist.copy()
+
+    def episode_metrics(self) -> dict[str, Any]:
+        """The run's tracking indices over the steps done so far (`metrics.json`'s names)."""
+        ctrl = self.setup.scenario.controller
+        done = self.trace.truncated(self.k)
+        return {"steps": self.k, **tracking_metrics(done, v_max=ctrl.v_max, omega_max=ctrl.omega_max)}
+
+    # --- internals ---
+
+    @property
+    def _outcome(self) -> Outcome:
+        return self._left if self._left is not None else self.plant.outcome
+
+    def _off_surface(self) -> bool:
+        """The kinematic plant has no surface of its own: the episode ends where the contact plant's would."""
+        pose = self.plant.observe()[0]
+        half = self.setup.layout.half_extent
+        if self._left is None and np.any(np.abs(pose[:2]) > half):
+            detail = f"parcel 0 left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
+            self._left = Outcome(RunStatus.PLANT_FAULT, detail)
+        return self._left is not None
+
+    def _setup_for(self, seed: int) -> Setup:
+        """The prepared scenario with this episode's seed (noise, faults), built once per seed."""
+        if seed not in self._setups:
+            if len(self._setups) > 64:
+                self._setups.clear()
+            self._setups[seed] = prepare(dataclasses.replace(self.scenario, seed=seed))
+        return self._setups[seed]
+
+    def _measure(self) -> None:
+        """The plant's state and its measurement at step k, and the reference window from k."""
+        poses = self.plant.observe()
+        self._true = poses[0]
+        self._measured = self._sensor.measure(poses, self.plant.twists())[0]
+        self._ref_states, self._ref_twist = self.reference.window(self.k, self.horizon)
+
+    @staticmethod
+    def _error(pose: np.ndarray, ref: np.ndarray) -> np.ndarray:
+        """The reference pose seen from the parcel: (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped)."""
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        dx, dy = ref[0] - pose[0], ref[1] - pose[1]
+        return np.array([c * dx + s * dy, -s * dx + c * dy, wrap_scalar(float(ref[2] - pose[2]))])
+
+    def _observation(self) -> np.ndarray:
+        pose = self._measured[:3]
+        ahead = [self._error(pose, ref) for ref in self._ref_states[1:]]
+        obs = np.concatenate(
+            [self._error(pose, self._ref_states[0]), self._measured[3:6], *ahead, self._ref_twist.ravel()]
+        )
+        self._last_observation = obs.astype(np.float32)
+        return self._last_observation
+
+    def _write_recording(self, metrics: dict[str, Any]) -> None:
+        if self._record is None:
+            return
+        from twin.loop import Result
+        from twin.outputs import write_recording
+
+        self._record.mkdir(parents=True, exist_ok=True)
+        path = self._record / f"episode-{self._episodes:04d}.rrd"
+        self._episodes += 1
+        full = {"scenario": self.setup.scenario.name, "status": str(self._outcome.status), **metrics}
+        result = Result(
+            self.setup, self.trace.truncated(self.k), full, self.plant.log, self.plant.scene(), self.plant.outcome
+        )
+        write_recording(result, path)
