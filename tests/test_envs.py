@@ -131,15 +131,76 @@ def test_twin_evaluate_prints_the_mean_return(capsys, tmp_path):
     assert main(["evaluate", "mpc", "--episodes", "0", *args]) == 2
 
 
-def test_an_episode_can_be_recorded(tmp_path):
+def test_an_episode_can_be_recorded_and_inspected(tmp_path, capsys):
     from twin.outputs.playback import read_recording
 
     env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"}, record=tmp_path)
     evaluate(env, MpcPolicy(env), 1)
-    path = tmp_path / "episode-0000.rrd"
-    assert path.is_file()
+    (path,) = tmp_path.glob("episode-0-*-0000.rrd")
     recording = read_recording(path)
     assert recording.scenario["name"] == "conveyor" and recording.metrics["steps"] == 60
+    assert main(["inspect", str(path)]) == 0  # opens like a `twin run` recording
+
+
+def test_leaving_the_surface_never_pays():
+    """The tracking cost saturates and termination costs the cap for every step left: staying beats leaving."""
+    env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"})
+
+    def total(action):
+        env.reset(seed=0)
+        ret, done = 0.0, False
+        while not done:
+            _, r, terminated, truncated, _ = env.step(np.array(action, dtype=np.float32))
+            ret, done = ret + r, terminated or truncated
+        return ret, terminated
+
+    leave, left = total([1.0, 0.0])
+    stay, stayed_off = total([0.0, 0.0])
+    assert left and not stayed_off and leave < stay
+
+
+def test_an_ended_episode_and_bad_actions_are_refused():
+    env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"}).unwrapped
+    env.reset(seed=0)
+    with pytest.raises(twin.TwinError, match="2 finite numbers"):
+        env.step(np.array([np.nan, 0.0]))
+    with pytest.raises(twin.TwinError, match="2 finite numbers"):
+        env.step(np.zeros(3))
+    done, obs = False, None
+    while not done:
+        before = obs
+        obs, _, terminated, truncated, _ = env.step(np.zeros(2, dtype=np.float32))
+        done = terminated or truncated
+    assert not np.array_equal(obs, before)  # the last observation is the state reached, not the one before
+    with pytest.raises(twin.TwinError, match="call reset"):
+        env.step(np.zeros(2, dtype=np.float32))
+
+
+def test_mpc_policy_uses_the_parcels_friction_limits():
+    scenario = twin.load_scenario("start_from_rest", {"plant.kind": "kinematic"})
+    env = gymnasium.make("twin/Tracking-v0", scenario=scenario)
+    episode = evaluate(env, MpcPolicy(env), 1, seed=scenario.seed)[0]
+    assert episode["rms_pos"] == pytest.approx(twin.run(scenario).metrics["rms_pos"], rel=1e-6)
+
+
+def test_a_path_larger_than_the_grid_runs_on_the_kinematic_plant_like_twin_run():
+    scenario = twin.load_scenario("paper", {"reference.points": 40})
+    env = gymnasium.make("twin/Tracking-v0", scenario=scenario)
+    episode = evaluate(env, MpcPolicy(env), 1, seed=scenario.seed)[0]
+    assert episode["steps"] == 40 and episode["status"] == "ok"
+
+
+def test_twin_evaluate_refuses_a_failing_policy_in_one_line(tmp_path, monkeypatch, capsys):
+    (tmp_path / "mypolicies.py").write_text(
+        "def raises(env):\n    raise RuntimeError('no model here')\n"
+        "def wrong_shape(env):\n    return lambda obs: [0.0, 0.0, 0.0, 0.0]\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    args = ["--plant", "kinematic", "--set", "reference.points=60", "--set", "reference.laps=0.15"]
+    assert main(["evaluate", "mypolicies:raises", *args]) == 2
+    assert "building it failed (RuntimeError: no model here)" in capsys.readouterr().err
+    assert main(["evaluate", "mypolicies:wrong_shape", *args]) == 2
+    assert main(["evaluate", "mpc", "--seed", "-1", *args]) == 2
 
 
 def test_the_ppo_example_imports_and_steps():

@@ -25,11 +25,16 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.env not in gymnasium.registry or not args.env.startswith("twin/"):
         names = ", ".join(name for name in gymnasium.registry if name.startswith("twin/"))
         raise TwinError(f"--env {args.env!r}: not a twin environment; allowed: {names}")
-    load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
+    if args.seed is not None and args.seed < 0:
+        raise TwinError(f"--seed {args.seed}: out of range; allowed: integer ≥ 0")
+    scenario = load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
     env = gymnasium.make(args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant)
-    policy = load_policy(args.policy, env)
-    episodes = evaluate(env, policy, args.episodes, seed=args.seed or 0)
-    env.close()
+    try:
+        policy = load_policy(args.policy, env)
+        seed = scenario.seed if args.seed is None else args.seed
+        episodes = evaluate(env, policy, args.episodes, seed=seed)
+    finally:
+        env.close()
     table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
     for name in ("episode", "seed", *EPISODE_COLUMNS, "status"):
         table.add_column(name, justify="right")

@@ -1,7 +1,7 @@
 """Gymnasium environments: the twin as a training and evaluation ground for learned controllers.
 
-`import twin.envs` (or, after `pip install`, importing gymnasium, through the `gymnasium.envs`
-entry point) registers `twin/Tracking-v0`:
+`import twin.envs` registers `twin/Tracking-v0` (Gymnasium 1.x loads no plugins by itself;
+`gymnasium.make("twin.envs:twin/Tracking-v0", ...)` imports this module first):
 
     env = gymnasium.make("twin/Tracking-v0", scenario="conveyor", overrides={...}, plant="kinematic")
 """
@@ -16,7 +16,7 @@ TRACKING = "twin/Tracking-v0"
 
 
 def register_envs() -> None:
-    """Register the environments with Gymnasium (idempotent: the plugin hook and the import both call it)."""
+    """Register the environments with Gymnasium (idempotent: importing this module again does nothing)."""
     import gymnasium
 
     if TRACKING not in gymnasium.registry:

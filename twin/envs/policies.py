@@ -29,12 +29,12 @@ class MpcPolicy:
         if not hasattr(self.env, "controller_inputs"):
             raise TwinError(f"MpcPolicy: {type(self.env).__name__} is not a twin/Tracking-v0 environment")
         self.controller = make_controller(self.env.scenario.controller, self.env.model)
-        self._k = -1
+        self._episode = -1
 
     def __call__(self, observation: np.ndarray) -> np.ndarray:
-        if self.env.k <= self._k:  # a new episode started: forget warm starts
+        if self.env.episode != self._episode:  # a new episode started: forget warm starts
             self.controller.reset()
-        self._k = self.env.k
+            self._episode = self.env.episode
         x, ref_states, ref_twist = self.env.controller_inputs()
         result = self.controller.step(x, ref_states, ref_twist)
         return self.env.model.inputs(result.u).astype(np.float32)
@@ -63,7 +63,15 @@ def load_policy(name: str, env: gym.Env) -> Policy:
         factory: Any = getattr(importlib.import_module(module), attribute)
     except (ImportError, AttributeError) as exc:
         raise TwinError(f"policy {name!r}: cannot import ({type(exc).__name__}: {exc})") from None
-    return factory(env)
+    if not callable(factory):
+        raise TwinError(f"policy {name!r}: not callable; allowed: a callable taking the env")
+    try:
+        policy = factory(env)
+    except Exception as exc:
+        raise TwinError(f"policy {name!r}: building it failed ({type(exc).__name__}: {exc})") from None
+    if not callable(policy):
+        raise TwinError(f"policy {name!r}: returned {type(policy).__name__}; allowed: a callable obs -> action")
+    return policy
 
 
 def evaluate(env: gym.Env, policy: Policy, episodes: int, seed: int = 0) -> list[dict[str, Any]]:
@@ -73,8 +81,13 @@ def evaluate(env: gym.Env, policy: Policy, episodes: int, seed: int = 0) -> list
         obs, _ = env.reset(seed=seed + i)
         total, done, info = 0.0, False, {}
         while not done:
-            obs, reward, terminated, truncated, info = env.step(policy(obs))
+            try:
+                action = policy(obs)
+            except Exception as exc:  # a user's policy: its failure is named, not a crash of the tool
+                raise TwinError(f"policy: failed at step {env.unwrapped.k} ({type(exc).__name__}: {exc})") from None
+            obs, reward, terminated, truncated, info = env.step(action)
             total += float(reward)
             done = terminated or truncated
-        out.append({"seed": seed + i, "return": total, "status": info.get("status"), **info["episode_metrics"]})
+        metrics = env.unwrapped.episode_metrics()  # also when a wrapper (TimeLimit) ended the episode
+        out.append({"seed": seed + i, "return": total, "status": info.get("status"), **metrics})
     return out

@@ -9,8 +9,11 @@ ends with the reference (truncated) or when the parcel leaves the surface or tip
 - observation (float32, 6 + 6·Hp): the pose error in the parcel frame (e_x, e_y, e_θ), the
   parcel's measured twist (v_x, v_y, ω), the next Hp reference poses in the parcel frame
   (dx, dy, dθ each) and the reference twists over those steps (Hp = controller.horizon);
-- reward: −(|e_xy|²/p² + e_θ²/h² + effort · Σ (u_i/ū_i)²) after the step, with (p, h) the
-  scenario's `controller.tolerance` (3 mm and 0.03 rad when it has none); the terms are in `info`.
+- reward: −(min(|e_xy|²/p² + e_θ²/h², cost_cap) + effort · Σ (u_i/ū_i)²) after the step, with
+  (p, h) the scenario's `controller.tolerance` (3 mm and 0.03 rad when it has none); the tracking
+  cost saturates at `cost_cap` (100: an error of 10 tolerances), and leaving the surface costs
+  `cost_cap` for every step the episode had left, so ending an episode early never pays. The
+  terms are in `info`.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import dataclasses
 import math
 import os
 import sys
+import warnings
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -26,9 +30,10 @@ import gymnasium as gym
 import numpy as np
 
 from twin.control.base import align_heading
-from twin.errors import TwinError
-from twin.models import ParcelModel, held_rollout, wrap_scalar
-from twin.outputs.metrics import tracking_metrics
+from twin.errors import TwinError, TwinWarning
+from twin.models import held_rollout, wrap_scalar
+from twin.outputs.files import check_output_dir
+from twin.outputs.metrics import run_metrics
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.scenario import load_scenario
@@ -46,6 +51,7 @@ class TrackingEnv(gym.Env):
     """One parcel of `scenario` tracking its reference; `plant` overrides the scenario's plant kind."""
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
+    cost_cap: float
 
     def __init__(
         self,
@@ -55,8 +61,15 @@ class TrackingEnv(gym.Env):
         render_mode: str | None = None,
         record: str | Path | None = None,
         effort: float = 1e-3,
+        cost_cap: float = 100.0,
     ) -> None:
-        """`record`: a folder where every finished episode is written as `episode-NNNN.rrd`."""
+        """`record`: a folder where every finished episode is written as `episode-<seed>-<n>.rrd`."""
+        if not (math.isfinite(effort) and effort >= 0.0):
+            raise TwinError(f"effort = {effort!r}: allowed: a number ≥ 0")
+        if not (math.isfinite(cost_cap) and cost_cap > 0.0):
+            raise TwinError(f"cost_cap = {cost_cap!r}: allowed: a number > 0")
+        if overrides is not None and not isinstance(overrides, (dict, list)):
+            raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
         if isinstance(scenario, Scenario):
             if overrides:
                 raise TwinError("TrackingEnv: overrides apply to a scenario name or file, not to a loaded Scenario")
@@ -76,16 +89,27 @@ class TrackingEnv(gym.Env):
                 f"twin/Tracking-v0: one parcel per episode; scenario {base.name!r} has {len(base.parcel_list)}"
             )
         if render_mode not in (None, "rgb_array"):
-            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array'")
+            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
         if render_mode == "rgb_array" and base.plant.kind != "contact":
             raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
-        self.scenario, self.render_mode, self.effort = base, render_mode, effort
-        # camera frames come from MuJoCo: only the contact plant renders
-        self.metadata = {**self.metadata, "render_modes": ["rgb_array"] if base.plant.kind == "contact" else []}
-        self._record = Path(record) if record is not None else None
-        self._episodes = 0
+        self.scenario, self.render_mode, self.effort, self.cost_cap = base, render_mode, effort, cost_cap
         ctrl = base.controller
-        self.model = ParcelModel(ctrl.model, ctrl.dynamics)
+        # camera frames come from MuJoCo: only the contact plant renders
+        modes = ["rgb_array"] if base.plant.kind == "contact" else []
+        self.metadata = {**self.metadata, "render_modes": modes, "render_fps": 1.0 / ctrl.ts}
+        self._record = None if record is None else Path(record)
+        if self._record is not None:
+            check_output_dir(self._record, "record")
+        self._episodes = 0
+        self.episode = 0  # episodes started: a policy with memory resets when it changes
+        first = prepare(base)
+        self.model = first.model(0)  # the parcel's friction limits are the same for every seed
+        # the kinematic plant has no surface of its own; it ends an episode off the grid only where the
+        # reference stays on it (the paper's 20 × 10 unit path does not, and runs as `twin run` does)
+        half = first.layout.half_extent
+        self._surface_check = base.plant.kind == "kinematic" and bool(
+            np.all(np.abs(first.references[0].states[:, :2]) <= half)
+        )
         bounds = np.array(
             [ctrl.v_max, ctrl.omega_max] if self.model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
         )
@@ -111,7 +135,9 @@ class TrackingEnv(gym.Env):
         self._lookahead = self.plant if isinstance(self.plant, Lookahead) else None
         self.trace = Trace.allocate(self.reference.steps, 1, self.horizon, self.setup.scenario.controller.ts)
         self.k = 0
+        self.episode += 1
         self._left: Outcome | None = None
+        self._done = False
         self._measure()
         if self._camera is not None:
             self._camera.close()
@@ -121,7 +147,15 @@ class TrackingEnv(gym.Env):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
         if self.plant is None:
             raise TwinError("step() before reset()")
-        u = self.model.twist(np.clip(np.asarray(action, dtype=float).reshape(-1), -self._bounds, self._bounds))
+        if self._done:
+            raise TwinError("step(): the episode has ended; call reset()")
+        action = np.asarray(action, dtype=float)
+        if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
+            raise TwinError(
+                f"action {action.tolist()}: allowed: {self.action_space.shape[0]} finite numbers within "
+                f"±{self._bounds.tolist()}"
+            )
+        u = self.model.twist(np.clip(action, -self._bounds, self._bounds))
         speed = math.hypot(u[0], u[1])
         if speed > self._bounds[0]:  # the holonomic speed bound is a disc
             u[:2] *= self._bounds[0] / speed
@@ -142,25 +176,27 @@ class TrackingEnv(gym.Env):
         if len(self.plant.log.residual) > k:
             trace.allocation_residual[k] = self.plant.log.residual[k]
         self.k = k + 1
-        terminated = not self.plant.outcome.ok or self._off_surface()
+        terminated = not self.plant.outcome.ok or (self._surface_check and self._off_surface())
         truncated = not terminated and self.k >= self.reference.steps
-        if not (terminated or truncated):
-            self._measure()
-        error = self._error(self.plant.observe()[0], self.reference.states[min(self.k, self.reference.steps - 1)])
+        self._done = terminated or truncated
+        self._measure()  # past the end the window holds the last pose
+        error = self._error(self._true, self._ref_states[0])
         pos, head = self._tolerance
+        position, heading = float(error[0] ** 2 + error[1] ** 2) / pos**2, float(error[2] ** 2) / head**2
+        scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
         terms = {
-            "position": -float(error[0] ** 2 + error[1] ** 2) / pos**2,
-            "heading": -float(error[2] ** 2) / head**2,
+            "position": -scale * position,
+            "heading": -scale * heading,
             "effort": -self.effort * float(np.sum((self.model.inputs(u) / self._bounds) ** 2)),
+            "terminal": -self.cost_cap * (self.reference.steps - self.k) if terminated else 0.0,
         }
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
         if terminated:
             info["status_detail"] = self._outcome.detail
-        if terminated or truncated:
+        if self._done:
             info["episode_metrics"] = self.episode_metrics()
             self._write_recording(info["episode_metrics"])
-        observation = self._observation() if not (terminated or truncated) else self._last_observation
-        return observation, sum(terms.values()), terminated, truncated, info
+        return self._observation(), sum(terms.values()), terminated, truncated, info
 
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array" or self.plant is None:
@@ -183,10 +219,10 @@ class TrackingEnv(gym.Env):
         return self._measured.copy(), self._ref_states.copy(), self._ref_twist.copy()
 
     def episode_metrics(self) -> dict[str, Any]:
-        """The run's tracking indices over the steps done so far (`metrics.json`'s names)."""
+        """The run's indices over the steps done so far (`metrics.json`'s names and the plant's figures)."""
         ctrl = self.setup.scenario.controller
         done = self.trace.truncated(self.k)
-        return {"steps": self.k, **tracking_metrics(done, v_max=ctrl.v_max, omega_max=ctrl.omega_max)}
+        return {**run_metrics(done, v_max=ctrl.v_max, omega_max=ctrl.omega_max), **self.plant.metrics()}
 
     # --- internals ---
 
@@ -240,11 +276,28 @@ class TrackingEnv(gym.Env):
         from twin.loop import Result
         from twin.outputs import write_recording
 
-        self._record.mkdir(parents=True, exist_ok=True)
-        path = self._record / f"episode-{self._episodes:04d}.rrd"
+        # the seed and the process name the file, so envs of one vector never write over each other
+        path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
         self._episodes += 1
-        full = {"scenario": self.setup.scenario.name, "status": str(self._outcome.status), **metrics}
-        result = Result(
-            self.setup, self.trace.truncated(self.k), full, self.plant.log, self.plant.scene(), self.plant.outcome
-        )
-        write_recording(result, path)
+        sc = self.setup.scenario
+        full = {
+            "scenario": sc.name,
+            "controller": "policy",
+            "model": sc.controller.model,
+            "dynamics": sc.controller.dynamics,
+            "plant": sc.plant.kind,
+            "status": str(self._outcome.status),
+            "status_detail": self._outcome.detail,
+            "complete": self._outcome.ok,
+            "warnings": list(self.setup.warnings),
+            **metrics,
+            "wall_s": 0.0,
+            "rtf": 0.0,
+        }
+        trace, plant = self.trace.truncated(self.k), self.plant
+        result = Result(self.setup, trace, full, plant.log, plant.scene(), self._outcome)
+        try:
+            self._record.mkdir(parents=True, exist_ok=True)
+            write_recording(result, path)
+        except OSError as exc:  # a full disk costs the recording, never the episode
+            warnings.warn(f"record: {path}: {exc.strerror or exc}", TwinWarning, stacklevel=3)
