@@ -144,3 +144,10 @@ def test_compare_models_runs_every_controller_with_every_model(tmp_path, capsys)
     assert (tmp_path / "nmpc-holonomic-friction-kinematic" / "trace.csv").is_file()
     assert "every controller × model × dynamics" in capsys.readouterr().out
     assert main([*args, "--set", "controller.model=holonomic"]) == 2  # --models runs every model itself
+
+
+def test_every_model_and_controller_runs_on_the_contact_plant(tmp_path):
+    args = ["compare", "conveyor", "--plant", "contact", "--models", "--no-rrd", "--out", str(tmp_path)]
+    assert main([*args, "--set", "reference.points=40", "--set", "reference.laps=0.1"]) == 0
+    runs = json.loads((tmp_path / "compare.json").read_text())
+    assert len(runs) == 12 and all(m["status"] == "ok" and m["rms_pos"] < 0.02 for m in runs.values())
