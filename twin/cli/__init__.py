@@ -63,7 +63,7 @@ def _add_scenario_args(p: argparse.ArgumentParser) -> None:
         metavar="KEY=VALUE",
         help="override a scenario value, e.g. --set plant.noise_variance=0 (repeatable)",
     )
-    p.add_argument("--plant", choices=PLANTS.names, help="plant to drive (default: the scenario's)")
+    p.add_argument("--plant", choices=PLANTS.names, help="plant to drive (default: the scenario's; twin compare: both)")
 
 
 def _add_recording_args(p: argparse.ArgumentParser) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -14,6 +15,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.text import Text
 
 console = Console()
+if not console.is_terminal and "COLUMNS" not in os.environ:  # piped to a file: wide tables stay readable
+    console = Console(width=140)
 err_console = Console(stderr=True)
 PLAIN_EVERY = 0.1  # without a terminal, one progress line per tenth of the work…
 PLAIN_AFTER = 1.0  # …once it has taken this long [s] (a short task prints none)

@@ -11,6 +11,14 @@ from twin.errors import TwinError
 from twin.scenario import load_scenario
 
 EPISODE_COLUMNS = ("return", "rms_pos", "max_pos", "rms_theta", "steps")
+# how the per-episode table shows them: (header, scale) — millimetres and degrees, as the summary line
+SHOWN = {
+    "return": ("return", 1.0),
+    "rms_pos": ("RMS pos (mm)", 1e3),
+    "max_pos": ("max pos (mm)", 1e3),
+    "rms_theta": ("RMS θ (deg)", 57.29577951308232),
+    "steps": ("steps", 1),
+}
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
@@ -36,10 +44,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     finally:
         env.close()
     table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
-    for name in ("episode", "seed", *EPISODE_COLUMNS, "status"):
-        table.add_column(name, justify="right")
+    for name in ("episode", "seed", *(SHOWN[k][0] for k in EPISODE_COLUMNS), "status"):
+        table.add_column(name, justify="right", overflow="fold")
     for i, ep in enumerate(episodes):
-        cells = [f"{ep[k]:.4g}" if isinstance(ep[k], float) else str(ep[k]) for k in EPISODE_COLUMNS]
+        cells = [f"{ep[k] * SHOWN[k][1]:.4g}" if isinstance(ep[k], float) else str(ep[k]) for k in EPISODE_COLUMNS]
         table.add_row(str(i), str(ep["seed"]), *cells, str(ep["status"]))
     console.print(table)
     mean = {k: float(np.mean([ep[k] for ep in episodes])) for k in EPISODE_COLUMNS}

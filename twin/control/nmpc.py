@@ -30,7 +30,15 @@ from twin.scenario.schema import ControllerConfig
 
 _SQP_OPTIONS = {
     "qpsol": "qrqp",
-    "qpsol_options": {"print_iter": False, "print_header": False, "print_info": False, "error_on_fail": False},
+    # qrqp's own iteration cap: with the friction models' rows a failing QP otherwise ran 1000 iterations,
+    # and a failing solve (30 SQP iterations) cost seconds; 200 keeps it near 0.1 s
+    "qpsol_options": {
+        "print_iter": False,
+        "print_header": False,
+        "print_info": False,
+        "error_on_fail": False,
+        "max_iter": 200,
+    },
     "print_header": False,
     "print_iteration": False,
     "print_status": False,

@@ -56,7 +56,9 @@ class NmpcConfig(Checked):
     r: tuple[float, ...] = spec((1.0, 1.0), length=2, lo=0.0, hi=1e12, doc="input weights (v, ω)")
     solver: str = spec("sqpmethod", choices=NMPC_SOLVERS, doc="sqpmethod (qrqp, fast) | ipopt (reference) | fatrop")
     rk4_steps: int = spec(1, lo=1, hi=50, doc="RK4 steps per shooting interval")
-    max_iter: int = spec(100, lo=1, hi=10_000, doc="solver iteration limit")
+    max_iter: int = spec(
+        30, lo=1, hi=10_000, doc="solver iteration limit: a failing solve runs to it (30: the worst step ~0.1 s)"
+    )
     r_change: tuple[float, ...] = spec(
         (30.0, 30.0),
         length=2,

@@ -62,8 +62,13 @@ class TrackingEnv(gym.Env):
         record: str | Path | None = None,
         effort: float = 1e-3,
         cost_cap: float = 100.0,
+        tolerance: tuple[float, float] | None = None,
     ) -> None:
-        """`record`: a folder where every finished episode is written as `episode-<seed>-<n>.rrd`."""
+        """`record`: a folder where every finished episode is written as `episode-<seed>-<pid>-<n>.rrd`.
+
+        `tolerance` = (position m, heading rad) scales the reward (default: the scenario's
+        `controller.tolerance`, else 3 mm and 0.03 rad — set it for a scenario in other units).
+        """
         if not (math.isfinite(effort) and effort >= 0.0):
             raise TwinError(f"effort = {effort!r}: allowed: a number ≥ 0")
         if not (math.isfinite(cost_cap) and cost_cap > 0.0):
@@ -118,7 +123,9 @@ class TrackingEnv(gym.Env):
         self.horizon = ctrl.horizon
         size = 6 + 6 * self.horizon
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
-        self._tolerance = ctrl.tolerance or DEFAULT_TOLERANCE
+        if tolerance is not None and not (len(tolerance) == 2 and all(math.isfinite(t) and t > 0 for t in tolerance)):
+            raise TwinError(f"tolerance = {tolerance!r}: allowed: (position m, heading rad), both > 0")
+        self._tolerance = tuple(tolerance or ctrl.tolerance or DEFAULT_TOLERANCE)
         self._setups: dict[int, Setup] = {}
         self._camera = None
         self.plant = None

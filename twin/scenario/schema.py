@@ -364,7 +364,7 @@ class Scenario(Checked):
         if self.plant.kind == "contact" and self.plant.dynamics != "kinematic":
             raise ScenarioError(
                 f"plant.dynamics = {self.plant.dynamics!r}: has no effect on the contact plant (its friction is "
-                "MuJoCo's); allowed: with plant.kind = 'kinematic'"
+                "MuJoCo's); allowed: with plant.kind = 'kinematic' (twin compare: add --plant kinematic)"
             )
         if self.plant.kind == "contact":
             ts, dt = self.controller.ts, self.conveyor.timestep
