@@ -69,6 +69,15 @@ KKT_PRIMAL_TOL = 1e-8  # max |g| [m, rad] of an accepted solution
 KKT_DUAL_TOL = 1e-6  # max |∇L| of an accepted solution
 
 
+def _sqp_tolerance(model: ParcelModel) -> dict[str, float]:
+    """sqpmethod's stopping tolerances beyond the 1e-10 the paper's model's results are recorded at.
+
+    With friction dynamics the KKT acceptance level, 1e-8: the friction ramp's lag term costs the
+    last iterations (holonomic friction on `conveyor`: 0.33 → 0.24 ms a step, the same RMS to 1e-9).
+    """
+    return {"tol_pr": 1e-8, "tol_du": 1e-8} if model.dynamics == "friction" else {}
+
+
 def _buffered(fn: ca.Function, inputs: dict[str, np.ndarray], outputs: dict[str, np.ndarray]):
     """fn's buffer-interface evaluator reading `inputs` and writing `outputs` (arrays kept alive by the caller)."""
     buffer, evaluate = fn.buffer()
@@ -148,7 +157,7 @@ class NonlinearMPC:
         w.append(xs[h])
         nlp = {"x": ca.vertcat(*w), "p": ca.vertcat(x_init, ca.vec(x_ref)), "f": cost, "g": ca.vertcat(*g)}
         opts = {
-            "sqpmethod": {**_SQP_OPTIONS, "max_iter": cfg.nmpc.max_iter},
+            "sqpmethod": {**_SQP_OPTIONS, "max_iter": cfg.nmpc.max_iter, **_sqp_tolerance(model)},
             "ipopt": {**_IPOPT_OPTIONS, "ipopt.max_iter": cfg.nmpc.max_iter},
             "fatrop": {**_FATROP_OPTIONS, "fatrop.max_iter": cfg.nmpc.max_iter, "equality": equality},
         }[self.solver_name]
