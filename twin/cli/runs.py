@@ -103,7 +103,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     check_output_dir(out, "--out")
     if args.rrd:
         check_output_file(args.rrd, "--rrd")
-    label = f"{scenario.name}: {scenario.controller.kind} on {scenario.plant.kind}"
+    ctrl = scenario.controller
+    model = "" if (ctrl.model, ctrl.dynamics) == ("unicycle", "kinematic") else f" ({ctrl.model}, {ctrl.dynamics})"
+    label = f"{scenario.name}: {ctrl.kind}{model} on {scenario.plant.kind}"
     result, written = _execute(scenario, args, out, label, quiet=args.quiet)
     if not args.quiet:
         console.print(metrics_table(label, {scenario.controller.kind.upper(): result.metrics}))

@@ -14,6 +14,7 @@ TABLE_II = (
     ("‖e_y‖₂", "norm_ey"),
     ("‖e_θ‖₂", "norm_etheta"),
 )
+LATERAL_ROWS = (("‖v_y‖₂", "norm_v_y"),)  # shown when a run commands sideways (the holonomic model)
 EXTRA_ROWS = (
     ("RMS position error", "rms_pos"),
     ("max position error", "max_pos"),
@@ -84,7 +85,8 @@ def metrics_markdown(metrics: Mapping[str, Any]) -> str:
     status = f"**status: {metrics.get('status', '?')}**"
     if metrics.get("status_detail"):
         status += f" — {metrics['status_detail']}"
-    rows = TABLE_II + EXTRA_ROWS + tuple(r for r in CONTACT_ROWS if r[1] in metrics)
+    lateral = LATERAL_ROWS if metrics.get("model") == "holonomic" else ()
+    rows = TABLE_II + lateral + EXTRA_ROWS + tuple(r for r in CONTACT_ROWS if r[1] in metrics)
     lines = [status, "", "| index | value |", "|---|---|"]
     lines += [f"| {label} | {_fmt(metrics[key])} |" for label, key in rows if key in metrics]
     if "step_ms" in metrics:
@@ -104,7 +106,9 @@ def metrics_table(title: str, runs: Mapping[str, Mapping[str, Any]]) -> Table:
     table.add_column("Perf. index")
     for name in runs:
         table.add_column(name, justify="right")
-    rows = TABLE_II + EXTRA_ROWS + tuple(r for r in CONTACT_ROWS if any(r[1] in m for m in runs.values()))
+    lateral = LATERAL_ROWS if any(m.get("model") == "holonomic" for m in runs.values()) else ()
+    contact = tuple(r for r in CONTACT_ROWS if any(r[1] in m for m in runs.values()))
+    rows = TABLE_II + lateral + EXTRA_ROWS + contact
     for label, key in rows:
         table.add_row(label, *(_fmt(m[key]) if key in m else "—" for m in runs.values()))
     table.add_row(
