@@ -214,10 +214,3 @@ class ParcelModel:
         if self.dynamics == "kinematic":
             return np.asarray(pose, dtype=float)[:NX].copy()
         return np.concatenate([np.asarray(pose, dtype=float)[:NX], self.inputs(twist)])
-
-    def reference_states(self, ref_states: np.ndarray, ref_inputs: np.ndarray) -> np.ndarray:
-        """Reference states (H+1, nx): the poses, plus the twist the parcel has there (friction dynamics)."""
-        if self.dynamics == "kinematic":
-            return ref_states
-        held = np.vstack([ref_inputs[:1], ref_inputs])  # ν(i) = u(i−1); at i = 0 the current reference input
-        return np.hstack([ref_states, held])

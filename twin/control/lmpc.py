@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading, outcome
+from twin.control.base import ControlResult, align_heading, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
 from twin.models import NX, ParcelModel, wrap_scalar
 from twin.scenario.schema import ControllerConfig
@@ -224,11 +224,8 @@ class LinearMPC:
         model = self.model
         x_prev, u_prev = previous if previous is not None else (self._x_prev, self._u_prev)
         theta_ref = float(ref_states[0, 2])
-        x = np.asarray(x, dtype=float)
-        self._x0[:NX] = x[:NX]
-        self._x0[2] = theta_ref + wrap_scalar(float(x[2]) - theta_ref)  # the heading next to θ_ref
-        if model.dynamics == "friction":  # the measured twist, or without one what was applied last
-            self._x0[NX:] = x[NX:][self._input_index] if len(x) >= 2 * NX else self._u_prev
+        self._x0[:] = model_state(model, x, self._u_prev)
+        self._x0[2] = theta_ref + wrap_scalar(float(self._x0[2]) - theta_ref)  # the heading next to θ_ref
         if self._uses_previous_pose and x_prev is not None:
             self._x_lin[:] = align_heading(np.asarray(x_prev, dtype=float)[:3], theta_ref)
         else:  # the first step, or a formulation that linearises along the reference (x_lin unused)
@@ -236,7 +233,7 @@ class LinearMPC:
         self._u_prev_buf[:] = u_prev
         self._u_ref[:] = ref_twist[:, self._input_index]
         self._x_ref[:, :3] = ref_states
-        if model.dynamics == "friction":  # the twist the parcel has at each reference state (`reference_states`)
+        if model.dynamics == "friction":  # the twist the parcel has at each reference state: ν(i) = u_ref(i − 1)
             self._x_ref[1:, 3:] = self._u_ref
             self._x_ref[0, 3:] = self._u_ref[0]
         self._eval()
