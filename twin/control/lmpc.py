@@ -61,22 +61,33 @@ class CondensedQP:
         return self.free + (self.gamma @ u_tilde).reshape(len(self.free), -1)
 
 
-def octagon(vx: ca.SX, vy: ca.SX, radius: float) -> list[tuple[ca.SX, float]]:
-    """Rows n_k·(vx, vy) ≤ r cos(π/8) of the regular octagon inscribed in the circle of `radius`."""
+def speed_rows(vx: ca.SX, vy: ca.SX, radius: float, *, exact: bool = False) -> list[tuple[ca.SX, float]]:
+    """|(vx, vy)| ≤ radius as (expression ≤ bound) rows.
+
+    The exact disc (one nonlinear row, the NMPC's) or the regular octagon inscribed in it,
+    n_k·(vx, vy) ≤ r cos(π/8) (eight linear rows, the QP's).
+    """
+    if exact:
+        return [(vx**2 + vy**2, radius**2)]
     reach = radius * np.cos(np.pi / 8)
     return [(np.cos(a) * vx + np.sin(a) * vy, reach) for a in np.arange(8) * np.pi / 4]
 
 
-def input_rows(model: ParcelModel, cfg: ControllerConfig, u: ca.SX, state: ca.SX) -> list[tuple[ca.SX, float]]:
-    """The (expression ≤ bound) rows one stage adds beyond the input box: speed polygon, friction limits."""
+def input_rows(
+    model: ParcelModel, cfg: ControllerConfig, u: ca.SX, state: ca.SX, *, exact: bool = False
+) -> list[tuple[ca.SX, float]]:
+    """The (expression ≤ bound) rows one stage adds beyond the input box: speed bound, friction limits.
+
+    `exact` bounds planar speeds by their disc (the NMPC) instead of its octagon (the LMPC).
+    """
     rows = []
     if model.kind == "holonomic":
-        rows += octagon(u[0], u[1], cfg.v_max)
+        rows += speed_rows(u[0], u[1], cfg.v_max, exact=exact)
     if model.dynamics == "friction":
         change = u - state[NX:]
         lim = model.rate_limits(cfg.ts)
-        if model.kind == "holonomic":
-            rows += octagon(change[0], change[1], lim[0]) if np.isfinite(lim[0]) else []
+        if np.isfinite(lim[0]) and model.kind == "holonomic":
+            rows += speed_rows(change[0], change[1], lim[0], exact=exact)
         elif np.isfinite(lim[0]):
             rows += [(change[0], lim[0]), (-change[0], lim[0])]
         if np.isfinite(lim[-1]):
@@ -90,7 +101,7 @@ def input_weights(model: ParcelModel, weights: tuple[float, ...]) -> list[float]
 
 
 def input_bounds(model: ParcelModel, cfg: ControllerConfig) -> list[float]:
-    """The box |u| ≤ ū of one stage (the octagon of `input_rows` bounds the holonomic speed itself)."""
+    """The box |u| ≤ ū of one stage (the speed rows of `input_rows` bound the holonomic speed itself)."""
     return [cfg.v_max, cfg.omega_max] if model.nu == 2 else [cfg.v_max, cfg.v_max, cfg.omega_max]
 
 

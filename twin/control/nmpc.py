@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 
 from twin.control.base import ControlResult, align_heading, model_state, outcome
-from twin.control.lmpc import input_bounds, input_weights
+from twin.control.lmpc import input_bounds, input_rows, input_weights
 from twin.models import NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
@@ -98,23 +98,6 @@ def unicycle_rk4(ts: float, steps: int) -> ca.Function:
     return ParcelModel().step_function(ts, "rk4", steps)
 
 
-def path_constraints(model: ParcelModel, cfg: ControllerConfig, x: ca.SX, u: ca.SX) -> list[tuple[ca.SX, float]]:
-    """The (expression ≤ bound) rows of one stage beyond the input box (none for the paper's unicycle)."""
-    rows = []
-    if model.kind == "holonomic":
-        rows.append((u[0] ** 2 + u[1] ** 2, cfg.v_max**2))
-    if model.dynamics == "friction":
-        change = u - x[NX:]
-        lim = model.rate_limits(cfg.ts)
-        if np.isfinite(lim[0]) and model.kind == "holonomic":
-            rows.append((change[0] ** 2 + change[1] ** 2, lim[0] ** 2))
-        elif np.isfinite(lim[0]):
-            rows += [(change[0], lim[0]), (-change[0], lim[0])]
-        if np.isfinite(lim[-1]):
-            rows += [(change[-1], lim[-1]), (-change[-1], lim[-1])]
-    return rows
-
-
 class NonlinearMPC:
     """Paper Eq. 6 solved by `cfg.nmpc.solver`; the NLP and its derivatives are generated once."""
 
@@ -144,7 +127,7 @@ class NonlinearMPC:
             if model.dynamics == "friction":
                 change = us[i] - xs[i][NX:]
                 cost += cfg.ts * ca.bilin(r_change, change, change)
-            for expr, bound in path_constraints(model, cfg, xs[i], us[i]):
+            for expr, bound in input_rows(model, cfg, us[i], xs[i], exact=True):
                 g.append(expr)
                 upper.append(bound)
                 equality.append(False)
