@@ -36,6 +36,7 @@ from twin.outputs.files import check_output_dir
 from twin.outputs.metrics import run_metrics
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
+from twin.plant.base import left_surface
 from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
 from twin.sensor import PoseSensor
@@ -239,11 +240,9 @@ class TrackingEnv(gym.Env):
 
     def _off_surface(self) -> bool:
         """The kinematic plant has no surface of its own: the episode ends where the contact plant's would."""
-        pose = self.plant.observe()[0]
-        half = self.setup.layout.half_extent
-        if self._left is None and np.any(np.abs(pose[:2]) > half):
-            detail = f"parcel 0 left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
-            self._left = Outcome(RunStatus.PLANT_FAULT, detail)
+        if self._left is None:
+            detail = left_surface(0, self.plant.observe()[0], self.setup.layout.half_extent)
+            self._left = None if detail is None else Outcome(RunStatus.PLANT_FAULT, detail)
         return self._left is not None
 
     def _setup_for(self, seed: int) -> Setup:

@@ -63,6 +63,13 @@ def planar_body_pose(poses: np.ndarray) -> np.ndarray:
     return np.column_stack([poses[:, 0], poses[:, 1], zeros, zeros, zeros, np.sin(half), np.cos(half)])
 
 
+def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray) -> str | None:
+    """Why parcel j ends a run when its centre is past the surface's edge (a plant fault), else None."""
+    if np.any(np.abs(pose[:2]) > half_extent):
+        return f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
+    return None
+
+
 class Plant(Protocol):
     """Advances N parcels by one control period under surface twists u (N, 3); reports poses and twists."""
 

@@ -21,7 +21,7 @@ from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import compiled_model
 from twin.models import wrap_angle
 from twin.outputs.metrics import summary
-from twin.plant.base import ParcelGeometry, Scene, StepLog
+from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
 from twin.plant.roller_bank import FullGrid, PooledGrid, pooled_slots
@@ -202,9 +202,8 @@ class ContactPlant:
         if fault is None:
             half = self.layout.half_extent
             for j, pose in enumerate(poses):
-                if np.any(np.abs(pose[:2]) > half):
-                    fault = f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
-                elif tilt[j] > MAX_TILT_DEG:
+                fault = left_surface(j, pose, half)
+                if fault is None and tilt[j] > MAX_TILT_DEG:
                     fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
                 if fault:
                     break
