@@ -107,7 +107,7 @@ def run(
         loop.run()
         wall = time.perf_counter() - started
     trace = loop.trace.truncated(loop.done)
-    metrics = _metrics(setup, trace, plant, loop.outcome, wall)
+    metrics = result_metrics(setup, trace, plant, loop.outcome, wall)
     guarded.end(trace, plant.log, metrics)
     if guarded.failure:
         metrics["warnings"].append(guarded.failure)
@@ -144,11 +144,14 @@ class _GuardedRecorder:
         self._call("end", trace, log, metrics)
 
 
-def _metrics(setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: float) -> dict[str, Any]:
+def result_metrics(
+    setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: float, *, controller: str | None = None
+) -> dict[str, Any]:
+    """metrics.json of a run (or of an episode driven by `controller`, e.g. a Gymnasium policy)."""
     s = setup.scenario
     return {
         "scenario": s.name,
-        "controller": s.controller.kind,
+        "controller": controller or s.controller.kind,
         "model": s.controller.model,
         "dynamics": s.controller.dynamics,
         "plant": s.plant.kind,

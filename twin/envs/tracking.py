@@ -31,9 +31,10 @@ import numpy as np
 
 from twin.control.base import align_heading
 from twin.errors import TwinError, TwinWarning
+from twin.loop import Result, result_metrics
 from twin.models import held_rollout, wrap_scalar
+from twin.outputs import write_recording
 from twin.outputs.files import check_output_dir
-from twin.outputs.metrics import run_metrics
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.plant.base import left_surface
@@ -227,10 +228,9 @@ class TrackingEnv(gym.Env):
         return self._measured.copy(), self._ref_states.copy(), self._ref_twist.copy()
 
     def episode_metrics(self) -> dict[str, Any]:
-        """The run's indices over the steps done so far (`metrics.json`'s names and the plant's figures)."""
-        ctrl = self.setup.scenario.controller
+        """The episode so far as `twin run`'s metrics.json (the controller named "policy"; no wall time)."""
         done = self.trace.truncated(self.k)
-        return {**run_metrics(done, v_max=ctrl.v_max, omega_max=ctrl.omega_max), **self.plant.metrics()}
+        return result_metrics(self.setup, done, self.plant, self._outcome, 0.0, controller="policy")
 
     # --- internals ---
 
@@ -279,29 +279,11 @@ class TrackingEnv(gym.Env):
     def _write_recording(self, metrics: dict[str, Any]) -> None:
         if self._record is None:
             return
-        from twin.loop import Result
-        from twin.outputs import write_recording
-
         # the seed and the process name the file, so envs of one vector never write over each other
         path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
         self._episodes += 1
-        sc = self.setup.scenario
-        full = {
-            "scenario": sc.name,
-            "controller": "policy",
-            "model": sc.controller.model,
-            "dynamics": sc.controller.dynamics,
-            "plant": sc.plant.kind,
-            "status": str(self._outcome.status),
-            "status_detail": self._outcome.detail,
-            "complete": self._outcome.ok,
-            "warnings": list(self.setup.warnings),
-            **metrics,
-            "wall_s": 0.0,
-            "rtf": 0.0,
-        }
         trace, plant = self.trace.truncated(self.k), self.plant
-        result = Result(self.setup, trace, full, plant.log, plant.scene(), self._outcome)
+        result = Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome)
         try:
             self._record.mkdir(parents=True, exist_ok=True)
             write_recording(result, path)
