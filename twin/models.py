@@ -70,6 +70,13 @@ def twist_step(x: np.ndarray, twist: np.ndarray, ts: float) -> np.ndarray:
     return x + ts * np.stack(twist_rates(x[..., 2], t[..., 0], t[..., 1], t[..., 2], np), axis=-1)
 
 
+def scale_into(v: np.ndarray, limit: float | np.ndarray) -> np.ndarray:
+    """Planar vectors (..., 2) scaled down radially to |v| ≤ limit, directions kept: a speed bound as a disc."""
+    v = np.asarray(v, dtype=float)
+    norm = np.hypot(v[..., 0], v[..., 1])
+    return v * np.minimum(1.0, np.asarray(limit) / np.maximum(norm, np.finfo(float).tiny))[..., None]
+
+
 def held_rollout(pose: np.ndarray, twist: np.ndarray, ts: float, steps: int) -> np.ndarray:
     """Poses (steps+1, 3) of Euler steps under one held twist, in plain floats (numpy per step costs more here)."""
     x, y, th = (float(v) for v in pose[:3])

@@ -23,7 +23,7 @@ import math
 import numpy as np
 
 from twin.control.base import ControlResult, model_state
-from twin.models import NX, ParcelModel, held_rollout, wrap_scalar
+from twin.models import NX, ParcelModel, held_rollout, scale_into, wrap_scalar
 from twin.scenario.schema import ControllerConfig
 
 
@@ -70,16 +70,11 @@ class FeedforwardController:
 
     def _bounded(self, u: np.ndarray, state: np.ndarray) -> np.ndarray:
         """u within the speed and turn-rate bounds and, with friction dynamics, the one-step change friction allows."""
-        speed = math.hypot(u[0], u[1])
-        if speed > self._v_max:
-            u[:2] *= self._v_max / speed
+        u[:2] = scale_into(u[:2], self._v_max)
         u[2] = min(max(u[2], -self._omega_max), self._omega_max)
         if self.model.dynamics == "friction":
             now = self.model.twist(state[NX:])
             lim = self.model.rate_limits(self._ts)
-            step = u[:2] - now[:2]
-            norm = math.hypot(step[0], step[1])
-            if norm > lim[0]:
-                u[:2] = now[:2] + step * (lim[0] / norm)
+            u[:2] = now[:2] + scale_into(u[:2] - now[:2], lim[0])
             u[2] = now[2] + min(max(u[2] - now[2], -lim[-1]), lim[-1])
         return u

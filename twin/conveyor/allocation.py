@@ -21,6 +21,7 @@ from twin.conveyor.faults import RollerFaults
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
+from twin.models import scale_into
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 # The QP's pull towards the rollers' last velocities (QpAllocator's default is 1e-2): at 1e-2 the twist
@@ -125,10 +126,7 @@ class QpStage:
         rigid: np.ndarray,
     ) -> tuple[np.ndarray, float, float]:
         """Velocities (m, 2) of one parcel's `cells` (`under`: beneath its footprint), the residual and solve ms."""
-        velocity = rigid.copy()
-        if np.isfinite(self.speed_max):
-            speed = np.hypot(rigid[:, 0], rigid[:, 1])
-            velocity *= np.minimum(1.0, self.speed_max / np.maximum(speed, 1e-300))[:, None]
+        velocity = scale_into(rigid, self.speed_max)
         idx = cells[under]
         if not len(idx):
             return velocity, 0.0, 0.0

@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.control.qp import make_backend
+from twin.models import scale_into
 
 RIDGE = 1e-10  # relative Tikhonov ridge on Σ α JᵀJ: invisible unless fewer than two distinct points carry weight
 _EDGE = math.cos(math.pi / 8)  # an inscribed regular octagon's apothem over its circumradius
@@ -90,14 +91,6 @@ def rigid_velocity(points: np.ndarray, center: np.ndarray, twist: np.ndarray) ->
 def fitted_twist(points: np.ndarray, center: np.ndarray, weights: np.ndarray, velocity: np.ndarray) -> np.ndarray:
     """The twist (V_x, V_y, ω) a parcel at `center` takes from rollers at `points` moving at `velocity` (m, 2)."""
     return _fit_matrix(_jacobians(points - center), weights) @ velocity.reshape(-1)
-
-
-def _clip(velocity: np.ndarray, speed_max: float) -> np.ndarray:
-    """`velocity` (m, 2) scaled down radially where faster than `speed_max` (directions kept, so stuck stay stuck)."""
-    if math.isinf(speed_max):
-        return velocity
-    speed = np.hypot(velocity[:, 0], velocity[:, 1])
-    return velocity * np.minimum(1.0, speed_max / np.maximum(speed, np.finfo(float).tiny))[:, None]
 
 
 @functools.cache
@@ -191,7 +184,7 @@ class QpAllocator:
             z, ms = self._solve((scale[:, None] * fit) @ e, scale * twist, rigid @ e, last @ e, bound, free, e)
             ok = z is not None
             # on failure, the rigid field as far as the faults let it be delivered (its projection on E)
-            velocity = _clip((e @ (z if ok else rigid @ e)).reshape(-1, 2), self.speed_max)
+            velocity = scale_into((e @ (z if ok else rigid @ e)).reshape(-1, 2), self.speed_max)  # stuck stay stuck
         residual = float(np.linalg.norm(scale * (fit @ velocity.reshape(-1) - twist)))
         return AllocationResult(velocity=velocity, residual=residual, ok=ok, solve_ms=ms)
 

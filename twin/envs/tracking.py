@@ -32,7 +32,7 @@ import numpy as np
 from twin.control.base import align_heading
 from twin.errors import TwinError, TwinWarning
 from twin.loop import Result, result_metrics
-from twin.models import held_rollout, wrap_scalar
+from twin.models import held_rollout, scale_into, wrap_scalar
 from twin.outputs import write_recording
 from twin.outputs.files import check_output_dir
 from twin.outputs.trace import Trace
@@ -165,9 +165,7 @@ class TrackingEnv(gym.Env):
                 f"±{self._bounds.tolist()}"
             )
         u = self.model.twist(np.clip(action, -self._bounds, self._bounds))
-        speed = math.hypot(u[0], u[1])
-        if speed > self._bounds[0]:  # the holonomic speed bound is a disc
-            u[:2] *= self._bounds[0] / speed
+        u[:2] = scale_into(u[:2], self._bounds[0])  # the holonomic speed bound is a disc
         k, ts = self.k, self.setup.scenario.controller.ts
         trace = self.trace
         trace.x[k, 0] = align_heading(self._true, self._ref_states[0, 2])

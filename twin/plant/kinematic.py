@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.errors import TwinError
-from twin.models import twist_step
+from twin.models import scale_into, twist_step
 from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
 from twin.status import OK, Outcome
 
@@ -101,10 +101,7 @@ class KinematicPlant:
         reach_lin, reach_ang = self._limits[:, 0] * dt, self._limits[:, 1] * dt
         for _ in range(FRICTION_SUBSTEPS):
             before = self._velocity.copy()
-            gap = target[:, :2] - self._velocity[:, :2]
-            norm = np.hypot(gap[:, 0], gap[:, 1])
-            scale = np.minimum(1.0, reach_lin / np.maximum(norm, 1e-300))[:, None]
-            self._velocity[:, :2] += scale * gap
+            self._velocity[:, :2] += scale_into(target[:, :2] - self._velocity[:, :2], reach_lin)
             self._velocity[:, 2] += np.clip(target[:, 2] - self._velocity[:, 2], -reach_ang, reach_ang)
             self._x += 0.5 * dt * (before + self._velocity)  # the velocity ramps linearly within a sub-step
         self.log.slip.append(np.hypot(*(target[:, :2] - self._velocity[:, :2]).T))
