@@ -32,7 +32,7 @@ import numpy as np
 from twin.control.base import align_heading
 from twin.errors import TwinError, TwinWarning
 from twin.loop import Result, result_metrics
-from twin.models import held_rollout, scale_into, wrap_scalar
+from twin.models import held_rollout, scale_into, wrap_angle
 from twin.outputs import write_recording
 from twin.outputs.files import check_output_dir
 from twin.outputs.trace import Trace
@@ -187,7 +187,7 @@ class TrackingEnv(gym.Env):
         truncated = not terminated and self.k >= self.reference.steps
         self._done = terminated or truncated
         self._measure()  # past the end the window holds the last pose
-        error = self._error(self._true, self._ref_states[0])
+        error = self._seen(self._true, self._ref_states[:1])[0]
         pos, head = self._tolerance
         position, heading = float(error[0] ** 2 + error[1] ** 2) / pos**2, float(error[2] ** 2) / head**2
         scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
@@ -259,20 +259,20 @@ class TrackingEnv(gym.Env):
         self._ref_states, self._ref_twist = self.reference.window(self.k, self.horizon)
 
     @staticmethod
-    def _error(pose: np.ndarray, ref: np.ndarray) -> np.ndarray:
-        """The reference pose seen from the parcel: (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped)."""
+    def _seen(pose: np.ndarray, refs: np.ndarray) -> np.ndarray:
+        """Reference poses (n, 3) seen from the parcel: (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped), all at once."""
         c, s = math.cos(pose[2]), math.sin(pose[2])
-        dx, dy = ref[0] - pose[0], ref[1] - pose[1]
-        return np.array([c * dx + s * dy, -s * dx + c * dy, wrap_scalar(float(ref[2] - pose[2]))])
+        d = refs - pose[:3]
+        out = np.empty_like(d)  # filled column by column: column_stack costs more than the arithmetic here
+        out[:, 0] = c * d[:, 0] + s * d[:, 1]
+        out[:, 1] = c * d[:, 1] - s * d[:, 0]
+        out[:, 2] = wrap_angle(d[:, 2])
+        return out
 
     def _observation(self) -> np.ndarray:
-        pose = self._measured[:3]
-        ahead = [self._error(pose, ref) for ref in self._ref_states[1:]]
-        obs = np.concatenate(
-            [self._error(pose, self._ref_states[0]), self._measured[3:6], *ahead, self._ref_twist.ravel()]
-        )
-        self._last_observation = obs.astype(np.float32)
-        return self._last_observation
+        seen = self._seen(self._measured, self._ref_states)
+        obs = np.concatenate([seen[0], self._measured[3:6], seen[1:].ravel(), self._ref_twist.ravel()])
+        return obs.astype(np.float32)
 
     def _write_recording(self, metrics: dict[str, Any]) -> None:
         if self._record is None:
