@@ -10,8 +10,7 @@ from twin.cli.console import console, info
 from twin.errors import TwinError
 from twin.scenario import load_scenario
 
-EPISODE_COLUMNS = ("return", "rms_pos", "max_pos", "rms_theta", "steps")
-# how the per-episode table shows them: (header, scale) — millimetres and degrees, as the summary line
+# the per-episode columns, as (header, scale): millimetres and degrees, as the summary line
 SHOWN = {
     "return": ("return", 1.0),
     "rms_pos": ("RMS pos (mm)", 1e3),
@@ -19,6 +18,7 @@ SHOWN = {
     "rms_theta": ("RMS θ (deg)", 57.29577951308232),
     "steps": ("steps", 1),
 }
+EPISODE_COLUMNS = tuple(SHOWN)
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
