@@ -19,6 +19,8 @@ import numpy as np
 
 from twin.control.base import Controller, align_heading, make_controller
 from twin.errors import TwinError, TwinWarning
+from twin.flow.loop import Coordinator, FlowLog
+from twin.flow.record import assign_gaps, flow_metrics
 from twin.interrupt import STOP, Interrupted, catching_stops
 from twin.models import ParcelModel
 from twin.outputs.base import NullRecorder, Recorder
@@ -47,6 +49,7 @@ class Result:
     scene: Scene
     outcome: Outcome
     error: str | None = field(default=None, repr=False)  # the traceback of an unexpected error, if any
+    flow: FlowLog | None = None  # a flow's parcels, collisions and series ([flow] scenarios)
 
     @property
     def scenario(self) -> Scenario:
@@ -89,9 +92,12 @@ def run(
         setup = scenario if isinstance(scenario, Setup) else prepare(scenario)
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
-        stage(f"building {len(setup.references)} {setup.scenario.controller.kind.upper()} controller(s)")
         cfg = setup.scenario.controller
-        controllers = [controller_factory(cfg, setup.model(j)) for j in range(len(setup.references))]
+        if setup.flow is None:
+            stage(f"building {len(setup.references)} {cfg.kind.upper()} controller(s)")
+            controllers = [controller_factory(cfg, setup.model(j)) for j in range(len(setup.references))]
+        elif recorder is not None:
+            raise TwinError("run: a flow's recording is written from its result (twin.save), not streamed")
         cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind == "contact" else ""
         stage(f"building the {setup.scenario.plant.kind} plant{cells}")
         plant = plant_factory(setup)
@@ -102,16 +108,20 @@ def run(
         scene = plant.scene()
         guarded = _GuardedRecorder(recorder or NullRecorder())
         guarded.begin(setup, scene, camera=bool(render_fps))
-        loop = _Loop(setup, controllers, plant, guarded, progress, strict)
+        if setup.flow is None:
+            loop = _Loop(setup, controllers, plant, guarded, progress, strict)
+        else:
+            loop = FlowLoop(setup, plant, guarded, progress, strict, controller_factory)
         started = time.perf_counter()
         loop.run()
         wall = time.perf_counter() - started
     trace = loop.trace.truncated(loop.done)
-    metrics = result_metrics(setup, trace, plant, loop.outcome, wall)
+    flow = loop.coordinator.close() if isinstance(loop, FlowLoop) else None
+    metrics = result_metrics(setup, trace, plant, loop.outcome, wall, flow=flow)
     guarded.end(trace, plant.log, metrics)
     if guarded.failure:
         metrics["warnings"].append(guarded.failure)
-    return Result(setup, trace, metrics, plant.log, scene, loop.outcome, loop.error)
+    return Result(setup, trace, metrics, plant.log, scene, loop.outcome, loop.error, flow)
 
 
 class _GuardedRecorder:
@@ -145,11 +155,22 @@ class _GuardedRecorder:
 
 
 def result_metrics(
-    setup: Setup, trace: Trace, plant: Plant, outcome: Outcome, wall: float, *, controller: str | None = None
+    setup: Setup,
+    trace: Trace,
+    plant: Plant,
+    outcome: Outcome,
+    wall: float,
+    *,
+    controller: str | None = None,
+    flow: FlowLog | None = None,
 ) -> dict[str, Any]:
-    """metrics.json of a run (or of an episode driven by `controller`, e.g. a Gymnasium policy)."""
+    """metrics.json of a run (or of an episode driven by `controller`, e.g. a Gymnasium policy).
+
+    A flow's tracking figures cover the parcels while they were on the surface; its flow figures follow.
+    """
     s = setup.scenario
-    return {
+    tracked = trace.occupied()
+    out = {
         "scenario": s.name,
         "controller": controller or s.controller.kind,
         "model": s.controller.model,
@@ -160,11 +181,15 @@ def result_metrics(
         "status_detail": outcome.detail,
         "complete": outcome.ok,
         "warnings": list(setup.warnings),
-        **run_metrics(trace, v_max=s.controller.v_max, omega_max=s.controller.omega_max),
+        **run_metrics(tracked, v_max=s.controller.v_max, omega_max=s.controller.omega_max),
         "wall_s": wall,
         "rtf": trace.steps * s.controller.ts / wall if wall > 0 else 0.0,
         **plant.metrics(),
     }
+    if flow is not None:
+        out["steps"] = trace.steps
+        out.update(flow_summary(setup, flow))
+    return out
 
 
 class _Loop:
@@ -264,4 +289,77 @@ class _Loop:
             if STOP.requested and self.outcome.ok:
                 self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
             if not self.outcome.ok:
+                break
+
+
+def flow_summary(setup: Setup, flow: FlowLog) -> dict[str, Any]:
+    """The flow metrics of a flow run's log (gaps are assigned to its records here)."""
+    cfg = setup.scenario.flow
+    assign_gaps(flow.records, cfg.speed)
+    clearance = [c for c in flow.clearance if not np.isnan(c)]
+    return flow_metrics(
+        flow.records,
+        flow.events,
+        rate=cfg.rate,
+        duration=cfg.duration,
+        target_gap=cfg.gap if cfg.task == "singulate" else None,
+        min_clearance=min(clearance) if clearance else None,
+        rollers_active=flow.rollers_active,
+        on_surface=flow.on_surface,
+    )
+
+
+class FlowLoop(_Loop):
+    """The loop of a flow: a coordinator places, plans and retires parcels in the plant's slots (twin.flow.loop)."""
+
+    def __init__(
+        self,
+        setup: Setup,
+        plant: Plant,
+        recorder: Recorder,
+        progress: ProgressFn | None,
+        strict: bool,
+        controller_factory: Callable[[ControllerConfig, ParcelModel], Controller],
+    ) -> None:
+        super().__init__(setup, [], plant, recorder, progress, strict)
+        self.trace.flow_slots(self.trace.steps, len(setup.references))
+        self.coordinator = Coordinator(setup, plant, self.sensor, controller_factory)
+
+    def _steps(self) -> None:
+        trace, plant, coord = self.trace, self.plant, self.coordinator
+        failures = 0
+        for k in range(trace.steps):
+            refused = coord.admit(k)
+            if refused is not None:
+                self.outcome = refused
+                break
+            true = plant.observe()
+            measured = self.sensor.measure(true, plant.twists())
+            coord.replan(k, measured)
+            u, predicted = coord.command(k, measured, true, trace)
+            failed = np.flatnonzero(trace.active[k] & ~trace.ok[k])
+            for j in failed:
+                failures += 1
+                if failures <= MAX_LOGGED_FAILURES:
+                    log.warning("step %d, parcel %d: solver failed", k, trace.ids[k, j])
+                if self.strict and self.outcome.ok:
+                    self.outcome = Outcome(
+                        RunStatus.SOLVER_FAILED, f"solve failed at step {k} (parcel {trace.ids[k, j]}; --strict)"
+                    )
+            if self.lookahead is not None:
+                self.lookahead.expect(predicted)
+            plant.step(u)
+            if len(plant.log.slip) > k:
+                trace.slip[k] = plant.log.slip[k]
+            if len(plant.log.residual) > k:
+                trace.allocation_residual[k] = plant.log.residual[k]
+            coord.after_step(k)
+            self.recorder.update(trace, plant.log, k + 1)
+            if self.progress is not None:
+                self.progress(k + 1, trace.steps)
+            if not plant.outcome.ok and self.outcome.ok:
+                self.outcome = plant.outcome
+            if STOP.requested and self.outcome.ok:
+                self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
+            if not self.outcome.ok or coord.finished(k):
                 break

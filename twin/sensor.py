@@ -30,3 +30,8 @@ class PoseSensor:
             measured[:, :3] += self._sigma * self._rng.standard_normal(poses.shape)
         self._queue.append(measured)
         return self._queue[0]
+
+    def restart(self, j: int, measurement: np.ndarray) -> None:
+        """Parcel slot j holds a new parcel: every queued measurement of it becomes `measurement` (6,)."""
+        for queued in self._queue:
+            queued[j] = measurement

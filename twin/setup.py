@@ -20,6 +20,8 @@ from twin.conveyor.faults import RollerFaults, roller_faults
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape, parcel_shape
 from twin.errors import ScenarioError
+from twin.flow.geometry import footprints_at, overlapping
+from twin.flow.setup import FlowSetup, prepare_flow
 from twin.models import ParcelModel
 from twin.reference import Reference, build_reference
 from twin.scenario.schema import ReferenceConfig, Scenario
@@ -35,6 +37,7 @@ class Setup:
     layout: GridLayout
     faults: RollerFaults
     warnings: tuple[str, ...]
+    flow: FlowSetup | None = None  # a flow's arrivals and slots ([flow]); the references then hold parked slots
 
     def model(self, j: int) -> ParcelModel:
         """What parcel j's controller predicts with: the scenario's model and dynamics, its friction limits."""
@@ -52,8 +55,8 @@ class Setup:
 
     @property
     def steps(self) -> int:
-        """Control steps of the run: the longest reference."""
-        return max(ref.steps for ref in self.references)
+        """Control steps of the run: the longest reference (a flow: the longest it may last)."""
+        return self.flow.steps if self.flow else max(ref.steps for ref in self.references)
 
 
 def _file_version(path: str) -> int:
@@ -80,6 +83,11 @@ def prepare(scenario: Scenario) -> Setup:
     ctrl = scenario.controller
     layout = GridLayout.of(scenario.conveyor)
     faults = roller_faults(scenario)
+    if scenario.flow.on:
+        flow = prepare_flow(scenario, layout.half_extent)
+        parked = [flow.parked_pose(j) for j in range(flow.slots)]
+        references = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
+        return Setup(scenario, references, (flow.placeholder,) * flow.slots, layout, faults, (), flow)
     references, shapes, warnings = [], [], []
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)
@@ -121,28 +129,12 @@ def _model_warnings(scenario: Scenario, where: str, ref: Reference, shape: Parce
     return out
 
 
-def _footprint_at(shape: ParcelShape, pose: np.ndarray) -> np.ndarray:
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    return shape.footprint @ np.array([[c, s], [-s, c]]) + pose[:2]
-
-
-def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Whether two convex polygons (k, 2) overlap (no separating axis among their edge normals)."""
-    for poly in (a, b):
-        edges = np.roll(poly, -1, axis=0) - poly
-        for nx, ny in np.column_stack([edges[:, 1], -edges[:, 0]]):
-            pa, pb = a @ (nx, ny), b @ (nx, ny)
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return False
-    return True
-
-
 def _check_apart(scenario: Scenario, references: list[Reference], shapes: list[ParcelShape]) -> None:
     """Parcels must not start inside one another (a contact solver cannot separate two bodies in one place)."""
-    outlines = [_footprint_at(shape, ref.states[0]) for shape, ref in zip(shapes, references, strict=True)]
+    outlines = [footprints_at(shape.footprint, ref.states[0]) for shape, ref in zip(shapes, references, strict=True)]
     for j in range(len(outlines)):
         for k in range(j):
-            if _overlap(outlines[k], outlines[j]):
+            if overlapping(outlines[k], outlines[j])[0]:
                 where = [references[i].states[0, :2].round(3).tolist() for i in (k, j)]
                 raise ScenarioError(
                     f"parcels[{k}] and parcels[{j}]: their footprints overlap at the start ({where[0]} and "

@@ -202,11 +202,20 @@ def slot_name(slot: int) -> str:
     return f"p{slot // _SLOT_CHUNK}s{slot}"
 
 
-def _add_parcel(spec: mujoco.MjSpec, index: int, shape: ParcelShape, pose: np.ndarray, top: float) -> None:
+PARK_Z = -3.0  # height at which a flow's parked parcel slots float, held by gravity compensation [m]
+OUTFEED_WIDTH = 1.0  # [m]
+
+
+def _add_parcel(
+    spec: mujoco.MjSpec, index: int, shape: ParcelShape, pose: np.ndarray, top: float, *, parked: bool = False
+) -> None:
     name = f"parcel{index}"
+    z = PARK_Z if parked else top + shape.bottom
     body = spec.worldbody.add_body(
-        name=name, pos=[pose[0], pose[1], top + shape.bottom], quat=[np.cos(pose[2] / 2), 0.0, 0.0, np.sin(pose[2] / 2)]
+        name=name, pos=[pose[0], pose[1], z], quat=[np.cos(pose[2] / 2), 0.0, 0.0, np.sin(pose[2] / 2)]
     )
+    if parked:
+        body.gravcomp = 1.0  # compiled in, so the plant can switch it off for a slot it places
     body.add_freejoint(name=name)
     body.explicitinertial = True
     body.mass, body.ipos = shape.mass, [0.0, 0.0, 0.0]
@@ -275,8 +284,11 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
         frame = spec.worldbody.add_frame()
         spec.attach(_row_spec(cfg, rollers, sleep=sleep), frame=frame, prefix=prefix)
     roller_names = [prefix + roller.name for prefix, rollers in rows for roller in rollers]
+    flow = setup.flow is not None
     for j, shape in enumerate(shapes):
-        _add_parcel(spec, j, shape, start_poses[j], 2.0 * cfg.roller_radius)
+        _add_parcel(spec, j, shape, start_poses[j], 2.0 * cfg.roller_radius, parked=flow)
+    if flow:
+        _add_outfeed(spec, half, 2.0 * cfg.roller_radius, len(shapes))
     for j in range(len(shapes)):
         for name in roller_names:
             spec.add_pair(
@@ -295,6 +307,36 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
     return spec
 
 
+def _add_outfeed(spec: mujoco.MjSpec, half: np.ndarray, top: float, parcels: int) -> None:
+    """A frictionless slide beyond each edge, level with the rollers' tops, that parcels leave a flow onto.
+
+    It stands for the downstream conveyor running at the flow's speed: a parcel leaving keeps its speed.
+    """
+    hx, hy, w = float(half[0]), float(half[1]), 0.5 * OUTFEED_WIDTH
+    boxes = {
+        "east": ([hx + w, 0.0], [w, hy + 2 * w]),
+        "west": ([-hx - w, 0.0], [w, hy + 2 * w]),
+        "north": ([0.0, hy + w], [hx, w]),
+        "south": ([0.0, -hy - w], [hx, w]),
+    }
+    for edge, (pos, size) in boxes.items():
+        spec.worldbody.add_geom(
+            name=f"outfeed_{edge}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[*size, 0.01],
+            pos=[*pos, top - 0.01],
+            contype=0,
+            conaffinity=0,
+            rgba=[*SURFACE, 0.5],
+        )
+        for j in range(parcels):
+            spec.add_pair(
+                geomname1=f"parcel{j}",
+                geomname2=f"outfeed_{edge}",
+                condim=1,  # frictionless: it neither brakes a leaving parcel nor turns it
+            )
+
+
 _COMPILED: dict[str, mujoco.MjModel] = {}
 _CACHE_SIZE = 16
 
@@ -306,7 +348,7 @@ def model_key(setup: Setup, start_poses: np.ndarray, pool: int) -> str:
     only: the pool applies them at run time) the faults.
     """
     digest = hashlib.sha256()
-    digest.update(repr((setup.scenario.conveyor, pool)).encode())
+    digest.update(repr((setup.scenario.conveyor, pool, setup.flow is not None)).encode())
     for shape in setup.shapes:
         for part in (shape.footprint, shape.inertia, shape.half_size, shape.vertices, shape.faces):
             digest.update(b"-" if part is None else np.ascontiguousarray(part).tobytes())

@@ -55,6 +55,8 @@ class Trace:
     predicted: np.ndarray
     slip: np.ndarray
     allocation_residual: np.ndarray
+    active: np.ndarray | None = None  # (k, j) a flow's slots holding a parcel on the surface; None: all
+    ids: np.ndarray | None = None  # (k, j) which parcel a flow's slot held (−1: none)
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -73,7 +75,33 @@ class Trace:
 
     def truncated(self, steps: int) -> Trace:
         """The first `steps` rows (a run that stopped early keeps what it did)."""
-        return Trace(**{name: getattr(self, name)[:steps] for name in self.__dataclass_fields__})
+        return Trace(
+            **{
+                name: None if getattr(self, name) is None else getattr(self, name)[:steps]
+                for name in self.__dataclass_fields__
+            }
+        )
+
+    def flow_slots(self, steps: int, slots: int) -> None:
+        """Make this a flow's trace: which slot holds which parcel is recorded per step."""
+        self.active = np.zeros((steps, slots), dtype=bool)
+        self.ids = np.full((steps, slots), -1, dtype=np.int64)
+
+    def occupied(self) -> Trace:
+        """A flow's (step, slot) entries that held a parcel as one column (rows, 1, …), by parcel then time.
+
+        What a flow's tracking metrics see; the trace itself when it is not a flow's.
+        """
+        if self.active is None:
+            return self
+        step, slot = np.nonzero(self.active)
+        order = np.lexsort((step, self.ids[step, slot]))
+        return self._entries(step[order], slot[order])
+
+    def _entries(self, step: np.ndarray, slot: np.ndarray) -> Trace:
+        """The entries (step, slot) as a one-parcel trace, in the given order."""
+        per_slot = [name for name in self.__dataclass_fields__ if name not in ("t", "active", "ids")]
+        return Trace(t=self.t[step], **{name: getattr(self, name)[step, slot][:, None] for name in per_slot})
 
     @property
     def steps(self) -> int:
@@ -90,6 +118,11 @@ class Trace:
 
     def to_dict(self) -> dict[str, np.ndarray]:
         """The trace.csv columns as arrays, one entry per (step, parcel) row in the file's order."""
+        if self.active is not None:  # a flow: the rows of parcels on the surface, named by parcel id
+            step, slot = np.nonzero(self.active)  # step by step, as the file of a run without a flow
+            flat = self._entries(step, slot).to_dict()
+            flat["parcel"] = self.ids[step, slot]
+            return flat
         steps, n = self.steps, self.n_parcels
         err = self.errors
         columns = {

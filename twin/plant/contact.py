@@ -9,6 +9,7 @@ controllers only ever see the measured poses.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from collections.abc import Sequence
@@ -18,7 +19,7 @@ import mujoco
 import numpy as np
 
 from twin.conveyor.allocation import DriveSet, RollerAllocation
-from twin.conveyor.mjcf import compiled_model
+from twin.conveyor.mjcf import PARK_Z, compiled_model
 from twin.models import wrap_angle
 from twin.outputs.metrics import summary
 from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface
@@ -28,6 +29,7 @@ from twin.plant.roller_bank import FullGrid, PooledGrid, pooled_slots
 from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
+    from twin.conveyor.parcels import ParcelShape
     from twin.setup import Setup
 
 MAX_TILT_DEG = 30.0  # a parcel tilted further has tipped over
@@ -44,7 +46,10 @@ class ContactPlant:
         cfg = setup.scenario.conveyor
         self._ts = setup.scenario.controller.ts
         self.substeps = setup.scenario.substeps
-        self.layout, self.shapes = setup.layout, setup.shapes
+        self.layout, self.shapes = setup.layout, list(setup.shapes)
+        self._roller_friction = cfg.friction
+        self.active = np.ones(len(self.shapes), dtype=bool)  # a flow's parked slots are not
+        self.open_edges = setup.flow is not None  # a flow's parcels leave across the edges by design
         faults = setup.faults
         stuck = ~np.isnan(faults.stuck_angle)
         self._healthy = ~faults.dead & ~stuck
@@ -61,7 +66,7 @@ class ContactPlant:
         self.radius = cfg.roller_radius
         self.allocation = RollerAllocation.of(
             self.layout,
-            self.shapes,
+            tuple(self.shapes),
             faults,
             radius=cfg.roller_radius,
             margin=cfg.drive_margin,
@@ -195,14 +200,87 @@ class ContactPlant:
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 
+    def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
+        """Put parcel slot j (a box) on the rollers at `pose` moving with parcel-frame `twist` (a flow's arrival).
+
+        The slot's geom takes the box's size (with its bounding sphere and box), its body the mass
+        and inertia (and the inverse weights the constraint solver scales contacts by), and its
+        contact pairs the friction of the new parcel: one compiled model serves every arrival.
+        """
+        m, d = self.model, self.data
+        body, geom = self.parcels.body[j], self.parcels.geom[j]
+        half = np.asarray(shape.half_size, dtype=float)
+        m.geom_size[geom] = half
+        m.geom_rbound[geom] = float(np.linalg.norm(half))
+        m.geom_aabb[geom] = [0.0, 0.0, 0.0, *half]
+        m.geom_friction[geom, 0] = shape.friction
+        inertia = np.diag(shape.inertia).copy()
+        m.body_mass[body] = shape.mass
+        m.body_inertia[body] = inertia
+        m.body_invweight0[body] = [1.0 / shape.mass, float(np.mean(1.0 / inertia))]
+        dof = self.parcels.dof[j]
+        m.dof_invweight0[dof : dof + 3] = 1.0 / shape.mass
+        m.dof_invweight0[dof + 3 : dof + 6] = float(np.mean(1.0 / inertia))
+        m.body_gravcomp[body] = 0.0
+        self.shapes[j] = shape
+        for pair in self._pairs_of(geom):
+            other = int(m.pair_geom2[pair] if m.pair_geom1[pair] == geom else m.pair_geom1[pair])
+            slot = np.flatnonzero(self.parcels.geom == other)
+            if slot.size:
+                mu = min(shape.friction, self.shapes[int(slot[0])].friction)
+            elif m.geom(other).name.startswith("outfeed"):
+                continue
+            else:
+                mu = min(self._roller_friction, shape.friction)
+            m.pair_friction[pair, :2] = mu
+        adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
+        top = 2.0 * self.radius
+        d.qpos[adr : adr + 7] = [pose[0], pose[1], top + shape.bottom, np.cos(pose[2] / 2), 0.0, 0.0, np.sin(pose[2] / 2)]
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        d.qvel[vadr : vadr + 6] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], -0.0, 0.0, 0.0, twist[2]]
+        self.active[j] = True
+        self._set_shapes()
+
+    def park(self, j: int, pose: np.ndarray) -> None:
+        """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""
+        m, d = self.model, self.data
+        adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
+        d.qpos[adr : adr + 7] = [pose[0], pose[1], PARK_Z, 1.0, 0.0, 0.0, 0.0]
+        d.qvel[vadr : vadr + 6] = 0.0
+        m.body_gravcomp[self.parcels.body[j]] = 1.0
+        self.active[j] = False
+
+    def _pairs_of(self, geom: int) -> np.ndarray:
+        m = self.model
+        return np.flatnonzero((m.pair_geom1 == geom) | (m.pair_geom2 == geom))
+
+    def _set_shapes(self) -> None:
+        shapes = tuple(self.shapes)
+        self.allocation = dataclasses.replace(self.allocation, shapes=shapes)
+        self.bank.set_shapes(shapes)
+
+    def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
+        """Pairs of `slots` whose parcels touch now, from MuJoCo's contacts."""
+        d = self.data
+        geoms = d.contact.geom[: d.ncon]
+        dist = d.contact.dist[: d.ncon]
+        slot_of = {int(self.parcels.geom[j]): int(j) for j in slots}
+        out = set()
+        for (g1, g2), gap in zip(geoms, dist, strict=True):
+            if gap <= 0.0 and int(g1) in slot_of and int(g2) in slot_of:
+                a, b = slot_of[int(g1)], slot_of[int(g2)]
+                out.add((min(a, b), max(a, b)))
+        return out
+
     def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
         fault = physics_fault(self.data, self._warnings)
         if fault is None:
             fault = self.bank.bare_cells(poses)
         if fault is None:
             half = self.layout.half_extent
-            for j, pose in enumerate(poses):
-                fault = left_surface(j, pose, half)
+            for j in np.flatnonzero(self.active):
+                pose = poses[j]
+                fault = None if self.open_edges else left_surface(j, pose, half)
                 if fault is None and tilt[j] > MAX_TILT_DEG:
                     fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
                 if fault:

@@ -14,10 +14,12 @@ import numpy as np
 
 from twin.errors import TwinError
 from twin.models import scale_into, twist_step
+from twin.flow.geometry import footprints_at, overlapping
 from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
 from twin.status import OK, Outcome
 
 if TYPE_CHECKING:
+    from twin.conveyor.parcels import ParcelShape
     from twin.setup import Setup
 
 E = np.array([1.0, 1.0, 0.1])  # disturbance direction of Eq. 7
@@ -41,7 +43,8 @@ class KinematicPlant:
         """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics."""
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
         n = len(self._x)
-        self._geometry = geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n
+        self._geometry = list(geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n)
+        self._shapes: list[ParcelShape | None] = [None] * n  # what place() put in each slot (flows)
         self._heights = np.full(n, 0.075) if heights is None else np.asarray(heights, dtype=float)
         self._limits = None if friction_limits is None else np.asarray(friction_limits, dtype=float).reshape(n, 2)
         self._velocity = np.zeros((n, 3))  # world-frame (ẋ, ẏ, ω) the parcels move at (friction dynamics)
@@ -105,6 +108,33 @@ class KinematicPlant:
             self._velocity[:, 2] += np.clip(target[:, 2] - self._velocity[:, 2], -reach_ang, reach_ang)
             self._x += 0.5 * dt * (before + self._velocity)  # the velocity ramps linearly within a sub-step
         self.log.slip.append(np.hypot(*(target[:, :2] - self._velocity[:, :2]).T))
+
+    def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
+        """Put parcel slot j on the surface at `pose` moving with parcel-frame `twist` (a flow's arrival)."""
+        self._x[j] = pose
+        self._twist[j] = twist
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        self._velocity[j] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], twist[2]]
+        self._heights[j] = shape.bottom
+        self._geometry[j] = ParcelGeometry(shape.half_size, shape.vertices, shape.faces)
+        self._shapes[j] = shape
+        if self._limits is not None:
+            self._limits[j] = limits
+
+    def park(self, j: int, pose: np.ndarray) -> None:
+        """Take slot j off the surface to `pose`, at rest."""
+        self._x[j] = pose
+        self._twist[j] = self._velocity[j] = 0.0
+
+    def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
+        """Pairs of `slots` whose footprints overlap now (the kinematic plant's collisions)."""
+        outlines = [footprints_at(self._shapes[j].footprint, self._x[j])[0] for j in slots]
+        out = set()
+        for a in range(len(slots)):
+            for b in range(a):
+                if overlapping(outlines[a][None], outlines[b][None])[0]:
+                    out.add((int(slots[b]), int(slots[a])))
+        return out
 
     def metrics(self) -> dict[str, float | int]:
         if not self.log.slip:

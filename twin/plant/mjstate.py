@@ -28,6 +28,8 @@ class ParcelBodies:
         joints = [model.joint(f"parcel{j}").id for j in range(n)]
         self.qpos = model.jnt_qposadr[joints]
         self.dof = model.jnt_dofadr[joints]
+        self.body = np.array([model.body(f"parcel{j}").id for j in range(n)], dtype=int)
+        self.geom = np.array([model.geom(f"parcel{j}").id for j in range(n)], dtype=int)
 
     def __len__(self) -> int:
         return len(self.qpos)

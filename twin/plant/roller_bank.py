@@ -21,6 +21,7 @@ from twin.plant.mjstate import RollerJoints
 from twin.scenario.schema import ConveyorConfig
 
 if TYPE_CHECKING:
+    from twin.conveyor.parcels import ParcelShape
     from twin.setup import Setup
 
 GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
@@ -82,6 +83,9 @@ class FullGrid:
         """Every cell has a roller."""
         return None
 
+    def set_shapes(self, shapes: tuple[ParcelShape, ...]) -> None:
+        """Nothing depends on the parcels' shapes."""
+
 
 class PooledGrid:
     """rollers = pool: `size` roller bodies placed (model.body_pos) at the cells that need one."""
@@ -115,6 +119,11 @@ class PooledGrid:
         self.spin_decay = inertia / friction  # time constant [s] of an idle cell's spin
         for slot in range(size):
             model.body_pos[self.joints.steer_body[slot]] = parked_position(slot, layout)
+
+    def set_shapes(self, shapes: tuple[ParcelShape, ...]) -> None:
+        """The parcels' shapes changed (a flow placed one in a slot)."""
+        self.shapes = shapes
+        self._radii = np.array([shape.radius for shape in shapes])
 
     @property
     def in_use(self) -> int:

@@ -159,6 +159,13 @@ def _hoist_controller_shorthands(raw: dict[str, Any]) -> None:
 
 def _check_parcel_tables(raw: dict[str, Any]) -> None:
     """[parcel] follows [reference]; [[parcels]] entries carry their own, so the top-level ones cannot apply."""
+    if isinstance(raw.get("flow"), dict):
+        for table in ("parcel", "parcels", "reference"):
+            if table in raw:
+                raise ScenarioError(
+                    f"{table}: this scenario has [flow], whose arrivals replace [parcel], [[parcels]] and [reference]; "
+                    "allowed: parcel sizes and paths through flow.sizes, flow.outlet or flow.exits"
+                )
     if isinstance(raw.get("parcel"), dict) and "reference" in raw["parcel"]:
         raise ScenarioError("parcel.reference: unknown key; the single [parcel] follows the top-level [reference]")
     parcels = raw.get("parcels")

@@ -14,6 +14,7 @@ from typing import Any
 
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
+from twin.flow.config import FlowConfig
 from twin.models import DYNAMICS, KINDS
 from twin.registry import CONTROLLERS, PLANTS, REFERENCES
 
@@ -354,8 +355,16 @@ class Scenario(Checked):
         (), max_length=64, doc="several parcels, each with its own [parcels.reference]"
     )
     faults: FaultsConfig = spec(FaultsConfig())
+    flow: FlowConfig = spec(FlowConfig(), doc="a stream of parcels instead of [parcel]/[[parcels]] and [reference]")
 
     def check(self, where: str) -> None:
+        if self.flow.on:
+            self.flow.check_on_section((0.5 * self.conveyor.pitch * self.conveyor.cols, 0.5 * self.conveyor.pitch * self.conveyor.rows))
+            if self.controller.model != "holonomic":
+                raise ScenarioError(
+                    f"controller.model = {self.controller.model!r}: a flow's plans move parcels sideways at a set "
+                    "heading; allowed: 'holonomic' with [flow]"
+                )
         if not _NAME.fullmatch(self.name) or self.name in (".", "..") or len(self.name) > 100:
             raise ScenarioError(
                 f"name = {self.name!r}: allowed: letters, digits, spaces and . _ + - "
@@ -398,6 +407,11 @@ class Scenario(Checked):
     def to_dict(self) -> dict[str, Any]:
         """Plain nested tables (JSON-ready) that `from_dict` turns back into this scenario."""
         data = dataclasses.asdict(self)
+        if self.flow.on:
+            for table in ("parcel", "parcels", "reference"):
+                data.pop(table)
+            return data
+        data.pop("flow")
         if self.parcels:
             data.pop("parcel")
             data.pop("reference")

@@ -1,0 +1,77 @@
+"""The parcels of a flow: when each arrives, its size, mass and friction, where it enters and where it goes.
+
+Everything is drawn from the scenario's seed on its own stream, so a flow is the same on either
+plant and changing the controller does not change the parcels.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from twin.flow.config import FlowConfig
+
+ARRIVAL_STREAM = 0xF10  # the seed sequence's second word for arrival draws
+
+
+@dataclass(frozen=True)
+class Arrival:
+    """One parcel of the stream; `lateral` and `heading` are in the flow frame [m, rad]."""
+
+    id: int
+    t: float  # [s]
+    size: tuple[float, float, float]  # box edges (l, w, h) [m]
+    mass: float
+    friction: float
+    lateral: float
+    heading: float
+    exit: int  # index into the task's exits (singulate: 0, the outlet)
+
+
+def exit_count(cfg: FlowConfig) -> int:
+    return len(cfg.exits) if cfg.task == "sort" else 1
+
+
+def arrivals(cfg: FlowConfig, seed: int) -> list[Arrival]:
+    """Every parcel arriving in [0, duration): Poisson (exponential gaps, mean 3600/rate s) or periodic."""
+    rng = np.random.default_rng([seed, ARRIVAL_STREAM])
+    period = 3600.0 / cfg.rate
+    times: list[float] = []
+    t = float(rng.exponential(period)) if cfg.arrival == "poisson" else 0.0
+    while t < cfg.duration:
+        times.append(t)
+        t += float(rng.exponential(period)) if cfg.arrival == "poisson" else period
+    n = len(times)
+    kinds = rng.choice(len(cfg.sizes), size=n, p=cfg.size_weights)
+    mass = rng.uniform(*cfg.mass, size=n)
+    friction = rng.uniform(*cfg.friction, size=n)
+    lateral = rng.uniform(-0.5, 0.5, size=n) * cfg.lateral_spread
+    heading = rng.uniform(-0.5, 0.5, size=n) * math.radians(cfg.heading_spread)
+    exits = _routes(cfg, kinds, rng)
+    return [
+        Arrival(
+            id=i,
+            t=times[i],
+            size=tuple(float(v) for v in cfg.sizes[kinds[i]]),
+            mass=float(mass[i]),
+            friction=float(friction[i]),
+            lateral=float(lateral[i]),
+            heading=float(heading[i]),
+            exit=int(exits[i]),
+        )
+        for i in range(n)
+    ]
+
+
+def _routes(cfg: FlowConfig, kinds: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Each parcel's exit: random, by size (smallest footprints to the first exit), or in turn."""
+    n_exits, n = exit_count(cfg), len(kinds)
+    if cfg.route == "random":
+        return rng.integers(0, n_exits, size=n)
+    if cfg.route == "size":
+        area = np.array([l_ * w for l_, w, _ in cfg.sizes])
+        rank = np.argsort(np.argsort(area, kind="stable"), kind="stable")  # 0 = smallest footprint
+        return rank[kinds] * n_exits // len(cfg.sizes)
+    return np.arange(n) % n_exits

@@ -1,0 +1,279 @@
+"""The closed loop of a flow: arrivals are planned, placed in free parcel slots, tracked, and parked when gone.
+
+One control step: the coordinator plans the parcels that arrived (prioritised planning, see
+`twin.flow.planner`) and places those whose planned entry has come; every parcel on the surface
+is measured, replanned if it strayed more than `flow.replan` from its plan, and driven by its own
+MPC along its plan; after the plant's step, edge crossings are timed, parcels wholly past an edge
+are parked, and contacts between parcels are counted as collisions.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from twin.control.base import Controller, align_heading
+from twin.conveyor.allocation import inside
+from twin.flow.geometry import distance, footprints_at
+from twin.flow.planner import Limits, Motion, Plan, Planner
+from twin.flow.record import CollisionEvent, ParcelRecord
+from twin.models import ParcelModel
+from twin.scenario.schema import ControllerConfig
+from twin.status import Outcome, RunStatus
+
+_EDGES = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}
+STILL = 0.05  # below this speed [m/s] a replanned parcel heads along its old plan rather than its velocity
+
+
+@dataclass
+class FlowLog:
+    """A flow run's own outputs: the parcels' records, collision events and per-step series."""
+
+    records: list[ParcelRecord]
+    events: list[CollisionEvent] = field(default_factory=list)
+    plans: dict[int, Plan] = field(default_factory=dict)  # every parcel's last plan
+    on_surface: list[int] = field(default_factory=list)  # per step
+    clearance: list[float] = field(default_factory=list)  # per step: least distance between two footprints [m]
+    delivered: list[int] = field(default_factory=list)  # per step: parcels delivered so far
+    rollers_active: list[int] = field(default_factory=list)  # per step
+
+
+class _Crossing:
+    """Signed distances of a parcel's front, centre and rear past each edge, kept from the previous step."""
+
+    def __init__(self) -> None:
+        self.prev: np.ndarray | None = None  # (4 edges, 3) front, centre, rear
+        self.prev_pose: np.ndarray | None = None
+        self.front_t: dict[str, float] = {}
+        self.centre: dict[str, tuple[np.ndarray, float]] = {}
+
+
+class Coordinator:
+    """Arrivals → plans → slots; the records of every parcel; exits, collisions and clearance."""
+
+    def __init__(
+        self, setup, plant, sensor, controller_factory: Callable[[ControllerConfig, ParcelModel], Controller]
+    ) -> None:
+        s = setup.scenario
+        self.setup, self.flow, self.plant, self.sensor = setup, setup.flow, plant, sensor
+        self.cfg, self.ctrl_cfg, self.ts = s.flow, s.controller, s.controller.ts
+        self.horizon = s.controller.horizon
+        self.factory = controller_factory
+        self.roller_friction = s.conveyor.friction
+        self.planner = Planner(
+            self.flow.section,
+            Limits(s.flow.speed, s.flow.gap, s.flow.clearance, self.ts, s.flow.task == "singulate", s.conveyor.friction),
+        )
+        self.pending = deque(self.flow.arrivals)
+        self.waiting: list[int] = []  # planned, not yet on the surface
+        slots = self.flow.slots
+        self.parcel_in: list[int | None] = [None] * slots
+        self.controllers: list[Controller | None] = [None] * slots
+        self.crossing: dict[int, _Crossing] = {}
+        self.touching: set[tuple[int, int]] = set()
+        self.log = FlowLog(
+            [
+                ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit)
+                for a in self.flow.arrivals
+            ]
+        )
+        self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
+        half = self.flow.section.world_half
+        self._edge_normals = np.array(list(_EDGES.values()))
+        self._edge_lines = np.array([half[0], half[0], half[1], half[1]])
+
+    # -- before the controllers ------------------------------------------------------------------
+    def admit(self, k: int) -> Outcome | None:
+        """Plan the arrivals up to step k and place those whose entry has come; an outcome if it cannot."""
+        t = k * self.ts
+        while self.pending and self.pending[0].t <= t + 1e-9:
+            a = self.pending.popleft()
+            shape = self.flow.shapes[a.id]
+            motion = self.planner.entry_motion(a.lateral, a.heading, shape)
+            plan = self.planner.admit(a.id, motion, shape, a.exit, max(k, math.ceil(a.t / self.ts - 1e-9)))
+            if plan is None:
+                self.log.records[a.id].status = "rejected"
+            else:
+                self.waiting.append(a.id)
+        for pid in [p for p in self.waiting if self.planner.plans[p].start <= k]:
+            free = [j for j, held in enumerate(self.parcel_in) if held is None]
+            if not free:
+                return Outcome(
+                    RunStatus.PLANT_FAULT,
+                    f"parcel {pid} arrives at t = {t:.2f} s with all {self.flow.slots} parcel slots on the surface; "
+                    "set flow.pool higher",
+                )
+            self._place(pid, free[0], k)
+            self.waiting.remove(pid)
+        return None
+
+    def _place(self, pid: int, slot: int, k: int) -> None:
+        plan, shape = self.planner.plans[pid], self.flow.shapes[pid]
+        pose = plan.state(k)
+        twist = plan.reference.twist[min(k - plan.start, plan.reference.steps - 1)]
+        limits = np.array(shape.friction_limits(self.roller_friction))
+        self.plant.place(slot, shape, pose, twist, limits)
+        self.sensor.restart(slot, np.concatenate([pose, twist]))
+        model = ParcelModel(self.ctrl_cfg.model, self.ctrl_cfg.dynamics, *limits)
+        self.controllers[slot] = self.factory(self.ctrl_cfg, model)
+        self.parcel_in[slot] = pid
+        self.crossing[pid] = _Crossing()
+        rec = self.log.records[pid]
+        rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
+        rec.entry_t, rec.status = k * self.ts, "on_surface"
+
+    @property
+    def active(self) -> np.ndarray:
+        return np.array([j for j, pid in enumerate(self.parcel_in) if pid is not None], dtype=int)
+
+    def replan(self, k: int, measured: np.ndarray) -> None:
+        """Plan again every parcel further than flow.replan from where its plan has it now."""
+        strayed = []
+        for j in self.active:
+            pid = self.parcel_in[j]
+            if np.hypot(*(measured[j, :2] - self.planner.plans[pid].state(k)[:2])) > self.cfg.replan:
+                strayed.append(pid)
+        if not strayed:
+            return
+        motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active}
+        for pid in sorted(strayed):
+            for changed in self.planner.replan(pid, k, motions):
+                self.log.records[changed].replans += 1
+
+    def _motion(self, j: int, measured: np.ndarray, k: int) -> Motion:
+        section = self.flow.section
+        pose = section.poses_to_flow(measured[:3])
+        c, s = math.cos(measured[2]), math.sin(measured[2])
+        velocity = section.vector_to_flow(np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]]))
+        speed = float(np.linalg.norm(velocity))
+        if speed < STILL:
+            plan = self.planner.plans[self.parcel_in[j]]
+            velocity = section.vector_to_flow(plan.state(k + 1)[:2] - plan.state(k)[:2])
+            if np.linalg.norm(velocity) < 1e-9:
+                velocity = section.exits[plan.exit].normal
+        return Motion(pose, speed, velocity)
+
+    def command(self, k: int, measured: np.ndarray, true: np.ndarray, trace) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Every slot's twist (parked: 0) and MPC horizon (parked: held where it is), tracing the active ones."""
+        slots = len(self.parcel_in)
+        u = np.zeros((slots, 3))
+        predicted = [np.repeat(true[j][None], self.horizon + 1, axis=0) for j in range(slots)]
+        for j in self.active:
+            pid = self.parcel_in[j]
+            plan = self.planner.plans[pid]
+            ref_states, ref_inputs = plan.window(k, self.horizon)
+            res = self.controllers[j].step(measured[j], ref_states, ref_inputs)
+            trace.solver_ms[k, j] = res.solver_ms
+            trace.ok[k, j] = res.ok
+            trace.x[k, j] = align_heading(true[j], ref_states[0, 2])
+            trace.x_ref[k, j] = ref_states[0]
+            trace.u[k, j] = u[j] = res.u
+            trace.predicted[k, j] = predicted[j] = res.predicted
+            trace.active[k, j], trace.ids[k, j] = True, pid
+        return u, predicted
+
+    # -- after the plant's step ------------------------------------------------------------------
+    def after_step(self, k: int) -> None:
+        """Time edge crossings, park parcels wholly past an edge, count collisions and the least clearance."""
+        poses = self.plant.observe()
+        t = (k + 1) * self.ts
+        active = self.active
+        outlines = {j: footprints_at(self.flow.shapes[self.parcel_in[j]].footprint, poses[j])[0] for j in active}
+        self._collisions(active, t)
+        self._clearance(active, outlines)
+        self._rollers(active, poses)
+        for j in active:
+            self._cross(j, poses[j], outlines[j], t)
+        self.log.on_surface.append(len(self.active))
+        self.log.delivered.append(sum(r.status == "delivered" for r in self.log.records))
+
+    def _collisions(self, active: np.ndarray, t: float) -> None:
+        touching = {
+            (self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)
+        }
+        touching = {(min(p), max(p)) for p in touching}
+        for a, b in sorted(touching - self.touching):
+            self.log.events.append(CollisionEvent(t, a, b))
+            self.log.records[a].collisions += 1
+            self.log.records[b].collisions += 1
+        self.touching = touching
+
+    def _clearance(self, active: np.ndarray, outlines: dict[int, np.ndarray]) -> None:
+        if len(active) < 2:
+            self.log.clearance.append(math.nan)
+            return
+        a, b = np.triu_indices(len(active), 1)
+        stack = np.array([outlines[j] for j in active])
+        self.log.clearance.append(float(np.min(distance(stack[a], stack[b]))))
+
+    def _rollers(self, active: np.ndarray, poses: np.ndarray) -> None:
+        """Rollers at work this step: those the contact plant drove, else the cells under the footprints."""
+        driven = getattr(self.plant.log, "driven", None)
+        if driven:
+            self.log.rollers_active.append(len(driven[-1]))
+            return
+        layout = self.setup.layout
+        count = 0
+        for j in active:
+            shape = self.flow.shapes[self.parcel_in[j]]
+            near = layout.cells_near(poses[j, :2] - shape.radius, poses[j, :2] + shape.radius)
+            count += int(np.count_nonzero(inside(layout.centers[near], poses[j], shape, 0.0)))
+        self.log.rollers_active.append(count)
+
+    def _cross(self, j: int, pose: np.ndarray, outline: np.ndarray, t: float) -> None:
+        pid = self.parcel_in[j]
+        cross, rec = self.crossing[pid], self.log.records[pid]
+        along = outline @ self._edge_normals.T - self._edge_lines  # (corners, 4 edges)
+        centre = self._edge_normals @ pose[:2] - self._edge_lines
+        now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
+        if cross.prev is not None:
+            for e, edge in enumerate(_EDGES):
+                before, after = cross.prev[e], now[e]
+                share = lambda i: -before[i] / (after[i] - before[i])  # noqa: E731 - the crossing's fraction of the step
+                if before[0] <= 0.0 < after[0]:
+                    cross.front_t[edge] = t - self.ts + share(0) * self.ts
+                if before[1] <= 0.0 < after[1]:
+                    f = share(1)
+                    where = cross.prev_pose + f * (pose - cross.prev_pose)
+                    cross.centre[edge] = (where, t - self.ts + f * self.ts)
+                if before[2] <= 0.0 < after[2]:
+                    self._leave(j, pid, edge, t - self.ts + share(2) * self.ts)
+                    return
+        cross.prev, cross.prev_pose = now, pose.copy()
+
+    def _leave(self, j: int, pid: int, edge: str, t_exit: float) -> None:
+        cross, rec = self.crossing.pop(pid), self.log.records[pid]
+        section = self.flow.section
+        where, _ = cross.centre.get(edge, (cross.prev_pose, t_exit))
+        rec.exit = section.nearest_exit(edge, where[:2])
+        rec.status = "delivered" if rec.exit >= 0 else "lost"
+        rec.exit_t, rec.front_t = t_exit, cross.front_t.get(edge, math.nan)
+        rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
+        if rec.exit >= 0:
+            target = section.exits[rec.exit].heading + section.angle
+            rec.exit_heading_error_deg = math.degrees(math.remainder(float(where[2]) - target, 2 * math.pi))
+        plan = self.planner.plans.get(pid)
+        rec.paced = bool(plan.paced) if plan is not None else False
+        if plan is not None:
+            self.log.plans[pid] = plan
+        self.planner.finish(pid)
+        self.plant.park(j, self.flow.parked_pose(j))
+        self.parcel_in[j] = None
+        self.controllers[j] = None
+
+    def finished(self, k: int) -> bool:
+        """Whether the run is over after step k: every parcel handled, or the drain time has passed."""
+        t = (k + 1) * self.ts
+        if not self.pending and not self.waiting and not len(self.active):
+            return True
+        return t >= self.last_arrival + self.cfg.drain
+
+    def close(self) -> FlowLog:
+        """The log, with the plans of parcels still on the surface."""
+        for pid, plan in self.planner.plans.items():
+            self.log.plans.setdefault(pid, plan)
+        return self.log

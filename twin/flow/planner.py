@@ -1,0 +1,373 @@
+"""Timed paths for the parcels of a flow, kept apart in space and time: prioritised planning.
+
+Each parcel, in arrival order, gets a path (a cubic Bézier from where it is to its exit lane, then
+straight out across the edge) and a speed profile along it, and its plan is accepted only if its
+footprint stays `clearance` away from every plan accepted before it at every control step — the
+space–time reservation of prioritised planning (Erdmann & Lozano-Pérez, "On multiple moving
+objects", Algorithmica 2, 1987; Silver's reservation table, AIIDE 2005), here with exact footprint
+distances instead of grid cells. A parcel that must wait slows down uniformly over the middle of
+its path (never below `MIN_CRAWL`), so it reaches its exit lane at full speed; one that cannot
+even enter waits upstream (its entry is delayed). Singulation paces the exits the way industrial
+gapping does: parcel i crosses the outlet edge no earlier than
+T_i = T_{i−1} + (gap + (l_{i−1} + l_i)/2) / speed, so the edge-to-edge gap is the target exactly
+when it was waiting for its slot, and larger when it came late.
+
+Speeds respect friction: along the path the acceleration stays within `ACCEL_SHARE` of μ g and
+the lateral acceleration v² κ within it too (a forward–backward pass over the arc length).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from twin.conveyor.parcels import ParcelShape
+from twin.flow.geometry import distance, footprints_at
+from twin.flow.section import Exit, Section
+from twin.reference import Reference, from_positions
+
+ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
+MIN_CRAWL = 0.02  # slowest planned transport speed [m/s]
+DS = 0.005  # arc-length resolution of paths [m]
+EXIT_ZONE = 0.6  # straight run before a far-edge exit, at the exit lane and heading [m]
+OUT_RUN = 0.3  # how far past the edge a path goes beyond the footprint's reach [m]
+DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
+MAX_ATTEMPTS = 400
+HOLD_ROOM = 0.2  # least length of path over which a delay is taken [m]
+
+
+@dataclass(frozen=True)
+class Profile:
+    """A path sampled every DS along its arc length: flow-frame positions (n, 2), headings (n,), times (n,)."""
+
+    xy: np.ndarray
+    theta: np.ndarray
+    t: np.ndarray  # time from the start of the plan [s]
+    s: np.ndarray
+    s_edge: float  # arc length where the centre crosses the exit edge
+    s_buffer: float  # arc length before which a delay cannot be absorbed (the entry run)
+
+    @property
+    def t_edge(self) -> float:
+        return float(np.interp(self.s_edge, self.s, self.t))
+
+
+@dataclass
+class Plan:
+    """A parcel's accepted plan: world states from `start` (a control step) to where it has left the surface."""
+
+    id: int
+    start: int
+    reference: Reference  # world frame, every Ts
+    outlines: np.ndarray  # (n, k, 2) world footprints at each step
+    gone: int  # control step at which its footprint is wholly past the edge
+    t_exit: float  # time the centre crosses the exit edge [s]
+    paced: bool  # whether its exit time was set by the predecessor's (singulation waiting for its slot)
+    exit: int
+    length: float  # footprint extent along the exit direction at the exit heading [m]
+
+    def state(self, k: int) -> np.ndarray:
+        """The planned world pose at step k (held at the ends)."""
+        return self.reference.states[min(max(k - self.start, 0), self.reference.steps - 1)]
+
+    def window(self, k: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
+        return self.reference.window(max(k - self.start, 0), horizon)
+
+    def outlines_between(self, k0: int, k1: int) -> np.ndarray:
+        return self.outlines[k0 - self.start : k1 - self.start]
+
+
+def _bezier(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, n: int = 400) -> np.ndarray:
+    u = np.linspace(0.0, 1.0, n)[:, None]
+    return (1 - u) ** 3 * p0 + 3 * (1 - u) ** 2 * u * p1 + 3 * (1 - u) * u**2 * p2 + u**3 * p3
+
+
+def _resample(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points every DS of arc length along a polyline (m, 2), with their arc lengths."""
+    seg = np.hypot(*np.diff(points, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    keep = np.concatenate([[True], seg > 1e-12])
+    points, s = points[keep], s[keep]
+    grid = np.linspace(0.0, s[-1], max(int(math.ceil(s[-1] / DS)) + 1, 2))
+    return np.column_stack([np.interp(grid, s, points[:, 0]), np.interp(grid, s, points[:, 1])]), grid
+
+
+def smoothstep(x: np.ndarray) -> np.ndarray:
+    """5th-order smoothstep on [0, 1]: zero slope and curvature at both ends."""
+    x = np.clip(x, 0.0, 1.0)
+    return x**3 * (10 - 15 * x + 6 * x * x)
+
+
+def path(start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, exit_zone: float) -> tuple:
+    """Flow-frame path from `start` (x, y) leaving along `direction` (2,) to `ex`, then `reach` past its edge.
+
+    Returns (points (n, 2), arc lengths (n,), arc length at the start of the exit run, at the edge).
+    """
+    normal = ex.normal
+    lane = ex.point - exit_zone * normal  # where the straight exit run begins
+    ahead = float(normal @ (start - lane))
+    if ahead >= -1e-9:  # already in the exit run (a replan near the edge): straight out along the normal
+        curve = np.zeros((0, 2))
+        run_from = start
+    else:
+        span = float(np.linalg.norm(lane - start))
+        d0 = direction / max(np.linalg.norm(direction), 1e-12)
+        curve = _bezier(start, start + 0.4 * span * d0, lane - 0.4 * span * normal, lane)
+        run_from = lane
+    beyond = float(normal @ (ex.point - run_from)) + reach + OUT_RUN
+    run = run_from + np.linspace(0.0, beyond, max(int(beyond / DS), 2))[:, None] * normal
+    points, s = _resample(np.vstack([curve, run]))
+    s_lane = float(s[np.argmin(np.hypot(*(points - run_from).T))])
+    s_edge = float(np.interp(0.0, points @ normal - ex.line, s)) if np.any(points @ normal > ex.line) else s[-1]
+    return points, s, s_lane, s_edge
+
+
+def _curvature(points: np.ndarray) -> np.ndarray:
+    d = np.gradient(points, axis=0)
+    dd = np.gradient(d, axis=0)
+    return np.abs(d[:, 0] * dd[:, 1] - d[:, 1] * dd[:, 0]) / np.maximum(np.hypot(*d.T) ** 3, 1e-300)
+
+
+def speed_profile(s: np.ndarray, limit: np.ndarray, v0: float, accel: float) -> np.ndarray:
+    """The fastest speeds (n,) along arc lengths s within `limit` (n,), starting at v0, |dv/dt| ≤ accel.
+
+    v² may grow by at most 2 a Δs: forward v_f²(s) = min_{s' ≤ s} (L(s') + 2a (s − s')), then the
+    same backward on the result; each pass is one running minimum.
+    """
+    lim2 = limit**2
+    lim2[0] = min(lim2[0], v0 * v0)
+    fwd = 2 * accel * s + np.minimum.accumulate(lim2 - 2 * accel * s)
+    bwd = -2 * accel * s + np.minimum.accumulate((fwd + 2 * accel * s)[::-1])[::-1]
+    return np.sqrt(np.maximum(bwd, 0.0))
+
+
+def _times(s: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Time at each arc length: exact for a constant acceleration between samples (Δt = 2 Δs / (v₁ + v₂))."""
+    v = np.maximum(v, 1e-6)
+    return np.concatenate([[0.0], np.cumsum(2 * np.diff(s) / (v[1:] + v[:-1]))])
+
+
+@dataclass(frozen=True)
+class Motion:
+    """What a plan starts from: a flow-frame pose (3,), a speed [m/s] and a direction of travel (2,)."""
+
+    pose: np.ndarray
+    speed: float
+    direction: np.ndarray
+
+
+def profile(
+    motion: Motion,
+    ex: Exit,
+    shape: ParcelShape,
+    *,
+    speed: float,
+    accel: float,
+    delay: float = 0.0,
+    hold_until: float = math.inf,
+) -> Profile:
+    """The path from `motion` to `ex` at up to `speed`, reaching the edge `delay` s later than it could.
+
+    The delay is taken by crawling uniformly between the entry run and `hold_until` (arc length;
+    at most the start of the exit run): the parcel waits before the place where it would meet another.
+    """
+    points, s, s_lane, s_edge = path(
+        motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=min(EXIT_ZONE, 0.5 * _room(motion, ex))
+    )
+    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
+    buffer_from = min(0.3 * s_lane, 0.3)
+    middle = (s >= buffer_from) & (s <= min(s_lane, hold_until))
+    def edge_times(crawl: float) -> np.ndarray:
+        capped = np.where(middle, np.minimum(limit, crawl), limit) if crawl < speed else limit
+        return _times(s, speed_profile(s, capped.copy(), motion.speed, accel))
+
+    t = edge_times(speed)
+    if delay > 0.0 and middle.any():
+        target = float(np.interp(s_edge, s, t)) + delay
+        lo, hi = MIN_CRAWL, speed  # bisection on the crawl speed over the middle: arrive at target, not before
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if float(np.interp(s_edge, s, edge_times(mid))) > target else (lo, mid)
+        t = edge_times(lo)
+    # the heading turns from the start's to the exit's over the path up to the exit run
+    turn = math.remainder(ex.heading - motion.pose[2], 2 * math.pi)
+    theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
+    return Profile(points, theta, t, s, s_edge, buffer_from)
+
+
+def _room(motion: Motion, ex: Exit) -> float:
+    """Distance from the start to the exit edge along the exit's normal [m]."""
+    return max(float(ex.line - ex.normal @ motion.pose[:2]), 0.0)
+
+
+def sample(prof: Profile, section: Section, ts: float) -> tuple[np.ndarray, np.ndarray]:
+    """World states (n, 3) every ts along a profile, and the arc length reached at each (n,)."""
+    times = np.arange(0.0, prof.t[-1], ts)
+    s = np.interp(times, prof.t, prof.s)
+    xy = np.column_stack([np.interp(s, prof.s, prof.xy[:, 0]), np.interp(s, prof.s, prof.xy[:, 1])])
+    theta = np.interp(s, prof.s, prof.theta)
+    return section.poses_to_world(np.column_stack([xy, theta])), s
+
+
+def exit_length(shape: ParcelShape, ex: Exit) -> float:
+    """The footprint's extent along the exit direction at the exit heading [m]."""
+    turned = footprints_at(shape.footprint, np.array([0.0, 0.0, ex.heading - math.atan2(ex.normal[1], ex.normal[0])]))
+    return float(np.ptp(turned[0, :, 0]))
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What the planner may ask of every parcel: transport speed [m/s], gap [m], clearance [m], Ts [s]."""
+
+    speed: float
+    gap: float
+    clearance: float
+    ts: float
+    singulate: bool
+    roller_friction: float  # the rollers' μ: a parcel's grip is the smaller of the two
+
+
+class Planner:
+    """Prioritised planning in arrival order against the plans accepted so far (see the module's doc)."""
+
+    def __init__(self, section: Section, limits: Limits) -> None:
+        self.section, self.limits = section, limits
+        self.plans: dict[int, Plan] = {}  # accepted, not yet gone
+        self.done: dict[int, Plan] = {}  # gone (kept for pacing and the outputs)
+        self.shapes: dict[int, ParcelShape] = {}
+        self.entries: dict[int, Motion] = {}
+        self.replans = 0
+
+    def entry_motion(self, lateral: float, heading: float, shape: ParcelShape) -> Motion:
+        """Where a parcel enters: just inside the infeed edge at its lateral offset, moving at speed."""
+        outline = footprints_at(shape.footprint, np.array([0.0, 0.0, heading]))[0]
+        hx, hy = self.section.half
+        half_w = 0.5 * float(np.ptp(outline[:, 1]))
+        y = float(np.clip(lateral, -hy + half_w + 0.01, hy - half_w - 0.01))
+        x = -hx + 0.5 * float(np.ptp(outline[:, 0])) + 0.01
+        return Motion(np.array([x, y, heading]), self.limits.speed, np.array([1.0, 0.0]))
+
+    def admit(self, pid: int, motion: Motion, shape: ParcelShape, exit_: int, earliest: int) -> Plan | None:
+        """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear."""
+        self.shapes[pid], self.entries[pid] = shape, motion
+        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid]
+        if earlier:  # one behind the other at the infeed: never side by side into a merge
+            prev = max(earlier, key=lambda p: p.id)
+            spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
+            earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))
+        plan = self._search(pid, motion, exit_, earliest, entering=True)
+        if plan is not None:
+            self.plans[pid] = plan
+        return plan
+
+    def finish(self, pid: int) -> None:
+        """The parcel has left the surface: its plan no longer reserves anything."""
+        if pid in self.plans:
+            self.done[pid] = self.plans.pop(pid)
+
+    def replan(self, pid: int, k: int, states: dict[int, Motion]) -> list[int]:
+        """Plan parcel `pid` again from `states[pid]` at step k, then every later one its new plan disturbs.
+
+        `states` holds the flow-frame motion of the parcels on the surface; a later parcel not yet
+        entered is planned again from its entry. Returns the ids planned again.
+        """
+        changed = []
+        for other in sorted(i for i in self.plans if i >= pid):
+            plan = self.plans[other]
+            if other != pid and self._fits(plan, other):
+                continue
+            on_surface = plan.start <= k
+            if on_surface and other not in states:
+                continue
+            motion = states[other] if on_surface else self.entries[other]
+            new = self._search(other, motion, plan.exit, k if on_surface else plan.start, entering=not on_surface)
+            if new is not None:
+                self.plans[other] = new
+                changed.append(other)
+        self.replans += len(changed)
+        return changed
+
+    def _fits(self, plan: Plan, pid: int) -> bool:
+        higher = [p for i, p in self.plans.items() if i < pid]
+        pace = self._pace_time(pid, plan.exit, self.shapes[pid])
+        return plan.t_exit >= pace - 1e-9 and self._conflict(plan.start, plan.outlines[: plan.gone - plan.start], higher) is None
+
+    def _predecessor(self, pid: int, exit_: int) -> Plan | None:
+        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and p.exit == exit_]
+        return max(earlier, key=lambda p: p.id) if earlier else None
+
+    def _pace_time(self, pid: int, exit_: int, shape: ParcelShape) -> float:
+        """Earliest exit time singulation allows parcel `pid` (−inf when not singulating or first)."""
+        prev = self._predecessor(pid, exit_) if self.limits.singulate else None
+        if prev is None:
+            return -math.inf
+        ex = self.section.exits[exit_]
+        return prev.t_exit + (self.limits.gap + 0.5 * (prev.length + exit_length(shape, ex))) / self.limits.speed
+
+    def _search(self, pid: int, motion: Motion, exit_: int, earliest: int, *, entering: bool) -> Plan | None:
+        lim, ex, shape = self.limits, self.section.exits[exit_], self.shapes[pid]
+        accel = ACCEL_SHARE * shape.friction_limits(lim.roller_friction)[0]
+        higher = [p for i, p in self.plans.items() if i < pid]
+        pace = self._pace_time(pid, exit_, shape)
+        free = profile(motion, ex, shape, speed=lim.speed, accel=accel)
+        wait, extra, hold = 0, 0.0, math.inf
+        for _ in range(MAX_ATTEMPTS):
+            start = earliest + wait
+            paced_delay = max(0.0, pace - (start * lim.ts + free.t_edge))
+            delay = paced_delay + extra
+            prof = free
+            if delay > 0.0:
+                prof = profile(motion, ex, shape, speed=lim.speed, accel=accel, delay=delay, hold_until=hold)
+            t_exit = start * lim.ts + prof.t_edge
+            if t_exit < start * lim.ts + free.t_edge + delay - 1e-6 and entering:
+                # it cannot crawl slowly enough before the place it must wait for: enter later instead
+                wait += DELAY_STEP
+                extra = max(0.0, extra - DELAY_STEP * lim.ts)
+                continue
+            states, s_at = sample(prof, self.section, lim.ts)
+            outlines = footprints_at(shape.footprint, states)
+            gone = self._gone_index(outlines, ex)
+            # a replan starts where the parcel is: the first steps cannot be changed, only what follows
+            skip = 0 if entering else 5
+            hit = self._conflict(start, outlines[:gone], higher, skip=skip)
+            if hit is None:
+                return Plan(
+                    id=pid,
+                    start=start,
+                    reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
+                    outlines=outlines,
+                    gone=start + gone,
+                    t_exit=t_exit,
+                    paced=paced_delay > 0.0 and extra == 0.0 and abs(t_exit - pace) < 1e-6,
+                    exit=exit_,
+                    length=exit_length(shape, ex),
+                )
+            if entering and s_at[hit] < prof.s_buffer + HOLD_ROOM:
+                wait += DELAY_STEP
+            else:
+                hold = min(hold, float(s_at[hit]) - HOLD_ROOM / 2)
+                extra += DELAY_STEP * lim.ts
+        return None
+
+    def _gone_index(self, outlines: np.ndarray, ex: Exit) -> int:
+        """First step at which the outline is wholly past the exit's edge (the last step if never)."""
+        normal = self.section.to_world(ex.normal)
+        line = float(normal @ self.section.to_world(ex.point))
+        past = np.all(outlines @ normal > line, axis=1)
+        return int(np.argmax(past)) if past.any() else len(outlines) - 1
+
+    def _conflict(self, start: int, outlines: np.ndarray, others: list[Plan], *, skip: int = 0) -> int | None:
+        """The first step (from `start`) at which `outlines` come closer than the clearance to another plan."""
+        first: int | None = None
+        end = start + len(outlines)
+        for other in others:
+            k0, k1 = max(start + skip, other.start), min(end, other.gone)
+            if k1 <= k0:
+                continue
+            d = distance(outlines[k0 - start : k1 - start], other.outlines_between(k0, k1))
+            close = np.flatnonzero(d < self.limits.clearance)
+            if close.size and (first is None or k0 - start + close[0] < first):
+                first = int(k0 - start + close[0])
+        return first

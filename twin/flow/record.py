@@ -1,0 +1,170 @@
+"""What a flow run reports: one record per parcel (flow.csv), collision events, and the flow metrics.
+
+Edge crossings are timed between control steps by linear interpolation, so gaps are measured
+finer than one step's travel (0.6 m/s × 50 ms = 30 mm, against a 200 mm target gap).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+FLOW_COLUMNS = (
+    "id",
+    "size_l",
+    "size_w",
+    "size_h",
+    "mass",
+    "arrival_t",
+    "entry_x",
+    "entry_y",
+    "entry_theta",
+    "exit_t",
+    "exit",
+    "exit_x",
+    "exit_y",
+    "exit_heading_error_deg",
+    "gap_to_previous",
+    "collisions",
+    "status",
+    "entry_t",
+    "target_exit",
+    "paced",
+    "replans",
+)
+STATUSES = ("delivered", "on_surface", "rejected", "lost", "waiting")
+
+
+@dataclass
+class ParcelRecord:
+    """One parcel's row of flow.csv (NaN where a value does not apply, e.g. exit_t of a parcel not delivered)."""
+
+    id: int
+    size_l: float
+    size_w: float
+    size_h: float
+    mass: float
+    arrival_t: float
+    target_exit: int
+    entry_x: float = math.nan
+    entry_y: float = math.nan
+    entry_theta: float = math.nan
+    entry_t: float = math.nan
+    exit_t: float = math.nan
+    exit: int = -1
+    exit_x: float = math.nan
+    exit_y: float = math.nan
+    exit_heading_error_deg: float = math.nan
+    gap_to_previous: float = math.nan
+    collisions: int = 0
+    status: str = "waiting"
+    paced: bool = False
+    replans: int = 0
+    front_t: float = field(default=math.nan, repr=False)  # when the footprint first reached its exit edge
+
+    def row(self) -> list[Any]:
+        return [_cell(getattr(self, name)) for name in FLOW_COLUMNS]
+
+
+def _cell(value: Any) -> Any:
+    if isinstance(value, bool):
+        return int(value)
+    if isinstance(value, float):
+        return "" if math.isnan(value) else repr(value)
+    return value
+
+
+def write_flow_csv(records: list[ParcelRecord], path: Path) -> None:
+    """One row per parcel, in arrival order; empty cells where a value does not apply."""
+    with path.open("w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(FLOW_COLUMNS)
+        writer.writerows(record.row() for record in records)
+
+
+@dataclass(frozen=True)
+class CollisionEvent:
+    """Two parcels starting to touch (contact plant: a MuJoCo contact; kinematic: overlapping footprints)."""
+
+    t: float
+    a: int
+    b: int
+
+    def to_dict(self) -> dict[str, float | int]:
+        return {"t": self.t, "a": self.a, "b": self.b}
+
+
+def assign_gaps(records: list[ParcelRecord], speed: float) -> None:
+    """gap_to_previous of each delivered parcel: speed × (its front's crossing − the previous one's rear's), per exit.
+
+    That is what a photo-eye at the exit measures on a downstream belt running at the flow's speed.
+    """
+    last: dict[int, ParcelRecord] = {}
+    for rec in sorted((r for r in records if r.status == "delivered"), key=lambda r: r.exit_t):
+        prev = last.get(rec.exit)
+        if prev is not None and not math.isnan(rec.front_t):
+            rec.gap_to_previous = speed * (rec.front_t - prev.exit_t)
+        last[rec.exit] = rec
+
+
+def flow_metrics(
+    records: list[ParcelRecord],
+    events: list[CollisionEvent],
+    *,
+    rate: float,
+    duration: float,
+    target_gap: float | None,
+    min_clearance: float,
+    rollers_active: list[int],
+    on_surface: list[int],
+) -> dict[str, Any]:
+    """The figures a singulator or sorter is sized by (see the README's flow section for each definition)."""
+    delivered = [r for r in records if r.status == "delivered"]
+    transit = [r.exit_t - r.arrival_t for r in delivered]
+    window = (float(np.median(transit)), duration + float(np.median(transit))) if transit else (0.0, duration)
+    in_window = sum(window[0] <= r.exit_t < window[1] for r in delivered)
+    gaps = np.array([r.gap_to_previous for r in delivered if not math.isnan(r.gap_to_previous)])
+    out: dict[str, Any] = {
+        "arrived": len(records),
+        "delivered": len(delivered),
+        "rejected": sum(r.status == "rejected" for r in records),
+        "lost": sum(r.status == "lost" for r in records),
+        "left_on_surface": sum(r.status in ("on_surface", "waiting") for r in records),
+        "arrival_pph": 3600.0 * len(records) / duration,
+        "rate_pph": rate,
+        "throughput_pph": 3600.0 * in_window / (window[1] - window[0]),
+        "transit_s": float(np.mean(transit)) if transit else 0.0,
+        "gap_mean": float(np.mean(gaps)) if gaps.size else None,
+        "gap_std": float(np.std(gaps)) if gaps.size else None,
+        "gap_min": float(np.min(gaps)) if gaps.size else None,
+        "gap_error_rms": None,
+        "double_feeds": None,
+        "min_clearance": min_clearance,
+        "collisions": len(events),
+        "collision_events": [e.to_dict() for e in events],
+        "sort_accuracy": sum(r.exit == r.target_exit for r in delivered) / len(delivered) if delivered else None,
+        "exit_heading_error_max_deg": max((abs(r.exit_heading_error_deg) for r in delivered), default=0.0),
+        "rollers_active_mean": float(np.mean(rollers_active)) if rollers_active else 0.0,
+        "parcels_on_surface_max": max(on_surface, default=0),
+        "paced": sum(r.paced for r in delivered),
+        "replans": sum(r.replans for r in records),
+    }
+    if target_gap is not None:
+        errors = []
+        for r in delivered:
+            if math.isnan(r.gap_to_previous):
+                continue
+            miss = r.gap_to_previous - target_gap
+            errors.append(miss if r.paced else min(miss, 0.0))  # a late parcel's larger gap is no error
+        out["gap_error_rms"] = float(np.sqrt(np.mean(np.square(errors)))) if errors else 0.0
+        out["double_feeds"] = int(np.sum(gaps < 0.5 * target_gap)) if gaps.size else 0
+    return out
+
+
+def record_fields() -> tuple[str, ...]:
+    return tuple(f.name for f in fields(ParcelRecord))
