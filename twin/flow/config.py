@@ -57,7 +57,11 @@ class FlowConfig(Checked):
         (0.5, 0.8), length=2, lo=0.0, lo_open=True, hi=10.0, doc="parcel friction coefficients, uniform in [lo, hi]"
     )
     outlet: tuple[float, ...] = spec(
-        (), max_length=2, lo=-1e4, hi=1e4, doc="singulate: the outlet lane's point [x, y] on the far edge; empty: its middle"
+        (),
+        max_length=2,
+        lo=-1e4,
+        hi=1e4,
+        doc="singulate: the outlet lane's point [x, y] on the far edge; empty: its middle",
     )
     gap: float = spec(0.2, lo=0.0, hi=100.0, doc="singulate: target gap between consecutive parcels, edge to edge [m]")
     heading: float = spec(
@@ -128,15 +132,16 @@ class FlowConfig(Checked):
         for i, (l_, w, _) in enumerate(self.sizes):
             if max(l_, w) > 0.5 * length or math.hypot(l_, w) > width:
                 raise ScenarioError(
-                    f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: does not fit the {length:g} m × {width:g} m "
-                    f"section; allowed: a diagonal ≤ {width:g} m (it turns within the width) and l, w ≤ {length / 2:g} m"
+                    f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: does not fit the {length:g} m × "
+                    f"{width:g} m section; allowed: a diagonal ≤ {width:g} m (it turns within the width) and "
+                    f"l, w ≤ {length / 2:g} m"
                 )
         if self.task == "singulate" and self.outlet:
             edge = edge_of(self.outlet, half)
             if edge != far_edge(self.infeed):
                 raise ScenarioError(
-                    f"{key(where, 'outlet')} = {list(self.outlet)}: not on the far ({far_edge(self.infeed)}) edge of the "
-                    f"±{half[0]:g} × ±{half[1]:g} m section; allowed: a point on that edge"
+                    f"{key(where, 'outlet')} = {list(self.outlet)}: not on the far ({far_edge(self.infeed)}) edge "
+                    f"of the ±{half[0]:g} × ±{half[1]:g} m section; allowed: a point on that edge"
                 )
         for i, point in enumerate(self.exits):
             edge = edge_of(point, half)

@@ -10,6 +10,7 @@ are parked, and contacts between parcels are counted as collisions.
 from __future__ import annotations
 
 import math
+import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -66,7 +67,9 @@ class Coordinator:
         self.roller_friction = s.conveyor.friction
         self.planner = Planner(
             self.flow.section,
-            Limits(s.flow.speed, s.flow.gap, s.flow.clearance, self.ts, s.flow.task == "singulate", s.conveyor.friction),
+            Limits(
+                s.flow.speed, s.flow.gap, s.flow.clearance, self.ts, s.flow.task == "singulate", s.conveyor.friction
+            ),
         )
         self.pending = deque(self.flow.arrivals)
         self.waiting: list[int] = []  # planned, not yet on the surface
@@ -75,12 +78,7 @@ class Coordinator:
         self.controllers: list[Controller | None] = [None] * slots
         self.crossing: dict[int, _Crossing] = {}
         self.touching: set[tuple[int, int]] = set()
-        self.log = FlowLog(
-            [
-                ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit)
-                for a in self.flow.arrivals
-            ]
-        )
+        self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
         half = self.flow.section.world_half
         self._edge_normals = np.array(list(_EDGES.values()))
@@ -148,7 +146,9 @@ class Coordinator:
         section = self.flow.section
         pose = section.poses_to_flow(measured[:3])
         c, s = math.cos(measured[2]), math.sin(measured[2])
-        velocity = section.vector_to_flow(np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]]))
+        velocity = section.vector_to_flow(
+            np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
+        )
         speed = float(np.linalg.norm(velocity))
         if speed < STILL:
             plan = self.planner.plans[self.parcel_in[j]]
@@ -166,7 +166,9 @@ class Coordinator:
             pid = self.parcel_in[j]
             plan = self.planner.plans[pid]
             ref_states, ref_inputs = plan.window(k, self.horizon)
+            started = time.perf_counter()
             res = self.controllers[j].step(measured[j], ref_states, ref_inputs)
+            trace.step_ms[k, j] = 1e3 * (time.perf_counter() - started)
             trace.solver_ms[k, j] = res.solver_ms
             trace.ok[k, j] = res.ok
             trace.x[k, j] = align_heading(true[j], ref_states[0, 2])
@@ -192,9 +194,7 @@ class Coordinator:
         self.log.delivered.append(sum(r.status == "delivered" for r in self.log.records))
 
     def _collisions(self, active: np.ndarray, t: float) -> None:
-        touching = {
-            (self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)
-        }
+        touching = {(self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)}
         touching = {(min(p), max(p)) for p in touching}
         for a, b in sorted(touching - self.touching):
             self.log.events.append(CollisionEvent(t, a, b))
@@ -226,22 +226,23 @@ class Coordinator:
 
     def _cross(self, j: int, pose: np.ndarray, outline: np.ndarray, t: float) -> None:
         pid = self.parcel_in[j]
-        cross, rec = self.crossing[pid], self.log.records[pid]
+        cross = self.crossing[pid]
         along = outline @ self._edge_normals.T - self._edge_lines  # (corners, 4 edges)
         centre = self._edge_normals @ pose[:2] - self._edge_lines
         now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
         if cross.prev is not None:
             for e, edge in enumerate(_EDGES):
                 before, after = cross.prev[e], now[e]
-                share = lambda i: -before[i] / (after[i] - before[i])  # noqa: E731 - the crossing's fraction of the step
-                if before[0] <= 0.0 < after[0]:
-                    cross.front_t[edge] = t - self.ts + share(0) * self.ts
-                if before[1] <= 0.0 < after[1]:
-                    f = share(1)
-                    where = cross.prev_pose + f * (pose - cross.prev_pose)
-                    cross.centre[edge] = (where, t - self.ts + f * self.ts)
-                if before[2] <= 0.0 < after[2]:
-                    self._leave(j, pid, edge, t - self.ts + share(2) * self.ts)
+                # the fraction of the step at which the front, centre and rear crossed this edge's line
+                share = -before / np.where(after != before, after - before, 1.0)
+                crossed = (before <= 0.0) & (after > 0.0)
+                if crossed[0]:
+                    cross.front_t[edge] = t - self.ts + share[0] * self.ts
+                if crossed[1]:
+                    where = cross.prev_pose + share[1] * (pose - cross.prev_pose)
+                    cross.centre[edge] = (where, t - self.ts + share[1] * self.ts)
+                if crossed[2]:
+                    self._leave(j, pid, edge, t - self.ts + share[2] * self.ts)
                     return
         cross.prev, cross.prev_pose = now, pose.copy()
 

@@ -90,7 +90,7 @@ def _resample(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     s = np.concatenate([[0.0], np.cumsum(seg)])
     keep = np.concatenate([[True], seg > 1e-12])
     points, s = points[keep], s[keep]
-    grid = np.linspace(0.0, s[-1], max(int(math.ceil(s[-1] / DS)) + 1, 2))
+    grid = np.linspace(0.0, s[-1], max(math.ceil(s[-1] / DS) + 1, 2))
     return np.column_stack([np.interp(grid, s, points[:, 0]), np.interp(grid, s, points[:, 1])]), grid
 
 
@@ -179,6 +179,7 @@ def profile(
     limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
     buffer_from = min(0.3 * s_lane, 0.3)
     middle = (s >= buffer_from) & (s <= min(s_lane, hold_until))
+
     def edge_times(crawl: float) -> np.ndarray:
         capped = np.where(middle, np.minimum(limit, crawl), limit) if crawl < speed else limit
         return _times(s, speed_profile(s, capped.copy(), motion.speed, accel))
@@ -292,7 +293,10 @@ class Planner:
     def _fits(self, plan: Plan, pid: int) -> bool:
         higher = [p for i, p in self.plans.items() if i < pid]
         pace = self._pace_time(pid, plan.exit, self.shapes[pid])
-        return plan.t_exit >= pace - 1e-9 and self._conflict(plan.start, plan.outlines[: plan.gone - plan.start], higher) is None
+        return (
+            plan.t_exit >= pace - 1e-9
+            and self._conflict(plan.start, plan.outlines[: plan.gone - plan.start], higher) is None
+        )
 
     def _predecessor(self, pid: int, exit_: int) -> Plan | None:
         earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and p.exit == exit_]

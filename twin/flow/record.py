@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import csv
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -75,7 +75,7 @@ def _cell(value: Any) -> Any:
     if isinstance(value, bool):
         return int(value)
     if isinstance(value, float):
-        return "" if math.isnan(value) else repr(value)
+        return "" if math.isnan(value) else repr(float(value))
     return value
 
 
@@ -164,7 +164,3 @@ def flow_metrics(
         out["gap_error_rms"] = float(np.sqrt(np.mean(np.square(errors)))) if errors else 0.0
         out["double_feeds"] = int(np.sum(gaps < 0.5 * target_gap)) if gaps.size else 0
     return out
-
-
-def record_fields() -> tuple[str, ...]:
-    return tuple(f.name for f in fields(ParcelRecord))

@@ -12,12 +12,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.errors import TwinError, WriteError
+from twin.flow.record import write_flow_csv
 from twin.outputs.files import check_free_space, check_output_dir, write_atomic, write_json
 
 if TYPE_CHECKING:
     from twin.loop import Result
 
-RUN_FILES = ("metrics.json", "trace.csv", "scenario.json", "run.rrd", "traceback.txt")
+RUN_FILES = ("metrics.json", "trace.csv", "scenario.json", "run.rrd", "traceback.txt", "flow.csv")
 
 
 def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Path | None = None) -> list[Path]:
@@ -38,11 +39,17 @@ def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Pat
     check_output_dir(out, "out_dir")
     try:
         write_atomic(out / "trace.csv", result.trace.write_csv)
+        if result.flow is not None:
+            write_atomic(out / "flow.csv", lambda tmp: write_flow_csv(result.flow.records, tmp))
         write_json(out / "scenario.json", result.scenario.to_dict())
         write_json(out / "metrics.json", result.metrics)  # last: a folder with metrics.json holds a whole run
     except OSError as exc:
         raise WriteError(f"{out}: writing the run's files failed ({exc.strerror or exc})") from None
     written = [out / "metrics.json", out / "trace.csv", out / "scenario.json"]
+    if result.flow is not None:
+        written.insert(2, out / "flow.csv")
+    else:
+        (out / "flow.csv").unlink(missing_ok=True)  # not this run's
     if result.error:
         write_atomic(out / "traceback.txt", lambda tmp: tmp.write_text(result.error or ""))
         written.append(out / "traceback.txt")
@@ -64,6 +71,11 @@ def write_recording(result: Result, path: Path, *, recording_id: str | None = No
     """The run as a Rerun recording at `path` (written to a temporary name and renamed)."""
     from twin.outputs.recorder import RerunRecorder
 
+    if result.flow is not None:
+        from twin.flow.recording import write_flow_recording
+
+        write_flow_recording(result, path)
+        return
     slip = result.trace.slip[len(result.trace.slip) // 20 :]  # past the start-up spike
     slip_range = (0.0, max(float(np.percentile(slip, 99.5)) * 1.3, 1e-6)) if slip.size and slip.any() else None
     recorder = RerunRecorder(path=path, recording_id=recording_id or path.parent.name, slip_range=slip_range)

@@ -31,6 +31,20 @@ CONTACT_ROWS = (
     ("physics step (µs)", "physics_us_per_step"),
     ("allocation residual RMS (m/s)", "allocation_residual_rms"),
 )
+FLOW_ROWS = (  # a flow run's figures (shown when the run has them)
+    ("parcels arrived / delivered", ("arrived", "delivered")),
+    ("throughput (parcels/h)", "throughput_pph"),
+    ("arrivals (parcels/h)", "arrival_pph"),
+    ("gap mean / std (m)", ("gap_mean", "gap_std")),
+    ("gap error RMS (m)", "gap_error_rms"),
+    ("double feeds", "double_feeds"),
+    ("collisions", "collisions"),
+    ("least clearance (m)", "min_clearance"),
+    ("sort accuracy", "sort_accuracy"),
+    ("exit heading error max (deg)", "exit_heading_error_max_deg"),
+    ("parcels on the surface, most", "parcels_on_surface_max"),
+    ("rollers at work, mean", "rollers_active_mean"),
+)
 # one row per run: the figures that tell models and controllers apart (twin compare --models)
 SUMMARY_COLUMNS = (
     ("RMS pos (mm)", "rms_pos", 1e3),
@@ -42,9 +56,25 @@ SUMMARY_COLUMNS = (
 
 
 def _fmt(value: Any) -> str:
+    if value is None:
+        return "—"
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return str(value)
     return f"{value:d}" if isinstance(value, int) else f"{value:.4g}"
+
+
+def _cell(metrics: Mapping[str, Any], key: str | tuple[str, ...]) -> str:
+    """One table cell: a metric, or several joined by " / "; "—" where the run has none."""
+    keys = (key,) if isinstance(key, str) else key
+    return " / ".join(_fmt(metrics.get(k)) for k in keys) if keys[0] in metrics else "—"
+
+
+def _rows(runs: list[Mapping[str, Any]]) -> tuple:
+    """The rows the runs have: a flow's figures first, then Table II and the rest."""
+    flow = FLOW_ROWS if any("delivered" in m for m in runs) else ()
+    lateral = LATERAL_ROWS if any(m.get("model") == "holonomic" for m in runs) else ()
+    contact = tuple(r for r in CONTACT_ROWS if any(r[1] in m for m in runs))
+    return flow + TABLE_II + lateral + EXTRA_ROWS + contact
 
 
 def summary_table(title: str, runs: Mapping[str, Mapping[str, Any]]) -> Table:
@@ -85,10 +115,8 @@ def metrics_markdown(metrics: Mapping[str, Any]) -> str:
     status = f"**status: {metrics.get('status', '?')}**"
     if metrics.get("status_detail"):
         status += f" — {metrics['status_detail']}"
-    lateral = LATERAL_ROWS if metrics.get("model") == "holonomic" else ()
-    rows = TABLE_II + lateral + EXTRA_ROWS + tuple(r for r in CONTACT_ROWS if r[1] in metrics)
     lines = [status, "", "| index | value |", "|---|---|"]
-    lines += [f"| {label} | {_fmt(metrics[key])} |" for label, key in rows if key in metrics]
+    lines += [f"| {label} | {_cell(metrics, key)} |" for label, key in _rows([metrics])]
     if "step_ms" in metrics:
         lines.append(
             f"| step time median / p95 (ms) | {metrics['step_ms']['median']:.3f} / {metrics['step_ms']['p95']:.3f} |"
@@ -106,11 +134,8 @@ def metrics_table(title: str, runs: Mapping[str, Mapping[str, Any]]) -> Table:
     table.add_column("Perf. index")
     for name in runs:
         table.add_column(name, justify="right")
-    lateral = LATERAL_ROWS if any(m.get("model") == "holonomic" for m in runs.values()) else ()
-    contact = tuple(r for r in CONTACT_ROWS if any(r[1] in m for m in runs.values()))
-    rows = TABLE_II + lateral + EXTRA_ROWS + contact
-    for label, key in rows:
-        table.add_row(label, *(_fmt(m[key]) if key in m else "—" for m in runs.values()))
+    for label, key in _rows(list(runs.values())):
+        table.add_row(label, *(_cell(m, key) for m in runs.values()))
     table.add_row(
         "step time median / p95 (ms)",
         *(f"{m['step_ms']['median']:.3f} / {m['step_ms']['p95']:.3f}" for m in runs.values()),

@@ -29,21 +29,7 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
         rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/plain"),
         static=True,
     )
-    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    z = 2.0 * scene.roller_radius
-    if scene.surface_half is not None:
-        rec.log(
-            "world/surface",
-            rr.Boxes3D(
-                half_sizes=[[*scene.surface_half, 0.002]],
-                centers=[[0, 0, -0.002]],
-                colors=[palette.rgb8(palette.SURFACE)],
-                fill_mode="solid",
-            ),
-            static=True,
-        )
-    if scene.roller_centers is not None:
-        _log_rollers(rec, scene)
+    z = log_surface(rec, scene)
     for j, (ref, geom) in enumerate(zip(references, scene.parcels, strict=True)):
         color = palette.rgb8(palette.parcel_color(j))
         strip = np.column_stack([ref.states[:, :2], np.full(ref.steps, z + 1e-3)])
@@ -94,6 +80,26 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
             static=True,
         )
     return z
+
+
+def log_surface(rec: rr.RecordingStream, scene: Scene, half: np.ndarray | None = None) -> float:
+    """The world frame, the surface (the scene's, else `half` (2,) [m]) and its rollers; returns their tops' height."""
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    half = scene.surface_half if scene.surface_half is not None else half
+    if half is not None:
+        rec.log(
+            "world/surface",
+            rr.Boxes3D(
+                half_sizes=[[*half, 0.002]],
+                centers=[[0, 0, -0.002]],
+                colors=[palette.rgb8(palette.SURFACE)],
+                fill_mode="solid",
+            ),
+            static=True,
+        )
+    if scene.roller_centers is not None:
+        _log_rollers(rec, scene)
+    return 2.0 * scene.roller_radius
 
 
 def _log_rollers(rec: rr.RecordingStream, scene: Scene) -> None:

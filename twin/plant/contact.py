@@ -235,7 +235,15 @@ class ContactPlant:
             m.pair_friction[pair, :2] = mu
         adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
         top = 2.0 * self.radius
-        d.qpos[adr : adr + 7] = [pose[0], pose[1], top + shape.bottom, np.cos(pose[2] / 2), 0.0, 0.0, np.sin(pose[2] / 2)]
+        d.qpos[adr : adr + 7] = [
+            pose[0],
+            pose[1],
+            top + shape.bottom,
+            np.cos(pose[2] / 2),
+            0.0,
+            0.0,
+            np.sin(pose[2] / 2),
+        ]
         c, s = np.cos(pose[2]), np.sin(pose[2])
         d.qvel[vadr : vadr + 6] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], -0.0, 0.0, 0.0, twist[2]]
         self.active[j] = True

@@ -13,8 +13,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.errors import TwinError
-from twin.models import scale_into, twist_step
 from twin.flow.geometry import footprints_at, overlapping
+from twin.models import scale_into, twist_step
 from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
 from twin.status import OK, Outcome
 

@@ -359,7 +359,9 @@ class Scenario(Checked):
 
     def check(self, where: str) -> None:
         if self.flow.on:
-            self.flow.check_on_section((0.5 * self.conveyor.pitch * self.conveyor.cols, 0.5 * self.conveyor.pitch * self.conveyor.rows))
+            self.flow.check_on_section(
+                (0.5 * self.conveyor.pitch * self.conveyor.cols, 0.5 * self.conveyor.pitch * self.conveyor.rows)
+            )
             if self.controller.model != "holonomic":
                 raise ScenarioError(
                     f"controller.model = {self.controller.model!r}: a flow's plans move parcels sideways at a set "

@@ -1,0 +1,202 @@
+"""The Rerun recording of a flow run: parcels coloured by exit, plans, rollers at work, the flow's series.
+
+Every parcel on the surface is drawn as its box with its plan ahead; the time series are the
+throughput, the parcels on the surface and the least clearance; the events are deliveries (with
+their gap), refusals and collisions.
+
+Entity layout (timelines `step` and `sim_time`):
+
+    world/surface, world/rollers, world/exits     static section, rollers and exits
+    world/parcels                                 boxes of the parcels on the surface, labelled p<id>
+    world/plans                                   each parcel's plan from now until it leaves
+    world/rollers/active                          the rollers driven (contact) or under footprints (kinematic)
+    plots/flow/{on_surface,clearance,throughput,delivered}
+    events                                        arrivals refused, deliveries (with their gap), collisions
+    meta/scenario, meta/metrics
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from twin import palette
+from twin.conveyor.allocation import inside
+from twin.outputs.files import finite_json, temporary_beside
+from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
+from twin.outputs.static_scene import log_surface
+
+if TYPE_CHECKING:
+    from twin.loop import Result
+
+PLAN_EVERY = 4  # plan points drawn every this many control steps
+THROUGHPUT_WINDOW = 60.0  # trailing window of the throughput series [s]
+
+
+def exit_color(exit_: int) -> tuple[int, ...]:
+    return palette.rgb8(palette.parcel_color(exit_))
+
+
+def write_flow_recording(result: Result, path: Path) -> None:
+    """The flow run as an .rrd at `path` (written under a temporary name, then renamed)."""
+    rec = rr.RecordingStream(APP_ID, recording_id=path.parent.name, send_properties=False)
+    with temporary_beside(path) as tmp:
+        rec.save(tmp, default_blueprint=_blueprint(result))
+        _log(rec, result)
+        rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
+        rec.disconnect()
+        os.replace(tmp, path)
+
+
+def _blueprint(result: Result) -> rrb.Blueprint:
+    half = result.setup.flow.section.world_half
+    extent = float(np.max(half))
+    eye = rrb.EyeControls3D(
+        position=(0.0, -0.6 * extent, 1.6 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
+    )
+    series = [
+        rrb.TimeSeriesView(origin=f"/plots/flow/{name}", name=title)
+        for name, title in (
+            ("throughput", "throughput [parcels/h]"),
+            ("on_surface", "parcels on the surface"),
+            ("clearance", "least clearance [m]"),
+        )
+    ]
+    return rrb.Blueprint(
+        rrb.Vertical(
+            rrb.Spatial3DView(origin="/world", name="section", eye_controls=eye),
+            rrb.Horizontal(*series, rrb.TextLogView(origin="/events", name="events")),
+            row_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
+
+
+def _log(rec: rr.RecordingStream, result: Result) -> None:
+    setup, trace, flow = result.setup, result.trace, result.flow
+    shapes = setup.flow.shapes
+    rec.log("meta/scenario", rr.TextDocument(json.dumps(setup.scenario.to_dict(), indent=2)), static=True)
+    rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(result.metrics), indent=2)), static=True)
+    z = log_surface(rec, result.scene, setup.flow.section.world_half)
+    _log_exits(rec, setup, z)
+    steps = trace.steps
+    index = [rr.TimeColumn("step", sequence=np.arange(steps)), rr.TimeColumn("sim_time", duration=trace.t)]
+    counts, centers, halves, quats, colors, labels, strips = [], [], [], [], [], [], []
+    roller_counts, roller_points = [], []
+    cells_driven = result.log.driven
+    for k in range(steps):
+        slots = np.flatnonzero(trace.active[k])
+        counts.append(len(slots))
+        for j in slots:
+            pid = int(trace.ids[k, j])
+            shape = shapes[pid]
+            pose = result.log.body_pose[k][j]
+            centers.append(pose[:3])
+            quats.append(pose[3:7])
+            halves.append(shape.half_size)
+            colors.append(exit_color(flow.records[pid].target_exit))
+            labels.append(f"p{pid}")
+            plan = flow.plans.get(pid)
+            if plan is not None:
+                ahead = plan.reference.states[max(k - plan.start, 0) : plan.gone - plan.start + 1 : PLAN_EVERY, :2]
+                strips.append(np.column_stack([ahead, np.full(len(ahead), z + 2e-3)]))
+            else:
+                strips.append(np.zeros((0, 3)))
+        cells = cells_driven[k] if len(cells_driven) > k else _under_footprints(setup, trace, k, slots)
+        roller_counts.append(len(cells))
+        roller_points.append(setup.layout.centers[cells])
+    boxes = rr.Boxes3D.columns(
+        centers=np.array(centers).reshape(-1, 3),
+        half_sizes=np.array(halves).reshape(-1, 3),
+        quaternions=np.array(quats).reshape(-1, 4),
+        colors=np.array(colors, dtype=np.uint8).reshape(-1, 3),
+        labels=labels,
+        fill_mode=["solid"] * len(labels),
+    )
+    rec.send_columns("world/parcels", index, boxes.partition(counts))
+    plans = rr.LineStrips3D.columns(strips=strips, radii=[-1.5] * len(strips))
+    rec.send_columns("world/plans", index, plans.partition(counts))
+    points = np.vstack(roller_points) if sum(roller_counts) else np.zeros((0, 2))
+    lifted = np.column_stack([points, np.full(len(points), z + 1e-3)])
+    active = rr.Points3D.columns(
+        positions=lifted, colors=[palette.rgb8(palette.COMMANDED)] * len(lifted), radii=[-3.0] * len(lifted)
+    )
+    rec.send_columns("world/rollers/active", index, active.partition(roller_counts))
+    _log_series(rec, index, result)
+    _log_events(rec, result)
+
+
+def _under_footprints(setup, trace, k: int, slots: np.ndarray) -> np.ndarray:
+    """The cells under the footprints of the parcels in `slots` at step k (the kinematic plant drives none)."""
+    layout, cells = setup.layout, []
+    for j in slots:
+        shape, pose = setup.flow.shapes[int(trace.ids[k, j])], trace.x[k, j]
+        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
+        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
+    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
+
+
+def _log_exits(rec: rr.RecordingStream, setup, z: float) -> None:
+    section = setup.flow.section
+    for i, ex in enumerate(section.exits):
+        point = section.to_world(ex.point)
+        along = section.to_world(np.array([-ex.normal[1], ex.normal[0]]))
+        ends = np.array([point - 0.3 * along, point + 0.3 * along])
+        rec.log(
+            f"world/exits/e{i}",
+            rr.LineStrips3D(
+                [np.column_stack([ends, np.full(2, z + 3e-3)])],
+                colors=[exit_color(i)],
+                radii=[0.015],
+                labels=[f"exit {i}"],
+            ),
+            static=True,
+        )
+
+
+def throughput_series(delivered: np.ndarray, ts: float, window: float = THROUGHPUT_WINDOW) -> np.ndarray:
+    """Parcels per hour delivered over the trailing `window` [s] at each step (the elapsed time before that)."""
+    lag = max(1, round(window / ts))
+    before = np.concatenate([np.zeros(lag), delivered])[: len(delivered)]
+    span = np.minimum(np.arange(1, len(delivered) + 1), lag) * ts
+    return 3600.0 * (delivered - before) / span
+
+
+def _log_series(rec: rr.RecordingStream, index: list, result: Result) -> None:
+    flow, ts = result.flow, result.setup.scenario.controller.ts
+    n = result.trace.steps
+    delivered = np.array(flow.delivered[:n], dtype=float)
+    series = {
+        "on_surface": np.array(flow.on_surface[:n], dtype=float),
+        "clearance": np.array(flow.clearance[:n], dtype=float),
+        "delivered": delivered,
+        "throughput": throughput_series(delivered, ts),
+    }
+    for name, values in series.items():
+        if len(values) == n:
+            rec.send_columns(f"plots/flow/{name}", index, rr.Scalars.columns(scalars=values))
+
+
+def _log_events(rec: rr.RecordingStream, result: Result) -> None:
+    flow = result.flow
+    entries = []
+    for r in flow.records:
+        if r.status == "delivered":
+            gap = "" if math.isnan(r.gap_to_previous) else f", gap {r.gap_to_previous:.3f} m"
+            entries.append((r.exit_t, f"parcel {r.id} delivered to exit {r.exit}{gap}", rr.TextLogLevel.INFO))
+        elif r.status == "rejected":
+            entries.append((r.arrival_t, f"parcel {r.id} refused: no clear entry", rr.TextLogLevel.WARN))
+        elif r.status == "lost":
+            entries.append((r.exit_t, f"parcel {r.id} left through no exit", rr.TextLogLevel.ERROR))
+    for e in flow.events:
+        entries.append((e.t, f"collision: parcels {e.a} and {e.b}", rr.TextLogLevel.ERROR))
+    for t, text, level in sorted(entries, key=lambda item: item[0]):
+        rec.set_time("sim_time", duration=t)
+        rec.log("events", rr.TextLog(text, level=level))
