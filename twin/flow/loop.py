@@ -20,14 +20,13 @@ import numpy as np
 from twin.control.base import Controller, align_heading
 from twin.conveyor.allocation import inside
 from twin.flow.geometry import distance, footprints_at
-from twin.flow.planner import Limits, Motion, Plan, Planner
+from twin.flow.planner import Limits, Motion, Plan, Planner, planning_accel
 from twin.flow.record import CollisionEvent, ParcelRecord
 from twin.models import ParcelModel
 from twin.scenario.schema import ControllerConfig
 from twin.status import Outcome, RunStatus
 
 _EDGES = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}
-STILL = 0.05  # below this speed [m/s] a replanned parcel heads along its old plan rather than its velocity
 
 
 @dataclass
@@ -68,7 +67,12 @@ class Coordinator:
         self.planner = Planner(
             self.flow.section,
             Limits(
-                s.flow.speed, s.flow.gap, s.flow.clearance, self.ts, s.flow.task == "singulate", s.conveyor.friction
+                speed=s.flow.speed,
+                gap=s.flow.gap,
+                clearance=s.flow.clearance,
+                ts=self.ts,
+                singulate=s.flow.task == "singulate",
+                accel=planning_accel(min(s.flow.friction[0], s.conveyor.friction)),
             ),
         )
         self.pending = deque(self.flow.arrivals)
@@ -143,19 +147,22 @@ class Coordinator:
                 self.log.records[changed].replans += 1
 
     def _motion(self, j: int, measured: np.ndarray, k: int) -> Motion:
+        """Where a parcel is (flow frame), moving along its plan's direction at its speed along it.
+
+        The plan's direction rather than the measured velocity's: a controller correcting an error
+        moves sideways for a moment, and a path leaving that way would swing out of the section.
+        """
         section = self.flow.section
+        plan = self.planner.plans[self.parcel_in[j]]
         pose = section.poses_to_flow(measured[:3])
+        ahead = section.vector_to_flow(plan.state(k + 1)[:2] - plan.state(k)[:2])
+        if np.linalg.norm(ahead) < 1e-9:
+            ahead = section.exits[plan.exit].normal
+        ahead = ahead / np.linalg.norm(ahead)
         c, s = math.cos(measured[2]), math.sin(measured[2])
-        velocity = section.vector_to_flow(
-            np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
-        )
-        speed = float(np.linalg.norm(velocity))
-        if speed < STILL:
-            plan = self.planner.plans[self.parcel_in[j]]
-            velocity = section.vector_to_flow(plan.state(k + 1)[:2] - plan.state(k)[:2])
-            if np.linalg.norm(velocity) < 1e-9:
-                velocity = section.exits[plan.exit].normal
-        return Motion(pose, speed, velocity)
+        world = np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
+        speed = max(float(section.vector_to_flow(world) @ ahead), 0.0)
+        return Motion(pose, speed, ahead)
 
     def command(self, k: int, measured: np.ndarray, true: np.ndarray, trace) -> tuple[np.ndarray, list[np.ndarray]]:
         """Every slot's twist (parked: 0) and MPC horizon (parked: held where it is), tracing the active ones."""

@@ -12,12 +12,14 @@ gapping does: parcel i crosses the outlet edge no earlier than
 T_i = T_{i−1} + (gap + (l_{i−1} + l_i)/2) / speed, so the edge-to-edge gap is the target exactly
 when it was waiting for its slot, and larger when it came late.
 
-Speeds respect friction: along the path the acceleration stays within `ACCEL_SHARE` of μ g and
-the lateral acceleration v² κ within it too (a forward–backward pass over the arc length).
+Speeds respect friction: along the path the acceleration stays within `ACCEL_SHARE` of μ g for the
+least grip of the mix, and the lateral acceleration v² κ within it too (a forward–backward pass over
+the arc length); one limit for all, so a follower can always brake as hard as its leader.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -26,6 +28,7 @@ import numpy as np
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
 from twin.flow.section import Exit, Section
+from twin.models import GRAVITY
 from twin.reference import Reference, from_positions
 
 ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
@@ -35,6 +38,13 @@ EXIT_ZONE = 0.6  # straight run before a far-edge exit, at the exit lane and hea
 OUT_RUN = 0.3  # how far past the edge a path goes beyond the footprint's reach [m]
 DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
 MAX_ATTEMPTS = 400
+DELAY_GROWTH = 0.2  # a conflict's extra delay grows by at least this share per attempt
+ENTRY_RUN = 0.3  # an entering parcel's run onto the surface at speed [m]
+REPLAN_SKIP = 5  # control steps of a replan that cannot be changed any more (it starts where the parcel is)
+REJOIN_STEPS = 10  # least control steps over which a replanned parcel rejoins its plan
+REJOIN_SPEED = 0.3  # share of the transport speed a parcel may add to rejoin its plan
+PLAN_SLACK, MIN_SLACK = 0.2, 0.01  # a new plan's distance beyond the clearance: a share of it, at least [m]
+MIN_ARM = 0.05  # shortest Bézier arm [m]
 HOLD_ROOM = 0.2  # least length of path over which a delay is taken [m]
 
 
@@ -62,6 +72,7 @@ class Plan:
     start: int
     reference: Reference  # world frame, every Ts
     outlines: np.ndarray  # (n, k, 2) world footprints at each step
+    radius: float  # the footprint's circumradius [m]
     gone: int  # control step at which its footprint is wholly past the edge
     t_exit: float  # time the centre crosses the exit edge [s]
     paced: bool  # whether its exit time was set by the predecessor's (singulation waiting for its slot)
@@ -112,9 +123,11 @@ def path(start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, ex
         curve = np.zeros((0, 2))
         run_from = start
     else:
-        span = float(np.linalg.norm(lane - start))
         d0 = direction / max(np.linalg.norm(direction), 1e-12)
-        curve = _bezier(start, start + 0.4 * span * d0, lane - 0.4 * span * normal, lane)
+        # arms of half the way along each end's direction: the curve stays within the box of its ends
+        leave = max(0.5 * abs(float((lane - start) @ d0)), MIN_ARM)
+        arrive = max(0.5 * abs(float((lane - start) @ normal)), MIN_ARM)
+        curve = _bezier(start, start + leave * d0, lane - arrive * normal, lane)
         run_from = lane
     beyond = float(normal @ (ex.point - run_from)) + reach + OUT_RUN
     run = run_from + np.linspace(0.0, beyond, max(int(beyond / DS), 2))[:, None] * normal
@@ -158,44 +171,74 @@ class Motion:
     direction: np.ndarray
 
 
-def profile(
-    motion: Motion,
-    ex: Exit,
-    shape: ParcelShape,
-    *,
-    speed: float,
-    accel: float,
-    delay: float = 0.0,
-    hold_until: float = math.inf,
-) -> Profile:
-    """The path from `motion` to `ex` at up to `speed`, reaching the edge `delay` s later than it could.
+@dataclass(frozen=True)
+class Route:
+    """A path to an exit with its speed limits: what stays the same while a plan's timing is searched."""
 
-    The delay is taken by crawling uniformly between the entry run and `hold_until` (arc length;
-    at most the start of the exit run): the parcel waits before the place where it would meet another.
+    points: np.ndarray  # (n, 2) flow frame, every DS
+    s: np.ndarray
+    theta: np.ndarray  # heading along the path
+    limit: np.ndarray  # speed limit along the path [m/s] (transport speed, lateral friction)
+    s_lane: float
+    s_edge: float
+    v0: float
+    accel: float
+    speed: float
+    buffer_from: float  # arc length before which no delay is taken: the entry run, and room to brake
+
+
+def route(motion: Motion, ex: Exit, shape: ParcelShape, *, speed: float, accel: float, entering: bool) -> Route:
+    """The path from `motion` to `ex` and `shape.radius` past its edge, turning to the exit heading on the way.
+
+    An entering parcel first runs onto the surface at speed (a delay is taken after that entry run).
     """
     points, s, s_lane, s_edge = path(
         motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=min(EXIT_ZONE, 0.5 * _room(motion, ex))
     )
     limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
-    buffer_from = min(0.3 * s_lane, 0.3)
-    middle = (s >= buffer_from) & (s <= min(s_lane, hold_until))
-
-    def edge_times(crawl: float) -> np.ndarray:
-        capped = np.where(middle, np.minimum(limit, crawl), limit) if crawl < speed else limit
-        return _times(s, speed_profile(s, capped.copy(), motion.speed, accel))
-
-    t = edge_times(speed)
-    if delay > 0.0 and middle.any():
-        target = float(np.interp(s_edge, s, t)) + delay
-        lo, hi = MIN_CRAWL, speed  # bisection on the crawl speed over the middle: arrive at target, not before
-        for _ in range(30):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if float(np.interp(s_edge, s, edge_times(mid))) > target else (lo, mid)
-        t = edge_times(lo)
-    # the heading turns from the start's to the exit's over the path up to the exit run
     turn = math.remainder(ex.heading - motion.pose[2], 2 * math.pi)
     theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
-    return Profile(points, theta, t, s, s_edge, buffer_from)
+    # a delay is taken after the entry run, and never before the parcel could brake to a crawl
+    brake = motion.speed**2 / (2.0 * accel)
+    entry_run = max(min(0.3 * s_lane, ENTRY_RUN) if entering else 0.0, brake)
+    return Route(points, s, theta, limit, s_lane, s_edge, motion.speed, accel, speed, entry_run)
+
+
+def route_along(plan: Plan, k: int, motion: Motion, section: Section, ex: Exit, *, speed: float, accel: float) -> Route:
+    """The rest of `plan`'s path from step k, starting at speed `motion.speed`: to time it again, later."""
+    rest = section.poses_to_flow(plan.reference.states[k - plan.start :])
+    points, s = _resample(rest[:, :2])
+    seg = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(rest[:, :2], axis=0).T))])
+    theta = np.interp(s, seg, rest[:, 2]) if len(seg) > 1 else np.full(len(s), rest[0, 2])
+    past = points @ ex.normal - ex.line
+    s_edge = float(np.interp(0.0, past, s)) if np.any(past > 0) and past[0] < 0 else float(s[-1])
+    s_lane = max(s_edge - EXIT_ZONE, 0.0)
+    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
+    brake = motion.speed**2 / (2.0 * accel)
+    return Route(points, s, theta, limit, s_lane, s_edge, motion.speed, accel, speed, brake)
+
+
+def timed(r: Route, *, delay: float = 0.0, hold_until: float = math.inf) -> Profile:
+    """The fastest timing along `r`, reaching the edge `delay` s later than it could.
+
+    The delay is taken by crawling uniformly between the entry run and `hold_until` (arc length;
+    at most the start of the exit run): the parcel waits before the place where it would meet another.
+    """
+    middle = (r.s >= r.buffer_from) & (r.s <= min(r.s_lane, hold_until))
+
+    def times(crawl: float) -> np.ndarray:
+        capped = np.where(middle, np.minimum(r.limit, crawl), r.limit) if crawl < r.speed else r.limit
+        return _times(r.s, speed_profile(r.s, capped.copy(), r.v0, r.accel))
+
+    t = times(r.speed)
+    if delay > 0.0 and middle.any():
+        target = float(np.interp(r.s_edge, r.s, t)) + delay
+        lo, hi = MIN_CRAWL, r.speed  # bisection on the crawl speed over the middle: arrive at target, not before
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if float(np.interp(r.s_edge, r.s, times(mid))) > target else (lo, mid)
+        t = times(lo)
+    return Profile(r.points, r.theta, t, r.s, r.s_edge, r.buffer_from)
 
 
 def _room(motion: Motion, ex: Exit) -> float:
@@ -210,6 +253,14 @@ def sample(prof: Profile, section: Section, ts: float) -> tuple[np.ndarray, np.n
     xy = np.column_stack([np.interp(s, prof.s, prof.xy[:, 0]), np.interp(s, prof.s, prof.xy[:, 1])])
     theta = np.interp(s, prof.s, prof.theta)
     return section.poses_to_world(np.column_stack([xy, theta])), s
+
+
+def planning_accel(least_friction: float) -> float:
+    """The acceleration all plans keep within: ACCEL_SHARE of μ g for the least grip of the mix [m/s²].
+
+    One figure for every parcel, so a follower can always brake as hard as the parcel ahead of it.
+    """
+    return ACCEL_SHARE * least_friction * GRAVITY
 
 
 def exit_length(shape: ParcelShape, ex: Exit) -> float:
@@ -227,7 +278,7 @@ class Limits:
     clearance: float
     ts: float
     singulate: bool
-    roller_friction: float  # the rollers' μ: a parcel's grip is the smaller of the two
+    accel: float  # acceleration every plan keeps within [m/s²], the same for all (see `planning_accel`)
 
 
 class Planner:
@@ -240,6 +291,7 @@ class Planner:
         self.shapes: dict[int, ParcelShape] = {}
         self.entries: dict[int, Motion] = {}
         self.replans = 0
+        self.failures = 0  # replans that found no plan clear of the others
 
     def entry_motion(self, lateral: float, heading: float, shape: ParcelShape) -> Motion:
         """Where a parcel enters: just inside the infeed edge at its lateral offset, moving at speed."""
@@ -271,8 +323,11 @@ class Planner:
     def replan(self, pid: int, k: int, states: dict[int, Motion]) -> list[int]:
         """Plan parcel `pid` again from `states[pid]` at step k, then every later one its new plan disturbs.
 
-        `states` holds the flow-frame motion of the parcels on the surface; a later parcel not yet
-        entered is planned again from its entry. Returns the ids planned again.
+        First it rejoins its own plan (its reservation in space and time stays, so nobody else
+        moves); only if that is not clear is it planned afresh, and then every later parcel whose
+        plan no longer fits is planned again too. `states` holds the flow-frame motion of the
+        parcels on the surface; a later parcel not yet entered is planned again from its entry.
+        Returns the ids planned again.
         """
         changed = []
         for other in sorted(i for i in self.plans if i >= pid):
@@ -283,20 +338,59 @@ class Planner:
             if on_surface and other not in states:
                 continue
             motion = states[other] if on_surface else self.entries[other]
-            new = self._search(other, motion, plan.exit, k if on_surface else plan.start, entering=not on_surface)
+            paced_ok = plan.t_exit >= self._pace_time(other, plan.exit, self.shapes[other]) - 1e-9
+            rejoined = self._rejoin(plan, motion, k) if on_surface and paced_ok else None
+            if rejoined is not None:
+                self.plans[other] = rejoined
+                changed.append(other)
+                continue
+            new = self._search(
+                other, motion, plan.exit, k if on_surface else plan.start, entering=not on_surface, keep=plan.t_exit
+            )
             if new is not None:
+                new.paced = plan.paced and abs(new.t_exit - plan.t_exit) < 1e-6  # back on its slot's schedule
                 self.plans[other] = new
                 changed.append(other)
         self.replans += len(changed)
         return changed
 
+    def _rejoin(self, plan: Plan, motion: Motion, k: int) -> Plan | None:
+        """The plan from where the parcel is, blending back onto its old plan at the same times, if clear.
+
+        The offset fades with a smoothstep over enough steps that the extra speed stays within
+        REJOIN_SPEED of the transport speed; None if the blend would outlast the plan or meet another.
+        """
+        lim, section = self.limits, self.section
+        old = plan.reference.states[k - plan.start : plan.gone - plan.start + 1]
+        pose = section.poses_to_world(motion.pose)
+        offset = pose - old[0]
+        offset[2] = math.remainder(offset[2], 2 * math.pi)
+        steps = max(REJOIN_STEPS, math.ceil(1.875 * np.hypot(*offset[:2]) / (REJOIN_SPEED * lim.speed * lim.ts)))
+        if steps >= len(old):
+            return None
+        fade = 1.0 - smoothstep(np.arange(len(old)) / steps)
+        states = old + fade[:, None] * offset
+        shape = self.shapes[plan.id]
+        outlines = footprints_at(shape.footprint, states)
+        higher = [p for i, p in self.plans.items() if i < plan.id]
+        need = self.limits.clearance
+        if self._conflict(k, outlines, higher, radius=plan.radius, need=need, skip=REPLAN_SKIP) is not None:
+            return None
+        tail = plan.reference.states[plan.gone - plan.start + 1 :]  # past the edge: as before
+        states = np.vstack([states, tail])
+        return dataclasses.replace(
+            plan,
+            start=k,
+            reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
+            outlines=footprints_at(shape.footprint, states),
+        )
+
     def _fits(self, plan: Plan, pid: int) -> bool:
         higher = [p for i, p in self.plans.items() if i < pid]
         pace = self._pace_time(pid, plan.exit, self.shapes[pid])
-        return (
-            plan.t_exit >= pace - 1e-9
-            and self._conflict(plan.start, plan.outlines[: plan.gone - plan.start], higher) is None
-        )
+        outlines = plan.outlines[: plan.gone - plan.start]
+        clear = self._conflict(plan.start, outlines, higher, radius=plan.radius, need=self.limits.clearance)
+        return clear is None and plan.t_exit >= pace - 1e-9
 
     def _predecessor(self, pid: int, exit_: int) -> Plan | None:
         earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and p.exit == exit_]
@@ -310,20 +404,35 @@ class Planner:
         ex = self.section.exits[exit_]
         return prev.t_exit + (self.limits.gap + 0.5 * (prev.length + exit_length(shape, ex))) / self.limits.speed
 
-    def _search(self, pid: int, motion: Motion, exit_: int, earliest: int, *, entering: bool) -> Plan | None:
+    def _search(
+        self, pid: int, motion: Motion, exit_: int, earliest: int, *, entering: bool, keep: float = -math.inf
+    ) -> Plan | None:
+        """The earliest clear plan for parcel `pid` from `motion` at step ≥ `earliest` (a replan: not before `keep`).
+
+        A replanned parcel is first timed back onto its old exit time `keep`, so the parcels behind
+        it keep theirs; it is delayed further only if that conflicts.
+        """
         lim, ex, shape = self.limits, self.section.exits[exit_], self.shapes[pid]
-        accel = ACCEL_SHARE * shape.friction_limits(lim.roller_friction)[0]
+        accel = lim.accel
         higher = [p for i, p in self.plans.items() if i < pid]
         pace = self._pace_time(pid, exit_, shape)
-        free = profile(motion, ex, shape, speed=lim.speed, accel=accel)
-        wait, extra, hold = 0, 0.0, math.inf
+        if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
+            way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
+            need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
+        else:  # a parcel on the surface stays on the path it was on, only later
+            way = route_along(self.plans[pid], earliest, motion, self.section, ex, speed=lim.speed, accel=accel)
+            need = lim.clearance
+        free = timed(way)
+        wait, hold = 0, math.inf
+        extra = max(0.0, keep - max(pace, earliest * lim.ts + free.t_edge))
+        plan = None
         for _ in range(MAX_ATTEMPTS):
             start = earliest + wait
             paced_delay = max(0.0, pace - (start * lim.ts + free.t_edge))
             delay = paced_delay + extra
             prof = free
             if delay > 0.0:
-                prof = profile(motion, ex, shape, speed=lim.speed, accel=accel, delay=delay, hold_until=hold)
+                prof = timed(way, delay=delay, hold_until=hold)
             t_exit = start * lim.ts + prof.t_edge
             if t_exit < start * lim.ts + free.t_edge + delay - 1e-6 and entering:
                 # it cannot crawl slowly enough before the place it must wait for: enter later instead
@@ -334,26 +443,32 @@ class Planner:
             outlines = footprints_at(shape.footprint, states)
             gone = self._gone_index(outlines, ex)
             # a replan starts where the parcel is: the first steps cannot be changed, only what follows
-            skip = 0 if entering else 5
-            hit = self._conflict(start, outlines[:gone], higher, skip=skip)
+            skip = 0 if entering else REPLAN_SKIP
+            hit = self._conflict(start, outlines[:gone], higher, skip=skip, radius=shape.radius, need=need)
+            plan = Plan(
+                id=pid,
+                start=start,
+                reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
+                outlines=outlines,
+                radius=shape.radius,
+                gone=start + gone,
+                t_exit=t_exit,
+                paced=paced_delay > 0.0 and extra == 0.0 and abs(t_exit - pace) < 1e-6,
+                exit=exit_,
+                length=exit_length(shape, ex),
+            )
             if hit is None:
-                return Plan(
-                    id=pid,
-                    start=start,
-                    reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
-                    outlines=outlines,
-                    gone=start + gone,
-                    t_exit=t_exit,
-                    paced=paced_delay > 0.0 and extra == 0.0 and abs(t_exit - pace) < 1e-6,
-                    exit=exit_,
-                    length=exit_length(shape, ex),
-                )
+                return plan
             if entering and s_at[hit] < prof.s_buffer + HOLD_ROOM:
                 wait += DELAY_STEP
             else:
                 hold = min(hold, float(s_at[hit]) - HOLD_ROOM / 2)
-                extra += DELAY_STEP * lim.ts
-        return None
+                extra += max(DELAY_STEP * lim.ts, DELAY_GROWTH * extra)
+        if entering:
+            return None
+        # a parcel on the surface must follow something: its most delayed try, the failure counted
+        self.failures += 1
+        return plan
 
     def _gone_index(self, outlines: np.ndarray, ex: Exit) -> int:
         """First step at which the outline is wholly past the exit's edge (the last step if never)."""
@@ -362,16 +477,26 @@ class Planner:
         past = np.all(outlines @ normal > line, axis=1)
         return int(np.argmax(past)) if past.any() else len(outlines) - 1
 
-    def _conflict(self, start: int, outlines: np.ndarray, others: list[Plan], *, skip: int = 0) -> int | None:
-        """The first step (from `start`) at which `outlines` come closer than the clearance to another plan."""
+    def _conflict(
+        self, start: int, outlines: np.ndarray, others: list[Plan], *, radius: float, need: float, skip: int = 0
+    ) -> int | None:
+        """The first step (from `start`) at which `outlines` come closer than `need` [m] to another plan.
+
+        Steps whose circumscribed circles are that far apart are clear without measuring the polygons.
+        """
         first: int | None = None
         end = start + len(outlines)
+        centres = outlines.mean(axis=1)  # a box's vertex mean is its centre
         for other in others:
             k0, k1 = max(start + skip, other.start), min(end, other.gone)
             if k1 <= k0:
                 continue
-            d = distance(outlines[k0 - start : k1 - start], other.outlines_between(k0, k1))
-            close = np.flatnonzero(d < self.limits.clearance)
+            mine, theirs = outlines[k0 - start : k1 - start], other.outlines_between(k0, k1)
+            gap = np.hypot(*(centres[k0 - start : k1 - start] - theirs.mean(axis=1)).T) - radius - other.radius
+            near = np.flatnonzero(gap < need)
+            if not near.size:
+                continue
+            close = near[distance(mine[near], theirs[near]) < need]
             if close.size and (first is None or k0 - start + close[0] < first):
                 first = int(k0 - start + close[0])
         return first
