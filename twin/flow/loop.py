@@ -197,7 +197,7 @@ class Coordinator:
         self._rollers(active, poses)
         for j in active:
             self._cross(j, poses[j], outlines[j], t)
-        self.log.on_surface.append(len(self.active))
+        self.log.on_surface.append(len(active))  # during the step, as the trace has them
         self.log.delivered.append(sum(r.status == "delivered" for r in self.log.records))
 
     def _collisions(self, active: np.ndarray, t: float) -> None:
