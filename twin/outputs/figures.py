@@ -246,14 +246,20 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
         raise TwinError(f"--dpi {dpi}: allowed: 20 ≤ dpi ≤ 1200")
     trace, metrics, setup = load_run(run_dir)
     scenario = setup.scenario
-    parcels = _per_parcel(trace)
     title = (
         f"{metrics.get('scenario', scenario.name)} — {metrics.get('controller', '').upper()} on "
         f"{metrics.get('plant', scenario.plant.kind)}"
     )
     contact = metrics.get("plant") == "contact"
+    if setup.flow is not None:
+        if field_step is not None:
+            raise TwinError("--step: a flow run has no roller-field figure (it has space_time, paths, gaps)")
+        from twin.flow.figures import flow_figures
+
+        return _save_figures(flow_figures(run_dir, trace, setup, title), run_dir, fmt, dpi)
     if field_step is not None and not contact:
         raise TwinError("--step: only a contact run has a roller-field figure")
+    parcels = _per_parcel(trace)
     figures = {
         "states": states_figure(parcels, title),
         "inputs": inputs_figure(parcels, scenario, title),
@@ -270,6 +276,10 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
                 f"--step {k}: the run has {len(parcels[0]['t'])} steps; allowed: 0..{len(parcels[0]['t']) - 1}"
             )
         figures["field"] = field_figure(parcels, setup, title, k)
+    return _save_figures(figures, run_dir, fmt, dpi)
+
+
+def _save_figures(figures: dict[str, plt.Figure], run_dir: Path, fmt: str, dpi: int) -> list[Path]:
     written = []
     for name, fig in figures.items():
         path = run_dir / f"{name}.{fmt}"

@@ -48,8 +48,9 @@ class ContactPlant:
         self.substeps = setup.scenario.substeps
         self.layout, self.shapes = setup.layout, list(setup.shapes)
         self._roller_friction = cfg.friction
-        self.active = np.ones(len(self.shapes), dtype=bool)  # a flow's parked slots are not
         self.open_edges = setup.flow is not None  # a flow's parcels leave across the edges by design
+        # the parcels on the surface: a flow's slots start parked
+        self.active = np.full(len(self.shapes), not self.open_edges)
         faults = setup.faults
         stuck = ~np.isnan(faults.stuck_angle)
         self._healthy = ~faults.dead & ~stuck
@@ -147,7 +148,7 @@ class ContactPlant:
         u = np.asarray(u, dtype=float)
         poses = self.observe()
         start_pose = self.parcels.body_poses(d)
-        drive = self.allocation(poses, u, self._predicted, self.bank.cell_angles(d))
+        drive = self._allocate(poses, u)
         fault = self.bank.place(d, np.union1d(drive.cells, drive.reach), d.time, poses)
         if fault is not None:
             self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
@@ -199,6 +200,24 @@ class ContactPlant:
         tilt = self.parcels.tilts_deg(self.data)
         self._tilt_max = max(self._tilt_max, float(tilt.max()))
         self.outcome = self._check(poses, tilt)
+
+    def _allocate(self, poses: np.ndarray, u: np.ndarray) -> DriveSet:
+        """The allocation for the parcels on the surface (a flow's parked slots take no rollers)."""
+        angles = self.bank.cell_angles(self.data)
+        if self.active.all():
+            return self.allocation(poses, u, self._predicted, angles)
+        on = np.flatnonzero(self.active)
+        if not on.size:  # nothing on the surface: every roller idles
+            none = np.zeros(0, dtype=int)
+            residual = None if self.allocation.qp is None else np.zeros(len(self.shapes))
+            return DriveSet(none, none, np.zeros(0), np.zeros(0), none, residual)
+        allocation = dataclasses.replace(self.allocation, shapes=tuple(self.shapes[j] for j in on))
+        drive = allocation(poses[on], u[on], [self._predicted[j] for j in on], angles)
+        if drive.residual is None:
+            return drive
+        residual = np.zeros(len(self.shapes))
+        residual[on] = drive.residual
+        return dataclasses.replace(drive, owner=on[drive.owner], residual=residual)
 
     def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
         """Put parcel slot j (a box) on the rollers at `pose` moving with parcel-frame `twist` (a flow's arrival).

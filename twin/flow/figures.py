@@ -1,0 +1,135 @@
+"""Figures of a flow run, drawn from its folder (trace.csv, flow.csv): space–time, paths, gaps.
+
+The space–time figure is the one flows are read by: each parcel's footprint as a band of its
+extent along the flow against time, so gaps, waits and overtakes show as the space between bands.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from twin import palette
+from twin.errors import TwinError
+from twin.flow.geometry import footprints_at
+from twin.setup import Setup
+
+
+def _exit_color(exit_: int) -> str:
+    return palette.hex_color(palette.parcel_color(exit_)) if exit_ >= 0 else "#888888"
+
+
+def read_flow_csv(path: Path) -> list[dict[str, str]]:
+    if not path.is_file():
+        raise TwinError(f"{path}: missing (a flow run writes it)")
+    with path.open(newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _float(text: str) -> float:
+    return float(text) if text else math.nan
+
+
+def space_time_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], setup: Setup, title: str):
+    """Along-flow extent of every footprint against time (top) and its lateral position (bottom)."""
+    flow = setup.flow
+    section = flow.section
+    fig, (ax, lat) = plt.subplots(2, 1, figsize=(10, 7), sharex=True, height_ratios=[3, 2])
+    ids = trace["parcel"].astype(int)
+    for rec in records:
+        pid = int(rec["id"])
+        rows = ids == pid
+        if not rows.any():
+            continue
+        poses = section.poses_to_flow(np.column_stack([trace["x"][rows], trace["y"][rows], trace["theta"][rows]]))
+        outline = footprints_at(flow.shapes[pid].footprint, poses)
+        color = _exit_color(int(rec["target_exit"]))
+        t = trace["t"][rows]
+        ax.fill_between(t, outline[:, :, 0].min(axis=1), outline[:, :, 0].max(axis=1), color=color, alpha=0.55, lw=0)
+        ax.text(t[0], poses[0, 0], rec["id"], fontsize=6, va="center", ha="right", color="0.25")
+        lat.plot(t, poses[:, 1], color=color, lw=1.0)
+    hx, hy = section.half
+    for y, label in ((-hx, "infeed edge"), (hx, "far edge")):
+        ax.axhline(y, color="0.3", lw=0.8, ls="--")
+        ax.text(ax.get_xlim()[0], y, f" {label}", fontsize=7, va="bottom", color="0.3")
+    for bound in (-hy, hy):
+        lat.axhline(bound, color="0.3", lw=0.8, ls="--")
+    ax.set_ylabel("along the flow [m]")
+    lat.set_ylabel("across the flow [m]")
+    lat.set_xlabel("t [s]")
+    for i in range(len(section.exits)):
+        ax.plot([], [], color=_exit_color(i), lw=6, alpha=0.55, label=f"to exit {i}")
+    ax.legend(loc="lower right", fontsize=8)
+    ax.grid(alpha=0.3)
+    lat.grid(alpha=0.3)
+    ax.set_title(f"{title}: footprints along the flow in time (bands: each parcel's extent)")
+    fig.tight_layout()
+    return fig
+
+
+def paths_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], setup: Setup, title: str):
+    """Every parcel's path over the section, coloured by its exit, with the exits marked."""
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    hx, hy = setup.flow.section.world_half
+    ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
+    ids = trace["parcel"].astype(int)
+    for rec in records:
+        rows = ids == int(rec["id"])
+        ax.plot(trace["x"][rows], trace["y"][rows], color=_exit_color(int(rec["target_exit"])), lw=0.9, alpha=0.8)
+    section = setup.flow.section
+    for i, ex in enumerate(section.exits):
+        point = section.to_world(ex.point)
+        ax.plot(*point, "o", color=_exit_color(i), ms=9, mec="0.2", zorder=5, label=f"exit {i}")
+    ax.set_aspect("equal")
+    ax.set_xlim(-hx - 0.3, hx + 0.3)
+    ax.set_ylim(-hy - 0.3, hy + 0.3)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"{title}: parcel paths (colour: exit)")
+    fig.tight_layout()
+    return fig
+
+
+def gaps_figure(records: list[dict[str, str]], setup: Setup, title: str):
+    """The gap to the previous parcel at each exit, with the target; paced parcels filled."""
+    fig, ax = plt.subplots(figsize=(10, 3.8))
+    delivered = [r for r in records if r["status"] == "delivered" and r["gap_to_previous"]]
+    t = np.array([_float(r["exit_t"]) for r in delivered])
+    gap = np.array([_float(r["gap_to_previous"]) for r in delivered])
+    paced = np.array([r["paced"] == "1" for r in delivered], dtype=bool)
+    colors = [_exit_color(int(r["exit"])) for r in delivered]
+    ax.scatter(t[paced], gap[paced], c=[c for c, p in zip(colors, paced, strict=True) if p], s=28, label="paced")
+    ax.scatter(
+        t[~paced],
+        gap[~paced],
+        facecolors="none",
+        edgecolors=[c for c, p in zip(colors, paced, strict=True) if not p],
+        s=28,
+        label="came late",
+    )
+    cfg = setup.scenario.flow
+    if cfg.task == "singulate":
+        ax.axhline(cfg.gap, color=palette.hex_color(palette.BOUND), lw=1.0, ls="--", label=f"target {cfg.gap:g} m")
+        ax.axhline(0.5 * cfg.gap, color="0.5", lw=0.8, ls=":", label="double feed below")
+    ax.set_xlabel("exit time [s]")
+    ax.set_ylabel("gap to previous [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(f"{title}: gaps at the exits")
+    fig.tight_layout()
+    return fig
+
+
+def flow_figures(run_dir: Path, trace: dict[str, np.ndarray], setup: Setup, title: str) -> dict[str, plt.Figure]:
+    """The figures of a flow run folder."""
+    records = read_flow_csv(run_dir / "flow.csv")
+    return {
+        "space_time": space_time_figure(trace, records, setup, title),
+        "paths": paths_figure(trace, records, setup, title),
+        "gaps": gaps_figure(records, setup, title),
+    }
