@@ -20,7 +20,7 @@ import numpy as np
 from twin.control.base import Controller, align_heading, make_controller
 from twin.errors import TwinError, TwinWarning
 from twin.flow.loop import Coordinator, FlowLog
-from twin.flow.record import assign_gaps, flow_metrics
+from twin.flow.record import flow_metrics
 from twin.interrupt import STOP, Interrupted, catching_stops
 from twin.models import ParcelModel
 from twin.outputs.base import NullRecorder, Recorder
@@ -293,9 +293,8 @@ class _Loop:
 
 
 def flow_summary(setup: Setup, flow: FlowLog) -> dict[str, Any]:
-    """The flow metrics of a flow run's log (gaps are assigned to its records here)."""
+    """The flow metrics of a flow run's log."""
     cfg = setup.scenario.flow
-    assign_gaps(flow.records, cfg.speed)
     clearance = [c for c in flow.clearance if not np.isnan(c)]
     return flow_metrics(
         flow.records,

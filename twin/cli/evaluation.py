@@ -9,6 +9,7 @@ import numpy as np
 from twin.cli.console import console, info
 from twin.errors import TwinError
 from twin.scenario import load_scenario
+from twin.scenario.loading import DEFAULT_SCENARIO
 
 # the per-episode columns, as (header, scale): millimetres and degrees, as the summary line
 SHOWN = {
@@ -17,6 +18,12 @@ SHOWN = {
     "max_pos": ("max pos (mm)", 1e3),
     "rms_theta": ("RMS θ (deg)", 57.29577951308232),
     "steps": ("steps", 1),
+}
+FLOW_SHOWN = {  # Flow-v0 episodes add the flow's figures
+    "delivered": ("delivered", 1),
+    "arrived": ("arrived", 1),
+    "collisions": ("collisions", 1),
+    "gap_error_rms": ("gap error RMS (mm)", 1e3),
 }
 EPISODE_COLUMNS = tuple(SHOWN)
 
@@ -35,6 +42,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         raise TwinError(f"--env {args.env!r}: not a twin environment; allowed: {names}")
     if args.seed is not None and args.seed < 0:
         raise TwinError(f"--seed {args.seed}: out of range; allowed: integer ≥ 0")
+    if args.env == "twin/Flow-v0" and args.scenario == DEFAULT_SCENARIO:
+        args.scenario = "singulate"  # the flow environment's own default
     scenario = load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
     env = gymnasium.make(args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant)
     try:
@@ -44,10 +53,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     finally:
         env.close()
     table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
-    for name in ("episode", "seed", *(SHOWN[k][0] for k in EPISODE_COLUMNS), "status"):
+    shown = SHOWN | (FLOW_SHOWN if all("delivered" in ep for ep in episodes) else {})
+    for name in ("episode", "seed", *(label for label, _ in shown.values()), "status"):
         table.add_column(name, justify="right", overflow="fold")
     for i, ep in enumerate(episodes):
-        cells = [f"{ep[k] * SHOWN[k][1]:.4g}" if isinstance(ep[k], float) else str(ep[k]) for k in EPISODE_COLUMNS]
+        cells = [_cell(ep[k], scale) for k, (_, scale) in shown.items()]
         table.add_row(str(i), str(ep["seed"]), *cells, str(ep["status"]))
     console.print(table)
     mean = {k: float(np.mean([ep[k] for ep in episodes])) for k in EPISODE_COLUMNS}
@@ -57,3 +67,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         f"RMS heading {np.degrees(mean['rms_theta']):.3f} deg"
     )
     return 0
+
+
+def _cell(value: object, scale: float) -> str:
+    if value is None:
+        return "—"
+    return f"{value * scale:.4g}" if isinstance(value, float) else str(value)

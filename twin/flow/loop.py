@@ -22,7 +22,7 @@ from twin.conveyor.allocation import inside
 from twin.flow.geometry import distance, footprints_at
 from twin.flow.planner import Limits, Motion, Plan, Planner, planning_accel
 from twin.flow.record import CollisionEvent, ParcelRecord
-from twin.models import ParcelModel
+from twin.models import ParcelModel, held_rollout
 from twin.scenario.schema import ControllerConfig
 from twin.status import Outcome, RunStatus
 
@@ -56,8 +56,13 @@ class Coordinator:
     """Arrivals → plans → slots; the records of every parcel; exits, collisions and clearance."""
 
     def __init__(
-        self, setup, plant, sensor, controller_factory: Callable[[ControllerConfig, ParcelModel], Controller]
+        self,
+        setup,
+        plant,
+        sensor,
+        controller_factory: Callable[[ControllerConfig, ParcelModel], Controller] | None,
     ) -> None:
+        """`controller_factory` builds each arriving parcel's controller (None: a policy commands them)."""
         s = setup.scenario
         self.setup, self.flow, self.plant, self.sensor = setup, setup.flow, plant, sensor
         self.cfg, self.ctrl_cfg, self.ts = s.flow, s.controller, s.controller.ts
@@ -82,6 +87,7 @@ class Coordinator:
         self.controllers: list[Controller | None] = [None] * slots
         self.crossing: dict[int, _Crossing] = {}
         self.touching: set[tuple[int, int]] = set()
+        self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
         half = self.flow.section.world_half
@@ -117,16 +123,20 @@ class Coordinator:
         plan, shape = self.planner.plans[pid], self.flow.shapes[pid]
         pose = plan.state(k)
         twist = plan.reference.twist[min(k - plan.start, plan.reference.steps - 1)]
-        limits = np.array(shape.friction_limits(self.roller_friction))
-        self.plant.place(slot, shape, pose, twist, limits)
+        model = self.parcel_model(pid)
+        self.plant.place(slot, shape, pose, twist, np.array([model.accel_max, model.alpha_max]))
         self.sensor.restart(slot, np.concatenate([pose, twist]))
-        model = ParcelModel(self.ctrl_cfg.model, self.ctrl_cfg.dynamics, *limits)
-        self.controllers[slot] = self.factory(self.ctrl_cfg, model)
+        self.controllers[slot] = None if self.factory is None else self.factory(self.ctrl_cfg, model)
         self.parcel_in[slot] = pid
         self.crossing[pid] = _Crossing()
         rec = self.log.records[pid]
         rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
         rec.entry_t, rec.status = k * self.ts, "on_surface"
+
+    def parcel_model(self, pid: int) -> ParcelModel:
+        """What parcel `pid`'s controller predicts with: the scenario's model, the parcel's friction limits."""
+        limits = self.flow.shapes[pid].friction_limits(self.roller_friction)
+        return ParcelModel(self.ctrl_cfg.model, self.ctrl_cfg.dynamics, *limits)
 
     @property
     def active(self) -> np.ndarray:
@@ -164,25 +174,37 @@ class Coordinator:
         speed = max(float(section.vector_to_flow(world) @ ahead), 0.0)
         return Motion(pose, speed, ahead)
 
-    def command(self, k: int, measured: np.ndarray, true: np.ndarray, trace) -> tuple[np.ndarray, list[np.ndarray]]:
-        """Every slot's twist (parked: 0) and MPC horizon (parked: held where it is), tracing the active ones."""
+    def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:
+        """Slot j's plan from step k: poses (H+1, 3) and twists (H, 3), as a controller receives them."""
+        return self.planner.plans[self.parcel_in[j]].window(k, self.horizon)
+
+    def command(
+        self, k: int, measured: np.ndarray, true: np.ndarray, trace, commands: np.ndarray | None = None
+    ) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Every slot's twist (parked: 0) and horizon (parked: held where it is), tracing the active ones.
+
+        The twists come from each parcel's controller, or from `commands` (slots, 3) (a policy's
+        actions; their horizons are the commands held).
+        """
         slots = len(self.parcel_in)
         u = np.zeros((slots, 3))
         predicted = [np.repeat(true[j][None], self.horizon + 1, axis=0) for j in range(slots)]
         for j in self.active:
-            pid = self.parcel_in[j]
-            plan = self.planner.plans[pid]
-            ref_states, ref_inputs = plan.window(k, self.horizon)
-            started = time.perf_counter()
-            res = self.controllers[j].step(measured[j], ref_states, ref_inputs)
-            trace.step_ms[k, j] = 1e3 * (time.perf_counter() - started)
-            trace.solver_ms[k, j] = res.solver_ms
-            trace.ok[k, j] = res.ok
+            ref_states, ref_inputs = self.window(k, j)
+            if commands is None:
+                started = time.perf_counter()
+                res = self.controllers[j].step(measured[j], ref_states, ref_inputs)
+                trace.step_ms[k, j] = 1e3 * (time.perf_counter() - started)
+                trace.solver_ms[k, j], trace.ok[k, j] = res.solver_ms, res.ok
+                u[j], predicted[j] = res.u, res.predicted
+            else:
+                u[j] = commands[j]
+                predicted[j] = held_rollout(true[j], u[j], self.ts, self.horizon)
             trace.x[k, j] = align_heading(true[j], ref_states[0, 2])
             trace.x_ref[k, j] = ref_states[0]
-            trace.u[k, j] = u[j] = res.u
-            trace.predicted[k, j] = predicted[j] = res.predicted
-            trace.active[k, j], trace.ids[k, j] = True, pid
+            trace.u[k, j] = u[j]
+            trace.predicted[k, j] = predicted[j]
+            trace.active[k, j], trace.ids[k, j] = True, self.parcel_in[j]
         return u, predicted
 
     # -- after the plant's step ------------------------------------------------------------------
@@ -260,6 +282,11 @@ class Coordinator:
         rec.exit = section.nearest_exit(edge, where[:2])
         rec.status = "delivered" if rec.exit >= 0 else "lost"
         rec.exit_t, rec.front_t = t_exit, cross.front_t.get(edge, math.nan)
+        if rec.exit >= 0:  # a photo-eye at the exit: the gap on a belt running at the flow's speed
+            prev = self._last_delivered.get(rec.exit)
+            if prev is not None and not math.isnan(rec.front_t):
+                rec.gap_to_previous = self.cfg.speed * (rec.front_t - prev.exit_t)
+            self._last_delivered[rec.exit] = rec
         rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
         if rec.exit >= 0:
             target = section.exits[rec.exit].heading + section.angle

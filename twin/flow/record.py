@@ -1,7 +1,9 @@
 """What a flow run reports: one record per parcel (flow.csv), collision events, and the flow metrics.
 
 Edge crossings are timed between control steps by linear interpolation, so gaps are measured
-finer than one step's travel (0.6 m/s × 50 ms = 30 mm, against a 200 mm target gap).
+finer than one step's travel (0.6 m/s × 50 ms = 30 mm, against a 200 mm target gap). A gap is
+speed × (the parcel's front crossing its exit's edge − the previous parcel's rear crossing it),
+what a photo-eye at the exit measures on a downstream belt running at the flow's speed.
 """
 
 from __future__ import annotations
@@ -97,19 +99,6 @@ class CollisionEvent:
 
     def to_dict(self) -> dict[str, float | int]:
         return {"t": self.t, "a": self.a, "b": self.b}
-
-
-def assign_gaps(records: list[ParcelRecord], speed: float) -> None:
-    """gap_to_previous of each delivered parcel: speed × (its front's crossing − the previous one's rear's), per exit.
-
-    That is what a photo-eye at the exit measures on a downstream belt running at the flow's speed.
-    """
-    last: dict[int, ParcelRecord] = {}
-    for rec in sorted((r for r in records if r.status == "delivered"), key=lambda r: r.exit_t):
-        prev = last.get(rec.exit)
-        if prev is not None and not math.isnan(rec.front_t):
-            rec.gap_to_previous = speed * (rec.front_t - prev.exit_t)
-        last[rec.exit] = rec
 
 
 def flow_metrics(

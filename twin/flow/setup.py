@@ -44,22 +44,21 @@ def parcel_shapes(scenario: Scenario, stream: list[Arrival]) -> tuple[ParcelShap
     return tuple(box_shape(ParcelConfig(size=a.size, mass=a.mass, friction=a.friction)) for a in stream)
 
 
-def slot_count(scenario: Scenario, section: Section, shapes: tuple[ParcelShape, ...]) -> int:
+def slot_estimate(scenario: Scenario, section: Section) -> int:
     """flow.pool, or Little's law L = λ W with W twice the free transit time, plus a margin.
 
-    Capped by how many of the smallest footprints the surface can hold at all.
+    From the scenario's rate and sizes alone (not from one seed's draws), so every seed of an
+    environment gets the same slots; capped by how many of the smallest boxes the surface holds.
     """
     cfg = scenario.flow
     if cfg.pool:
         return cfg.pool
-    if not shapes:
-        return 1
-    radius = max(shape.radius for shape in shapes)
+    radius = max(0.5 * math.hypot(l_, w) for l_, w, _ in cfg.sizes)
     transit = (2.0 * section.half[0] + 2.0 * radius) / cfg.speed
     estimate = math.ceil(cfg.rate / 3600.0 * 2.0 * transit) + SLOT_MARGIN
     area = 4.0 * section.half[0] * section.half[1]
-    smallest = min(float(np.prod(np.ptp(shape.footprint, axis=0))) for shape in shapes)
-    return max(1, min(estimate, math.ceil(area / smallest), len(shapes)))
+    smallest = min(l_ * w for l_, w, _ in cfg.sizes)
+    return max(1, min(estimate, math.ceil(area / smallest)))
 
 
 def prepare_flow(scenario: Scenario, world_half: np.ndarray) -> FlowSetup:
@@ -71,4 +70,8 @@ def prepare_flow(scenario: Scenario, world_half: np.ndarray) -> FlowSetup:
     placeholder = box_shape(ParcelConfig(size=largest, mass=cfg.mass[1], friction=cfg.friction[1]))
     last = stream[-1].t if stream else 0.0
     steps = math.ceil((last + cfg.drain) / scenario.controller.ts) + 1
-    return FlowSetup(tuple(stream), shapes, section, slot_count(scenario, section, shapes), steps, placeholder)
+    # a run needs no more slots than parcels (an environment keeps the estimate for every seed: flow.pool)
+    slots = slot_estimate(scenario, section)
+    if not scenario.flow.pool:
+        slots = min(slots, max(len(stream), 1))
+    return FlowSetup(tuple(stream), shapes, section, slots, steps, placeholder)

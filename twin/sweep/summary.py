@@ -12,6 +12,9 @@ from twin.scenario.toml import toml_literal
 from twin.sweep.spec import Sweep, Variant
 
 SUMMARY_METRICS = ("rms_pos", "max_pos", "rms_theta", "slip_rms", "slip_max")
+# a flow's figures (parcel flows), summarised and plotted when the runs have them
+FLOW_METRICS = ("throughput_pph", "delivered", "collisions", "min_clearance", "gap_error_rms", "double_feeds")
+EVENT_LOGS = ("collision_events",)  # per-event lists: in each run's metrics.json, not one column per event
 QUANTILES = ("median", "p90", "max")
 
 
@@ -40,7 +43,8 @@ def row(sweep: Sweep, variant: Variant, metrics: dict[str, Any]) -> dict[str, An
     }
     out["variant"] = variant.id
     out["status"] = metrics.get("status", "unknown")
-    out.update({k: v for k, v in flatten(metrics).items() if k != "status"})
+    kept = {k: v for k, v in metrics.items() if k != "status" and k not in EVENT_LOGS}
+    out.update(flatten(kept))
     return out
 
 
@@ -81,7 +85,7 @@ def summarize(sweep: Sweep, rows: list[dict[str, Any]]) -> dict[str, Any]:
     """Per axis and value: median, p90 and max of the tracking and slip metrics over the variants that ran ok."""
     ok = [r for r in rows if r["status"] == "ok"]
     out: dict[str, Any] = {"variants": len(rows), "ok": len(ok), "failed": len(rows) - len(ok), "axes": {}}
-    metrics = [m for m in SUMMARY_METRICS if any(m in r for r in ok)]
+    metrics = [m for m in SUMMARY_METRICS + FLOW_METRICS if any(m in r for r in ok)]
     for axis in sweep.axes:
         table = {}
         for value in dict.fromkeys(str(r[axis]) for r in rows):
@@ -104,7 +108,9 @@ def plot_axes(out: Path, sweep: Sweep, rows: list[dict[str, Any]]) -> list[Path]
     import matplotlib.pyplot as plt
 
     ok = [r for r in rows if r["status"] == "ok"]
-    shown = [m for m in ("rms_pos", "slip_rms") if any(m in r for r in ok)]
+    flow = any("throughput_pph" in r for r in ok)
+    candidates = ("throughput_pph", "collisions", "gap_error_rms") if flow else ("rms_pos", "slip_rms")
+    shown = [m for m in candidates if any(m in r and r[m] is not None for r in ok)]
     written: list[Path] = []
     if not shown:
         return written  # no variant finished: nothing to plot
@@ -114,8 +120,9 @@ def plot_axes(out: Path, sweep: Sweep, rows: list[dict[str, Any]]) -> list[Path]
         labels = list(dict.fromkeys(str(r[axis]) for r in rows))
         numeric = all(isinstance(r[axis], (int, float)) and not isinstance(r[axis], bool) for r in ok)
         for ax, metric in zip(axes[0], shown, strict=True):
-            xs = [r[axis] if numeric else labels.index(str(r[axis])) for r in ok if metric in r]
-            ys = [r[metric] for r in ok if metric in r]
+            have = [r for r in ok if r.get(metric) is not None]
+            xs = [r[axis] if numeric else labels.index(str(r[axis])) for r in have]
+            ys = [r[metric] for r in have]
             ax.plot(xs, ys, "o", alpha=0.7)
             if not numeric:
                 ax.set_xticks(range(len(labels)), labels, rotation=30)

@@ -1,0 +1,274 @@
+"""`twin/Flow-v0`: a singulation or sort section as a Gymnasium environment, one command per parcel slot.
+
+Each step is one control period of `twin run` on a flow scenario: the coordinator plans and places
+the arrivals and replans strays exactly as there; the action replaces the parcels' MPCs.
+
+- action (float32, slots × 3): each slot's parcel-frame twist (v_x, v_y, ω) within the scenario's
+  bounds (a speed above v_max is scaled back to it); a parked slot's command is ignored;
+- observation (float32, slots × (12 + 3 (Hp + 1))): per slot its mask (1 on the surface), measured
+  pose (x, y, θ), size (l, w), measured twist, target exit (x, y, heading) and the coordinator's
+  plan for it over the next Hp steps (x, y, θ each); zeros for a parked slot;
+- reward: `delivered` per parcel delivered, −`gap` per metre of gap error of a singulated
+  parcel (|gap − target| when it was paced, the shortfall otherwise), −`collision` per new
+  collision; terms in `info`;
+- terminated when every parcel has been handled (or the plant faults), truncated at the drain
+  time; `info["flow_metrics"]` at the end carries `twin run`'s flow metrics.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+import warnings
+from pathlib import Path
+from typing import Any, ClassVar
+
+import gymnasium as gym
+import numpy as np
+
+from twin.conveyor.layout import GridLayout
+from twin.errors import TwinError, TwinWarning
+from twin.flow.loop import Coordinator
+from twin.flow.section import Section
+from twin.flow.setup import slot_estimate
+from twin.loop import Result, result_metrics
+from twin.models import ParcelModel, scale_into
+from twin.outputs import write_recording
+from twin.outputs.files import check_output_dir
+from twin.outputs.trace import Trace
+from twin.plant import Lookahead, make_plant
+from twin.scenario import load_scenario
+from twin.scenario.schema import Scenario
+from twin.sensor import PoseSensor
+from twin.setup import Setup, prepare
+from twin.status import OK, Outcome
+
+SLOT_FEATURES = 12  # mask, pose (3), size (2), twist (3), exit (3)
+
+
+class FlowEnv(gym.Env):
+    """A flow scenario (`singulate` by default) driven slot by slot; `plant` overrides its plant kind."""
+
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
+
+    def __init__(
+        self,
+        scenario: str | Scenario = "singulate",
+        overrides: dict[str, Any] | list[str] | None = None,
+        plant: str | None = None,
+        render_mode: str | None = None,
+        record: str | Path | None = None,
+        delivered: float = 1.0,
+        gap: float = 10.0,
+        collision: float = 10.0,
+        slots: int | None = None,
+    ) -> None:
+        """`slots`: the fixed number of parcel slots (default: what the scenario's flow sizes for seed 0)."""
+        for name, weight in (("delivered", delivered), ("gap", gap), ("collision", collision)):
+            if not (math.isfinite(weight) and weight >= 0.0):
+                raise TwinError(f"{name} = {weight!r}: allowed: a weight ≥ 0")
+        if isinstance(scenario, Scenario):
+            if overrides:
+                raise TwinError("FlowEnv: overrides apply to a scenario name or file, not to a loaded Scenario")
+            base = scenario
+        else:
+            if overrides is not None and not isinstance(overrides, (dict, list)):
+                raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
+            base = load_scenario(scenario, overrides)
+        if plant is not None:
+            base = dataclasses.replace(base, plant=dataclasses.replace(base.plant, kind=plant))
+        if not base.flow.on:
+            raise TwinError(f"twin/Flow-v0: scenario {base.name!r} has no [flow] (try 'singulate' or 'sort')")
+        if render_mode not in (None, "rgb_array"):
+            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
+        if render_mode == "rgb_array" and base.plant.kind != "contact":
+            raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
+        if slots is not None and not (isinstance(slots, int) and 1 <= slots <= 1000):
+            raise TwinError(f"slots = {slots!r}: allowed: an integer from 1 to 1000")
+        half = GridLayout.of(base.conveyor).half_extent
+        count = slots or slot_estimate(base, Section.of(base.flow, half))
+        # every episode has the same slots, whatever its seed draws
+        self.scenario = dataclasses.replace(base, flow=dataclasses.replace(base.flow, pool=count))
+        self.slots, self.render_mode = count, render_mode
+        self.weights = {"delivered": delivered, "gap": gap, "collision": collision}
+        ctrl = base.controller
+        self.horizon, self.ts = ctrl.horizon, ctrl.ts
+        self.metadata = {
+            **self.metadata,
+            "render_modes": ["rgb_array"] if base.plant.kind == "contact" else [],
+            "render_fps": 1.0 / ctrl.ts,
+        }
+        self._bounds = np.array([ctrl.v_max, ctrl.v_max, ctrl.omega_max])
+        bound = np.tile(self._bounds, count).astype(np.float32)
+        self.action_space = gym.spaces.Box(-bound, bound, dtype=np.float32)
+        size = count * (SLOT_FEATURES + 3 * (self.horizon + 1))
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
+        self._record = None if record is None else Path(record)
+        if self._record is not None:
+            check_output_dir(self._record, "record")
+        self._episodes = 0
+        self.episode = 0
+        self.plant = None
+        self._camera = None
+
+    # --- Gymnasium API ---
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
+        super().reset(seed=seed)
+        episode_seed = int(self.np_random.integers(2**31)) if seed is None else int(seed)
+        self.setup: Setup = prepare(dataclasses.replace(self.scenario, seed=episode_seed))
+        self.plant = make_plant(self.setup)
+        self._sensor = PoseSensor(self.setup.scenario.faults, episode_seed)
+        self._lookahead = self.plant if isinstance(self.plant, Lookahead) else None
+        self.coordinator = Coordinator(self.setup, self.plant, self._sensor, None)
+        self.trace = Trace.allocate(self.setup.steps, self.slots, self.horizon, self.ts)
+        self.trace.flow_slots(self.setup.steps, self.slots)
+        self.k = 0
+        self.episode += 1
+        self._outcome: Outcome = OK
+        self._done = False
+        self._counted = (0, 0)  # parcels delivered and collisions already rewarded
+        self._begin_step()
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+        return self._observation(), {"k": 0, "seed": episode_seed, "arrivals": len(self.setup.flow.arrivals)}
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
+        if self.plant is None:
+            raise TwinError("step() before reset()")
+        if self._done:
+            raise TwinError("step(): the episode has ended; call reset()")
+        action = np.asarray(action, dtype=float)
+        if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
+            raise TwinError(f"action: allowed: {self.action_space.shape[0]} finite numbers (slots × 3)")
+        u = np.clip(action.reshape(self.slots, 3), -self._bounds, self._bounds)
+        u[:, :2] = scale_into(u[:, :2], self._bounds[0])  # the speed bound is a disc
+        k, coord, plant = self.k, self.coordinator, self.plant
+        u, predicted = coord.command(k, self._measured, self._true, self.trace, commands=u)
+        if self._lookahead is not None:
+            self._lookahead.expect(predicted)
+        plant.step(u)
+        if len(plant.log.slip) > k:
+            self.trace.slip[k] = plant.log.slip[k]
+        coord.after_step(k)
+        self.k = k + 1
+        if not plant.outcome.ok:
+            self._outcome = plant.outcome
+        terminated = not self._outcome.ok
+        truncated = False
+        if not terminated:
+            finished = coord.finished(k)
+            everything = not coord.pending and not coord.waiting and not len(coord.active)
+            terminated, truncated = finished and everything, finished and not everything
+            truncated = truncated or self.k >= self.trace.steps
+        if not (terminated or truncated):
+            refused = self._begin_step()
+            if refused is not None:
+                self._outcome, terminated = refused, True
+        self._done = terminated or truncated
+        terms = self._reward_terms()
+        info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
+        if self._done:
+            info["flow_metrics"] = self.episode_metrics()
+            self._write_recording(info["flow_metrics"])
+        return self._observation(), sum(terms.values()), terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array" or self.plant is None:
+            return None
+        if self._camera is None:
+            from twin.plant.camera import Camera
+
+            self._camera = Camera(self.plant.model, extent=float(np.max(self.setup.layout.half_extent)))
+        return self._camera.render(self.plant.data)
+
+    def close(self) -> None:
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+
+    # --- what the MPC policy and the metrics read ---
+
+    def slot_inputs(self) -> dict[int, tuple[int, np.ndarray, np.ndarray, np.ndarray]]:
+        """Per slot on the surface: (parcel id, measurement (6,), plan poses (H+1, 3), plan twists (H, 3))."""
+        coord = self.coordinator
+        out = {}
+        for j in coord.active:
+            states, twist = coord.window(self.k, j)
+            out[int(j)] = (coord.parcel_in[j], self._measured[j].copy(), states, twist)
+        return out
+
+    def parcel_model(self, pid: int) -> ParcelModel:
+        """What parcel `pid`'s controller predicts with (the flow's own rule, as `twin run` builds it)."""
+        return self.coordinator.parcel_model(pid)
+
+    def episode_metrics(self) -> dict[str, Any]:
+        """The episode so far as `twin run`'s metrics.json of a flow (the controller named "policy")."""
+        done = self.trace.truncated(self.k)
+        flow = self.coordinator.log
+        return result_metrics(self.setup, done, self.plant, self._outcome, 0.0, controller="policy", flow=flow)
+
+    # --- internals ---
+
+    def _begin_step(self) -> Outcome | None:
+        """Arrivals placed, the measurement taken, strays replanned: the state a step's action sees."""
+        refused = self.coordinator.admit(self.k)
+        poses = self.plant.observe()
+        self._true = poses
+        self._measured = self._sensor.measure(poses, self.plant.twists())
+        self.coordinator.replan(self.k, self._measured)
+        return refused
+
+    def _reward_terms(self) -> dict[str, float]:
+        log, cfg = self.coordinator.log, self.setup.scenario.flow
+        delivered = [r for r in log.records if r.status == "delivered"]
+        new = sorted(delivered, key=lambda r: r.exit_t)[self._counted[0] :]
+        gap_error = 0.0
+        if cfg.task == "singulate":
+            for r in new:
+                if not math.isnan(r.gap_to_previous):
+                    miss = r.gap_to_previous - cfg.gap
+                    gap_error += abs(miss) if r.paced else max(-miss, 0.0)
+        collisions = len(log.events) - self._counted[1]
+        self._counted = (len(delivered), len(log.events))
+        w = self.weights
+        return {
+            "delivered": w["delivered"] * len(new),
+            "gap": -w["gap"] * gap_error,
+            "collision": -w["collision"] * collisions,
+        }
+
+    def _observation(self) -> np.ndarray:
+        coord, flow = self.coordinator, self.setup.flow
+        per_slot = SLOT_FEATURES + 3 * (self.horizon + 1)
+        obs = np.zeros((self.slots, per_slot))
+        section = flow.section
+        for j in coord.active:
+            pid = coord.parcel_in[j]
+            shape = flow.shapes[pid]
+            plan = coord.planner.plans[pid]
+            ex = section.exits[plan.exit]
+            exit_xy = section.to_world(ex.point)
+            states, _ = coord.window(self.k, j)
+            obs[j, 0] = 1.0
+            obs[j, 1:4] = self._measured[j, :3]
+            obs[j, 4:6] = 2.0 * shape.half_size[:2]
+            obs[j, 6:9] = self._measured[j, 3:6]
+            obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)
+            obs[j, 12:] = states.ravel()
+        return obs.ravel().astype(np.float32)
+
+    def _write_recording(self, metrics: dict[str, Any]) -> None:
+        if self._record is None:
+            return
+        path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
+        self._episodes += 1
+        trace, plant = self.trace.truncated(self.k), self.plant
+        result = Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome, flow=self.coordinator.log)
+        try:
+            self._record.mkdir(parents=True, exist_ok=True)
+            write_recording(result, path)
+        except OSError as exc:  # a full disk costs the recording, never the episode
+            warnings.warn(f"record: {path}: {exc.strerror or exc}", TwinWarning, stacklevel=3)
