@@ -7,6 +7,7 @@ their gap), refusals and collisions.
 Entity layout (timelines `step` and `sim_time`):
 
     world/surface, world/rollers, world/exits     static section, rollers and exits
+    world/paths                                   static: every parcel's whole path, faint, by exit
     world/parcels                                 boxes of the parcels on the surface, labelled p<id>
     world/plans                                   each parcel's plan from now until it leaves
     world/rollers/active                          the rollers driven (contact) or under footprints (kinematic)
@@ -59,7 +60,7 @@ def _blueprint(result: Result) -> rrb.Blueprint:
     half = result.setup.flow.section.world_half
     extent = float(np.max(half))
     eye = rrb.EyeControls3D(
-        position=(0.0, -0.6 * extent, 1.6 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
+        position=(0.0, -0.45 * extent, 1.05 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
     )
     series = [
         rrb.TimeSeriesView(origin=f"/plots/flow/{name}", name=title)
@@ -86,6 +87,7 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
     rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(result.metrics), indent=2)), static=True)
     z = log_surface(rec, result.scene, setup.flow.section.world_half)
     _log_exits(rec, setup, z)
+    _log_paths(rec, result, z)
     steps = trace.steps
     index = [rr.TimeColumn("step", sequence=np.arange(steps)), rr.TimeColumn("sim_time", duration=trace.t)]
     counts, centers, halves, quats, colors, labels, strips = [], [], [], [], [], [], []
@@ -121,7 +123,7 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
         fill_mode=["solid"] * len(labels),
     )
     rec.send_columns("world/parcels", index, boxes.partition(counts))
-    plans = rr.LineStrips3D.columns(strips=strips, radii=[-1.5] * len(strips))
+    plans = rr.LineStrips3D.columns(strips=strips, colors=colors, radii=[-1.5] * len(strips))
     rec.send_columns("world/plans", index, plans.partition(counts))
     points = np.vstack(roller_points) if sum(roller_counts) else np.zeros((0, 2))
     lifted = np.column_stack([points, np.full(len(points), z + 1e-3)])
@@ -141,6 +143,19 @@ def _under_footprints(setup, trace, k: int, slots: np.ndarray) -> np.ndarray:
         near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
         cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
     return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
+
+
+def _log_paths(rec: rr.RecordingStream, result: Result, z: float) -> None:
+    """Every parcel's whole path, static and faint, coloured by its exit: the flow at a glance at any time."""
+    trace, records = result.trace, result.flow.records
+    strips, colors = [], []
+    for rec_ in records:
+        rows = trace.active & (trace.ids == rec_.id)
+        if rows.any():
+            strips.append(np.column_stack([trace.x[rows][:, :2], np.full(int(rows.sum()), z + 1e-3)]))
+            colors.append((*exit_color(rec_.target_exit), 110))
+    if strips:
+        rec.log("world/paths", rr.LineStrips3D(strips, colors=colors, radii=[-0.75] * len(strips)), static=True)
 
 
 def _log_exits(rec: rr.RecordingStream, setup, z: float) -> None:
