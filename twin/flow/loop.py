@@ -26,6 +26,8 @@ from twin.models import ParcelModel, held_rollout
 from twin.scenario.schema import ControllerConfig
 from twin.status import Outcome, RunStatus
 
+REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
+REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
 _EDGES = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}
 
 
@@ -88,6 +90,8 @@ class Coordinator:
         self.crossing: dict[int, _Crossing] = {}
         self.touching: set[tuple[int, int]] = set()
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
+        self._replanned: dict[int, int] = {}  # parcel id -> the step it was last replanned
+        self._wait: dict[int, int] = {}  # parcel id -> steps before it may be replanned again
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
         half = self.flow.section.world_half
@@ -147,14 +151,21 @@ class Coordinator:
         strayed = []
         for j in self.active:
             pid = self.parcel_in[j]
+            if k < self._replanned.get(pid, -1) + self._wait.get(pid, REPLAN_EVERY):
+                continue  # just replanned: give the controller time to take the new plan up
             if np.hypot(*(measured[j, :2] - self.planner.plans[pid].state(k)[:2])) > self.cfg.replan:
                 strayed.append(pid)
         if not strayed:
             return
         motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active}
         for pid in sorted(strayed):
+            failures = self.planner.failures
             for changed in self.planner.replan(pid, k, motions):
                 self.log.records[changed].replans += 1
+                self._replanned[changed] = k
+            # a parcel that cannot be planned clear (blocked, or not following) is tried again ever later
+            failed = self.planner.failures > failures
+            self._wait[pid] = min(2 * self._wait.get(pid, REPLAN_EVERY), REPLAN_BACKOFF) if failed else REPLAN_EVERY
 
     def _motion(self, j: int, measured: np.ndarray, k: int) -> Motion:
         """Where a parcel is (flow frame), moving along its plan's direction at its speed along it.

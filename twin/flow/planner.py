@@ -37,8 +37,9 @@ DS = 0.005  # arc-length resolution of paths [m]
 EXIT_ZONE = 0.6  # straight run before a far-edge exit, at the exit lane and heading [m]
 OUT_RUN = 0.3  # how far past the edge a path goes beyond the footprint's reach [m]
 DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
-MAX_ATTEMPTS = 400
-DELAY_GROWTH = 0.2  # a conflict's extra delay grows by at least this share per attempt
+CONFLICT_CHUNK = 32  # steps whose footprints are measured at once while looking for a plan's first conflict
+MAX_ATTEMPTS = 60  # delays grow by DELAY_GROWTH per try: 60 tries reach far past any drain time
+DELAY_GROWTH = 0.2  # a conflict's extra delay (and a blocked entry's wait) grows by at least this share per try
 ENTRY_RUN = 0.3  # an entering parcel's run onto the surface at speed [m]
 REPLAN_SKIP = 5  # control steps of a replan that cannot be changed any more (it starts where the parcel is)
 REJOIN_STEPS = 10  # least control steps over which a replanned parcel rejoins its plan
@@ -362,6 +363,8 @@ class Planner:
         """
         lim, section = self.limits, self.section
         old = plan.reference.states[k - plan.start : plan.gone - plan.start + 1]
+        if len(old) < 2:  # the parcel outlived its plan (it stood still): nothing left to rejoin
+            return None
         pose = section.poses_to_world(motion.pose)
         offset = pose - old[0]
         offset[2] = math.remainder(offset[2], 2 * math.pi)
@@ -419,8 +422,12 @@ class Planner:
         if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
             way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
             need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
-        else:  # a parcel on the surface stays on the path it was on, only later
-            way = route_along(self.plans[pid], earliest, motion, self.section, ex, speed=lim.speed, accel=accel)
+        else:  # a parcel on the surface stays on the path it was on, only later (if any of it is left)
+            old = self.plans[pid]
+            if old.gone - earliest >= 2:
+                way = route_along(old, earliest, motion, self.section, ex, speed=lim.speed, accel=accel)
+            else:
+                way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=False)
             need = lim.clearance
         free = timed(way)
         wait, hold = 0, math.inf
@@ -436,7 +443,7 @@ class Planner:
             t_exit = start * lim.ts + prof.t_edge
             if t_exit < start * lim.ts + free.t_edge + delay - 1e-6 and entering:
                 # it cannot crawl slowly enough before the place it must wait for: enter later instead
-                wait += DELAY_STEP
+                wait += max(DELAY_STEP, round(DELAY_GROWTH * wait))
                 extra = max(0.0, extra - DELAY_STEP * lim.ts)
                 continue
             states, s_at = sample(prof, self.section, lim.ts)
@@ -460,7 +467,7 @@ class Planner:
             if hit is None:
                 return plan
             if entering and s_at[hit] < prof.s_buffer + HOLD_ROOM:
-                wait += DELAY_STEP
+                wait += max(DELAY_STEP, round(DELAY_GROWTH * wait))
             else:
                 hold = min(hold, float(s_at[hit]) - HOLD_ROOM / 2)
                 extra += max(DELAY_STEP * lim.ts, DELAY_GROWTH * extra)
@@ -494,9 +501,12 @@ class Planner:
             mine, theirs = outlines[k0 - start : k1 - start], other.outlines_between(k0, k1)
             gap = np.hypot(*(centres[k0 - start : k1 - start] - theirs.mean(axis=1)).T) - radius - other.radius
             near = np.flatnonzero(gap < need)
-            if not near.size:
-                continue
-            close = near[distance(mine[near], theirs[near]) < need]
-            if close.size and (first is None or k0 - start + close[0] < first):
-                first = int(k0 - start + close[0])
+            if first is not None:
+                near = near[near < first - (k0 - start)]  # only an earlier conflict matters now
+            for at in range(0, len(near), CONFLICT_CHUNK):  # in order: the first close step ends the search
+                chunk = near[at : at + CONFLICT_CHUNK]
+                close = chunk[distance(mine[chunk], theirs[chunk]) < need]
+                if close.size:
+                    first = int(k0 - start + close[0])
+                    break
         return first
