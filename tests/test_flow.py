@@ -79,6 +79,12 @@ def test_cli_refuses_a_bad_flow_with_exit_2_before_any_work(tmp_path, capsys):
     assert not (tmp_path / "x").exists()
 
 
+@pytest.mark.parametrize("option", [["--spawn"], ["--connect", "rerun+http://127.0.0.1:9876/proxy"], ["--render"]])
+def test_live_recording_options_are_refused_for_a_flow(tmp_path, option, capsys):
+    assert main(["run", "singulate", "--out", str(tmp_path / "x"), *option]) == 2
+    assert "flow run's recording" in capsys.readouterr().err
+
+
 def test_flow_scenario_round_trips_through_its_dict():
     s = load_scenario("sort")
     again = twin.scenario.from_dict(s.to_dict())

@@ -261,19 +261,8 @@ class _Loop:
                 predicted.append(res.predicted)
                 if not res.ok:
                     failures += 1
-                    if failures <= MAX_LOGGED_FAILURES:
-                        log.warning("step %d, parcel %d: solver failed, %s", k, j, res.status)
-                    if self.strict and self.outcome.ok:
-                        self.outcome = Outcome(
-                            RunStatus.SOLVER_FAILED, f"solve failed at step {k} (parcel {j}; --strict)"
-                        )
-            if self.lookahead is not None:
-                self.lookahead.expect(predicted)
-            plant.step(u)
-            if len(plant.log.slip) > k:
-                trace.slip[k] = plant.log.slip[k]
-            if len(plant.log.residual) > k:
-                trace.allocation_residual[k] = plant.log.residual[k]
+                    self._solver_failed(k, j, failures, res.status)
+            self._advance(k, u, predicted)
             done = k + 1
             self.recorder.update(trace, plant.log, done)
             if self.live is not None:
@@ -284,12 +273,34 @@ class _Loop:
                     self.live(rms_pos=rms, rtf=done * self.ts / wall if wall > 0 else 0.0, failures=failures)
             if self.progress is not None:
                 self.progress(done, steps)
-            if not plant.outcome.ok and self.outcome.ok:
-                self.outcome = plant.outcome
-            if STOP.requested and self.outcome.ok:
-                self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
-            if not self.outcome.ok:
+            if self._must_stop():
                 break
+
+    def _solver_failed(self, k: int, parcel: int, failures: int, status: str = "") -> None:
+        """Log a failed solve (the first few) and, with --strict, end the run."""
+        if failures <= MAX_LOGGED_FAILURES:
+            log.warning("step %d, parcel %d: solver failed%s", k, parcel, f", {status}" if status else "")
+        if self.strict and self.outcome.ok:
+            self.outcome = Outcome(RunStatus.SOLVER_FAILED, f"solve failed at step {k} (parcel {parcel}; --strict)")
+
+    def _advance(self, k: int, u: np.ndarray, predicted: list[np.ndarray]) -> None:
+        """The plant's step under the commands u, the horizons to a plant that looks ahead; its slip traced."""
+        plant, trace = self.plant, self.trace
+        if self.lookahead is not None:
+            self.lookahead.expect(predicted)
+        plant.step(u)
+        if len(plant.log.slip) > k:
+            trace.slip[k] = plant.log.slip[k]
+        if len(plant.log.residual) > k:
+            trace.allocation_residual[k] = plant.log.residual[k]
+
+    def _must_stop(self) -> bool:
+        """Whether the run ends after this step: a plant fault, a stop signal, or an outcome already set."""
+        if not self.plant.outcome.ok and self.outcome.ok:
+            self.outcome = self.plant.outcome
+        if STOP.requested and self.outcome.ok:
+            self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
+        return not self.outcome.ok
 
 
 def flow_summary(setup: Setup, flow: FlowLog) -> dict[str, Any]:
@@ -336,29 +347,13 @@ class FlowLoop(_Loop):
             measured = self.sensor.measure(true, plant.twists())
             coord.replan(k, measured)
             u, predicted = coord.command(k, measured, true, trace)
-            failed = np.flatnonzero(trace.active[k] & ~trace.ok[k])
-            for j in failed:
+            for j in np.flatnonzero(trace.active[k] & ~trace.ok[k]):
                 failures += 1
-                if failures <= MAX_LOGGED_FAILURES:
-                    log.warning("step %d, parcel %d: solver failed", k, trace.ids[k, j])
-                if self.strict and self.outcome.ok:
-                    self.outcome = Outcome(
-                        RunStatus.SOLVER_FAILED, f"solve failed at step {k} (parcel {trace.ids[k, j]}; --strict)"
-                    )
-            if self.lookahead is not None:
-                self.lookahead.expect(predicted)
-            plant.step(u)
-            if len(plant.log.slip) > k:
-                trace.slip[k] = plant.log.slip[k]
-            if len(plant.log.residual) > k:
-                trace.allocation_residual[k] = plant.log.residual[k]
+                self._solver_failed(k, int(trace.ids[k, j]), failures)
+            self._advance(k, u, predicted)
             coord.after_step(k)
             self.recorder.update(trace, plant.log, k + 1)
             if self.progress is not None:
                 self.progress(k + 1, trace.steps)
-            if not plant.outcome.ok and self.outcome.ok:
-                self.outcome = plant.outcome
-            if STOP.requested and self.outcome.ok:
-                self.outcome = Outcome(RunStatus.INTERRUPTED, f"stopped by {STOP.signal}")
-            if not self.outcome.ok or coord.finished(k):
+            if self._must_stop() or coord.finished(k):
                 break

@@ -36,6 +36,12 @@ def scenario_overrides(args: argparse.Namespace, **chosen: str | None) -> list[s
 def check_recording_options(args: argparse.Namespace, scenario: Scenario) -> None:
     """Refuse recording options that cannot work or contradict each other, before any work."""
     live = bool(args.connect or args.spawn)
+    if scenario.flow.on and (live or args.render is not None):
+        option = "--render" if args.render is not None else "--connect/--spawn"
+        raise TwinError(
+            f"{option}: a flow run's recording is written when it ends, without camera frames; "
+            "open its run.rrd with twin view"
+        )
     if args.no_rrd and getattr(args, "rrd", None):
         raise TwinError("--rrd: given with --no-rrd; allowed: one of them")
     if args.render is not None:

@@ -19,23 +19,20 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
-import warnings
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
 from twin.conveyor.layout import GridLayout
-from twin.errors import TwinError, TwinWarning
+from twin.envs.base import TwinEnv
+from twin.errors import TwinError
 from twin.flow.loop import Coordinator
 from twin.flow.section import Section
 from twin.flow.setup import slot_estimate
 from twin.loop import Result, result_metrics
 from twin.models import ParcelModel, scale_into
-from twin.outputs import write_recording
-from twin.outputs.files import check_output_dir
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.scenario import load_scenario
@@ -47,10 +44,8 @@ from twin.status import OK, Outcome
 SLOT_FEATURES = 12  # mask, pose (3), size (2), twist (3), exit (3)
 
 
-class FlowEnv(gym.Env):
+class FlowEnv(TwinEnv):
     """A flow scenario (`singulate` by default) driven slot by slot; `plant` overrides its plant kind."""
-
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
 
     def __init__(
         self,
@@ -80,37 +75,23 @@ class FlowEnv(gym.Env):
             base = dataclasses.replace(base, plant=dataclasses.replace(base.plant, kind=plant))
         if not base.flow.on:
             raise TwinError(f"twin/Flow-v0: scenario {base.name!r} has no [flow] (try 'singulate' or 'sort')")
-        if render_mode not in (None, "rgb_array"):
-            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
-        if render_mode == "rgb_array" and base.plant.kind != "contact":
-            raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
+        self._options(base, render_mode, record)
         if slots is not None and not (isinstance(slots, int) and 1 <= slots <= 1000):
             raise TwinError(f"slots = {slots!r}: allowed: an integer from 1 to 1000")
         half = GridLayout.of(base.conveyor).half_extent
         count = slots or slot_estimate(base, Section.of(base.flow, half))
         # every episode has the same slots, whatever its seed draws
         self.scenario = dataclasses.replace(base, flow=dataclasses.replace(base.flow, pool=count))
-        self.slots, self.render_mode = count, render_mode
+        self.slots = count
         self.weights = {"delivered": delivered, "gap": gap, "collision": collision}
         ctrl = base.controller
         self.horizon, self.ts = ctrl.horizon, ctrl.ts
-        self.metadata = {
-            **self.metadata,
-            "render_modes": ["rgb_array"] if base.plant.kind == "contact" else [],
-            "render_fps": 1.0 / ctrl.ts,
-        }
         self._bounds = np.array([ctrl.v_max, ctrl.v_max, ctrl.omega_max])
         bound = np.tile(self._bounds, count).astype(np.float32)
         self.action_space = gym.spaces.Box(-bound, bound, dtype=np.float32)
         size = count * (SLOT_FEATURES + 3 * (self.horizon + 1))
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
-        self._record = None if record is None else Path(record)
-        if self._record is not None:
-            check_output_dir(self._record, "record")
-        self._episodes = 0
         self.episode = 0
-        self.plant = None
-        self._camera = None
 
     # --- Gymnasium API ---
 
@@ -172,22 +153,10 @@ class FlowEnv(gym.Env):
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
         if self._done:
             info["flow_metrics"] = self.episode_metrics()
-            self._write_recording(info["flow_metrics"])
+            trace, log = self.trace.truncated(self.k), self.coordinator.log
+            metrics, plant = info["flow_metrics"], self.plant
+            self._save_episode(Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome, flow=log))
         return self._observation(), sum(terms.values()), terminated, truncated, info
-
-    def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array" or self.plant is None:
-            return None
-        if self._camera is None:
-            from twin.plant.camera import Camera
-
-            self._camera = Camera(self.plant.model, extent=float(np.max(self.setup.layout.half_extent)))
-        return self._camera.render(self.plant.data)
-
-    def close(self) -> None:
-        if self._camera is not None:
-            self._camera.close()
-            self._camera = None
 
     # --- what the MPC policy and the metrics read ---
 
@@ -259,16 +228,3 @@ class FlowEnv(gym.Env):
             obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)
             obs[j, 12:] = states.ravel()
         return obs.ravel().astype(np.float32)
-
-    def _write_recording(self, metrics: dict[str, Any]) -> None:
-        if self._record is None:
-            return
-        path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
-        self._episodes += 1
-        trace, plant = self.trace.truncated(self.k), self.plant
-        result = Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome, flow=self.coordinator.log)
-        try:
-            self._record.mkdir(parents=True, exist_ok=True)
-            write_recording(result, path)
-        except OSError as exc:  # a full disk costs the recording, never the episode
-            warnings.warn(f"record: {path}: {exc.strerror or exc}", TwinWarning, stacklevel=3)

@@ -22,19 +22,17 @@ import dataclasses
 import math
 import os
 import sys
-import warnings
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
 from twin.control.base import align_heading
-from twin.errors import TwinError, TwinWarning
+from twin.envs.base import TwinEnv
+from twin.errors import TwinError
 from twin.loop import Result, result_metrics
 from twin.models import held_rollout, scale_into, wrap_angle
-from twin.outputs import write_recording
-from twin.outputs.files import check_output_dir
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.plant.base import left_surface
@@ -49,10 +47,9 @@ if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
     os.environ.setdefault("MUJOCO_GL", "egl")  # headless training machines render through EGL (as `--render`)
 
 
-class TrackingEnv(gym.Env):
+class TrackingEnv(TwinEnv):
     """One parcel of `scenario` tracking its reference; `plant` overrides the scenario's plant kind."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
     cost_cap: float
 
     def __init__(
@@ -95,19 +92,9 @@ class TrackingEnv(gym.Env):
             raise TwinError(
                 f"twin/Tracking-v0: one parcel per episode; scenario {base.name!r} has {len(base.parcel_list)}"
             )
-        if render_mode not in (None, "rgb_array"):
-            raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
-        if render_mode == "rgb_array" and base.plant.kind != "contact":
-            raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
-        self.scenario, self.render_mode, self.effort, self.cost_cap = base, render_mode, effort, cost_cap
+        self._options(base, render_mode, record)
+        self.scenario, self.effort, self.cost_cap = base, effort, cost_cap
         ctrl = base.controller
-        # camera frames come from MuJoCo: only the contact plant renders
-        modes = ["rgb_array"] if base.plant.kind == "contact" else []
-        self.metadata = {**self.metadata, "render_modes": modes, "render_fps": 1.0 / ctrl.ts}
-        self._record = None if record is None else Path(record)
-        if self._record is not None:
-            check_output_dir(self._record, "record")
-        self._episodes = 0
         self.episode = 0  # episodes started: a policy with memory resets when it changes
         first = prepare(base)
         self.model = first.model(0)  # the parcel's friction limits are the same for every seed
@@ -129,8 +116,6 @@ class TrackingEnv(gym.Env):
             raise TwinError(f"tolerance = {tolerance!r}: allowed: (position m, heading rad), both > 0")
         self._tolerance = tuple(tolerance or ctrl.tolerance or DEFAULT_TOLERANCE)
         self._setups: dict[int, Setup] = {}
-        self._camera = None
-        self.plant = None
 
     # --- Gymnasium API ---
 
@@ -202,22 +187,11 @@ class TrackingEnv(gym.Env):
             info["status_detail"] = self._outcome.detail
         if self._done:
             info["episode_metrics"] = self.episode_metrics()
-            self._write_recording(info["episode_metrics"])
+            trace, plant = self.trace.truncated(self.k), self.plant
+            self._save_episode(
+                Result(self.setup, trace, info["episode_metrics"], plant.log, plant.scene(), self._outcome)
+            )
         return self._observation(), sum(terms.values()), terminated, truncated, info
-
-    def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array" or self.plant is None:
-            return None
-        if self._camera is None:
-            from twin.plant.camera import Camera
-
-            self._camera = Camera(self.plant.model, extent=float(np.max(self.setup.layout.half_extent)))
-        return self._camera.render(self.plant.data)
-
-    def close(self) -> None:
-        if self._camera is not None:
-            self._camera.close()
-            self._camera = None
 
     # --- what the MPC policy and the metrics read ---
 
@@ -273,17 +247,3 @@ class TrackingEnv(gym.Env):
         seen = self._seen(self._measured, self._ref_states)
         obs = np.concatenate([seen[0], self._measured[3:6], seen[1:].ravel(), self._ref_twist.ravel()])
         return obs.astype(np.float32)
-
-    def _write_recording(self, metrics: dict[str, Any]) -> None:
-        if self._record is None:
-            return
-        # the seed and the process name the file, so envs of one vector never write over each other
-        path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
-        self._episodes += 1
-        trace, plant = self.trace.truncated(self.k), self.plant
-        result = Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome)
-        try:
-            self._record.mkdir(parents=True, exist_ok=True)
-            write_recording(result, path)
-        except OSError as exc:  # a full disk costs the recording, never the episode
-            warnings.warn(f"record: {path}: {exc.strerror or exc}", TwinWarning, stacklevel=3)
