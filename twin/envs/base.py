@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import warnings
 from pathlib import Path
@@ -13,7 +14,26 @@ import numpy as np
 from twin.errors import TwinError, TwinWarning
 from twin.outputs import write_recording
 from twin.outputs.files import check_output_dir
+from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
+
+
+def env_scenario(
+    name: str, scenario: str | Scenario, overrides: dict[str, Any] | list[str] | None, plant: str | None
+) -> Scenario:
+    """The scenario an environment runs: a name or file with overrides, or a Scenario; `plant` sets its kind."""
+    if overrides is not None and not isinstance(overrides, (dict, list)):
+        raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
+    if isinstance(scenario, Scenario):
+        if overrides:
+            raise TwinError(f"{name}: overrides apply to a scenario name or file, not to a loaded Scenario")
+        if plant is None:
+            return scenario
+        return dataclasses.replace(scenario, plant=dataclasses.replace(scenario.plant, kind=plant))
+    extra = {} if plant is None else {"plant.kind": plant}
+    if isinstance(overrides, list):
+        return load_scenario(scenario, [*overrides, *(f"{k}={v}" for k, v in extra.items())])
+    return load_scenario(scenario, {**(overrides or {}), **extra})
 
 
 class TwinEnv(gym.Env):

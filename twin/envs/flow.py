@@ -26,7 +26,7 @@ import gymnasium as gym
 import numpy as np
 
 from twin.conveyor.layout import GridLayout
-from twin.envs.base import TwinEnv
+from twin.envs.base import TwinEnv, env_scenario
 from twin.errors import TwinError
 from twin.flow.loop import Coordinator
 from twin.flow.section import Section
@@ -35,7 +35,6 @@ from twin.loop import Result, result_metrics
 from twin.models import ParcelModel, scale_into
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
-from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
 from twin.sensor import PoseSensor
 from twin.setup import Setup, prepare
@@ -63,16 +62,7 @@ class FlowEnv(TwinEnv):
         for name, weight in (("delivered", delivered), ("gap", gap), ("collision", collision)):
             if not (math.isfinite(weight) and weight >= 0.0):
                 raise TwinError(f"{name} = {weight!r}: allowed: a weight ≥ 0")
-        if isinstance(scenario, Scenario):
-            if overrides:
-                raise TwinError("FlowEnv: overrides apply to a scenario name or file, not to a loaded Scenario")
-            base = scenario
-        else:
-            if overrides is not None and not isinstance(overrides, (dict, list)):
-                raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
-            base = load_scenario(scenario, overrides)
-        if plant is not None:
-            base = dataclasses.replace(base, plant=dataclasses.replace(base.plant, kind=plant))
+        base = env_scenario("FlowEnv", scenario, overrides, plant)
         if not base.flow.on:
             raise TwinError(f"twin/Flow-v0: scenario {base.name!r} has no [flow] (try 'singulate' or 'sort')")
         self._options(base, render_mode, record)

@@ -29,14 +29,13 @@ import gymnasium as gym
 import numpy as np
 
 from twin.control.base import align_heading
-from twin.envs.base import TwinEnv
+from twin.envs.base import TwinEnv, env_scenario
 from twin.errors import TwinError
 from twin.loop import Result, result_metrics
 from twin.models import held_rollout, scale_into, wrap_angle
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.plant.base import left_surface
-from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
 from twin.sensor import PoseSensor
 from twin.setup import Setup, prepare
@@ -72,22 +71,7 @@ class TrackingEnv(TwinEnv):
             raise TwinError(f"effort = {effort!r}: allowed: a number ≥ 0")
         if not (math.isfinite(cost_cap) and cost_cap > 0.0):
             raise TwinError(f"cost_cap = {cost_cap!r}: allowed: a number > 0")
-        if overrides is not None and not isinstance(overrides, (dict, list)):
-            raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
-        if isinstance(scenario, Scenario):
-            if overrides:
-                raise TwinError("TrackingEnv: overrides apply to a scenario name or file, not to a loaded Scenario")
-            base = (
-                scenario
-                if plant is None
-                else dataclasses.replace(scenario, plant=dataclasses.replace(scenario.plant, kind=plant))
-            )
-        else:
-            extra = {} if plant is None else {"plant.kind": plant}
-            if isinstance(overrides, list):
-                base = load_scenario(scenario, [*overrides, *(f"{k}={v}" for k, v in extra.items())])
-            else:
-                base = load_scenario(scenario, {**(overrides or {}), **extra})
+        base = env_scenario("TrackingEnv", scenario, overrides, plant)
         if len(base.parcel_list) != 1:
             raise TwinError(
                 f"twin/Tracking-v0: one parcel per episode; scenario {base.name!r} has {len(base.parcel_list)}"
