@@ -14,7 +14,8 @@ from twin.errors import ScenarioError
 from twin.flow.arrivals import arrivals
 from twin.flow.config import FlowConfig
 from twin.flow.geometry import distance, footprints_at, overlapping
-from twin.flow.planner import Limits, Planner, planning_accel, speed_profile
+from twin.flow.paths import speed_profile
+from twin.flow.planner import Limits, Planner, planning_accel
 from twin.flow.record import FLOW_COLUMNS
 from twin.flow.section import Section
 from twin.flow.setup import parcel_shapes

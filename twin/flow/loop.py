@@ -20,7 +20,8 @@ import numpy as np
 from twin.control.base import Controller, align_heading
 from twin.conveyor.allocation import inside
 from twin.flow.geometry import distance, footprints_at
-from twin.flow.planner import Limits, Motion, Plan, Planner, planning_accel
+from twin.flow.paths import Motion
+from twin.flow.planner import Limits, Plan, Planner, planning_accel
 from twin.flow.record import CollisionEvent, ParcelRecord
 from twin.models import ParcelModel, held_rollout
 from twin.scenario.schema import ControllerConfig

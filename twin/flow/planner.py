@@ -1,12 +1,12 @@
 """Timed paths for the parcels of a flow, kept apart in space and time: prioritised planning.
 
-Each parcel, in arrival order, gets a path (a cubic Bézier from where it is to its exit lane, then
-straight out across the edge) and a speed profile along it, and its plan is accepted only if its
+Each parcel, in arrival order, gets a path and a speed profile along it (`twin.flow.paths`), and
+its plan is accepted only if its
 footprint stays `clearance` away from every plan accepted before it at every control step — the
 space–time reservation of prioritised planning (Erdmann & Lozano-Pérez, "On multiple moving
 objects", Algorithmica 2, 1987; Silver's reservation table, AIIDE 2005), here with exact footprint
 distances instead of grid cells. A parcel that must wait slows down uniformly over the middle of
-its path (never below `MIN_CRAWL`), so it reaches its exit lane at full speed; one that cannot
+its path (never below `paths.MIN_CRAWL`), so it reaches its exit lane at full speed; one that cannot
 even enter waits upstream (its entry is delayed). Singulation paces the exits the way industrial
 gapping does: parcel i crosses the outlet edge no earlier than
 T_i = T_{i−1} + (gap + (l_{i−1} + l_i)/2) / speed, so the edge-to-edge gap is the target exactly
@@ -27,42 +27,21 @@ import numpy as np
 
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
+from twin.flow.paths import Motion, route, route_along, sample, smoothstep, timed
 from twin.flow.section import Exit, Section
 from twin.models import GRAVITY
 from twin.reference import Reference, from_positions
 
 ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
-MIN_CRAWL = 0.02  # slowest planned transport speed [m/s]
-DS = 0.005  # arc-length resolution of paths [m]
-EXIT_ZONE = 0.6  # straight run before a far-edge exit, at the exit lane and heading [m]
-OUT_RUN = 0.3  # how far past the edge a path goes beyond the footprint's reach [m]
 DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
 CONFLICT_CHUNK = 32  # steps whose footprints are measured at once while looking for a plan's first conflict
 MAX_ATTEMPTS = 60  # delays grow by DELAY_GROWTH per try: 60 tries reach far past any drain time
 DELAY_GROWTH = 0.2  # a conflict's extra delay (and a blocked entry's wait) grows by at least this share per try
-ENTRY_RUN = 0.3  # an entering parcel's run onto the surface at speed [m]
 REPLAN_SKIP = 5  # control steps of a replan that cannot be changed any more (it starts where the parcel is)
 REJOIN_STEPS = 10  # least control steps over which a replanned parcel rejoins its plan
 REJOIN_SPEED = 0.3  # share of the transport speed a parcel may add to rejoin its plan
 PLAN_SLACK, MIN_SLACK = 0.2, 0.01  # a new plan's distance beyond the clearance: a share of it, at least [m]
-MIN_ARM = 0.05  # shortest Bézier arm [m]
 HOLD_ROOM = 0.2  # least length of path over which a delay is taken [m]
-
-
-@dataclass(frozen=True)
-class Profile:
-    """A path sampled every DS along its arc length: flow-frame positions (n, 2), headings (n,), times (n,)."""
-
-    xy: np.ndarray
-    theta: np.ndarray
-    t: np.ndarray  # time from the start of the plan [s]
-    s: np.ndarray
-    s_edge: float  # arc length where the centre crosses the exit edge
-    s_buffer: float  # arc length before which a delay cannot be absorbed (the entry run)
-
-    @property
-    def t_edge(self) -> float:
-        return float(np.interp(self.s_edge, self.s, self.t))
 
 
 @dataclass
@@ -89,171 +68,6 @@ class Plan:
 
     def outlines_between(self, k0: int, k1: int) -> np.ndarray:
         return self.outlines[k0 - self.start : k1 - self.start]
-
-
-def _bezier(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, n: int = 400) -> np.ndarray:
-    u = np.linspace(0.0, 1.0, n)[:, None]
-    return (1 - u) ** 3 * p0 + 3 * (1 - u) ** 2 * u * p1 + 3 * (1 - u) * u**2 * p2 + u**3 * p3
-
-
-def _resample(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Points every DS of arc length along a polyline (m, 2), with their arc lengths."""
-    seg = np.hypot(*np.diff(points, axis=0).T)
-    s = np.concatenate([[0.0], np.cumsum(seg)])
-    keep = np.concatenate([[True], seg > 1e-12])
-    points, s = points[keep], s[keep]
-    grid = np.linspace(0.0, s[-1], max(math.ceil(s[-1] / DS) + 1, 2))
-    return np.column_stack([np.interp(grid, s, points[:, 0]), np.interp(grid, s, points[:, 1])]), grid
-
-
-def smoothstep(x: np.ndarray) -> np.ndarray:
-    """5th-order smoothstep on [0, 1]: zero slope and curvature at both ends."""
-    x = np.clip(x, 0.0, 1.0)
-    return x**3 * (10 - 15 * x + 6 * x * x)
-
-
-def path(start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, exit_zone: float) -> tuple:
-    """Flow-frame path from `start` (x, y) leaving along `direction` (2,) to `ex`, then `reach` past its edge.
-
-    Returns (points (n, 2), arc lengths (n,), arc length at the start of the exit run, at the edge).
-    """
-    normal = ex.normal
-    lane = ex.point - exit_zone * normal  # where the straight exit run begins
-    ahead = float(normal @ (start - lane))
-    if ahead >= -1e-9:  # already in the exit run (a replan near the edge): straight out along the normal
-        curve = np.zeros((0, 2))
-        run_from = start
-    else:
-        d0 = direction / max(np.linalg.norm(direction), 1e-12)
-        # arms of half the way along each end's direction: the curve stays within the box of its ends
-        leave = max(0.5 * abs(float((lane - start) @ d0)), MIN_ARM)
-        arrive = max(0.5 * abs(float((lane - start) @ normal)), MIN_ARM)
-        curve = _bezier(start, start + leave * d0, lane - arrive * normal, lane)
-        run_from = lane
-    beyond = float(normal @ (ex.point - run_from)) + reach + OUT_RUN
-    run = run_from + np.linspace(0.0, beyond, max(int(beyond / DS), 2))[:, None] * normal
-    points, s = _resample(np.vstack([curve, run]))
-    s_lane = float(s[np.argmin(np.hypot(*(points - run_from).T))])
-    s_edge = float(np.interp(0.0, points @ normal - ex.line, s)) if np.any(points @ normal > ex.line) else s[-1]
-    return points, s, s_lane, s_edge
-
-
-def _curvature(points: np.ndarray) -> np.ndarray:
-    d = np.gradient(points, axis=0)
-    dd = np.gradient(d, axis=0)
-    return np.abs(d[:, 0] * dd[:, 1] - d[:, 1] * dd[:, 0]) / np.maximum(np.hypot(*d.T) ** 3, 1e-300)
-
-
-def speed_profile(s: np.ndarray, limit: np.ndarray, v0: float, accel: float) -> np.ndarray:
-    """The fastest speeds (n,) along arc lengths s within `limit` (n,), starting at v0, |dv/dt| ≤ accel.
-
-    v² may grow by at most 2 a Δs: forward v_f²(s) = min_{s' ≤ s} (L(s') + 2a (s − s')), then the
-    same backward on the result; each pass is one running minimum.
-    """
-    lim2 = limit**2
-    lim2[0] = min(lim2[0], v0 * v0)
-    fwd = 2 * accel * s + np.minimum.accumulate(lim2 - 2 * accel * s)
-    bwd = -2 * accel * s + np.minimum.accumulate((fwd + 2 * accel * s)[::-1])[::-1]
-    return np.sqrt(np.maximum(bwd, 0.0))
-
-
-def _times(s: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Time at each arc length: exact for a constant acceleration between samples (Δt = 2 Δs / (v₁ + v₂))."""
-    v = np.maximum(v, 1e-6)
-    return np.concatenate([[0.0], np.cumsum(2 * np.diff(s) / (v[1:] + v[:-1]))])
-
-
-@dataclass(frozen=True)
-class Motion:
-    """What a plan starts from: a flow-frame pose (3,), a speed [m/s] and a direction of travel (2,)."""
-
-    pose: np.ndarray
-    speed: float
-    direction: np.ndarray
-
-
-@dataclass(frozen=True)
-class Route:
-    """A path to an exit with its speed limits: what stays the same while a plan's timing is searched."""
-
-    points: np.ndarray  # (n, 2) flow frame, every DS
-    s: np.ndarray
-    theta: np.ndarray  # heading along the path
-    limit: np.ndarray  # speed limit along the path [m/s] (transport speed, lateral friction)
-    s_lane: float
-    s_edge: float
-    v0: float
-    accel: float
-    speed: float
-    buffer_from: float  # arc length before which no delay is taken: the entry run, and room to brake
-
-
-def route(motion: Motion, ex: Exit, shape: ParcelShape, *, speed: float, accel: float, entering: bool) -> Route:
-    """The path from `motion` to `ex` and `shape.radius` past its edge, turning to the exit heading on the way.
-
-    An entering parcel first runs onto the surface at speed (a delay is taken after that entry run).
-    """
-    points, s, s_lane, s_edge = path(
-        motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=min(EXIT_ZONE, 0.5 * _room(motion, ex))
-    )
-    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
-    turn = math.remainder(ex.heading - motion.pose[2], 2 * math.pi)
-    theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
-    # a delay is taken after the entry run, and never before the parcel could brake to a crawl
-    brake = motion.speed**2 / (2.0 * accel)
-    entry_run = max(min(0.3 * s_lane, ENTRY_RUN) if entering else 0.0, brake)
-    return Route(points, s, theta, limit, s_lane, s_edge, motion.speed, accel, speed, entry_run)
-
-
-def route_along(plan: Plan, k: int, motion: Motion, section: Section, ex: Exit, *, speed: float, accel: float) -> Route:
-    """The rest of `plan`'s path from step k, starting at speed `motion.speed`: to time it again, later."""
-    rest = section.poses_to_flow(plan.reference.states[k - plan.start :])
-    points, s = _resample(rest[:, :2])
-    seg = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(rest[:, :2], axis=0).T))])
-    theta = np.interp(s, seg, rest[:, 2]) if len(seg) > 1 else np.full(len(s), rest[0, 2])
-    past = points @ ex.normal - ex.line
-    s_edge = float(np.interp(0.0, past, s)) if np.any(past > 0) and past[0] < 0 else float(s[-1])
-    s_lane = max(s_edge - EXIT_ZONE, 0.0)
-    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
-    brake = motion.speed**2 / (2.0 * accel)
-    return Route(points, s, theta, limit, s_lane, s_edge, motion.speed, accel, speed, brake)
-
-
-def timed(r: Route, *, delay: float = 0.0, hold_until: float = math.inf) -> Profile:
-    """The fastest timing along `r`, reaching the edge `delay` s later than it could.
-
-    The delay is taken by crawling uniformly between the entry run and `hold_until` (arc length;
-    at most the start of the exit run): the parcel waits before the place where it would meet another.
-    """
-    middle = (r.s >= r.buffer_from) & (r.s <= min(r.s_lane, hold_until))
-
-    def times(crawl: float) -> np.ndarray:
-        capped = np.where(middle, np.minimum(r.limit, crawl), r.limit) if crawl < r.speed else r.limit
-        return _times(r.s, speed_profile(r.s, capped.copy(), r.v0, r.accel))
-
-    t = times(r.speed)
-    if delay > 0.0 and middle.any():
-        target = float(np.interp(r.s_edge, r.s, t)) + delay
-        lo, hi = MIN_CRAWL, r.speed  # bisection on the crawl speed over the middle: arrive at target, not before
-        for _ in range(30):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if float(np.interp(r.s_edge, r.s, times(mid))) > target else (lo, mid)
-        t = times(lo)
-    return Profile(r.points, r.theta, t, r.s, r.s_edge, r.buffer_from)
-
-
-def _room(motion: Motion, ex: Exit) -> float:
-    """Distance from the start to the exit edge along the exit's normal [m]."""
-    return max(float(ex.line - ex.normal @ motion.pose[:2]), 0.0)
-
-
-def sample(prof: Profile, section: Section, ts: float) -> tuple[np.ndarray, np.ndarray]:
-    """World states (n, 3) every ts along a profile, and the arc length reached at each (n,)."""
-    times = np.arange(0.0, prof.t[-1], ts)
-    s = np.interp(times, prof.t, prof.s)
-    xy = np.column_stack([np.interp(s, prof.s, prof.xy[:, 0]), np.interp(s, prof.s, prof.xy[:, 1])])
-    theta = np.interp(s, prof.s, prof.theta)
-    return section.poses_to_world(np.column_stack([xy, theta])), s
 
 
 def planning_accel(least_friction: float) -> float:
@@ -425,7 +239,8 @@ class Planner:
         else:  # a parcel on the surface stays on the path it was on, only later (if any of it is left)
             old = self.plans[pid]
             if old.gone - earliest >= 2:
-                way = route_along(old, earliest, motion, self.section, ex, speed=lim.speed, accel=accel)
+                states = old.reference.states[earliest - old.start :]
+                way = route_along(states, motion, self.section, ex, speed=lim.speed, accel=accel)
             else:
                 way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=False)
             need = lim.clearance
