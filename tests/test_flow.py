@@ -48,12 +48,23 @@ def singulated():
         ("flow.mass=[5.0, 1.0]", "flow.mass"),
         ("flow.exits=[[2.0, 0.0]]", "flow.exits"),  # a sort key on a singulator
         ("controller.model='unicycle'", "controller.model"),
+        ("flow.speed=2.0", "flow.speed"),  # above controller.v_max
+        ("flow.lateral_spread=5.0", "flow.lateral_spread"),
+        ("flow.outlet=[2.0, 0.6]", "flow.outlet"),  # a corner: the lane would ride over the side edge
+        ("flow.task='none'", "flow.task"),
         ("flow.arrival='bursty'", "flow.arrival"),
     ],
 )
 def test_bad_flow_tables_are_refused_naming_the_key(override, named):
     with pytest.raises(ScenarioError, match="^" + re.escape(named)):
         load_scenario("singulate", [override])
+
+
+def test_sizes_below_the_roller_pitch_and_duplicate_exits_are_refused():
+    with pytest.raises(ScenarioError, match=r"^flow\.sizes\[0\].*pitch"):
+        load_scenario("singulate", ["flow.sizes=[[0.05, 0.3, 0.1]]", "flow.weights=[]"])
+    with pytest.raises(ScenarioError, match=r"^flow\.exits\[1\].*same point"):
+        load_scenario("sort", ["flow.exits=[[2.0, 0.0], [2.0, 0.0]]"])
 
 
 def test_sort_exits_must_lie_on_an_edge_other_than_the_infeed():
@@ -279,6 +290,15 @@ def test_kinematic_plant_reports_overlapping_footprints_as_contacts():
     plant.place(1, shape, np.array([0.2, 0.05, 0.3]), np.zeros(3), np.zeros(2))
     plant.place(2, shape, np.array([1.0, 0.0, 0.0]), np.zeros(3), np.zeros(2))
     assert plant.parcel_contacts(np.array([0, 1, 2])) == {(0, 1)}
+
+
+def test_a_run_without_arrivals_or_that_falls_behind_says_so():
+    empty = run_flow("singulate", "flow.rate=1", "flow.duration=5")
+    assert empty.metrics["arrived"] == 0 and any("no parcel arrives" in w for w in empty.metrics["warnings"])
+    behind = run_flow("singulate", "flow.rate=40000", "flow.duration=3", "flow.drain=2")
+    m = behind.metrics
+    assert m["left_on_surface"] + m["left_waiting"] + m["delivered"] + m["rejected"] == m["arrived"]
+    assert m["left_waiting"] > 0 and any("did not keep up" in w for w in m["warnings"])
 
 
 def test_too_few_parcel_slots_stop_the_run_and_say_which_key(tmp_path, capsys):

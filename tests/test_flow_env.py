@@ -77,7 +77,7 @@ def test_reward_counts_deliveries_and_collisions():
     metrics = info["flow_metrics"]
     assert total["delivered"] == metrics["delivered"] == 0
     assert total["collision"] == -10.0 * metrics["collisions"]
-    assert truncated and metrics["left_on_surface"] == metrics["arrived"]
+    assert truncated and metrics["left_on_surface"] + metrics["left_waiting"] == metrics["arrived"]
 
 
 def test_vector_envs_step_in_sync():
@@ -110,3 +110,12 @@ def test_evaluate_cli_scores_the_mpc_on_flow(capsys):
 def test_flow_env_refuses_a_scenario_without_a_flow():
     with pytest.raises(twin.TwinError, match="has no \\[flow\\]"):
         gymnasium.make("twin/Flow-v0", scenario="conveyor")
+    with pytest.raises(twin.TwinError, match="is a parcel flow"):
+        gymnasium.make("twin/Tracking-v0", scenario="singulate")
+    with pytest.raises(twin.TwinError, match=r"^collision"):
+        gymnasium.make("twin/Flow-v0", collision="x")
+
+
+def test_evaluate_takes_the_scenario_named_and_each_envs_own_default(capsys):
+    assert main(["evaluate", "mpc", "conveyor", "--env", "twin/Flow-v0"]) == 2  # named: not replaced
+    assert "has no [flow]" in capsys.readouterr().err

@@ -189,6 +189,11 @@ def result_metrics(
     if flow is not None:
         out["steps"] = trace.steps
         out.update(flow_summary(setup, flow))
+        if outcome.ok and (out["left_on_surface"] or out["left_waiting"]):
+            out["warnings"].append(
+                f"flow: {out['left_on_surface']} parcel(s) still on the surface and {out['left_waiting']} waiting "
+                f"upstream when the drain time ended (flow.drain = {s.flow.drain:g} s): the section did not keep up"
+            )
     return out
 
 
@@ -313,6 +318,7 @@ def flow_summary(setup: Setup, flow: FlowLog) -> dict[str, Any]:
         rate=cfg.rate,
         duration=cfg.duration,
         target_gap=cfg.gap if cfg.task == "singulate" else None,
+        sorting=cfg.task == "sort",
         min_clearance=min(clearance) if clearance else None,
         rollers_active=flow.rollers_active,
         on_surface=flow.on_surface,

@@ -87,7 +87,17 @@ def prepare(scenario: Scenario) -> Setup:
         flow = prepare_flow(scenario, layout.half_extent)
         parked = [flow.parked_pose(j) for j in range(flow.slots)]
         references = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
-        return Setup(scenario, references, (flow.placeholder,) * flow.slots, layout, faults, (), flow)
+        cfg = scenario.flow
+        expected = cfg.rate * cfg.duration / 3600.0
+        notes = (
+            ()
+            if flow.arrivals
+            else (
+                f"flow: no parcel arrives in {cfg.duration:g} s at {cfg.rate:g} per hour (expected {expected:.2g}); "
+                "raise flow.rate or flow.duration",
+            )
+        )
+        return Setup(scenario, references, (flow.placeholder,) * flow.slots, layout, faults, notes, flow)
     references, shapes, warnings = [], [], []
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)

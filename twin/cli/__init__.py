@@ -137,6 +137,7 @@ def parser() -> argparse.ArgumentParser:
     p_eval.add_argument("--env", default="twin/Tracking-v0", help="environment id (default: %(default)s)")
     p_eval.add_argument("--episodes", type=int, default=1, help="episodes, seeded seed, seed + 1, ... (default: 1)")
     _add_scenario_args(p_eval)
+    p_eval.set_defaults(scenario=None)  # the environment's own: conveyor (Tracking-v0), singulate (Flow-v0)
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
     p_bench.add_argument("--out", type=_path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return top

@@ -42,8 +42,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         raise TwinError(f"--env {args.env!r}: not a twin environment; allowed: {names}")
     if args.seed is not None and args.seed < 0:
         raise TwinError(f"--seed {args.seed}: out of range; allowed: integer ≥ 0")
-    if args.env == "twin/Flow-v0" and args.scenario == DEFAULT_SCENARIO:
-        args.scenario = "singulate"  # the flow environment's own default
+    if args.scenario is None:  # each environment's own default
+        args.scenario = "singulate" if args.env == "twin/Flow-v0" else DEFAULT_SCENARIO
     scenario = load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
     env = gymnasium.make(args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant)
     try:

@@ -144,6 +144,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         )
     models = MODELS if args.models else ((None, None),)
     first = load_scenario(args.scenario, scenario_overrides(args))
+    if args.models and first.flow.on:
+        raise TwinError("--models: a parcel flow runs the holonomic model only (its plans move parcels sideways)")
     if args.render is not None and args.no_rrd and not (args.connect or args.spawn):
         raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")
     out = args.out or Path("runs") / f"{first.name}-compare"
@@ -179,7 +181,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if args.models:
         console.print(summary_table(f"{first.name}: every controller × model × dynamics", metrics))
     else:
-        console.print(metrics_table(f"{first.name}: Table II layout, kinematic vs contact", metrics))
+        plants_shown = f"{args.plant} plant" if args.plant else "kinematic vs contact"
+        console.print(metrics_table(f"{first.name}: Table II layout, {plants_shown}", metrics))
     info(f"wrote {out}/compare.json and one folder per run")
     if not args.no_rrd:
         info(f"see the runs side by side: twin view {out}")

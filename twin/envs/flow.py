@@ -60,7 +60,11 @@ class FlowEnv(TwinEnv):
     ) -> None:
         """`slots`: the fixed number of parcel slots (default: what the scenario's flow sizes for seed 0)."""
         for name, weight in (("delivered", delivered), ("gap", gap), ("collision", collision)):
-            if not (math.isfinite(weight) and weight >= 0.0):
+            if (
+                isinstance(weight, bool)
+                or not isinstance(weight, (int, float))
+                or not (math.isfinite(weight) and weight >= 0.0)
+            ):
                 raise TwinError(f"{name} = {weight!r}: allowed: a weight ≥ 0")
         base = env_scenario("FlowEnv", scenario, overrides, plant)
         if not base.flow.on:

@@ -72,6 +72,8 @@ class TrackingEnv(TwinEnv):
         if not (math.isfinite(cost_cap) and cost_cap > 0.0):
             raise TwinError(f"cost_cap = {cost_cap!r}: allowed: a number > 0")
         base = env_scenario("TrackingEnv", scenario, overrides, plant)
+        if base.flow.on:
+            raise TwinError(f"twin/Tracking-v0: scenario {base.name!r} is a parcel flow; use twin/Flow-v0")
         if len(base.parcel_list) != 1:
             raise TwinError(
                 f"twin/Tracking-v0: one parcel per episode; scenario {base.name!r} has {len(base.parcel_list)}"

@@ -97,7 +97,8 @@ class FlowConfig(Checked):
             changed = [f.name for f in fields(self) if f.name != "task" and getattr(self, f.name) != f.default]
             if changed:
                 raise ScenarioError(
-                    f"{key(where, 'task')}: missing ([flow] sets {', '.join(changed)}); allowed: singulate|sort"
+                    f"{key(where, 'task')}: missing or 'none' while [flow] sets {', '.join(changed)}; "
+                    "allowed: singulate|sort"
                 )
             return
         if self.weights and len(self.weights) != len(self.sizes):
@@ -125,11 +126,21 @@ class FlowConfig(Checked):
         if self.task == "sort" and not self.exits:
             raise ScenarioError(f"{key(where, 'exits')}: missing; task = 'sort' needs at least one exit [[x, y], ...]")
 
-    def check_on_section(self, half: tuple[float, float], where: str = "flow") -> None:
-        """Sizes that fit the section (half extents `half` [m]) and exits on its edges; raise ScenarioError."""
+    def check_on_section(self, half: tuple[float, float], pitch: float, where: str = "flow") -> None:
+        """Sizes that fit the section (half extents `half` [m]) and its rollers, exits on its edges."""
         frame = infeed_frame(self.infeed)
         length, width = (2 * half[0], 2 * half[1]) if frame.along_x else (2 * half[1], 2 * half[0])
+        if self.lateral_spread > width:
+            raise ScenarioError(
+                f"{key(where, 'lateral_spread')} = {self.lateral_spread:g}: wider than the {width:g} m infeed edge; "
+                f"allowed: ≤ {width:g} m (offsets are then kept so each footprint starts on the surface)"
+            )
         for i, (l_, w, _) in enumerate(self.sizes):
+            if min(l_, w) < pitch:
+                raise ScenarioError(
+                    f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: narrower than the {pitch:g} m roller "
+                    f"pitch, it would fall between the rollers; allowed: l, w ≥ conveyor.pitch"
+                )
             if max(l_, w) > 0.5 * length or math.hypot(l_, w) > width:
                 raise ScenarioError(
                     f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: does not fit the {length:g} m × "
@@ -149,6 +160,23 @@ class FlowConfig(Checked):
                 raise ScenarioError(
                     f"{key(where, 'exits')}[{i}] = {list(point)}: not on an edge of the ±{half[0]:g} × ±{half[1]:g} m "
                     f"section other than the infeed ({self.infeed}); allowed: x = ±{half[0]:g} or y = ±{half[1]:g}"
+                )
+            if point in self.exits[:i]:
+                raise ScenarioError(
+                    f"{key(where, 'exits')}[{i}] = {list(point)}: the same point as exits[{self.exits.index(point)}]; "
+                    "allowed: distinct exits"
+                )
+        # a lane at an edge's end would carry footprints over the side edge: keep half the widest parcel clear
+        margin = max(0.5 * math.hypot(l_, w) for l_, w, _ in self.sizes)
+        named = [("outlet", self.outlet)] if self.task == "singulate" and self.outlet else []
+        named += [(f"exits[{i}]", p) for i, p in enumerate(self.exits)]
+        for label, point in named:
+            along = abs(point[1]) if edge_of(point, half) in ("east", "west") else abs(point[0])
+            end = half[1] if edge_of(point, half) in ("east", "west") else half[0]
+            if along > end - margin + EDGE_TOLERANCE:
+                raise ScenarioError(
+                    f"{where}.{label} = {list(point)}: within {margin:.3g} m (half the largest parcel's diagonal) "
+                    f"of a corner; allowed: at least that far from the edge's ends"
                 )
 
 

@@ -108,6 +108,7 @@ def flow_metrics(
     rate: float,
     duration: float,
     target_gap: float | None,
+    sorting: bool,
     min_clearance: float,
     rollers_active: list[int],
     on_surface: list[int],
@@ -123,7 +124,8 @@ def flow_metrics(
         "delivered": len(delivered),
         "rejected": sum(r.status == "rejected" for r in records),
         "lost": sum(r.status == "lost" for r in records),
-        "left_on_surface": sum(r.status in ("on_surface", "waiting") for r in records),
+        "left_on_surface": sum(r.status == "on_surface" for r in records),
+        "left_waiting": sum(r.status == "waiting" for r in records),  # planned or not, never entered
         "arrival_pph": 3600.0 * len(records) / duration,
         "rate_pph": rate,
         "throughput_pph": 3600.0 * in_window / (window[1] - window[0]),
@@ -136,7 +138,9 @@ def flow_metrics(
         "min_clearance": min_clearance,
         "collisions": len(events),
         "collision_events": [e.to_dict() for e in events],
-        "sort_accuracy": sum(r.exit == r.target_exit for r in delivered) / len(delivered) if delivered else None,
+        "sort_accuracy": (
+            sum(r.exit == r.target_exit for r in delivered) / len(delivered) if delivered and sorting else None
+        ),
         "exit_heading_error_max_deg": max((abs(r.exit_heading_error_deg) for r in delivered), default=0.0),
         "rollers_active_mean": float(np.mean(rollers_active)) if rollers_active else 0.0,
         "parcels_on_surface_max": max(on_surface, default=0),

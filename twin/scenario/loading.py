@@ -160,6 +160,8 @@ def _hoist_controller_shorthands(raw: dict[str, Any]) -> None:
 def _check_parcel_tables(raw: dict[str, Any]) -> None:
     """[parcel] follows [reference]; [[parcels]] entries carry their own, so the top-level ones cannot apply."""
     if isinstance(raw.get("flow"), dict):
+        if raw["flow"].get("task", "none") == "none":
+            raise ScenarioError("flow.task: missing; a [flow] table needs task = 'singulate' or 'sort'")
         for table in ("parcel", "parcels", "reference"):
             if table in raw:
                 raise ScenarioError(

@@ -359,9 +359,14 @@ class Scenario(Checked):
 
     def check(self, where: str) -> None:
         if self.flow.on:
-            self.flow.check_on_section(
-                (0.5 * self.conveyor.pitch * self.conveyor.cols, 0.5 * self.conveyor.pitch * self.conveyor.rows)
-            )
+            conveyor = self.conveyor
+            half = (0.5 * conveyor.pitch * conveyor.cols, 0.5 * conveyor.pitch * conveyor.rows)
+            self.flow.check_on_section(half, conveyor.pitch)
+            if self.flow.speed > self.controller.v_max:
+                raise ScenarioError(
+                    f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "
+                    "plans would ask more than the controllers may command; allowed: ≤ controller.v_max"
+                )
             if self.controller.model != "holonomic":
                 raise ScenarioError(
                     f"controller.model = {self.controller.model!r}: a flow's plans move parcels sideways at a set "
