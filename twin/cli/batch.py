@@ -66,7 +66,12 @@ def _print_summary(out: Path) -> None:
     summary = json.loads((out / "summary.json").read_text())
     for axis, groups in summary["axes"].items():
         present = next(iter(groups.values()), {})
-        metrics = [m for m in ("rms_pos", "slip_rms") if m in present] or [m for m in present if m != "n"][:2]
+        shown = (
+            ("throughput_pph", "collisions", "gap_error_rms")
+            if "throughput_pph" in present
+            else ("rms_pos", "slip_rms")
+        )
+        metrics = [m for m in shown if m in present] or [m for m in present if m != "n"][:2]
         table = Table(title=f"by {axis}")
         table.add_column(axis)
         table.add_column("n", justify="right")
