@@ -154,13 +154,16 @@ class TrackingEnv(TwinEnv):
         if len(self.plant.log.residual) > k:
             trace.allocation_residual[k] = self.plant.log.residual[k]
         self.k = k + 1
+        self._measure()  # past the end the window holds the last pose
         terminated = not self.plant.outcome.ok or (self._surface_check and self._off_surface())
         truncated = not terminated and self.k >= self.reference.steps
         self._done = terminated or truncated
-        self._measure()  # past the end the window holds the last pose
-        error = self._seen(self._true, self._ref_states[:1])[0]
+        # |e_xy|² is the same in any frame: no rotation into the parcel's for the reward
+        ref, true = self._ref_states[0], self._true
+        dx, dy = float(ref[0]) - float(true[0]), float(ref[1]) - float(true[1])
+        dtheta = math.remainder(float(ref[2]) - float(true[2]), 2.0 * math.pi)
         pos, head = self._tolerance
-        position, heading = float(error[0] ** 2 + error[1] ** 2) / pos**2, float(error[2] ** 2) / head**2
+        position, heading = (dx * dx + dy * dy) / pos**2, dtheta * dtheta / head**2
         scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
         terms = {
             "position": -scale * position,
@@ -197,10 +200,14 @@ class TrackingEnv(TwinEnv):
         return self._left if self._left is not None else self.plant.outcome
 
     def _off_surface(self) -> bool:
-        """The kinematic plant has no surface of its own: the episode ends where the contact plant's would."""
+        """The kinematic plant has no surface of its own: the episode ends where the contact plant's would.
+
+        Reads the pose `_measure` took after the step.
+        """
         if self._left is None:
-            detail = left_surface(0, self.plant.observe()[0], self.setup.layout.half_extent)
-            self._left = None if detail is None else Outcome(RunStatus.PLANT_FAULT, detail)
+            pose, (hx, hy) = self._true, self.setup.layout.half_extent
+            if abs(float(pose[0])) > hx or abs(float(pose[1])) > hy:  # the plain test first: it runs every step
+                self._left = Outcome(RunStatus.PLANT_FAULT, left_surface(0, pose, self.setup.layout.half_extent))
         return self._left is not None
 
     def _setup_for(self, seed: int) -> Setup:
