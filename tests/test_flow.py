@@ -267,6 +267,15 @@ def test_sort_sends_every_parcel_to_its_exit():
         assert abs(r.exit_heading_error_deg) < 1e-6
 
 
+def test_a_heading_that_wraps_at_the_exit_is_measured_as_one_turn():
+    # infeed south, an exit on the west edge: parcels leave heading ±π, where the contact plant's yaw wraps
+    exits = "flow.exits=[[0.0, 2.0], [0.6, 1.0], [-0.6, 1.0]]"
+    overrides = ["flow.duration=8", "flow.infeed='south'", exits, "conveyor.rows=40", "conveyor.cols=12"]
+    result = twin.run(load_scenario("sort", overrides))  # parcel 5 leaves west: 134° off before the fix
+    assert result.metrics["delivered"] == result.metrics["arrived"] > 0
+    assert result.metrics["exit_heading_error_max_deg"] < 3.0
+
+
 def test_seeded_flows_repeat_and_other_seeds_differ(singulated):
     again = run_flow("singulate", "flow.duration=20")
     np.testing.assert_array_equal(again.trace.x, singulated.trace.x)

@@ -280,7 +280,9 @@ class Coordinator:
                 if crossed[0]:
                     cross.front_t[edge] = t - self.ts + share[0] * self.ts
                 if crossed[1]:
-                    where = cross.prev_pose + share[1] * (pose - cross.prev_pose)
+                    step = pose - cross.prev_pose
+                    step[2] = math.remainder(step[2], 2.0 * math.pi)  # a heading read in (−π, π] may wrap
+                    where = cross.prev_pose + share[1] * step
                     cross.centre[edge] = (where, t - self.ts + share[1] * self.ts)
                 if crossed[2]:
                     self._leave(j, pid, edge, t - self.ts + share[2] * self.ts)
