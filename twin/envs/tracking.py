@@ -32,7 +32,7 @@ from twin.control.base import align_heading
 from twin.envs.base import TwinEnv, env_scenario
 from twin.errors import TwinError
 from twin.loop import Result, result_metrics
-from twin.models import held_rollout, scale_into, wrap_angle
+from twin.models import held_rollout
 from twin.outputs.trace import Trace
 from twin.plant import Lookahead, make_plant
 from twin.plant.base import left_surface
@@ -95,6 +95,8 @@ class TrackingEnv(TwinEnv):
         )
         self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
         self._bounds = bounds
+        self._bound_list = bounds.tolist()
+        self._twist_index = list(self.model.twist_index)
         self.horizon = ctrl.horizon
         size = 6 + 6 * self.horizon
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
@@ -129,14 +131,7 @@ class TrackingEnv(TwinEnv):
             raise TwinError("step() before reset()")
         if self._done:
             raise TwinError("step(): the episode has ended; call reset()")
-        action = np.asarray(action, dtype=float)
-        if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
-            raise TwinError(
-                f"action {action.tolist()}: allowed: {self.action_space.shape[0]} finite numbers within "
-                f"±{self._bounds.tolist()}"
-            )
-        u = self.model.twist(np.clip(action, -self._bounds, self._bounds))
-        u[:2] = scale_into(u[:2], self._bounds[0])  # the holonomic speed bound is a disc
+        u = self._command(action)
         k, ts = self.k, self.setup.scenario.controller.ts
         trace = self.trace
         trace.x[k, 0] = align_heading(self._true, self._ref_states[0, 2])
@@ -168,7 +163,7 @@ class TrackingEnv(TwinEnv):
         terms = {
             "position": -scale * position,
             "heading": -scale * heading,
-            "effort": -self.effort * float(np.sum((self.model.inputs(u) / self._bounds) ** 2)),
+            "effort": -self.effort * self._effort,
             "terminal": -self.cost_cap * (self.reference.steps - self.k) if terminated else 0.0,
         }
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
@@ -181,6 +176,30 @@ class TrackingEnv(TwinEnv):
                 Result(self.setup, trace, info["episode_metrics"], plant.log, plant.scene(), self._outcome)
             )
         return self._observation(), sum(terms.values()), terminated, truncated, info
+
+    def _command(self, action: np.ndarray) -> np.ndarray:
+        """The action checked, clipped into its bounds and turned into the plant's twist (3,); its effort kept.
+
+        In plain floats: a handful of numbers, for which numpy's per-call cost is most of the work.
+        """
+        action = np.asarray(action, dtype=float)
+        values = action.tolist() if action.shape == self.action_space.shape else None
+        if values is None or not all(math.isfinite(v) for v in values):
+            raise TwinError(
+                f"action {action.tolist()}: allowed: {self.action_space.shape[0]} finite numbers within "
+                f"±{self._bounds.tolist()}"
+            )
+        bounds = self._bound_list
+        values = [min(max(v, -b), b) for v, b in zip(values, bounds, strict=True)]
+        twist = [0.0, 0.0, 0.0]
+        for i, v in zip(self._twist_index, values, strict=True):
+            twist[i] = v
+        speed = math.hypot(twist[0], twist[1])
+        if speed > bounds[0]:  # the holonomic speed bound is a disc
+            twist[0], twist[1] = twist[0] * bounds[0] / speed, twist[1] * bounds[0] / speed
+        inputs = [twist[i] for i in self._twist_index]
+        self._effort = sum((v / b) ** 2 for v, b in zip(inputs, bounds, strict=True))
+        return np.array(twist)
 
     # --- what the MPC policy and the metrics read ---
 
@@ -225,18 +244,20 @@ class TrackingEnv(TwinEnv):
         self._measured = self._sensor.measure(poses, self.plant.twists())[0]
         self._ref_states, self._ref_twist = self.reference.window(self.k, self.horizon)
 
-    @staticmethod
-    def _seen(pose: np.ndarray, refs: np.ndarray) -> np.ndarray:
-        """Reference poses (n, 3) seen from the parcel: (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped), all at once."""
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        d = refs - pose[:3]
-        out = np.empty_like(d)  # filled column by column: column_stack costs more than the arithmetic here
-        out[:, 0] = c * d[:, 0] + s * d[:, 1]
-        out[:, 1] = c * d[:, 1] - s * d[:, 0]
-        out[:, 2] = wrap_angle(d[:, 2])
-        return out
-
     def _observation(self) -> np.ndarray:
-        seen = self._seen(self._measured, self._ref_states)
-        obs = np.concatenate([seen[0], self._measured[3:6], seen[1:].ravel(), self._ref_twist.ravel()])
-        return obs.astype(np.float32)
+        """Pose error, twist, the window's poses seen from the parcel and its twists (see the module's doc).
+
+        Each reference pose is (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped); in plain floats, as a few dozen
+        numbers cost less that way than through numpy's per-call overhead.
+        """
+        x, y, theta, *twist = self._measured.tolist()
+        c, s = math.cos(theta), math.sin(theta)
+        seen = []
+        for rx, ry, rtheta in self._ref_states.tolist():
+            dx, dy = rx - x, ry - y
+            seen.append((c * dx + s * dy, c * dy - s * dx, math.remainder(rtheta - theta, 2.0 * math.pi)))
+        flat = [*seen[0], *twist[:3]]
+        for row in seen[1:]:
+            flat.extend(row)
+        flat.extend(self._ref_twist.ravel().tolist())
+        return np.array(flat, dtype=np.float32)
