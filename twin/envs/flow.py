@@ -29,6 +29,7 @@ from twin.conveyor.layout import GridLayout
 from twin.envs.base import TwinEnv, env_scenario
 from twin.errors import TwinError
 from twin.flow.loop import Coordinator
+from twin.flow.record import gap_error as gap_error_of
 from twin.flow.section import Section
 from twin.flow.setup import slot_estimate
 from twin.loop import Result, result_metrics
@@ -186,16 +187,12 @@ class FlowEnv(TwinEnv):
 
     def _reward_terms(self) -> dict[str, float]:
         log, cfg = self.coordinator.log, self.setup.scenario.flow
-        delivered = [r for r in log.records if r.status == "delivered"]
-        new = sorted(delivered, key=lambda r: r.exit_t)[self._counted[0] :]
+        new = log.deliveries[self._counted[0] :]
         gap_error = 0.0
         if cfg.task == "singulate":
-            for r in new:
-                if not math.isnan(r.gap_to_previous):
-                    miss = r.gap_to_previous - cfg.gap
-                    gap_error += abs(miss) if r.paced else max(-miss, 0.0)
+            gap_error = sum(abs(gap_error_of(r, cfg.gap)) for r in new if not math.isnan(r.gap_to_previous))
         collisions = len(log.events) - self._counted[1]
-        self._counted = (len(delivered), len(log.events))
+        self._counted = (len(log.deliveries), len(log.events))
         w = self.weights
         return {
             "delivered": w["delivered"] * len(new),

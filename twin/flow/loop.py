@@ -19,17 +19,19 @@ import numpy as np
 
 from twin.control.base import Controller, align_heading
 from twin.conveyor.allocation import inside
+from twin.conveyor.layout import GridLayout
+from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
 from twin.flow.paths import Motion
 from twin.flow.planner import Limits, Plan, Planner, planning_accel
 from twin.flow.record import CollisionEvent, ParcelRecord
+from twin.flow.section import EDGE_NORMALS
 from twin.models import ParcelModel, held_rollout
 from twin.scenario.schema import ControllerConfig
 from twin.status import Outcome, RunStatus
 
 REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
 REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
-_EDGES = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}
 
 
 @dataclass
@@ -42,6 +44,7 @@ class FlowLog:
     on_surface: list[int] = field(default_factory=list)  # per step
     clearance: list[float] = field(default_factory=list)  # per step: least distance between two footprints [m]
     delivered: list[int] = field(default_factory=list)  # per step: parcels delivered so far
+    deliveries: list[ParcelRecord] = field(default_factory=list)  # the delivered parcels, in the order they left
     rollers_active: list[int] = field(default_factory=list)  # per step
 
 
@@ -96,7 +99,7 @@ class Coordinator:
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
         half = self.flow.section.world_half
-        self._edge_normals = np.array(list(_EDGES.values()))
+        self._edge_normals = np.array(list(EDGE_NORMALS.values()))
         self._edge_lines = np.array([half[0], half[0], half[1], half[1]])
 
     # -- before the controllers ------------------------------------------------------------------
@@ -232,7 +235,7 @@ class Coordinator:
         for j in active:
             self._cross(j, poses[j], outlines[j], t)
         self.log.on_surface.append(len(active))  # during the step, as the trace has them
-        self.log.delivered.append(sum(r.status == "delivered" for r in self.log.records))
+        self.log.delivered.append(len(self.log.deliveries))
 
     def _collisions(self, active: np.ndarray, t: float) -> None:
         touching = {(self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)}
@@ -257,13 +260,8 @@ class Coordinator:
         if driven:
             self.log.rollers_active.append(len(driven[-1]))
             return
-        layout = self.setup.layout
-        count = 0
-        for j in active:
-            shape = self.flow.shapes[self.parcel_in[j]]
-            near = layout.cells_near(poses[j, :2] - shape.radius, poses[j, :2] + shape.radius)
-            count += int(np.count_nonzero(inside(layout.centers[near], poses[j], shape, 0.0)))
-        self.log.rollers_active.append(count)
+        shapes = [self.flow.shapes[self.parcel_in[j]] for j in active]
+        self.log.rollers_active.append(len(cells_under(self.setup.layout, shapes, poses[active])))
 
     def _cross(self, j: int, pose: np.ndarray, outline: np.ndarray, t: float) -> None:
         pid = self.parcel_in[j]
@@ -272,7 +270,7 @@ class Coordinator:
         centre = self._edge_normals @ pose[:2] - self._edge_lines
         now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
         if cross.prev is not None:
-            for e, edge in enumerate(_EDGES):
+            for e, edge in enumerate(EDGE_NORMALS):
                 before, after = cross.prev[e], now[e]
                 # the fraction of the step at which the front, centre and rear crossed this edge's line
                 share = -before / np.where(after != before, after - before, 1.0)
@@ -296,19 +294,19 @@ class Coordinator:
         rec.exit = section.nearest_exit(edge, where[:2])
         rec.status = "delivered" if rec.exit >= 0 else "lost"
         rec.exit_t, rec.front_t = t_exit, cross.front_t.get(edge, math.nan)
-        if rec.exit >= 0:  # a photo-eye at the exit: the gap on a belt running at the flow's speed
+        rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
+        plan = self.planner.plans[pid]  # a parcel on the surface always has one
+        rec.paced = plan.paced
+        if rec.exit >= 0:
+            # a photo-eye at the exit: the gap on a belt running at the flow's speed
             prev = self._last_delivered.get(rec.exit)
             if prev is not None and not math.isnan(rec.front_t):
                 rec.gap_to_previous = self.cfg.speed * (rec.front_t - prev.exit_t)
             self._last_delivered[rec.exit] = rec
-        rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
-        if rec.exit >= 0:
             target = section.exits[rec.exit].heading + section.angle
             rec.exit_heading_error_deg = math.degrees(math.remainder(float(where[2]) - target, 2 * math.pi))
-        plan = self.planner.plans.get(pid)
-        rec.paced = bool(plan.paced) if plan is not None else False
-        if plan is not None:
-            self.log.plans[pid] = plan
+            self.log.deliveries.append(rec)
+        self.log.plans[pid] = plan
         self.planner.finish(pid)
         self.plant.park(j, self.flow.parked_pose(j))
         self.parcel_in[j] = None
@@ -326,3 +324,12 @@ class Coordinator:
         for pid, plan in self.planner.plans.items():
             self.log.plans.setdefault(pid, plan)
         return self.log
+
+
+def cells_under(layout: GridLayout, shapes: list[ParcelShape], poses: np.ndarray) -> np.ndarray:
+    """The grid cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3)."""
+    cells = []
+    for shape, pose in zip(shapes, poses, strict=True):
+        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
+        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
+    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)

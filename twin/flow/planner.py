@@ -105,7 +105,6 @@ class Planner:
         self.done: dict[int, Plan] = {}  # gone (kept for pacing and the outputs)
         self.shapes: dict[int, ParcelShape] = {}
         self.entries: dict[int, Motion] = {}
-        self.replans = 0
         self.failures = 0  # replans that found no plan clear of the others
 
     def entry_motion(self, lateral: float, heading: float, shape: ParcelShape) -> Motion:
@@ -120,9 +119,8 @@ class Planner:
     def admit(self, pid: int, motion: Motion, shape: ParcelShape, exit_: int, earliest: int) -> Plan | None:
         """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear."""
         self.shapes[pid], self.entries[pid] = shape, motion
-        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid]
-        if earlier:  # one behind the other at the infeed: never side by side into a merge
-            prev = max(earlier, key=lambda p: p.id)
+        prev = self._latest_before(pid)
+        if prev is not None:  # one behind the other at the infeed: never side by side into a merge
             spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
             earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))
         plan = self._search(pid, motion, exit_, earliest, entering=True)
@@ -166,7 +164,6 @@ class Planner:
                 new.paced = plan.paced and abs(new.t_exit - plan.t_exit) < 1e-6  # back on its slot's schedule
                 self.plans[other] = new
                 changed.append(other)
-        self.replans += len(changed)
         return changed
 
     def _rejoin(self, plan: Plan, motion: Motion, k: int) -> Plan | None:
@@ -189,7 +186,7 @@ class Planner:
         states = old + fade[:, None] * offset
         shape = self.shapes[plan.id]
         outlines = footprints_at(shape.footprint, states)
-        higher = [p for i, p in self.plans.items() if i < plan.id]
+        higher = self._higher(plan.id)
         need = self.limits.clearance
         if self._conflict(k, outlines, higher, radius=plan.radius, need=need, skip=REPLAN_SKIP) is not None:
             return None
@@ -202,20 +199,25 @@ class Planner:
             outlines=footprints_at(shape.footprint, states),
         )
 
+    def _higher(self, pid: int) -> list[Plan]:
+        """The plans that come before parcel `pid` (priority is arrival order) and still reserve space."""
+        return [p for i, p in self.plans.items() if i < pid]
+
+    def _latest_before(self, pid: int, exit_: int | None = None) -> Plan | None:
+        """The last plan, gone or not, of a parcel that arrived before `pid` (through `exit_`, if given)."""
+        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and exit_ in (None, p.exit)]
+        return max(earlier, key=lambda p: p.id) if earlier else None
+
     def _fits(self, plan: Plan, pid: int) -> bool:
-        higher = [p for i, p in self.plans.items() if i < pid]
+        higher = self._higher(pid)
         pace = self._pace_time(pid, plan.exit, self.shapes[pid])
         outlines = plan.outlines[: plan.gone - plan.start]
         clear = self._conflict(plan.start, outlines, higher, radius=plan.radius, need=self.limits.clearance)
         return clear is None and plan.t_exit >= pace - 1e-9
 
-    def _predecessor(self, pid: int, exit_: int) -> Plan | None:
-        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and p.exit == exit_]
-        return max(earlier, key=lambda p: p.id) if earlier else None
-
     def _pace_time(self, pid: int, exit_: int, shape: ParcelShape) -> float:
         """Earliest exit time singulation allows parcel `pid` (−inf when not singulating or first)."""
-        prev = self._predecessor(pid, exit_) if self.limits.singulate else None
+        prev = self._latest_before(pid, exit_) if self.limits.singulate else None
         if prev is None:
             return -math.inf
         ex = self.section.exits[exit_]
@@ -230,8 +232,8 @@ class Planner:
         it keep theirs; it is delayed further only if that conflicts.
         """
         lim, ex, shape = self.limits, self.section.exits[exit_], self.shapes[pid]
-        accel = lim.accel
-        higher = [p for i, p in self.plans.items() if i < pid]
+        accel, length = lim.accel, exit_length(shape, ex)
+        higher = self._higher(pid)
         pace = self._pace_time(pid, exit_, shape)
         if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
             way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
@@ -277,7 +279,7 @@ class Planner:
                 t_exit=t_exit,
                 paced=paced_delay > 0.0 and extra == 0.0 and abs(t_exit - pace) < 1e-6,
                 exit=exit_,
-                length=exit_length(shape, ex),
+                length=length,
             )
             if hit is None:
                 return plan

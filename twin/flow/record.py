@@ -39,7 +39,6 @@ FLOW_COLUMNS = (
     "paced",
     "replans",
 )
-STATUSES = ("delivered", "on_surface", "rejected", "lost", "waiting")
 
 
 @dataclass
@@ -101,6 +100,15 @@ class CollisionEvent:
         return {"t": self.t, "a": self.a, "b": self.b}
 
 
+def gap_error(record: ParcelRecord, target: float) -> float:
+    """A singulated parcel's gap error [m]: gap − target when it was paced, any shortfall when it came late.
+
+    A late parcel's larger gap is no error; NaN for a parcel without a gap (the first at its exit).
+    """
+    miss = record.gap_to_previous - target
+    return miss if record.paced else min(miss, 0.0)
+
+
 def flow_metrics(
     records: list[ParcelRecord],
     events: list[CollisionEvent],
@@ -148,12 +156,7 @@ def flow_metrics(
         "replans": sum(r.replans for r in records),
     }
     if target_gap is not None:
-        errors = []
-        for r in delivered:
-            if math.isnan(r.gap_to_previous):
-                continue
-            miss = r.gap_to_previous - target_gap
-            errors.append(miss if r.paced else min(miss, 0.0))  # a late parcel's larger gap is no error
+        errors = [gap_error(r, target_gap) for r in delivered if not math.isnan(r.gap_to_previous)]
         out["gap_error_rms"] = float(np.sqrt(np.mean(np.square(errors)))) if errors else 0.0
         out["double_feeds"] = int(np.sum(gaps < 0.5 * target_gap)) if gaps.size else 0
     return out

@@ -29,7 +29,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from twin import palette
-from twin.conveyor.allocation import inside
+from twin.flow.loop import cells_under
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
 from twin.outputs.static_scene import log_surface
@@ -111,7 +111,10 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
                 strips.append(np.column_stack([ahead, np.full(len(ahead), z + 2e-3)]))
             else:
                 strips.append(np.zeros((0, 3)))
-        cells = cells_driven[k] if len(cells_driven) > k else _under_footprints(setup, trace, k, slots)
+        if len(cells_driven) > k:
+            cells = cells_driven[k]
+        else:  # the kinematic plant drives no rollers: the cells under the footprints
+            cells = cells_under(setup.layout, [shapes[int(trace.ids[k, j])] for j in slots], trace.x[k, slots])
         roller_counts.append(len(cells))
         roller_points.append(setup.layout.centers[cells])
     boxes = rr.Boxes3D.columns(
@@ -133,16 +136,6 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
     rec.send_columns("world/rollers/active", index, active.partition(roller_counts))
     _log_series(rec, index, result)
     _log_events(rec, result)
-
-
-def _under_footprints(setup, trace, k: int, slots: np.ndarray) -> np.ndarray:
-    """The cells under the footprints of the parcels in `slots` at step k (the kinematic plant drives none)."""
-    layout, cells = setup.layout, []
-    for j in slots:
-        shape, pose = setup.flow.shapes[int(trace.ids[k, j])], trace.x[k, j]
-        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
-        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
-    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
 
 
 def _log_paths(rec: rr.RecordingStream, result: Result, z: float) -> None:

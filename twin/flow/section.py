@@ -13,7 +13,7 @@ import numpy as np
 
 from twin.flow.config import FlowConfig, edge_of, far_edge, infeed_frame
 
-_NORMALS = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}
+EDGE_NORMALS = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}  # outward
 
 
 @dataclass(frozen=True)
@@ -48,13 +48,13 @@ class Section:
         if cfg.task == "sort":
             points = [np.array(p, dtype=float) for p in cfg.exits]
         else:
-            far = np.array(_NORMALS[far_edge(cfg.infeed)]) * world_half
+            far = np.array(EDGE_NORMALS[far_edge(cfg.infeed)]) * world_half
             points = [np.array(cfg.outlet, dtype=float) if cfg.outlet else far]
         section = cls(frame.angle, half, world_half, ())
         exits = []
         for p in points:
             edge = edge_of(tuple(p), tuple(world_half)) or far_edge(cfg.infeed)
-            normal = section.vector_to_flow(np.array(_NORMALS[edge]))
+            normal = section.vector_to_flow(np.array(EDGE_NORMALS[edge]))
             exits.append(
                 Exit(section.to_flow(p), normal, math.atan2(normal[1], normal[0]) + math.radians(cfg.heading), edge)
             )
@@ -87,15 +87,6 @@ class Section:
         out[..., :2] = self.to_flow(out[..., :2])
         out[..., 2] -= self.angle
         return out
-
-    def edge_crossed(self, outline: np.ndarray) -> str | None:
-        """The world edge a world outline (k, 2) lies wholly beyond, or None while any of it is on the surface."""
-        hx, hy = self.world_half
-        for edge, (nx, ny) in _NORMALS.items():
-            line = hx if nx else hy
-            if np.all(outline @ np.array([nx, ny]) > line):
-                return edge
-        return None
 
     def nearest_exit(self, edge: str, point_world: np.ndarray) -> int:
         """The exit on `edge` nearest to `point_world` (2,), or −1 when the edge has none."""

@@ -204,7 +204,7 @@ class ContactPlant:
     def _allocate(self, poses: np.ndarray, u: np.ndarray) -> DriveSet:
         """The allocation for the parcels on the surface (a flow's parked slots take no rollers)."""
         angles = self.bank.cell_angles(self.data)
-        if self.active.all():
+        if not self.open_edges:  # a fixed set of parcels, all on the surface
             return self.allocation(poses, u, self._predicted, angles)
         on = np.flatnonzero(self.active)
         if not on.size:  # nothing on the surface: every roller idles
@@ -266,7 +266,7 @@ class ContactPlant:
         c, s = np.cos(pose[2]), np.sin(pose[2])
         d.qvel[vadr : vadr + 6] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], -0.0, 0.0, 0.0, twist[2]]
         self.active[j] = True
-        self._set_shapes()
+        self.bank.set_shapes(tuple(self.shapes))
 
     def park(self, j: int, pose: np.ndarray) -> None:
         """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""
@@ -280,11 +280,6 @@ class ContactPlant:
     def _pairs_of(self, geom: int) -> np.ndarray:
         m = self.model
         return np.flatnonzero((m.pair_geom1 == geom) | (m.pair_geom2 == geom))
-
-    def _set_shapes(self) -> None:
-        shapes = tuple(self.shapes)
-        self.allocation = dataclasses.replace(self.allocation, shapes=shapes)
-        self.bank.set_shapes(shapes)
 
     def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
         """Pairs of `slots` whose parcels touch now, from MuJoCo's contacts."""
