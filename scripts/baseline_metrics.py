@@ -1,9 +1,11 @@
 """Record the non-timing metrics of the built-in scenarios into tests/data/baseline_metrics.json.
 
     python scripts/baseline_metrics.py tests/data/baseline_metrics.json
+    python scripts/baseline_metrics.py --flows tests/data/baseline_flows.json
 
-Recorded once before the 2026-12 redesign; tests/test_baseline.py checks every run still gives them.
-Run it again only when a change of results is intended, and say so in the commit.
+Recorded once before the 2026-12 redesign (the flows before the episode core of issue 20);
+tests/test_baseline.py checks every run still gives them. Run it again only when a change of
+results is intended, and say so in the commit.
 """
 
 import json
@@ -11,6 +13,7 @@ import sys
 import warnings
 
 from twin import load_scenario, run
+from twin.flow.record import FLOW_COLUMNS
 from twin.outputs.metrics import TIMING_KEYS
 
 # Recorded before the redesign of issue 10; tests/data/baseline_metrics.json has since pinned each SI case to
@@ -34,13 +37,29 @@ CASES = {
     ),
 }
 
+# The built-in flows as they run (60 s of arrivals), on both plants: metrics and every flow.csv row.
+FLOW_CASES = {
+    "singulate-contact": ("singulate", []),
+    "singulate-kinematic": ("singulate", ["plant.kind=kinematic"]),
+    "sort-contact": ("sort", []),
+    "sort-kinematic": ("sort", ["plant.kind=kinematic"]),
+}
+
+
+def kept_metrics(metrics: dict) -> dict:
+    """The metrics a refactor must keep: all but timings and the free-text fields."""
+    return {k: v for k, v in metrics.items() if k not in TIMING_KEYS and k not in ("warnings", "status_detail")}
+
+
 if __name__ == "__main__":
     warnings.simplefilter("ignore")
+    flows = sys.argv[1] == "--flows"
     out = {}
-    for name, (source, overrides) in CASES.items():
-        m = run(load_scenario(source, overrides)).metrics
-        kept = {k: v for k, v in m.items() if k not in TIMING_KEYS and k not in ("warnings", "status_detail")}
-        out[name] = {"source": source, "overrides": overrides, "metrics": kept}
-        print(name, m["rms_pos"], m["status"], file=sys.stderr)
-    with open(sys.argv[1], "w") as fh:
+    for name, (source, overrides) in (FLOW_CASES if flows else CASES).items():
+        result = run(load_scenario(source, overrides))
+        out[name] = {"source": source, "overrides": overrides, "metrics": kept_metrics(result.metrics)}
+        if flows:
+            out[name]["flow"] = [dict(zip(FLOW_COLUMNS, r.row(), strict=True)) for r in result.flow.records]
+        print(name, result.metrics["rms_pos"], result.metrics["status"], file=sys.stderr)
+    with open(sys.argv[-1], "w") as fh:
         json.dump(out, fh, indent=1)

@@ -31,3 +31,31 @@ def test_builtin_scenarios_keep_their_metrics(name):
     metrics = run(load_scenario(case["source"], case["overrides"])).metrics
     drift = {k: (v, metrics.get(k)) for k, v in case["metrics"].items() if not _close(metrics.get(k), v)}
     assert not drift, drift
+
+
+FLOWS = json.loads((Path(__file__).parent / "data" / "baseline_flows.json").read_text())
+
+
+@pytest.mark.parametrize(
+    "name", [pytest.param(n, marks=[pytest.mark.slow] if n.endswith("contact") else []) for n in FLOWS]
+)
+def test_builtin_flows_keep_their_metrics_and_records(name):
+    """singulate and sort on both plants: every non-timing metric and every flow.csv cell as recorded."""
+    from twin.flow.record import FLOW_COLUMNS
+
+    case = FLOWS[name]
+    result = run(load_scenario(case["source"], case["overrides"]))
+    drift = {k: (v, result.metrics.get(k)) for k, v in case["metrics"].items() if not _close(result.metrics.get(k), v)}
+    assert not drift, drift
+    rows = [dict(zip(FLOW_COLUMNS, r.row(), strict=True)) for r in result.flow.records]
+    assert len(rows) == len(case["flow"])
+    for got, want in zip(rows, case["flow"], strict=True):
+        changed = {k: (want[k], v) for k, v in got.items() if not _same_cell(v, want[k])}
+        assert not changed, (got["id"], changed)
+
+
+def _same_cell(got, want) -> bool:
+    """flow.csv cells agree: numbers (floats are written with repr) at rel 1e-9, empty and text cells exactly."""
+    if isinstance(want, str) or isinstance(got, str):
+        return got == want
+    return got == pytest.approx(want, rel=1e-9, abs=1e-12)
