@@ -1,5 +1,6 @@
 """The Python API: the README's example runs as written, the API list, overrides, warnings."""
 
+import json
 import re
 import warnings
 from pathlib import Path
@@ -7,6 +8,7 @@ from pathlib import Path
 import pytest
 
 import twin
+from twin.cli import main
 
 README = (Path(__file__).parent.parent / "README.md").read_text()
 
@@ -85,3 +87,28 @@ def test_replace_runs_the_same_checks_as_a_file(change, message):
     controller = twin.load_scenario().controller
     with pytest.raises(twin.ScenarioError, match=re.escape(message)):
         dataclasses.replace(controller, **change)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"progress": 5}, "progress = 5: allowed: None or a callable"),
+        ({"strict": "yes"}, "strict = 'yes': allowed: True or False"),
+        ({"render_fps": True}, "render_fps = True"),
+    ],
+)
+def test_run_refuses_options_of_the_wrong_type_before_any_work(kwargs, message):
+    with pytest.raises(twin.TwinError, match=message):
+        twin.run(twin.load_scenario("paper", {"reference.points": 10}), **kwargs)
+
+
+def test_a_flow_that_loses_parcels_says_so_on_the_terminal(capsys, tmp_path):
+    """Parcels lost off the side are a warning on the terminal (and in the API), not only in metrics.json."""
+    args = ["run", "singulate", "--plant", "kinematic", "--quiet", "--no-rrd", "--out", str(tmp_path)]
+    code = main([*args, "--set", "flow.duration=6", "--set", "faults.pose_delay=25", "--set", "flow.drain=30"])
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert metrics["lost"] > 0 and code == 0
+    err = capsys.readouterr().err
+    assert f"warning: flow: {metrics['lost']} of {metrics['arrived']} parcel(s) left the section" in err
+    with pytest.warns(twin.TwinWarning, match="left the section across an edge with no exit"):
+        twin.run(twin.load_scenario("singulate", ["plant.kind=kinematic", "flow.duration=6", "faults.pose_delay=25"]))

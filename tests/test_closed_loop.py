@@ -136,7 +136,7 @@ def test_compare_prints_table_ii(tmp_path, capsys):
 
 def test_compare_models_runs_every_controller_with_every_model(tmp_path, capsys):
     args = ["compare", "conveyor", "--plant", "kinematic", "--models", "--no-rrd", "--out", str(tmp_path)]
-    assert main([*args, "--set", "reference.points=60"]) == 0
+    assert main([*args, "--set", "reference.points=60", "--set", "reference.laps=0.15"]) == 0  # 3 s of the path
     runs = json.loads((tmp_path / "compare.json").read_text())
     assert len(runs) == 12 and "LMPC holonomic/friction kinematic" in runs
     combos = {(m["controller"], m["model"], m["dynamics"]) for m in runs.values()}

@@ -70,14 +70,18 @@ def test_same_seed_same_episode(plant):
         assert not np.array_equal(env.step(actions[1])[0], runs[0][0][2])
 
 
-def test_mpc_through_the_env_reproduces_twin_run_on_the_kinematic_plant():
-    scenario = twin.load_scenario("conveyor", {**SHORT, "plant.kind": "kinematic"})
+@pytest.mark.parametrize("plant", ["kinematic", "contact"])
+def test_mpc_through_the_env_reproduces_twin_run(plant):
+    """Both go through the episode core; on the contact plant the rollers look ahead along the MPC's horizon."""
+    scenario = twin.load_scenario("conveyor", {**SHORT, "plant.kind": plant})
     env = gymnasium.make("twin/Tracking-v0", scenario=scenario)
     episode = evaluate(env, MpcPolicy(env), 1, seed=scenario.seed)[0]
     ref = twin.run(scenario).metrics
     assert episode["steps"] == ref["steps"] == 60
-    for key in ("rms_pos", "max_pos", "rms_theta", "norm_v", "norm_omega"):
-        assert episode[key] == pytest.approx(ref[key], rel=1e-6, abs=1e-12), key
+    assert ("slip_rms" in episode) is ("slip_rms" in ref) is (plant == "contact")
+    for key in ("rms_pos", "max_pos", "rms_theta", "norm_v", "norm_omega", "slip_rms"):
+        if key in ref:
+            assert episode[key] == pytest.approx(ref[key], rel=1e-6, abs=1e-12), key
 
 
 def test_observation_is_the_error_twist_and_reference_ahead_in_the_parcel_frame():
@@ -211,3 +215,44 @@ def test_the_ppo_example_imports_and_steps():
     obs, _ = env.reset(seed=0)
     assert env.observation_space.contains(obs)
     env.step(env.action_space.sample())
+
+
+@pytest.mark.parametrize("failure", ["rerun", "full disk"])
+def test_a_failing_episode_recording_is_a_warning_never_a_crash_or_a_hang(tmp_path, monkeypatch, failure):
+    import shutil
+
+    import twin.envs.base as env_base
+
+    if failure == "rerun":
+
+        def broken(result, path, *, recording_id=None):
+            raise RuntimeError("File-writer thread shut down prematurely")
+
+        monkeypatch.setattr(env_base, "write_recording", broken)
+    else:
+        usage = shutil.disk_usage(tmp_path)
+        monkeypatch.setattr(shutil, "disk_usage", lambda _path: usage._replace(free=1000))
+    env = gymnasium.make("twin/Tracking-v0", overrides={**SHORT, "plant.kind": "kinematic"}, record=tmp_path)
+    with pytest.warns(twin.TwinWarning, match="record: .*episode-.*rrd"):
+        episode = evaluate(env, MpcPolicy(env), 1)[0]
+    assert episode["status"] == "ok" and episode["steps"] == 60
+    assert not list(tmp_path.glob("*.rrd"))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"effort": "big"}, "effort = 'big': allowed: a number ≥ 0"),
+        ({"cost_cap": True}, "cost_cap = True: allowed: a number > 0"),
+        ({"tolerance": "3mm"}, "tolerance = '3mm'"),
+        ({"tolerance": (0.003, "a")}, "tolerance = "),
+        ({"overrides": ["plant.kind=kinematic", 3]}, "overrides = "),
+        ({"scenario": 3}, "scenario = 3: allowed"),
+        ({"plant": 1}, "plant = 1: allowed"),
+        ({"record": 5}, "record = 5: allowed"),
+        ({"plant_factory": "fake"}, "plant_factory = 'fake'"),
+    ],
+)
+def test_env_arguments_of_the_wrong_type_are_refused_in_one_line(kwargs, message):
+    with pytest.raises(twin.TwinError, match=message.replace("(", r"\(")):
+        gymnasium.make("twin/Tracking-v0", **{"overrides": SHORT, **kwargs})

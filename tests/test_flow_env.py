@@ -49,14 +49,19 @@ def test_same_seed_same_episode():
     )
 
 
-def test_mpc_through_the_env_reproduces_twin_run():
-    env = make()
+@pytest.mark.parametrize("plant", ["kinematic", "contact"])
+def test_mpc_through_the_env_reproduces_twin_run(plant):
+    """The same episode core: the same parcels, exits and tracking (contact: looking ahead along the MPC's horizons)."""
+    env = make(plant=plant)
     episode = evaluate(env, MpcPolicy(env), 1, seed=0)[0]
     slots = env.unwrapped.slots
-    run = twin.run(load_scenario("singulate", ["plant.kind='kinematic'", "flow.duration=6", f"flow.pool={slots}"]))
+    run = twin.run(load_scenario("singulate", [f"plant.kind='{plant}'", "flow.duration=6", f"flow.pool={slots}"]))
+    for key in ("rms_pos", "max_pos", "gap_error_rms", "min_clearance", *(["slip_rms"] if plant == "contact" else [])):
+        # float32 actions round the commands by ~1e-8 m/s: errors of micrometres differ by nanometres
+        assert episode[key] == pytest.approx(run.metrics[key], rel=1e-6, abs=1e-8), key
     assert episode["status"] == "ok" and episode["delivered"] == run.metrics["delivered"] == run.metrics["arrived"]
     assert episode["rms_pos"] == pytest.approx(run.metrics["rms_pos"], abs=1e-9)  # float32 actions
-    exits_env = [r.exit_t for r in env.unwrapped.coordinator.log.records]
+    exits_env = [r.exit_t for r in env.unwrapped.task.log.records]
     exits_run = [r.exit_t for r in run.flow.records]
     np.testing.assert_allclose(exits_env, exits_run, atol=1e-6)
     assert episode["return"] == pytest.approx(run.metrics["delivered"], abs=1e-3)  # 1 per parcel, gaps exact

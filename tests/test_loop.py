@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from fakes import FakePlant
 
 from twin import load_scenario, prepare, run
 from twin.control.base import ControlResult
 from twin.errors import TwinWarning
-from twin.plant.base import Scene, StepLog, planar_body_pose
-from twin.status import OK, Outcome, RunStatus
+from twin.status import OK
 
 STEPS = 20
 
@@ -40,44 +40,6 @@ class FakeController:
         ok = self.k not in self.fail
         self.k += 1
         return ControlResult(u=u, predicted=predicted, ok=ok, solver_ms=0.5, status="solved" if ok else "failed")
-
-
-class FakePlant:
-    """Parcels that move u[0]·Ts along x; faults at step `fault`; records what the loop sends."""
-
-    def __init__(self, setup, fault=None, lookahead=False):
-        self.x = setup.start_poses.copy()
-        self.ts = setup.scenario.controller.ts
-        self.fault, self.k = fault, 0
-        self.outcome: Outcome = OK
-        self.log = StepLog()
-        self.commands: list[np.ndarray] = []
-        self.expected: list[list[np.ndarray]] = []
-        if lookahead:
-            self.expect = lambda predicted: self.expected.append([p.copy() for p in predicted])
-
-    def observe(self):
-        return self.x.copy()
-
-    def twists(self):
-        return np.zeros_like(self.x)
-
-    def step(self, u):
-        self.commands.append(np.array(u))
-        self.log.body_pose.append(planar_body_pose(self.x))
-        self.x[:, 0] += u[:, 0] * self.ts
-        if self.k == self.fault:
-            self.outcome = Outcome(RunStatus.PLANT_FAULT, "fell off")
-        self.k += 1
-
-    def metrics(self):
-        return {"fake_steps": self.k}
-
-    def scene(self):
-        return Scene(parcels=[])
-
-    def enable_camera(self, fps):
-        raise AssertionError("not asked for")
 
 
 def _run(setup, controller=None, plant=None, **kwargs):

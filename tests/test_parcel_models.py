@@ -11,6 +11,7 @@ from twin.control.lmpc import LinearMPC
 from twin.control.nmpc import NonlinearMPC
 from twin.control.qp import QpsolversBackend, make_backend
 from twin.models import ParcelModel, twist_step
+from twin.outputs.metrics import step_log_metrics
 from twin.plant.kinematic import KinematicPlant
 from twin.reference import figure8, lane_change
 from twin.scenario import load_scenario
@@ -110,7 +111,7 @@ def test_friction_controllers_never_ask_for_more_than_friction_gives(kind):
         res = ctrl.step(x, states, twist)
         assert abs(res.u[0] - x[3]) <= 2.943 * 0.05 + 1e-6
         plant.step(res.u[None])
-    assert plant.metrics()["slip_max"] < 1e-6  # the plant's friction was never exceeded
+    assert step_log_metrics(plant.log)["slip_max"] < 1e-6  # the plant's friction was never exceeded
 
 
 def test_kinematic_plant_friction_accelerates_at_mu_g():

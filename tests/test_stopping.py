@@ -13,7 +13,7 @@ import pytest
 
 from twin.cli import main
 
-LONG = ["--set", "reference.points=1000000", "--set", "reference.laps=50"]  # far longer than the timer
+LONG = ["--set", "reference.points=200000", "--set", "reference.laps=10"]  # far longer than the timer, quick to build
 
 
 def _signal_after(seconds: float, signum: int) -> threading.Timer:
@@ -32,7 +32,7 @@ def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, signum):
     assert code == 1 and metrics["status"] == "interrupted", metrics["status_detail"]
     assert metrics["status_detail"] == f"stopped by {signal.Signals(signum).name}"
     rows = (tmp_path / "trace.csv").read_text().splitlines()
-    assert 0 < metrics["steps"] == len(rows) - 1 < 1_000_000
+    assert 0 < metrics["steps"] == len(rows) - 1 < 200_000
 
 
 def test_a_signal_stops_compare_after_the_run_under_way(tmp_path, capsys):

@@ -22,8 +22,9 @@ The public API:
     twin.save(result, "runs/mine")
 """
 
+from twin.episode import Result
 from twin.errors import ScenarioError, TwinError, TwinWarning
-from twin.loop import Result, run
+from twin.loop import run
 from twin.outputs import save
 from twin.scenario import Scenario, builtin_names, load_scenario
 from twin.setup import Setup, prepare

@@ -39,13 +39,20 @@ _depth = 0
 
 
 @contextlib.contextmanager
-def catching_stops() -> Iterator[StopFlag]:
-    """Turn SIGINT/SIGTERM into `STOP.requested` for the duration (main thread only; nests)."""
+def catching_stops(*, redeliver: bool = False) -> Iterator[StopFlag]:
+    """Turn SIGINT/SIGTERM into `STOP.requested` for the duration (main thread only; nests).
+
+    With `redeliver`, a stop that arrived inside the outermost block is raised again once it ends,
+    under the handlers from before: work that must finish whole (a save) finishes, then the signal
+    does what it would have done (KeyboardInterrupt for SIGINT, the caller's SIGTERM handler).
+    Nested inside another block, the outer one's owner handles the stop instead.
+    """
     global _depth
     if threading.current_thread() is not threading.main_thread():
         yield STOP
         return
-    if _depth == 0:
+    outermost = _depth == 0
+    if outermost:
         STOP.clear()
         previous = {s: signal.signal(s, STOP._handle) for s in (signal.SIGINT, signal.SIGTERM)}
     _depth += 1
@@ -53,9 +60,11 @@ def catching_stops() -> Iterator[StopFlag]:
         yield STOP
     finally:
         _depth -= 1
-        if _depth == 0:
+        if outermost:
             for s, handler in previous.items():
                 signal.signal(s, handler)
+            if redeliver and STOP.signal is not None:
+                signal.raise_signal(signal.Signals[STOP.signal])
 
 
 class Interrupted(Exception):

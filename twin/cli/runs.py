@@ -10,9 +10,10 @@ from pathlib import Path
 
 from twin.cli import codes
 from twin.cli.console import console, error, info, progress_bar
+from twin.episode import Result
 from twin.errors import TwinError, WriteError
 from twin.interrupt import STOP, catching_stops
-from twin.loop import Result, run
+from twin.loop import run
 from twin.outputs import save
 from twin.outputs.files import check_output_dir, check_output_file, write_atomic, write_json
 from twin.outputs.report import metrics_table, summary_table
@@ -70,7 +71,11 @@ def live_recorder(args: argparse.Namespace, recording_id: str):
 def _execute(
     scenario: Scenario, args: argparse.Namespace, out: Path, label: str, *, quiet: bool
 ) -> tuple[Result, list[Path]]:
-    """Prepare (checks first), run with a progress bar, and save the run's files into `out`."""
+    """Prepare (checks first), run with a progress bar, and save the run's files into `out`.
+
+    Called inside the command's `catching_stops()`: a first Ctrl-C or SIGTERM, whenever it comes,
+    ends the run at the next step and lets the save finish whole; the figures are then left out.
+    """
     setup = prepare(scenario)
     name = out.name
     with progress_bar(label, quiet=quiet) as progress:
@@ -81,9 +86,14 @@ def _execute(
             strict=getattr(args, "strict", False),
             render_fps=args.render if scenario.plant.kind == "contact" else None,
         )
+    stopped_before = STOP.requested
     rrd_path = getattr(args, "rrd", None)
     written = save(result, out, rrd=not args.no_rrd, rrd_path=rrd_path)
-    if args.plots:
+    if STOP.requested and not stopped_before:
+        info(f"{STOP.signal} while saving: the run had ended; its files are saved whole in {out}")
+    if args.plots and STOP.requested:
+        info("--plots: left out (stopped)")
+    elif args.plots:
         from twin.outputs.figures import write_figures
 
         written += write_figures(out)
@@ -112,7 +122,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     ctrl = scenario.controller
     model = "" if (ctrl.model, ctrl.dynamics) == ("unicycle", "kinematic") else f" ({ctrl.model}, {ctrl.dynamics})"
     label = f"{scenario.name}: {ctrl.kind}{model} on {scenario.plant.kind}"
-    result, written = _execute(scenario, args, out, label, quiet=args.quiet)
+    with catching_stops():
+        result, written = _execute(scenario, args, out, label, quiet=args.quiet)
     if not args.quiet:
         console.print(metrics_table(label, {scenario.controller.kind.upper(): result.metrics}))
         info("wrote " + ", ".join(map(str, written)))
@@ -177,7 +188,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
                     break
             if STOP.requested:
                 break
-    write_json(out / "compare.json", metrics)
+        write_json(out / "compare.json", metrics)
     if args.models:
         console.print(summary_table(f"{first.name}: every controller × model × dynamics", metrics))
     else:

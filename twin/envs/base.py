@@ -1,21 +1,45 @@
-"""What the twin's Gymnasium environments share: camera frames, episode recordings, their options' checks."""
+"""What the twin's Gymnasium environments share: the episode core, camera frames, recordings, option checks.
+
+An environment's episode is the episode core's (`twin.episode`), the policy's action as its command:
+the same steps, trace, flow log and metrics as `twin run` on the same scenario and seed.
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import warnings
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 
+from twin.episode import Episode, Observation
 from twin.errors import TwinError, TwinWarning
-from twin.outputs import write_recording
-from twin.outputs.files import check_output_dir
+from twin.outputs import recording_bytes, write_recording
+from twin.outputs.files import check_free_space, check_output_dir
+from twin.plant import Plant, make_plant
 from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
+from twin.setup import Setup
+from twin.tasks import make_task
+
+
+def weight(name: str, value: Any) -> float:
+    """A keyword argument that must be a finite number ≥ 0 (a reward weight), refused in one line otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0.0):
+        raise TwinError(f"{name} = {value!r}: allowed: a number ≥ 0")
+    return float(value)
+
+
+def positive(name: str, value: Any) -> float:
+    """A keyword argument that must be a finite number > 0, refused in one line otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
+        raise TwinError(f"{name} = {value!r}: allowed: a number > 0")
+    return float(value)
 
 
 def env_scenario(
@@ -24,6 +48,12 @@ def env_scenario(
     """The scenario an environment runs: a name or file with overrides, or a Scenario; `plant` sets its kind."""
     if overrides is not None and not isinstance(overrides, (dict, list)):
         raise TwinError(f"overrides = {overrides!r}: allowed: a mapping or a list of KEY=VALUE strings")
+    if isinstance(overrides, list) and not all(isinstance(item, str) for item in overrides):
+        raise TwinError(f"overrides = {overrides!r}: allowed: a list of KEY=VALUE strings")
+    if not isinstance(scenario, (str, Scenario)):
+        raise TwinError(f"scenario = {scenario!r}: allowed: a built-in name, a TOML file path or a Scenario")
+    if plant is not None and not isinstance(plant, str):
+        raise TwinError(f"plant = {plant!r}: allowed: None or a plant kind name")
     if isinstance(scenario, Scenario):
         if overrides:
             raise TwinError(f"{name}: overrides apply to a scenario name or file, not to a loaded Scenario")
@@ -37,12 +67,100 @@ def env_scenario(
 
 
 class TwinEnv(gym.Env):
-    """A twin scenario as an environment: `plant`, `setup` and `k` are set by the subclass's reset."""
+    """A twin scenario as an environment whose episodes are the episode core's (`core`), one per reset."""
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
+    core: Episode | None = None
+    episode = 0  # episodes started: a policy with memory resets when it changes
 
-    def _options(self, scenario: Scenario, render_mode: str | None, record: str | Path | None) -> None:
-        """Check and keep the rendering and recording options (camera frames come from MuJoCo: contact only)."""
+    # --- the episode core, which every step goes through ---
+
+    def _begin_episode(self, setup: Setup) -> None:
+        """A new episode of `setup` on a new plant; its first observation taken."""
+        self.setup = setup
+        self.plant = self._plant_factory(setup)
+        self.task = make_task(setup, self.plant)
+        self.core = Episode(setup, self.plant, self.task)
+        self.episode += 1
+        self._proposed: tuple[int, list[np.ndarray]] | None = None
+        self._done = False
+        self._now: Observation = self.core.observe()
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+
+    @property
+    def k(self) -> int:
+        """The control step the next action is for."""
+        return 0 if self.core is None else self.core.k
+
+    @property
+    def trace(self):  # the core's trace, as twin run writes it
+        return None if self.core is None else self.core.trace
+
+    def propose(self, horizons: Sequence[np.ndarray]) -> None:
+        """The horizons (H+1, 3) per slot that the next action was planned with (a planning policy's, MpcPolicy).
+
+        The contact plant pre-steers its rollers along them, as in `twin run`; without them it steers
+        along the action held over the horizon. They apply to the next step only.
+        """
+        self._proposed = (self.k, [np.asarray(h, dtype=float) for h in horizons])
+
+    def _proposal(self) -> list[np.ndarray] | None:
+        if self._proposed is not None and self._proposed[0] == self.k:
+            return self._proposed[1]
+        return None
+
+    def _check_steppable(self) -> None:
+        if self.core is None:
+            raise TwinError("step() before reset()")
+        if self._done:
+            raise TwinError("step(): the episode has ended; call reset()")
+
+    def _advanced(self) -> tuple[bool, bool]:
+        """After the core's step: the next observation (or the closing one), and (terminated, truncated)."""
+        core = self.core
+        assert core is not None
+        self._now = core.observe()
+        terminated = not core.outcome.ok or self._task_done()
+        truncated = not terminated and core.done
+        self._done = terminated or truncated
+        return terminated, truncated
+
+    def _task_done(self) -> bool:
+        """Whether the task ended by reaching its goal (terminated) rather than its time (truncated)."""
+        return False
+
+    def episode_metrics(self) -> dict[str, Any]:
+        """The episode so far as `twin run`'s metrics.json (the controller named "policy"; no wall time)."""
+        if self.core is None:
+            raise TwinError("episode_metrics() before reset()")
+        return self.core.metrics(wall=0.0, controller="policy")
+
+    def _finish(self) -> dict[str, Any]:
+        """The ended episode's metrics; its recording written when recording."""
+        assert self.core is not None
+        result = self.core.result(wall=0.0, controller="policy")
+        self._save_episode(result)
+        return result.metrics
+
+    def _options(
+        self,
+        scenario: Scenario,
+        render_mode: str | None,
+        record: str | Path | None,
+        plant_factory: Callable[[Setup], Plant] | None,
+    ) -> None:
+        """Check and keep the rendering, recording and plant options (camera frames come from MuJoCo: contact only).
+
+        `plant_factory(setup)` builds each episode's plant instead of the scenario's kind (a plant of
+        your own answering `twin.plant.Plant`; the tests drive both envs on a fake one).
+        """
+        if plant_factory is not None and not callable(plant_factory):
+            raise TwinError(f"plant_factory = {plant_factory!r}: allowed: None or a callable setup -> Plant")
+        if record is not None and not isinstance(record, (str, os.PathLike)):
+            raise TwinError(f"record = {record!r}: allowed: None or a folder path")
+        self._plant_factory = plant_factory or make_plant
         if render_mode not in (None, "rgb_array"):
             raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
         if render_mode == "rgb_array" and scenario.plant.kind != "contact":
@@ -55,10 +173,9 @@ class TwinEnv(gym.Env):
             check_output_dir(self._record, "record")
         self._episodes = 0
         self._camera = None
-        self.plant = None
 
     def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array" or self.plant is None:
+        if self.render_mode != "rgb_array" or self.core is None:
             return None
         if self._camera is None:
             from twin.plant.camera import Camera
@@ -80,6 +197,8 @@ class TwinEnv(gym.Env):
         self._episodes += 1
         try:
             self._record.mkdir(parents=True, exist_ok=True)
+            check_free_space(self._record, recording_bytes(result), str(path))  # a full disk stalls the writer
             write_recording(result, path)
-        except OSError as exc:  # a full disk costs the recording, never the episode
-            warnings.warn(f"record: {path}: {exc.strerror or exc}", TwinWarning, stacklevel=3)
+        except Exception as exc:  # a full disk or a recording error costs the recording, never the episode
+            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else f"{type(exc).__name__}: {exc}"
+            warnings.warn(f"record: {path}: {reason}", TwinWarning, stacklevel=3)

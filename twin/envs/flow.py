@@ -1,7 +1,8 @@
 """`twin/Flow-v0`: a singulation or sort section as a Gymnasium environment, one command per parcel slot.
 
-Each step is one control period of `twin run` on a flow scenario: the coordinator plans and places
-the arrivals and replans strays exactly as there; the action replaces the parcels' MPCs.
+Each step is one control period of `twin run` on a flow scenario, through the same episode core: the
+flow task plans and places the arrivals and replans strays exactly as there; the action replaces
+the parcels' MPCs.
 
 - action (float32, slots × 3): each slot's parcel-frame twist (v_x, v_y, ω) within the scenario's
   bounds (a speed above v_max is scaled back to it); a parked slot's command is ignored;
@@ -19,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -26,20 +28,17 @@ import gymnasium as gym
 import numpy as np
 
 from twin.conveyor.layout import GridLayout
-from twin.envs.base import TwinEnv, env_scenario
+from twin.envs.base import TwinEnv, env_scenario, weight
+from twin.episode import Command
 from twin.errors import TwinError
-from twin.flow.loop import Coordinator
 from twin.flow.record import gap_error as gap_error_of
 from twin.flow.section import Section
 from twin.flow.setup import slot_estimate
-from twin.loop import Result, result_metrics
 from twin.models import ParcelModel, scale_into
-from twin.outputs.trace import Trace
-from twin.plant import Lookahead, make_plant
+from twin.plant import Plant
 from twin.scenario.schema import Scenario
-from twin.sensor import PoseSensor
 from twin.setup import Setup, prepare
-from twin.status import OK, Outcome
+from twin.tasks.flow import FlowTask
 
 SLOT_FEATURES = 12  # mask, pose (3), size (2), twist (3), exit (3)
 
@@ -54,24 +53,19 @@ class FlowEnv(TwinEnv):
         plant: str | None = None,
         render_mode: str | None = None,
         record: str | Path | None = None,
+        plant_factory: Callable[[Setup], Plant] | None = None,
         delivered: float = 1.0,
         gap: float = 10.0,
         collision: float = 10.0,
         slots: int | None = None,
     ) -> None:
         """`slots`: the fixed number of parcel slots (default: what the scenario's flow sizes for seed 0)."""
-        for name, weight in (("delivered", delivered), ("gap", gap), ("collision", collision)):
-            if (
-                isinstance(weight, bool)
-                or not isinstance(weight, (int, float))
-                or not (math.isfinite(weight) and weight >= 0.0)
-            ):
-                raise TwinError(f"{name} = {weight!r}: allowed: a weight ≥ 0")
+        delivered, gap, collision = weight("delivered", delivered), weight("gap", gap), weight("collision", collision)
         base = env_scenario("FlowEnv", scenario, overrides, plant)
         if not base.flow.on:
             raise TwinError(f"twin/Flow-v0: scenario {base.name!r} has no [flow] (try 'singulate' or 'sort')")
-        self._options(base, render_mode, record)
-        if slots is not None and not (isinstance(slots, int) and 1 <= slots <= 1000):
+        self._options(base, render_mode, record, plant_factory)
+        if slots is not None and not (isinstance(slots, int) and not isinstance(slots, bool) and 1 <= slots <= 1000):
             raise TwinError(f"slots = {slots!r}: allowed: an integer from 1 to 1000")
         half = GridLayout.of(base.conveyor).half_extent
         count = slots or slot_estimate(base, Section.of(base.flow, half))
@@ -86,107 +80,59 @@ class FlowEnv(TwinEnv):
         self.action_space = gym.spaces.Box(-bound, bound, dtype=np.float32)
         size = count * (SLOT_FEATURES + 3 * (self.horizon + 1))
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
-        self.episode = 0
 
     # --- Gymnasium API ---
+
+    task: FlowTask
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31)) if seed is None else int(seed)
-        self.setup: Setup = prepare(dataclasses.replace(self.scenario, seed=episode_seed))
-        self.plant = make_plant(self.setup)
-        self._sensor = PoseSensor(self.setup.scenario.faults, episode_seed)
-        self._lookahead = self.plant if isinstance(self.plant, Lookahead) else None
-        self.coordinator = Coordinator(self.setup, self.plant, self._sensor, None)
-        self.trace = Trace.allocate(self.setup.steps, self.slots, self.horizon, self.ts)
-        self.trace.flow_slots(self.setup.steps, self.slots)
-        self.k = 0
-        self.episode += 1
-        self._outcome: Outcome = OK
-        self._done = False
+        self._begin_episode(prepare(dataclasses.replace(self.scenario, seed=episode_seed)))
         self._counted = (0, 0)  # parcels delivered and collisions already rewarded
-        self._begin_step()
-        if self._camera is not None:
-            self._camera.close()
-            self._camera = None
+        assert self.setup.flow is not None
         return self._observation(), {"k": 0, "seed": episode_seed, "arrivals": len(self.setup.flow.arrivals)}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        if self.plant is None:
-            raise TwinError("step() before reset()")
-        if self._done:
-            raise TwinError("step(): the episode has ended; call reset()")
+        self._check_steppable()
         action = np.asarray(action, dtype=float)
         if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
             raise TwinError(f"action: allowed: {self.action_space.shape[0]} finite numbers (slots × 3)")
         u = np.clip(action.reshape(self.slots, 3), -self._bounds, self._bounds)
         u[:, :2] = scale_into(u[:, :2], self._bounds[0])  # the speed bound is a disc
-        k, coord, plant = self.k, self.coordinator, self.plant
-        u, predicted = coord.command(k, self._measured, self._true, self.trace, commands=u)
-        if self._lookahead is not None:
-            self._lookahead.expect(predicted)
-        plant.step(u)
-        if len(plant.log.slip) > k:
-            self.trace.slip[k] = plant.log.slip[k]
-        coord.after_step(k)
-        self.k = k + 1
-        if not plant.outcome.ok:
-            self._outcome = plant.outcome
-        terminated = not self._outcome.ok
-        truncated = False
-        if not terminated:
-            finished = coord.finished(k)
-            everything = not coord.pending and not coord.waiting and not len(coord.active)
-            terminated, truncated = finished and everything, finished and not everything
-            truncated = truncated or self.k >= self.trace.steps
-        if not (terminated or truncated):
-            refused = self._begin_step()
-            if refused is not None:
-                self._outcome, terminated = refused, True
-        self._done = terminated or truncated
+        assert self.core is not None
+        self.core.advance(Command(u, self._proposal()))
+        terminated, truncated = self._advanced()
         terms = self._reward_terms()
-        info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(self._outcome.status)}
-        if self._done:
-            info["flow_metrics"] = self.episode_metrics()
-            trace, log = self.trace.truncated(self.k), self.coordinator.log
-            metrics, plant = info["flow_metrics"], self.plant
-            self._save_episode(Result(self.setup, trace, metrics, plant.log, plant.scene(), self._outcome, flow=log))
+        outcome = self.core.outcome
+        info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(outcome.status)}
+        if terminated or truncated:
+            info["flow_metrics"] = self._finish()
         return self._observation(), sum(terms.values()), terminated, truncated, info
 
-    # --- what the MPC policy and the metrics read ---
+    # --- what the MPC policy reads ---
 
     def slot_inputs(self) -> dict[int, tuple[int, np.ndarray, np.ndarray, np.ndarray]]:
         """Per slot on the surface: (parcel id, measurement (6,), plan poses (H+1, 3), plan twists (H, 3))."""
-        coord = self.coordinator
-        out = {}
-        for j in coord.active:
-            states, twist = coord.window(self.k, j)
-            out[int(j)] = (coord.parcel_in[j], self._measured[j].copy(), states, twist)
-        return out
+        obs = self._now
+        return {
+            j: (pid, obs.measured[j].copy(), *obs.windows[i])
+            for i, (j, pid) in enumerate(zip(obs.active.tolist(), obs.ids, strict=True))
+        }
 
     def parcel_model(self, pid: int) -> ParcelModel:
         """What parcel `pid`'s controller predicts with (the flow's own rule, as `twin run` builds it)."""
-        return self.coordinator.parcel_model(pid)
-
-    def episode_metrics(self) -> dict[str, Any]:
-        """The episode so far as `twin run`'s metrics.json of a flow (the controller named "policy")."""
-        done = self.trace.truncated(self.k)
-        flow = self.coordinator.log
-        return result_metrics(self.setup, done, self.plant, self._outcome, 0.0, controller="policy", flow=flow)
+        return self.task.parcel_model(pid)
 
     # --- internals ---
 
-    def _begin_step(self) -> Outcome | None:
-        """Arrivals placed, the measurement taken, strays replanned: the state a step's action sees."""
-        refused = self.coordinator.admit(self.k)
-        poses = self.plant.observe()
-        self._true = poses
-        self._measured = self._sensor.measure(poses, self.plant.twists())
-        self.coordinator.replan(self.k, self._measured)
-        return refused
+    def _task_done(self) -> bool:
+        """Every parcel handled before the drain time: the episode reached its end (terminated)."""
+        task = self.task
+        return bool(self.core and self.core.finished) and not (task.pending or task.waiting or len(task.active()))
 
     def _reward_terms(self) -> dict[str, float]:
-        log, cfg = self.coordinator.log, self.setup.scenario.flow
+        log, cfg = self.task.log, self.setup.scenario.flow
         new = log.deliveries[self._counted[0] :]
         gap_error = 0.0
         if cfg.task == "singulate":
@@ -201,21 +147,21 @@ class FlowEnv(TwinEnv):
         }
 
     def _observation(self) -> np.ndarray:
-        coord, flow = self.coordinator, self.setup.flow
+        task, flow, now = self.task, self.setup.flow, self._now
+        assert flow is not None
         per_slot = SLOT_FEATURES + 3 * (self.horizon + 1)
         obs = np.zeros((self.slots, per_slot))
         section = flow.section
-        for j in coord.active:
-            pid = coord.parcel_in[j]
+        for i, (j, pid) in enumerate(zip(now.active.tolist(), now.ids, strict=True)):
             shape = flow.shapes[pid]
-            plan = coord.planner.plans[pid]
+            plan = task.planner.plans[pid]
             ex = section.exits[plan.exit]
             exit_xy = section.to_world(ex.point)
-            states, _ = coord.window(self.k, j)
+            states, _ = now.windows[i]
             obs[j, 0] = 1.0
-            obs[j, 1:4] = self._measured[j, :3]
+            obs[j, 1:4] = now.measured[j, :3]
             obs[j, 4:6] = 2.0 * shape.half_size[:2]
-            obs[j, 6:9] = self._measured[j, 3:6]
+            obs[j, 6:9] = now.measured[j, 3:6]
             obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)
             obs[j, 12:] = states.ravel()
         return obs.ravel().astype(np.float32)

@@ -9,7 +9,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.control.base import make_controller
+from twin.control.policy import ControllerPolicy
 from twin.errors import TwinError
 
 Policy = Callable[[np.ndarray], np.ndarray]
@@ -18,46 +18,36 @@ Policy = Callable[[np.ndarray], np.ndarray]
 class MpcPolicy:
     """The scenario's own controller (LMPC, NMPC or feed-forward) acting in a twin environment.
 
-    It reads what `twin run`'s loop gives a controller — the measured pose and twist and the
-    reference window (Tracking-v0) or each slot's plan window (Flow-v0, one controller per parcel,
-    built as it arrives), the information the observation carries — so on the same scenario it
-    reproduces `twin run` (the kinematic plant exactly; on the contact plant the env's lookahead
-    is the held command, not the MPC's horizon).
+    The controllers of `twin run` (`ControllerPolicy`: one per parcel, built as it arrives) on what
+    the environment's episode core observed — the measured pose and twist and each parcel's
+    reference or plan window, the information the observation carries. Their horizons are handed
+    to the environment (`propose`) with the action, so the contact plant looks ahead along them as
+    in `twin run`: on the same scenario and seed the episode reproduces the run.
     """
 
     def __init__(self, env: gym.Env) -> None:
         self.env = env.unwrapped
-        self.flow = hasattr(self.env, "slot_inputs")
-        if not self.flow and not hasattr(self.env, "controller_inputs"):
+        if not hasattr(self.env, "propose"):
             raise TwinError(f"MpcPolicy: {type(self.env).__name__} is not a twin/Tracking-v0 or twin/Flow-v0 env")
-        cfg = self.env.scenario.controller
-        self.controller = None if self.flow else make_controller(cfg, self.env.model)
-        self._per_parcel: dict[int, Any] = {}  # Flow-v0: parcel id -> its controller
+        self.flow = hasattr(self.env, "slot_inputs")
+        self._policy: ControllerPolicy | None = None
         self._episode = -1
 
     def __call__(self, observation: np.ndarray) -> np.ndarray:
-        if self.env.episode != self._episode:  # a new episode started: forget warm starts
-            if self.controller is not None:
-                self.controller.reset()
-            self._per_parcel = {}
-            self._episode = self.env.episode
-        if self.flow:
-            return self._flow_action()
-        x, ref_states, ref_twist = self.env.controller_inputs()
-        result = self.controller.step(x, ref_states, ref_twist)
-        return self.env.model.inputs(result.u).astype(np.float32)
-
-    def _flow_action(self) -> np.ndarray:
         env = self.env
-        action = np.zeros((env.slots, 3))
-        inputs = env.slot_inputs()
-        for j, (pid, x, ref_states, ref_twist) in inputs.items():
-            if pid not in self._per_parcel:
-                self._per_parcel[pid] = make_controller(env.scenario.controller, env.parcel_model(pid))
-            action[j] = self._per_parcel[pid].step(x, ref_states, ref_twist).u
-        on = {pid for pid, *_ in inputs.values()}
-        self._per_parcel = {pid: c for pid, c in self._per_parcel.items() if pid in on}
-        return action.ravel().astype(np.float32)
+        if env.core is None:
+            raise TwinError("MpcPolicy: the environment has not been reset")
+        if env.episode != self._episode:  # a new episode: a flow's parcels are new, a tracker forgets warm starts
+            if self._policy is None or self.flow:
+                self._policy = ControllerPolicy(env.scenario.controller, env.task)
+            else:
+                self._policy.reset(env.task)
+            self._episode = env.episode
+        command = self._policy(env._now)
+        env.propose(command.predicted)
+        if self.flow:
+            return command.u.ravel().astype(np.float32)
+        return env.model.inputs(command.u[0]).astype(np.float32)
 
 
 def zero_policy(env: gym.Env) -> Policy:

@@ -29,13 +29,14 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from twin import palette
-from twin.flow.loop import cells_under
 from twin.outputs.files import finite_json, temporary_beside
+from twin.outputs.playback import check_recording
 from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
 from twin.outputs.static_scene import log_surface
+from twin.tasks.flow import cells_under
 
 if TYPE_CHECKING:
-    from twin.loop import Result
+    from twin.episode import Result
 
 PLAN_EVERY = 4  # plan points drawn every this many control steps
 THROUGHPUT_WINDOW = 60.0  # trailing window of the throughput series [s]
@@ -45,14 +46,15 @@ def exit_color(exit_: int) -> tuple[int, ...]:
     return palette.rgb8(palette.parcel_color(exit_))
 
 
-def write_flow_recording(result: Result, path: Path) -> None:
-    """The flow run as an .rrd at `path` (written under a temporary name, then renamed)."""
-    rec = rr.RecordingStream(APP_ID, recording_id=path.parent.name, send_properties=False)
+def write_flow_recording(result: Result, path: Path, *, recording_id: str) -> None:
+    """The flow run as an .rrd at `path` (written under a temporary name, read back, then renamed)."""
+    rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
     with temporary_beside(path) as tmp:
         rec.save(tmp, default_blueprint=_blueprint(result))
         _log(rec, result)
         rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
         rec.disconnect()
+        check_recording(tmp, path)
         os.replace(tmp, path)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import json
 import math
 import os
@@ -95,3 +96,25 @@ def check_output_file(path: Path, option: str) -> None:
         raise OutputError(f"{option} {path}: is a folder; allowed: a file name")
     _refuse_special(path, option)
     check_output_dir(path.parent if str(path.parent) else Path("."), option)
+
+
+@contextlib.contextmanager
+def locked_folder(folder: Path) -> Iterator[None]:
+    """Hold an exclusive lock on `folder` (flock on the folder itself): two saves into one folder take turns."""
+    folder.mkdir(parents=True, exist_ok=True)
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # closing releases the lock
+
+
+@contextlib.contextmanager
+def staging_folder(folder: Path) -> Iterator[Path]:
+    """A hidden temporary folder inside `folder` (same file system, so its files rename into place), removed after."""
+    staged = Path(tempfile.mkdtemp(prefix=".saving-", dir=folder))
+    try:
+        yield staged
+    finally:
+        shutil.rmtree(staged, ignore_errors=True)

@@ -6,11 +6,16 @@ over all control steps, ‖s‖₂ = sqrt(Σ_k s_k²), with e = x_ref − x and 
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from twin.outputs.trace import Trace
+
+if TYPE_CHECKING:
+    from twin.plant.base import StepLog
+    from twin.setup import Setup
+    from twin.status import Outcome
 
 # metrics that measure the machine rather than the run: they differ between identical reruns
 TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step", "allocation_ms"})
@@ -86,3 +91,74 @@ def run_metrics(trace: Trace, *, v_max: float, omega_max: float) -> dict[str, An
             tracking_metrics(trace, v_max=v_max, omega_max=omega_max, parcel=j) for j in range(trace.n_parcels)
         ]
     return out
+
+
+def episode_metrics(
+    setup: Setup,
+    trace: Trace,
+    log: StepLog,
+    plant_facts: dict[str, Any],
+    outcome: Outcome,
+    wall: float,
+    *,
+    controller: str | None = None,
+    task_metrics: dict[str, Any] | None = None,
+    task_warnings: list[str] | None = None,
+) -> dict[str, Any]:
+    """metrics.json of an episode (`controller` names who commanded it when not the scenario's, e.g. "policy").
+
+    A flow's tracking figures cover the parcels while they were on the surface; its flow figures follow.
+    """
+    s = setup.scenario
+    out = {
+        "scenario": s.name,
+        "controller": controller or s.controller.kind,
+        "model": s.controller.model,
+        "dynamics": s.controller.dynamics,
+        "plant": s.plant.kind,
+        "plant_dynamics": s.plant.dynamics,
+        "status": str(outcome.status),
+        "status_detail": outcome.detail,
+        "complete": outcome.ok,
+        "warnings": [*setup.warnings, *(task_warnings or [])],
+        **run_metrics(trace.occupied(), v_max=s.controller.v_max, omega_max=s.controller.omega_max),
+        "wall_s": wall,
+        "rtf": trace.steps * s.controller.ts / wall if wall > 0 else 0.0,
+        **step_log_metrics(log),
+        **plant_facts,
+        **allocation_metrics(log),
+    }
+    if task_metrics:
+        out["steps"] = trace.steps  # a flow's trace rows are slots: the steps are the run's
+        out.update(task_metrics)
+    return out
+
+
+def _rms(values: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(np.square(values)))) if values.size else 0.0
+
+
+def step_log_metrics(log: StepLog) -> dict[str, float]:
+    """Slip (any plant that logs it) and, where actuators are driven, their tracking errors and the tilt."""
+    if not (log.slip or log.actuated):
+        return {}
+    slip = np.concatenate(log.slip) if log.slip else np.zeros(1)
+    out = {"slip_rms": _rms(slip), "slip_max": float(np.max(slip))}
+    if log.actuated:
+        steer = np.array(log.steer_error)
+        out["roller_speed_error_rms"] = _rms(np.array(log.roller_error) if log.roller_error else np.zeros(1))
+        out["steer_error_rms"] = _rms(steer[~np.isnan(steer)])
+        out["tilt_max_deg"] = max(log.tilt_max_deg, default=0.0)
+    return out
+
+
+def allocation_metrics(log: StepLog) -> dict[str, Any]:
+    """The QP allocation's shortfall and solve time per parcel (conveyor.allocation = "qp"); else nothing."""
+    if not log.residual:
+        return {}
+    residual = np.concatenate(log.residual)
+    return {
+        "allocation_residual_rms": _rms(residual),
+        "allocation_residual_max": float(np.max(residual)),
+        "allocation_ms": summary(log.allocation_ms),
+    }

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from twin.errors import TwinError
+from twin.errors import TwinError, WriteError
 
 
 @dataclass
@@ -67,6 +67,23 @@ def _static_text(chunks: list[Any], entity: str) -> str | None:
             if "TextDocument:text" in batch.schema.names:
                 return batch.column("TextDocument:text").to_pylist()[-1][0]
     return None
+
+
+def check_recording(path: Path, shown: Path) -> None:
+    """Raise WriteError unless `path` reads back whole: a writer that hit a full disk or a size limit left it short.
+
+    Rerun's file sink logs its write errors instead of raising them; reading the file back is the check.
+    """
+    import rerun.chunk as rc
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for _ in rc.RrdReader(str(path)).store().stream():
+                pass
+    except Exception as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise WriteError(f"{shown}: the recording did not read back whole ({first})") from None
 
 
 def read_recording(path: Path) -> Recording:

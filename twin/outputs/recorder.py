@@ -33,6 +33,7 @@ from twin.models import tracking_error
 from twin.outputs.blueprint import blueprint
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
+from twin.outputs.playback import check_recording
 from twin.outputs.report import metrics_markdown
 from twin.outputs.static_scene import log_static
 from twin.outputs.trace import Trace
@@ -123,6 +124,7 @@ class RerunRecorder:
             path = self._targets[0]
             assert path is not None and self._tmp_path is not None
             with self._temporary:  # the temporary name is removed whatever happens
+                check_recording(self._tmp_path, path)
                 os.replace(self._tmp_path, path)
             self._temporary = None
 

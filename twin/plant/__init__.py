@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from twin.plant.base import Lookahead, Plant, Scene, StepLog
+from twin.plant.base import Plant, Scene, StepLog
 from twin.registry import PLANTS
 
 if TYPE_CHECKING:
     from twin.setup import Setup
 
-__all__ = ["Lookahead", "Plant", "Scene", "StepLog", "make_plant"]
+__all__ = ["Plant", "Scene", "StepLog", "make_plant"]
 
 
 def make_plant(setup: Setup) -> Plant:

@@ -8,11 +8,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from twin.status import Outcome
+
+if TYPE_CHECKING:
+    from twin.conveyor.parcels import ParcelShape
 
 
 @dataclass(frozen=True)
@@ -54,6 +57,10 @@ class StepLog:
     roller_angle: list[np.ndarray] = field(default_factory=list)  # (m,) achieved steer angle of each driven roller
     roller_spin: list[np.ndarray] = field(default_factory=list)  # (m,) achieved spin rate [rad/s] of each
     frames: list[tuple[int, np.ndarray]] = field(default_factory=list)  # (step, RGB image) with --render
+    steer_error: list[float] = field(default_factory=list)  # RMS steer error of the healthy driven rollers (NaN: none)
+    tilt_max_deg: list[float] = field(default_factory=list)  # the most tilted parcel's tilt [deg]
+    allocation_ms: list[float] = field(default_factory=list)  # the QP allocation's solve per parcel [ms]
+    actuated: bool = False  # the plant drives actuators (roller entries and their errors are logged)
 
 
 def planar_body_pose(poses: np.ndarray) -> np.ndarray:
@@ -71,10 +78,14 @@ def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray) -> str | Non
 
 
 class Plant(Protocol):
-    """Advances N parcels by one control period under surface twists u (N, 3); reports poses and twists."""
+    """Advances N parcel slots by one control period under surface twists u (N, 3); reports poses and twists.
+
+    Everything the episode core (`twin.episode`) and a flow's task call on a plant is declared here.
+    """
 
     outcome: Outcome  # ok, or why the run must stop (a plant fault)
     log: StepLog
+    lookahead: bool  # whether `expect` is used: the plant prepares for the controllers' horizons
 
     def observe(self) -> np.ndarray:
         """True poses (N, 3) = (x [m], y [m], θ [rad]); the sensor turns them into measurements."""
@@ -82,22 +93,26 @@ class Plant(Protocol):
     def twists(self) -> np.ndarray:
         """True parcel-frame twists (N, 3) = (v_x [m/s], v_y [m/s], ω [rad/s])."""
 
+    def expect(self, predicted: Sequence[np.ndarray]) -> None:
+        """The horizons (H+1, 3) each parcel is expected to follow in the coming step (when `lookahead`)."""
+
     def step(self, u: np.ndarray) -> None:
         """Apply the commanded surface twists u (N, 3) = (v_x, v_y, ω) in each parcel's frame for one period."""
 
+    def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
+        """Put parcel slot j on the surface at `pose` with parcel-frame `twist`, friction `limits` (a_max, α_max)."""
+
+    def park(self, j: int, pose: np.ndarray) -> None:
+        """Take slot j off the surface to `pose`, at rest (a flow's parcel that has left)."""
+
+    def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
+        """Pairs (a < b) of `slots` whose parcels touch now: a flow's collisions."""
+
     def metrics(self) -> dict[str, float | int]:
-        """Plant-specific figures for metrics.json (empty for a plant with nothing to add)."""
+        """The plant's own figures for metrics.json (what its log cannot tell; empty for none)."""
 
     def scene(self) -> Scene:
         """The static geometry to draw."""
 
     def enable_camera(self, fps: float) -> None:
         """Render camera frames into the log at `fps` frames per simulated second."""
-
-
-@runtime_checkable
-class Lookahead(Protocol):
-    """A plant that prepares for where the controllers expect the parcels to go (the contact plant's IK)."""
-
-    def expect(self, predicted: Sequence[np.ndarray]) -> None:
-        """The MPC horizons (H+1, 3) of each parcel for the coming step."""

@@ -21,7 +21,6 @@ import numpy as np
 from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import PARK_Z, compiled_model
 from twin.models import wrap_angle
-from twin.outputs.metrics import summary
 from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
@@ -40,7 +39,9 @@ mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
 
 
 class ContactPlant:
-    """N parcels on the generated conveyor; same protocol as the kinematic plant, plus `expect` (lookahead)."""
+    """N parcels on the generated conveyor; its allocation looks ahead along the horizons it is handed."""
+
+    lookahead = True
 
     def __init__(self, setup: Setup, start_poses: np.ndarray | None = None) -> None:
         cfg = setup.scenario.conveyor
@@ -76,14 +77,11 @@ class ContactPlant:
             method=cfg.allocation,
             speed_max=cfg.roller_speed_max,
         )
-        self._allocation_ms: list[float] = []
         mujoco.mj_forward(self.model, self.data)
         self.driven = np.zeros(0, dtype=int)
         self._predicted: list[np.ndarray] = [pose[None] for pose in self.observe()]
         self.outcome: Outcome = OK
-        self.log = StepLog()
-        self._steer_err: list[float] = []
-        self._tilt_max = 0.0
+        self.log = StepLog(actuated=True)
         self._physics_s = 0.0
         self._physics_steps = 0
         self._warnings = warning_counts(self.data)
@@ -183,7 +181,7 @@ class ContactPlant:
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
         if drive.residual is not None:
             log.residual.append(drive.residual)
-            self._allocation_ms.append(drive.solve_ms)
+            log.allocation_ms.append(drive.solve_ms / len(self.shapes))
         bodies = self.bank.bodies(drive.cells)
         angle, spin = self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
         log.driven.append(drive.cells)
@@ -195,10 +193,10 @@ class ContactPlant:
         healthy = self._healthy[drive.cells]
         spin_err = (drive.spin - spin)[healthy] * self.radius
         log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
-        if healthy.any():
-            self._steer_err.append(float(np.sqrt(np.mean(wrap_angle(drive.angle - angle)[healthy] ** 2))))
+        steer_err = wrap_angle(drive.angle - angle)[healthy]
+        log.steer_error.append(float(np.sqrt(np.mean(steer_err**2))) if steer_err.size else np.nan)
         tilt = self.parcels.tilts_deg(self.data)
-        self._tilt_max = max(self._tilt_max, float(tilt.max()))
+        log.tilt_max_deg.append(float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 
     def _allocate(self, poses: np.ndarray, u: np.ndarray) -> DriveSet:
@@ -314,30 +312,11 @@ class ContactPlant:
         return self._physics_s, self._physics_steps
 
     def metrics(self) -> dict[str, float | int]:
-        slip = np.concatenate(self.log.slip) if self.log.slip else np.zeros(1)
-        roller = np.array(self.log.roller_error) if self.log.roller_error else np.zeros(1)
+        """The physics' own cost and the roller bodies it used (the log's figures are `twin.outputs.metrics`'s)."""
         return {
-            "slip_rms": float(np.sqrt(np.mean(slip**2))),
-            "slip_max": float(np.max(slip)),
-            "roller_speed_error_rms": float(np.sqrt(np.mean(roller**2))),
-            "steer_error_rms": float(np.sqrt(np.mean(np.square(self._steer_err)))) if self._steer_err else 0.0,
-            "tilt_max_deg": self._tilt_max,
             "physics_us_per_step": 1e6 * self._physics_s / max(self._physics_steps, 1),
             "physics_steps": self._physics_steps,
             "rollers": len(self.layout.centers),
             "roller_bodies": self.bank.size,
             "roller_bodies_used_max": self.bank.in_use_max,
-            **self._allocation_metrics(),
-        }
-
-    def _allocation_metrics(self) -> dict[str, float]:
-        """The QP allocation's shortfall and solve time (conveyor.allocation = "qp"); nothing for the rigid field."""
-        if not self.log.residual:
-            return {}
-        residual = np.concatenate(self.log.residual)
-        per_parcel = np.array(self._allocation_ms) / len(self.shapes)
-        return {
-            "allocation_residual_rms": float(np.sqrt(np.mean(residual**2))),
-            "allocation_residual_max": float(np.max(residual)),
-            "allocation_ms": summary(per_parcel),
         }

@@ -8,6 +8,7 @@ of Ts/10; the rollers' field is held from the start of the step, as on the conta
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -15,8 +16,8 @@ import numpy as np
 from twin.errors import TwinError
 from twin.flow.geometry import footprints_at, overlapping
 from twin.models import scale_into, twist_step
-from twin.plant.base import ParcelGeometry, Scene, StepLog, planar_body_pose
-from twin.status import OK, Outcome
+from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface, planar_body_pose
+from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
     from twin.conveyor.parcels import ParcelShape
@@ -29,6 +30,8 @@ FRICTION_SUBSTEPS = 10  # integration steps per control step of the friction dyn
 class KinematicPlant:
     """N independent parcels; each gets its own draw of w every step (σ² is a variance)."""
 
+    lookahead = False  # nothing to prepare: the parcels move as commanded
+
     def __init__(
         self,
         initial_poses: np.ndarray,
@@ -39,8 +42,13 @@ class KinematicPlant:
         geometry: list[ParcelGeometry] | None = None,
         heights: np.ndarray | None = None,
         friction_limits: np.ndarray | None = None,
+        surface_half: np.ndarray | None = None,
     ) -> None:
-        """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics."""
+        """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics.
+
+        `surface_half` (2,): a parcel whose centre leaves this surface ends the run as on the contact
+        plant (a plant fault); None: the plane is unbounded.
+        """
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
         n = len(self._x)
         self._geometry = list(geometry or [ParcelGeometry(half_size=np.array([0.15, 0.1, 0.075]))] * n)
@@ -54,14 +62,21 @@ class KinematicPlant:
         self._sigma = float(np.sqrt(noise_variance))
         self._rng = np.random.default_rng(seed)
         self.outcome: Outcome = OK
+        self._surface_half = None if surface_half is None else np.asarray(surface_half, dtype=float)
 
     @classmethod
     def from_setup(cls, setup: Setup) -> KinematicPlant:
-        """The scenario's parcels at their start poses, with its noise, seed and dynamics."""
+        """The scenario's parcels at their start poses, with its noise, seed and dynamics.
+
+        The grid's surface bounds the parcels where every reference stays on it (the paper's 20 × 10
+        unit path does not, and a flow's parcels leave across the edges by design).
+        """
         s = setup.scenario
         limits = None
         if s.plant.dynamics == "friction":
             limits = np.array([setup.friction_limits(j) for j in range(len(setup.shapes))])
+        half = setup.layout.half_extent
+        on_grid = setup.flow is None and all(np.all(np.abs(ref.states[:, :2]) <= half) for ref in setup.references)
         return cls(
             setup.start_poses,
             ts=s.controller.ts,
@@ -70,6 +85,7 @@ class KinematicPlant:
             geometry=[ParcelGeometry(shape.half_size, shape.vertices, shape.faces) for shape in setup.shapes],
             heights=np.array([shape.bottom for shape in setup.shapes]),
             friction_limits=limits,
+            surface_half=half if on_grid else None,
         )
 
     def observe(self) -> np.ndarray:
@@ -95,6 +111,18 @@ class KinematicPlant:
         if self._sigma > 0.0:
             self._x += self._sigma * self._rng.standard_normal((len(self._x), 1)) * E
         self.log.body_pose.append(pose)  # logged once the step is complete
+        if self._surface_half is not None:
+            self._check_surface()
+
+    def _check_surface(self) -> None:
+        """A parcel past the surface's edge is a plant fault, as on the contact plant."""
+        off = np.flatnonzero(np.any(np.abs(self._x[:, :2]) > self._surface_half, axis=1))
+        if off.size and self.outcome.ok:
+            fault = left_surface(int(off[0]), self._x[off[0]], self._surface_half)
+            self.outcome = Outcome(RunStatus.PLANT_FAULT, fault or "")
+
+    def expect(self, predicted: Sequence[np.ndarray]) -> None:
+        """Nothing to prepare (`lookahead` is false)."""
 
     def _drag(self, u: np.ndarray) -> None:
         """Friction dynamics: velocities move toward the surface's at ≤ (a_max, α_max); slip is what is left."""
@@ -137,10 +165,8 @@ class KinematicPlant:
         return out
 
     def metrics(self) -> dict[str, float | int]:
-        if not self.log.slip:
-            return {}
-        slip = np.concatenate(self.log.slip)
-        return {"slip_rms": float(np.sqrt(np.mean(slip**2))), "slip_max": float(np.max(slip))}
+        """Nothing of its own: its slip (friction dynamics) is in the log."""
+        return {}
 
     def enable_camera(self, fps: float) -> None:
         raise TwinError("--render: camera frames need the contact plant (--plant contact)")

@@ -1,34 +1,37 @@
-"""The closed loop of a flow: arrivals are planned, placed in free parcel slots, tracked, and parked when gone.
+"""A flow as a task: arrivals are planned, placed in free parcel slots, tracked, and parked when gone.
 
-One control step: the coordinator plans the parcels that arrived (prioritised planning, see
+One control step: the task plans the parcels that arrived (prioritised planning, see
 `twin.flow.planner`) and places those whose planned entry has come; every parcel on the surface
-is measured, replanned if it strayed more than `flow.replan` from its plan, and driven by its own
-MPC along its plan; after the plant's step, edge crossings are timed, parcels wholly past an edge
-are parked, and contacts between parcels are counted as collisions.
+is measured, replanned if it strayed more than `flow.replan` from its plan, and commanded along
+its plan (by its own MPC in `twin run`, by a policy in Flow-v0); after the plant's step, edge
+crossings are timed, parcels wholly past an edge are parked, and contacts between parcels are
+counted as collisions.
 """
 
 from __future__ import annotations
 
 import math
-import time
 from collections import deque
-from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from twin.control.base import Controller, align_heading
 from twin.conveyor.allocation import inside
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
 from twin.flow.paths import Motion
 from twin.flow.planner import Limits, Plan, Planner, planning_accel
-from twin.flow.record import CollisionEvent, ParcelRecord
+from twin.flow.record import CollisionEvent, ParcelRecord, flow_metrics
 from twin.flow.section import EDGE_NORMALS
-from twin.models import ParcelModel, held_rollout
-from twin.scenario.schema import ControllerConfig
+from twin.models import ParcelModel
 from twin.status import Outcome, RunStatus
+
+if TYPE_CHECKING:
+    from twin.plant import Plant
+    from twin.sensor import PoseSensor
+    from twin.setup import Setup
 
 REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
 REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
@@ -58,22 +61,15 @@ class _Crossing:
         self.centre: dict[str, tuple[np.ndarray, float]] = {}
 
 
-class Coordinator:
+class FlowTask:
     """Arrivals → plans → slots; the records of every parcel; exits, collisions and clearance."""
 
-    def __init__(
-        self,
-        setup,
-        plant,
-        sensor,
-        controller_factory: Callable[[ControllerConfig, ParcelModel], Controller] | None,
-    ) -> None:
-        """`controller_factory` builds each arriving parcel's controller (None: a policy commands them)."""
+    def __init__(self, setup: Setup, plant: Plant) -> None:
         s = setup.scenario
-        self.setup, self.flow, self.plant, self.sensor = setup, setup.flow, plant, sensor
+        assert setup.flow is not None and s.flow is not None, "a flow task needs a [flow] scenario"
+        self.setup, self.flow, self.plant = setup, setup.flow, plant
         self.cfg, self.ctrl_cfg, self.ts = s.flow, s.controller, s.controller.ts
         self.horizon = s.controller.horizon
-        self.factory = controller_factory
         self.roller_friction = s.conveyor.friction
         self.planner = Planner(
             self.flow.section,
@@ -89,8 +85,8 @@ class Coordinator:
         self.pending = deque(self.flow.arrivals)
         self.waiting: list[int] = []  # planned, not yet on the surface
         slots = self.flow.slots
+        self.slots = slots
         self.parcel_in: list[int | None] = [None] * slots
-        self.controllers: list[Controller | None] = [None] * slots
         self.crossing: dict[int, _Crossing] = {}
         self.touching: set[tuple[int, int]] = set()
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
@@ -102,8 +98,8 @@ class Coordinator:
         self._edge_normals = np.array(list(EDGE_NORMALS.values()))
         self._edge_lines = np.array([half[0], half[0], half[1], half[1]])
 
-    # -- before the controllers ------------------------------------------------------------------
-    def admit(self, k: int) -> Outcome | None:
+    # -- before the commands -----------------------------------------------------------------------
+    def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
         """Plan the arrivals up to step k and place those whose entry has come; an outcome if it cannot."""
         t = k * self.ts
         while self.pending and self.pending[0].t <= t + 1e-9:
@@ -123,18 +119,17 @@ class Coordinator:
                     f"parcel {pid} arrives at t = {t:.2f} s with all {self.flow.slots} parcel slots on the surface; "
                     "set flow.pool higher",
                 )
-            self._place(pid, free[0], k)
+            self._place(pid, free[0], k, sensor)
             self.waiting.remove(pid)
         return None
 
-    def _place(self, pid: int, slot: int, k: int) -> None:
+    def _place(self, pid: int, slot: int, k: int, sensor: PoseSensor) -> None:
         plan, shape = self.planner.plans[pid], self.flow.shapes[pid]
         pose = plan.state(k)
         twist = plan.reference.twist[min(k - plan.start, plan.reference.steps - 1)]
         model = self.parcel_model(pid)
         self.plant.place(slot, shape, pose, twist, np.array([model.accel_max, model.alpha_max]))
-        self.sensor.restart(slot, np.concatenate([pose, twist]))
-        self.controllers[slot] = None if self.factory is None else self.factory(self.ctrl_cfg, model)
+        sensor.restart(slot, np.concatenate([pose, twist]))
         self.parcel_in[slot] = pid
         self.crossing[pid] = _Crossing()
         rec = self.log.records[pid]
@@ -146,14 +141,18 @@ class Coordinator:
         limits = self.flow.shapes[pid].friction_limits(self.roller_friction)
         return ParcelModel(self.ctrl_cfg.model, self.ctrl_cfg.dynamics, *limits)
 
-    @property
     def active(self) -> np.ndarray:
         return np.array([j for j, pid in enumerate(self.parcel_in) if pid is not None], dtype=int)
 
-    def replan(self, k: int, measured: np.ndarray) -> None:
+    def parcel_id(self, j: int) -> int:
+        pid = self.parcel_in[j]
+        assert pid is not None, f"slot {j} is parked"
+        return pid
+
+    def measured(self, k: int, measured: np.ndarray) -> None:
         """Plan again every parcel further than flow.replan from where its plan has it now."""
         strayed = []
-        for j in self.active:
+        for j in self.active():
             pid = self.parcel_in[j]
             if k < self._replanned.get(pid, -1) + self._wait.get(pid, REPLAN_EVERY):
                 continue  # just replanned: give the controller time to take the new plan up
@@ -161,7 +160,7 @@ class Coordinator:
                 strayed.append(pid)
         if not strayed:
             return
-        motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active}
+        motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active()}
         for pid in sorted(strayed):
             failures = self.planner.failures
             for changed in self.planner.replan(pid, k, motions):
@@ -193,41 +192,12 @@ class Coordinator:
         """Slot j's plan from step k: poses (H+1, 3) and twists (H, 3), as a controller receives them."""
         return self.planner.plans[self.parcel_in[j]].window(k, self.horizon)
 
-    def command(
-        self, k: int, measured: np.ndarray, true: np.ndarray, trace, commands: np.ndarray | None = None
-    ) -> tuple[np.ndarray, list[np.ndarray]]:
-        """Every slot's twist (parked: 0) and horizon (parked: held where it is), tracing the active ones.
-
-        The twists come from each parcel's controller, or from `commands` (slots, 3) (a policy's
-        actions; their horizons are the commands held).
-        """
-        slots = len(self.parcel_in)
-        u = np.zeros((slots, 3))
-        predicted = [np.repeat(true[j][None], self.horizon + 1, axis=0) for j in range(slots)]
-        for j in self.active:
-            ref_states, ref_inputs = self.window(k, j)
-            if commands is None:
-                started = time.perf_counter()
-                res = self.controllers[j].step(measured[j], ref_states, ref_inputs)
-                trace.step_ms[k, j] = 1e3 * (time.perf_counter() - started)
-                trace.solver_ms[k, j], trace.ok[k, j] = res.solver_ms, res.ok
-                u[j], predicted[j] = res.u, res.predicted
-            else:
-                u[j] = commands[j]
-                predicted[j] = held_rollout(true[j], u[j], self.ts, self.horizon)
-            trace.x[k, j] = align_heading(true[j], ref_states[0, 2])
-            trace.x_ref[k, j] = ref_states[0]
-            trace.u[k, j] = u[j]
-            trace.predicted[k, j] = predicted[j]
-            trace.active[k, j], trace.ids[k, j] = True, self.parcel_in[j]
-        return u, predicted
-
     # -- after the plant's step ------------------------------------------------------------------
-    def after_step(self, k: int) -> None:
+    def stepped(self, k: int) -> None:
         """Time edge crossings, park parcels wholly past an edge, count collisions and the least clearance."""
         poses = self.plant.observe()
         t = (k + 1) * self.ts
-        active = self.active
+        active = self.active()
         outlines = {j: footprints_at(self.flow.shapes[self.parcel_in[j]].footprint, poses[j])[0] for j in active}
         self._collisions(active, t)
         self._clearance(active, outlines)
@@ -310,20 +280,47 @@ class Coordinator:
         self.planner.finish(pid)
         self.plant.park(j, self.flow.parked_pose(j))
         self.parcel_in[j] = None
-        self.controllers[j] = None
 
     def finished(self, k: int) -> bool:
         """Whether the run is over after step k: every parcel handled, or the drain time has passed."""
         t = (k + 1) * self.ts
-        if not self.pending and not self.waiting and not len(self.active):
+        if not self.pending and not self.waiting and not len(self.active()):
             return True
         return t >= self.last_arrival + self.cfg.drain
 
-    def close(self) -> FlowLog:
-        """The log, with the plans of parcels still on the surface."""
+    def metrics(self) -> dict[str, Any]:
+        """The flow metrics of the log so far (the plans of parcels still on the surface join the log)."""
         for pid, plan in self.planner.plans.items():
             self.log.plans.setdefault(pid, plan)
-        return self.log
+        cfg = self.cfg
+        clearance = [c for c in self.log.clearance if not math.isnan(c)]
+        return flow_metrics(
+            self.log.records,
+            self.log.events,
+            rate=cfg.rate,
+            duration=cfg.duration,
+            target_gap=cfg.gap if cfg.task == "singulate" else None,
+            sorting=cfg.task == "sort",
+            min_clearance=min(clearance) if clearance else None,
+            rollers_active=self.log.rollers_active,
+            on_surface=self.log.on_surface,
+        )
+
+    def warnings(self, outcome: Outcome) -> list[str]:
+        """A flow that lost parcels, or that ended with parcels still on the surface or waiting upstream."""
+        records = self.log.records
+        out = []
+        lost = sum(r.status == "lost" for r in records)
+        if lost:
+            out.append(f"flow: {lost} of {len(records)} parcel(s) left the section across an edge with no exit (lost)")
+        on_surface = sum(r.status == "on_surface" for r in records)
+        waiting = sum(r.status == "waiting" for r in records)
+        if outcome.ok and (on_surface or waiting):
+            out.append(
+                f"flow: {on_surface} parcel(s) still on the surface and {waiting} waiting "
+                f"upstream when the drain time ended (flow.drain = {self.cfg.drain:g} s): the section did not keep up"
+            )
+        return out
 
 
 def cells_under(layout: GridLayout, shapes: list[ParcelShape], poses: np.ndarray) -> np.ndarray:

@@ -1,0 +1,153 @@
+"""Saving a run is one transaction: a folder with metrics.json holds one whole run, whatever fails or interrupts."""
+
+from __future__ import annotations
+
+import json
+import os
+import resource
+import signal
+import subprocess
+import sys
+import threading
+
+import pytest
+
+import twin
+import twin.outputs
+from twin import load_scenario
+from twin.cli import main
+from twin.errors import TwinWarning, WriteError
+
+SHORT = {"reference.points": 40, "reference.laps": 0.1, "plant.kind": "kinematic"}
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Two different short runs (tracking, and a flow with its flow.csv) to save over each other."""
+    flow = twin.run(load_scenario("singulate", ["flow.duration=3", "plant.kind='kinematic'"]))
+    return twin.run(load_scenario("conveyor", SHORT)), flow
+
+
+def _whole(folder) -> tuple[str, int]:
+    """The run a folder holds, checked to be one: its scenario in metrics.json and scenario.json, its trace's rows."""
+    metrics = json.loads((folder / "metrics.json").read_text())
+    scenario = json.loads((folder / "scenario.json").read_text())
+    assert metrics["scenario"] == scenario["name"]
+    rows = len((folder / "trace.csv").read_text().splitlines()) - 1
+    assert (folder / "flow.csv").exists() is (metrics["scenario"] == "singulate")
+    return metrics["scenario"], rows
+
+
+def test_a_save_replaces_an_earlier_runs_files_whole(tmp_path, runs):
+    track, flow = runs
+    twin.save(flow, tmp_path)
+    assert (tmp_path / "flow.csv").exists() and (tmp_path / "run.rrd").exists()
+    twin.save(track, tmp_path, rrd=False)
+    assert _whole(tmp_path) == ("conveyor", track.trace.steps)
+    assert not (tmp_path / "flow.csv").exists() and not (tmp_path / "run.rrd").exists()  # not this run's
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no staging left behind
+
+
+def test_a_failing_save_leaves_the_earlier_run_untouched(tmp_path, runs, monkeypatch):
+    track, flow = runs
+    twin.save(flow, tmp_path, rrd=False)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+
+    def full_disk(self, path):
+        path.write_text("t,parcel\n0,")  # half a file, then the disk is full
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(type(track.trace), "write_csv", full_disk)
+    with pytest.raises(WriteError, match="No space left on device"):
+        twin.save(track, tmp_path, rrd=False)
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
+def test_two_saves_into_one_folder_never_mix(tmp_path, runs):
+    track, flow = runs
+    errors = []
+
+    def save(result):
+        try:
+            for _ in range(3):
+                twin.save(result, tmp_path, rrd=False)
+        except Exception as exc:  # pragma: no cover - reported below
+            errors.append(exc)
+
+    threads = [threading.Thread(target=save, args=(r,)) for r in (track, flow)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    name, rows = _whole(tmp_path)
+    assert rows == {"conveyor": track, "singulate": flow}[name].trace.to_dict()["t"].size
+
+
+def test_a_failing_recording_costs_the_recording_only(tmp_path, runs, monkeypatch):
+    track, _ = runs
+
+    def broken(result, path, *, recording_id=None):
+        path.write_bytes(b"half")
+        raise RuntimeError("rerun: sink closed")
+
+    monkeypatch.setattr(twin.outputs, "write_recording", broken)
+    with pytest.warns(TwinWarning, match="recording: .*run.rrd not written .*sink closed"):
+        written = twin.save(track, tmp_path)
+    assert not (tmp_path / "run.rrd").exists() and tmp_path / "run.rrd" not in written
+    metrics = json.loads((tmp_path / "metrics.json").read_text())
+    assert any("sink closed" in w for w in metrics["warnings"])
+    track.metrics["warnings"].remove(next(w for w in track.metrics["warnings"] if "sink closed" in w))
+
+
+@pytest.mark.parametrize(
+    ("scenario", "overrides", "limit"),
+    [("singulate", ["flow.duration=4"], 120_000), ("conveyor", [], 400_000)],  # trace.csv fits, run.rrd does not
+)
+def test_a_recording_cut_short_by_a_file_size_limit_is_refused_not_renamed(tmp_path, scenario, overrides, limit):
+    """Rerun's writer only logs the failed write: the file is read back, and a truncated one never takes its name."""
+
+    def limit_file_size():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "twin", "run", scenario, "--plant", "kinematic", "--quiet", "--out", str(out)]
+    for item in overrides:
+        cmd += ["--set", item]
+    proc = subprocess.run(cmd, preexec_fn=limit_file_size, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "run.rrd not written" in proc.stderr  # rerun raised, or the file did not read back whole
+    assert not (out / "run.rrd").exists()
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["status"] == "ok" and any("run.rrd not written" in w for w in metrics["warnings"])
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_first_signal_during_the_save_lets_it_finish_whole(tmp_path, monkeypatch, capsys, signum):
+    real = twin.outputs.write_json
+
+    def signalled(path, data):
+        if path.name == "scenario.json":
+            os.kill(os.getpid(), signum)  # as a terminal or `timeout` would, while the files are written
+        real(path, data)
+
+    monkeypatch.setattr(twin.outputs, "write_json", signalled)
+    args = ["run", "conveyor", "--quiet", "--out", str(tmp_path), "--set", "reference.points=40"]
+    assert main([*args, "--set", "reference.laps=0.1", "--plant", "kinematic"]) == 0  # the run was complete
+    assert _whole(tmp_path) == ("conveyor", 40) and (tmp_path / "run.rrd").is_file()
+    assert f"{signal.Signals(signum).name} while saving" in capsys.readouterr().out
+
+
+def test_a_signal_during_twin_save_is_delivered_once_the_files_are_whole(tmp_path, runs, monkeypatch):
+    track, _ = runs
+    real = twin.outputs.write_json
+
+    def signalled(path, data):
+        if path.name == "scenario.json":
+            os.kill(os.getpid(), signal.SIGINT)
+        real(path, data)
+
+    monkeypatch.setattr(twin.outputs, "write_json", signalled)
+    with pytest.raises(KeyboardInterrupt):
+        twin.save(track, tmp_path, rrd=False)
+    assert _whole(tmp_path) == ("conveyor", track.trace.steps)
