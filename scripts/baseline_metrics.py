@@ -13,7 +13,7 @@ import sys
 import warnings
 
 from twin import load_scenario, run
-from twin.flow.record import FLOW_COLUMNS
+from twin.outputs.flow_log import FLOW_COLUMNS
 from twin.outputs.metrics import TIMING_KEYS
 
 # Recorded before the redesign of issue 10; tests/data/baseline_metrics.json has since pinned each SI case to

@@ -41,7 +41,7 @@ FLOWS = json.loads((Path(__file__).parent / "data" / "baseline_flows.json").read
 )
 def test_builtin_flows_keep_their_metrics_and_records(name):
     """singulate and sort on both plants: every non-timing metric and every flow.csv cell as recorded."""
-    from twin.flow.record import FLOW_COLUMNS
+    from twin.outputs.flow_log import FLOW_COLUMNS
 
     case = FLOWS[name]
     result = run(load_scenario(case["source"], case["overrides"]))

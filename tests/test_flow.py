@@ -16,9 +16,9 @@ from twin.flow.config import FlowConfig
 from twin.flow.geometry import distance, footprints_at, overlapping
 from twin.flow.paths import speed_profile
 from twin.flow.planner import Limits, Planner, planning_accel
-from twin.flow.record import FLOW_COLUMNS
 from twin.flow.section import Section
 from twin.flow.setup import parcel_shapes
+from twin.outputs.flow_log import FLOW_COLUMNS
 from twin.outputs.playback import read_recording
 from twin.scenario import load_scenario
 

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 import qpsolvers
+from paper_model import euler_step, linearize
 
 from twin.control.lmpc import LinearMPC
 from twin.control.qp import PersistentPiqp, QpsolversBackend
-from twin.models import euler_step, linearize
 from twin.reference import figure8
 from twin.scenario import load_scenario
 

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from paper_model import dynamics, euler_step, linearize
 
-from twin.models import dynamics, euler_step, linearize, tracking_error, wrap_angle
+from twin.models import tracking_error, wrap_angle
 
 finite = st.floats(-20, 20, allow_nan=False)
 

@@ -26,10 +26,10 @@ from twin.status import OK, Outcome
 
 if TYPE_CHECKING:
     from twin.models import ParcelModel
+    from twin.outputs.flow_log import FlowLog
     from twin.plant import Plant, Scene, StepLog
     from twin.scenario.schema import Scenario
     from twin.setup import Setup
-    from twin.tasks.flow import FlowLog
 
 
 class Task(Protocol):

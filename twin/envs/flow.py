@@ -31,10 +31,10 @@ from twin.conveyor.layout import GridLayout
 from twin.envs.base import TwinEnv, env_scenario, weight
 from twin.episode import Command
 from twin.errors import TwinError
-from twin.flow.record import gap_error as gap_error_of
 from twin.flow.section import Section
 from twin.flow.setup import slot_estimate
 from twin.models import ParcelModel, scale_into
+from twin.outputs.flow_log import gap_error as gap_error_of
 from twin.plant import Plant
 from twin.scenario.schema import Scenario
 from twin.setup import Setup, prepare

@@ -15,9 +15,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.errors import TwinError, TwinWarning, WriteError
-from twin.flow.record import write_flow_csv
 from twin.interrupt import catching_stops
 from twin.outputs.files import check_free_space, check_output_dir, locked_folder, staging_folder, write_json
+from twin.outputs.flow_log import write_flow_csv
 
 if TYPE_CHECKING:
     from twin.episode import Result
@@ -133,7 +133,7 @@ def write_recording(result: Result, path: Path, *, recording_id: str | None = No
 
     name = recording_id or path.absolute().parent.name
     if result.flow is not None:
-        from twin.flow.recording import write_flow_recording
+        from twin.outputs.flow_recording import write_flow_recording
 
         write_flow_recording(result, path, recording_id=name)
         return

@@ -254,7 +254,7 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
     if setup.flow is not None:
         if field_step is not None:
             raise TwinError("--step: a flow run has no roller-field figure (it has space_time, paths, gaps)")
-        from twin.flow.figures import flow_figures
+        from twin.outputs.flow_figures import flow_figures
 
         return _save_figures(flow_figures(run_dir, trace, setup, title), run_dir, fmt, dpi)
     if field_step is not None and not contact:

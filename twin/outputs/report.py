@@ -98,18 +98,6 @@ def _short(value: float) -> str:
     return f"{value:d}" if isinstance(value, int) else f"{value:.3g}" if abs(value) < 1e5 else f"{value:.2e}"
 
 
-def summary_markdown(runs: Mapping[str, Mapping[str, Any]]) -> str:
-    """`summary_table` as Markdown (the README's model comparison tables)."""
-    head = ["controller", "model", "dynamics", "plant", *(name for name, _, _ in SUMMARY_COLUMNS)]
-    head += ["step median (ms)", "status"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for m in runs.values():
-        cells = [m["controller"], m["model"], m["dynamics"], m["plant"]]
-        cells += [_short(m[key] * scale) if key in m else "—" for _, key, scale in SUMMARY_COLUMNS]
-        lines.append("| " + " | ".join(cells) + f" | {m['step_ms']['median']:.3f} | {m['status']} |")
-    return "\n".join(lines)
-
-
 def metrics_markdown(metrics: Mapping[str, Any]) -> str:
     """The run's status and indices as a Markdown table (the recording's metrics panel)."""
     status = f"**status: {metrics.get('status', '?')}**"

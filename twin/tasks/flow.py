@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -22,10 +21,10 @@ from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
 from twin.flow.paths import Motion
-from twin.flow.planner import Limits, Plan, Planner, planning_accel
-from twin.flow.record import CollisionEvent, ParcelRecord, flow_metrics
+from twin.flow.planner import Limits, Planner, planning_accel
 from twin.flow.section import EDGE_NORMALS
 from twin.models import ParcelModel
+from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_metrics
 from twin.status import Outcome, RunStatus
 
 if TYPE_CHECKING:
@@ -35,20 +34,6 @@ if TYPE_CHECKING:
 
 REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
 REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
-
-
-@dataclass
-class FlowLog:
-    """A flow run's own outputs: the parcels' records, collision events and per-step series."""
-
-    records: list[ParcelRecord]
-    events: list[CollisionEvent] = field(default_factory=list)
-    plans: dict[int, Plan] = field(default_factory=dict)  # every parcel's last plan
-    on_surface: list[int] = field(default_factory=list)  # per step
-    clearance: list[float] = field(default_factory=list)  # per step: least distance between two footprints [m]
-    delivered: list[int] = field(default_factory=list)  # per step: parcels delivered so far
-    deliveries: list[ParcelRecord] = field(default_factory=list)  # the delivered parcels, in the order they left
-    rollers_active: list[int] = field(default_factory=list)  # per step
 
 
 class _Crossing:

@@ -1,4 +1,4 @@
-"""What a flow run reports: one record per parcel (flow.csv), collision events, and the flow metrics.
+"""What a flow run reports: one record per parcel (flow.csv), collision events, the per-step series, its metrics.
 
 Edge crossings are timed between control steps by linear interpolation, so gaps are measured
 finer than one step's travel (0.6 m/s × 50 ms = 30 mm, against a 200 mm target gap). A gap is
@@ -12,9 +12,12 @@ import csv
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from twin.flow.planner import Plan
 
 FLOW_COLUMNS = (
     "id",
@@ -98,6 +101,20 @@ class CollisionEvent:
 
     def to_dict(self) -> dict[str, float | int]:
         return {"t": self.t, "a": self.a, "b": self.b}
+
+
+@dataclass
+class FlowLog:
+    """A flow run's own outputs: the parcels' records, collision events and per-step series."""
+
+    records: list[ParcelRecord]
+    events: list[CollisionEvent] = field(default_factory=list)
+    plans: dict[int, Plan] = field(default_factory=dict)  # every parcel's last plan
+    on_surface: list[int] = field(default_factory=list)  # per step
+    clearance: list[float] = field(default_factory=list)  # per step: least distance between two footprints [m]
+    delivered: list[int] = field(default_factory=list)  # per step: parcels delivered so far
+    deliveries: list[ParcelRecord] = field(default_factory=list)  # the delivered parcels, in the order they left
+    rollers_active: list[int] = field(default_factory=list)  # per step
 
 
 def gap_error(record: ParcelRecord, target: float) -> float:
