@@ -15,7 +15,8 @@ from twin.flow.arrivals import arrivals
 from twin.flow.config import FlowConfig
 from twin.flow.geometry import distance, footprints_at, overlapping
 from twin.flow.paths import speed_profile
-from twin.flow.planner import Limits, Planner, planning_accel
+from twin.flow.planner import Planner, planning_accel
+from twin.flow.reservations import Limits
 from twin.flow.section import Section
 from twin.flow.setup import parcel_shapes
 from twin.outputs.flow_log import FLOW_COLUMNS

@@ -21,20 +21,19 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from twin.conveyor.parcels import ParcelShape
-from twin.flow.geometry import distance, footprints_at
+from twin.flow.geometry import footprints_at
 from twin.flow.paths import Motion, route, route_along, sample, smoothstep, timed
-from twin.flow.section import Exit, Section
+from twin.flow.reservations import Limits, Plan, Reservations, exit_length
+from twin.flow.section import Section
 from twin.models import GRAVITY
-from twin.reference import Reference, from_positions
+from twin.reference import from_positions
 
 ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
 DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
-CONFLICT_CHUNK = 32  # steps whose footprints are measured at once while looking for a plan's first conflict
 MAX_ATTEMPTS = 60  # delays grow by DELAY_GROWTH per try: 60 tries reach far past any drain time
 DELAY_GROWTH = 0.2  # a conflict's extra delay (and a blocked entry's wait) grows by at least this share per try
 REPLAN_SKIP = 5  # control steps of a replan that cannot be changed any more (it starts where the parcel is)
@@ -42,32 +41,6 @@ REJOIN_STEPS = 10  # least control steps over which a replanned parcel rejoins i
 REJOIN_SPEED = 0.3  # share of the transport speed a parcel may add to rejoin its plan
 PLAN_SLACK, MIN_SLACK = 0.2, 0.01  # a new plan's distance beyond the clearance: a share of it, at least [m]
 HOLD_ROOM = 0.2  # least length of path over which a delay is taken [m]
-
-
-@dataclass
-class Plan:
-    """A parcel's accepted plan: world states from `start` (a control step) to where it has left the surface."""
-
-    id: int
-    start: int
-    reference: Reference  # world frame, every Ts
-    outlines: np.ndarray  # (n, k, 2) world footprints at each step
-    radius: float  # the footprint's circumradius [m]
-    gone: int  # control step at which its footprint is wholly past the edge
-    t_exit: float  # time the centre crosses the exit edge [s]
-    paced: bool  # whether its exit time was set by the predecessor's (singulation waiting for its slot)
-    exit: int
-    length: float  # footprint extent along the exit direction at the exit heading [m]
-
-    def state(self, k: int) -> np.ndarray:
-        """The planned world pose at step k (held at the ends)."""
-        return self.reference.states[min(max(k - self.start, 0), self.reference.steps - 1)]
-
-    def window(self, k: int, horizon: int) -> tuple[np.ndarray, np.ndarray]:
-        return self.reference.window(max(k - self.start, 0), horizon)
-
-    def outlines_between(self, k0: int, k1: int) -> np.ndarray:
-        return self.outlines[k0 - self.start : k1 - self.start]
 
 
 def planning_accel(least_friction: float) -> float:
@@ -78,33 +51,11 @@ def planning_accel(least_friction: float) -> float:
     return ACCEL_SHARE * least_friction * GRAVITY
 
 
-def exit_length(shape: ParcelShape, ex: Exit) -> float:
-    """The footprint's extent along the exit direction at the exit heading [m]."""
-    turned = footprints_at(shape.footprint, np.array([0.0, 0.0, ex.heading - math.atan2(ex.normal[1], ex.normal[0])]))
-    return float(np.ptp(turned[0, :, 0]))
-
-
-@dataclass(frozen=True)
-class Limits:
-    """What the planner may ask of every parcel: transport speed [m/s], gap [m], clearance [m], Ts [s]."""
-
-    speed: float
-    gap: float
-    clearance: float
-    ts: float
-    singulate: bool
-    accel: float  # acceleration every plan keeps within [m/s²], the same for all (see `planning_accel`)
-
-
-class Planner:
+class Planner(Reservations):
     """Prioritised planning in arrival order against the plans accepted so far (see the module's doc)."""
 
     def __init__(self, section: Section, limits: Limits) -> None:
-        self.section, self.limits = section, limits
-        self.plans: dict[int, Plan] = {}  # accepted, not yet gone
-        self.done: dict[int, Plan] = {}  # gone (kept for pacing and the outputs)
-        self.shapes: dict[int, ParcelShape] = {}
-        self.entries: dict[int, Motion] = {}
+        super().__init__(section, limits)
         self.failures = 0  # replans that found no plan clear of the others
 
     def entry_motion(self, lateral: float, heading: float, shape: ParcelShape) -> Motion:
@@ -119,7 +70,7 @@ class Planner:
     def admit(self, pid: int, motion: Motion, shape: ParcelShape, exit_: int, earliest: int) -> Plan | None:
         """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear."""
         self.shapes[pid], self.entries[pid] = shape, motion
-        prev = self._latest_before(pid)
+        prev = self.latest_before(pid)
         if prev is not None:  # one behind the other at the infeed: never side by side into a merge
             spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
             earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))
@@ -145,13 +96,13 @@ class Planner:
         changed = []
         for other in sorted(i for i in self.plans if i >= pid):
             plan = self.plans[other]
-            if other != pid and self._fits(plan, other):
+            if other != pid and self.fits(plan, other):
                 continue
             on_surface = plan.start <= k
             if on_surface and other not in states:
                 continue
             motion = states[other] if on_surface else self.entries[other]
-            paced_ok = plan.t_exit >= self._pace_time(other, plan.exit, self.shapes[other]) - 1e-9
+            paced_ok = plan.t_exit >= self.pace_time(other, plan.exit, self.shapes[other]) - 1e-9
             rejoined = self._rejoin(plan, motion, k) if on_surface and paced_ok else None
             if rejoined is not None:
                 self.plans[other] = rejoined
@@ -186,9 +137,9 @@ class Planner:
         states = old + fade[:, None] * offset
         shape = self.shapes[plan.id]
         outlines = footprints_at(shape.footprint, states)
-        higher = self._higher(plan.id)
+        higher = self.higher(plan.id)
         need = self.limits.clearance
-        if self._conflict(k, outlines, higher, radius=plan.radius, need=need, skip=REPLAN_SKIP) is not None:
+        if self.conflict(k, outlines, higher, radius=plan.radius, need=need, skip=REPLAN_SKIP) is not None:
             return None
         tail = plan.reference.states[plan.gone - plan.start + 1 :]  # past the edge: as before
         states = np.vstack([states, tail])
@@ -199,25 +150,16 @@ class Planner:
             outlines=footprints_at(shape.footprint, states),
         )
 
-    def _higher(self, pid: int) -> list[Plan]:
-        """The plans that come before parcel `pid` (priority is arrival order) and still reserve space."""
-        return [p for i, p in self.plans.items() if i < pid]
-
-    def _latest_before(self, pid: int, exit_: int | None = None) -> Plan | None:
-        """The last plan, gone or not, of a parcel that arrived before `pid` (through `exit_`, if given)."""
-        earlier = [p for i, p in {**self.done, **self.plans}.items() if i < pid and exit_ in (None, p.exit)]
-        return max(earlier, key=lambda p: p.id) if earlier else None
-
     def _fits(self, plan: Plan, pid: int) -> bool:
-        higher = self._higher(pid)
-        pace = self._pace_time(pid, plan.exit, self.shapes[pid])
+        higher = self.higher(pid)
+        pace = self.pace_time(pid, plan.exit, self.shapes[pid])
         outlines = plan.outlines[: plan.gone - plan.start]
-        clear = self._conflict(plan.start, outlines, higher, radius=plan.radius, need=self.limits.clearance)
+        clear = self.conflict(plan.start, outlines, higher, radius=plan.radius, need=self.limits.clearance)
         return clear is None and plan.t_exit >= pace - 1e-9
 
     def _pace_time(self, pid: int, exit_: int, shape: ParcelShape) -> float:
         """Earliest exit time singulation allows parcel `pid` (−inf when not singulating or first)."""
-        prev = self._latest_before(pid, exit_) if self.limits.singulate else None
+        prev = self.latest_before(pid, exit_) if self.limits.singulate else None
         if prev is None:
             return -math.inf
         ex = self.section.exits[exit_]
@@ -233,8 +175,8 @@ class Planner:
         """
         lim, ex, shape = self.limits, self.section.exits[exit_], self.shapes[pid]
         accel, length = lim.accel, exit_length(shape, ex)
-        higher = self._higher(pid)
-        pace = self._pace_time(pid, exit_, shape)
+        higher = self.higher(pid)
+        pace = self.pace_time(pid, exit_, shape)
         if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
             way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
             need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
@@ -265,10 +207,10 @@ class Planner:
                 continue
             states, s_at = sample(prof, self.section, lim.ts)
             outlines = footprints_at(shape.footprint, states)
-            gone = self._gone_index(outlines, ex)
+            gone = self.gone_index(outlines, ex)
             # a replan starts where the parcel is: the first steps cannot be changed, only what follows
             skip = 0 if entering else REPLAN_SKIP
-            hit = self._conflict(start, outlines[:gone], higher, skip=skip, radius=shape.radius, need=need)
+            hit = self.conflict(start, outlines[:gone], higher, skip=skip, radius=shape.radius, need=need)
             plan = Plan(
                 id=pid,
                 start=start,
@@ -293,37 +235,3 @@ class Planner:
         # a parcel on the surface must follow something: its most delayed try, the failure counted
         self.failures += 1
         return plan
-
-    def _gone_index(self, outlines: np.ndarray, ex: Exit) -> int:
-        """First step at which the outline is wholly past the exit's edge (the last step if never)."""
-        normal = self.section.to_world(ex.normal)
-        line = float(normal @ self.section.to_world(ex.point))
-        past = np.all(outlines @ normal > line, axis=1)
-        return int(np.argmax(past)) if past.any() else len(outlines) - 1
-
-    def _conflict(
-        self, start: int, outlines: np.ndarray, others: list[Plan], *, radius: float, need: float, skip: int = 0
-    ) -> int | None:
-        """The first step (from `start`) at which `outlines` come closer than `need` [m] to another plan.
-
-        Steps whose circumscribed circles are that far apart are clear without measuring the polygons.
-        """
-        first: int | None = None
-        end = start + len(outlines)
-        centres = outlines.mean(axis=1)  # a box's vertex mean is its centre
-        for other in others:
-            k0, k1 = max(start + skip, other.start), min(end, other.gone)
-            if k1 <= k0:
-                continue
-            mine, theirs = outlines[k0 - start : k1 - start], other.outlines_between(k0, k1)
-            gap = np.hypot(*(centres[k0 - start : k1 - start] - theirs.mean(axis=1)).T) - radius - other.radius
-            near = np.flatnonzero(gap < need)
-            if first is not None:
-                near = near[near < first - (k0 - start)]  # only an earlier conflict matters now
-            for at in range(0, len(near), CONFLICT_CHUNK):  # in order: the first close step ends the search
-                chunk = near[at : at + CONFLICT_CHUNK]
-                close = chunk[distance(mine[chunk], theirs[chunk]) < need]
-                if close.size:
-                    first = int(k0 - start + close[0])
-                    break
-        return first

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from twin.flow.planner import Plan
+    from twin.flow.reservations import Plan
 
 FLOW_COLUMNS = (
     "id",

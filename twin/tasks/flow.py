@@ -20,30 +20,18 @@ from twin.conveyor.allocation import inside
 from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance, footprints_at
-from twin.flow.paths import Motion
-from twin.flow.planner import Limits, Planner, planning_accel
-from twin.flow.section import EDGE_NORMALS
+from twin.flow.planner import Planner, planning_accel
+from twin.flow.reservations import Limits
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_metrics
 from twin.status import Outcome, RunStatus
+from twin.tasks.crossings import EdgeCrossings, Exit
+from twin.tasks.replanning import Replanning
 
 if TYPE_CHECKING:
     from twin.plant import Plant
     from twin.sensor import PoseSensor
     from twin.setup import Setup
-
-REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
-REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
-
-
-class _Crossing:
-    """Signed distances of a parcel's front, centre and rear past each edge, kept from the previous step."""
-
-    def __init__(self) -> None:
-        self.prev: np.ndarray | None = None  # (4 edges, 3) front, centre, rear
-        self.prev_pose: np.ndarray | None = None
-        self.front_t: dict[str, float] = {}
-        self.centre: dict[str, tuple[np.ndarray, float]] = {}
 
 
 class FlowTask:
@@ -72,16 +60,12 @@ class FlowTask:
         slots = self.flow.slots
         self.slots = slots
         self.parcel_in: list[int | None] = [None] * slots
-        self.crossing: dict[int, _Crossing] = {}
+        self.crossings = EdgeCrossings(self.flow.section.world_half, self.ts)
+        self.replanning = Replanning(self.planner, self.flow.section, s.flow.replan)
         self.touching: set[tuple[int, int]] = set()
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
-        self._replanned: dict[int, int] = {}  # parcel id -> the step it was last replanned
-        self._wait: dict[int, int] = {}  # parcel id -> steps before it may be replanned again
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
-        half = self.flow.section.world_half
-        self._edge_normals = np.array(list(EDGE_NORMALS.values()))
-        self._edge_lines = np.array([half[0], half[0], half[1], half[1]])
 
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
@@ -116,7 +100,7 @@ class FlowTask:
         self.plant.place(slot, shape, pose, twist, np.array([model.accel_max, model.alpha_max]))
         sensor.restart(slot, np.concatenate([pose, twist]))
         self.parcel_in[slot] = pid
-        self.crossing[pid] = _Crossing()
+        self.crossings.start(pid)
         rec = self.log.records[pid]
         rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
         rec.entry_t, rec.status = k * self.ts, "on_surface"
@@ -136,42 +120,9 @@ class FlowTask:
 
     def measured(self, k: int, measured: np.ndarray) -> None:
         """Plan again every parcel further than flow.replan from where its plan has it now."""
-        strayed = []
-        for j in self.active():
-            pid = self.parcel_in[j]
-            if k < self._replanned.get(pid, -1) + self._wait.get(pid, REPLAN_EVERY):
-                continue  # just replanned: give the controller time to take the new plan up
-            if np.hypot(*(measured[j, :2] - self.planner.plans[pid].state(k)[:2])) > self.cfg.replan:
-                strayed.append(pid)
-        if not strayed:
-            return
-        motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active()}
-        for pid in sorted(strayed):
-            failures = self.planner.failures
-            for changed in self.planner.replan(pid, k, motions):
-                self.log.records[changed].replans += 1
-                self._replanned[changed] = k
-            # a parcel that cannot be planned clear (blocked, or not following) is tried again ever later
-            failed = self.planner.failures > failures
-            self._wait[pid] = min(2 * self._wait.get(pid, REPLAN_EVERY), REPLAN_BACKOFF) if failed else REPLAN_EVERY
-
-    def _motion(self, j: int, measured: np.ndarray, k: int) -> Motion:
-        """Where a parcel is (flow frame), moving along its plan's direction at its speed along it.
-
-        The plan's direction rather than the measured velocity's: a controller correcting an error
-        moves sideways for a moment, and a path leaving that way would swing out of the section.
-        """
-        section = self.flow.section
-        plan = self.planner.plans[self.parcel_in[j]]
-        pose = section.poses_to_flow(measured[:3])
-        ahead = section.vector_to_flow(plan.state(k + 1)[:2] - plan.state(k)[:2])
-        if np.linalg.norm(ahead) < 1e-9:
-            ahead = section.exits[plan.exit].normal
-        ahead = ahead / np.linalg.norm(ahead)
-        c, s = math.cos(measured[2]), math.sin(measured[2])
-        world = np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
-        speed = max(float(section.vector_to_flow(world) @ ahead), 0.0)
-        return Motion(pose, speed, ahead)
+        on_surface = [(int(j), self.parcel_id(int(j))) for j in self.active()]
+        for pid in self.replanning(k, on_surface, measured):
+            self.log.records[pid].replans += 1
 
     def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:
         """Slot j's plan from step k: poses (H+1, 3) and twists (H, 3), as a controller receives them."""
@@ -187,8 +138,11 @@ class FlowTask:
         self._collisions(active, t)
         self._clearance(active, outlines)
         self._rollers(active, poses)
-        for j in active:
-            self._cross(j, poses[j], outlines[j], t)
+        for j in active.tolist():
+            pid = self.parcel_id(j)
+            out = self.crossings.update(pid, poses[j], outlines[j], t)
+            if out is not None:
+                self._leave(j, pid, out)
         self.log.on_surface.append(len(active))  # during the step, as the trace has them
         self.log.delivered.append(len(self.log.deliveries))
 
@@ -218,37 +172,13 @@ class FlowTask:
         shapes = [self.flow.shapes[self.parcel_in[j]] for j in active]
         self.log.rollers_active.append(len(cells_under(self.setup.layout, shapes, poses[active])))
 
-    def _cross(self, j: int, pose: np.ndarray, outline: np.ndarray, t: float) -> None:
-        pid = self.parcel_in[j]
-        cross = self.crossing[pid]
-        along = outline @ self._edge_normals.T - self._edge_lines  # (corners, 4 edges)
-        centre = self._edge_normals @ pose[:2] - self._edge_lines
-        now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
-        if cross.prev is not None:
-            for e, edge in enumerate(EDGE_NORMALS):
-                before, after = cross.prev[e], now[e]
-                # the fraction of the step at which the front, centre and rear crossed this edge's line
-                share = -before / np.where(after != before, after - before, 1.0)
-                crossed = (before <= 0.0) & (after > 0.0)
-                if crossed[0]:
-                    cross.front_t[edge] = t - self.ts + share[0] * self.ts
-                if crossed[1]:
-                    step = pose - cross.prev_pose
-                    step[2] = math.remainder(step[2], 2.0 * math.pi)  # a heading read in (−π, π] may wrap
-                    where = cross.prev_pose + share[1] * step
-                    cross.centre[edge] = (where, t - self.ts + share[1] * self.ts)
-                if crossed[2]:
-                    self._leave(j, pid, edge, t - self.ts + share[2] * self.ts)
-                    return
-        cross.prev, cross.prev_pose = now, pose.copy()
-
-    def _leave(self, j: int, pid: int, edge: str, t_exit: float) -> None:
-        cross, rec = self.crossing.pop(pid), self.log.records[pid]
-        section = self.flow.section
-        where, _ = cross.centre.get(edge, (cross.prev_pose, t_exit))
-        rec.exit = section.nearest_exit(edge, where[:2])
+    def _leave(self, j: int, pid: int, out: Exit) -> None:
+        """Parcel `pid` left across an edge: delivered at the exit there (or lost), its slot parked."""
+        rec, section = self.log.records[pid], self.flow.section
+        where = out.centre_pose
+        rec.exit = section.nearest_exit(out.edge, where[:2])
         rec.status = "delivered" if rec.exit >= 0 else "lost"
-        rec.exit_t, rec.front_t = t_exit, cross.front_t.get(edge, math.nan)
+        rec.exit_t, rec.front_t = out.t, out.front_t
         rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
         plan = self.planner.plans[pid]  # a parcel on the surface always has one
         rec.paced = plan.paced
