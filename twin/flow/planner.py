@@ -26,21 +26,16 @@ import numpy as np
 
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import footprints_at
-from twin.flow.paths import Motion, route, route_along, sample, smoothstep, timed
-from twin.flow.reservations import Limits, Plan, Reservations, exit_length
+from twin.flow.paths import Motion, smoothstep
+from twin.flow.reservations import Limits, Plan, Reservations
 from twin.flow.section import Section
+from twin.flow.timing import REPLAN_SKIP, search
 from twin.models import GRAVITY
 from twin.reference import from_positions
 
 ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
-DELAY_STEP = 2  # control steps added to an entry or an exit time per planning attempt
-MAX_ATTEMPTS = 60  # delays grow by DELAY_GROWTH per try: 60 tries reach far past any drain time
-DELAY_GROWTH = 0.2  # a conflict's extra delay (and a blocked entry's wait) grows by at least this share per try
-REPLAN_SKIP = 5  # control steps of a replan that cannot be changed any more (it starts where the parcel is)
 REJOIN_STEPS = 10  # least control steps over which a replanned parcel rejoins its plan
 REJOIN_SPEED = 0.3  # share of the transport speed a parcel may add to rejoin its plan
-PLAN_SLACK, MIN_SLACK = 0.2, 0.01  # a new plan's distance beyond the clearance: a share of it, at least [m]
-HOLD_ROOM = 0.2  # least length of path over which a delay is taken [m]
 
 
 def planning_accel(least_friction: float) -> float:
@@ -74,7 +69,7 @@ class Planner(Reservations):
         if prev is not None:  # one behind the other at the infeed: never side by side into a merge
             spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
             earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))
-        plan = self._search(pid, motion, exit_, earliest, entering=True)
+        plan, _ = search(self, pid, motion, exit_, earliest, entering=True)
         if plan is not None:
             self.plans[pid] = plan
         return plan
@@ -108,9 +103,9 @@ class Planner(Reservations):
                 self.plans[other] = rejoined
                 changed.append(other)
                 continue
-            new = self._search(
-                other, motion, plan.exit, k if on_surface else plan.start, entering=not on_surface, keep=plan.t_exit
-            )
+            start = k if on_surface else plan.start
+            new, clear = search(self, other, motion, plan.exit, start, entering=not on_surface, keep=plan.t_exit)
+            self.failures += new is not None and not clear  # on the surface: its most delayed try, counted
             if new is not None:
                 new.paced = plan.paced and abs(new.t_exit - plan.t_exit) < 1e-6  # back on its slot's schedule
                 self.plans[other] = new
@@ -149,89 +144,3 @@ class Planner(Reservations):
             reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
             outlines=footprints_at(shape.footprint, states),
         )
-
-    def _fits(self, plan: Plan, pid: int) -> bool:
-        higher = self.higher(pid)
-        pace = self.pace_time(pid, plan.exit, self.shapes[pid])
-        outlines = plan.outlines[: plan.gone - plan.start]
-        clear = self.conflict(plan.start, outlines, higher, radius=plan.radius, need=self.limits.clearance)
-        return clear is None and plan.t_exit >= pace - 1e-9
-
-    def _pace_time(self, pid: int, exit_: int, shape: ParcelShape) -> float:
-        """Earliest exit time singulation allows parcel `pid` (−inf when not singulating or first)."""
-        prev = self.latest_before(pid, exit_) if self.limits.singulate else None
-        if prev is None:
-            return -math.inf
-        ex = self.section.exits[exit_]
-        return prev.t_exit + (self.limits.gap + 0.5 * (prev.length + exit_length(shape, ex))) / self.limits.speed
-
-    def _search(
-        self, pid: int, motion: Motion, exit_: int, earliest: int, *, entering: bool, keep: float = -math.inf
-    ) -> Plan | None:
-        """The earliest clear plan for parcel `pid` from `motion` at step ≥ `earliest` (a replan: not before `keep`).
-
-        A replanned parcel is first timed back onto its old exit time `keep`, so the parcels behind
-        it keep theirs; it is delayed further only if that conflicts.
-        """
-        lim, ex, shape = self.limits, self.section.exits[exit_], self.shapes[pid]
-        accel, length = lim.accel, exit_length(shape, ex)
-        higher = self.higher(pid)
-        pace = self.pace_time(pid, exit_, shape)
-        if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
-            way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
-            need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
-        else:  # a parcel on the surface stays on the path it was on, only later (if any of it is left)
-            old = self.plans[pid]
-            if old.gone - earliest >= 2:
-                states = old.reference.states[earliest - old.start :]
-                way = route_along(states, motion, self.section, ex, speed=lim.speed, accel=accel)
-            else:
-                way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=False)
-            need = lim.clearance
-        free = timed(way)
-        wait, hold = 0, math.inf
-        extra = max(0.0, keep - max(pace, earliest * lim.ts + free.t_edge))
-        plan = None
-        for _ in range(MAX_ATTEMPTS):
-            start = earliest + wait
-            paced_delay = max(0.0, pace - (start * lim.ts + free.t_edge))
-            delay = paced_delay + extra
-            prof = free
-            if delay > 0.0:
-                prof = timed(way, delay=delay, hold_until=hold)
-            t_exit = start * lim.ts + prof.t_edge
-            if t_exit < start * lim.ts + free.t_edge + delay - 1e-6 and entering:
-                # it cannot crawl slowly enough before the place it must wait for: enter later instead
-                wait += max(DELAY_STEP, round(DELAY_GROWTH * wait))
-                extra = max(0.0, extra - DELAY_STEP * lim.ts)
-                continue
-            states, s_at = sample(prof, self.section, lim.ts)
-            outlines = footprints_at(shape.footprint, states)
-            gone = self.gone_index(outlines, ex)
-            # a replan starts where the parcel is: the first steps cannot be changed, only what follows
-            skip = 0 if entering else REPLAN_SKIP
-            hit = self.conflict(start, outlines[:gone], higher, skip=skip, radius=shape.radius, need=need)
-            plan = Plan(
-                id=pid,
-                start=start,
-                reference=from_positions(states[:, :2], lim.ts, theta=states[:, 2]),
-                outlines=outlines,
-                radius=shape.radius,
-                gone=start + gone,
-                t_exit=t_exit,
-                paced=paced_delay > 0.0 and extra == 0.0 and abs(t_exit - pace) < 1e-6,
-                exit=exit_,
-                length=length,
-            )
-            if hit is None:
-                return plan
-            if entering and s_at[hit] < prof.s_buffer + HOLD_ROOM:
-                wait += max(DELAY_STEP, round(DELAY_GROWTH * wait))
-            else:
-                hold = min(hold, float(s_at[hit]) - HOLD_ROOM / 2)
-                extra += max(DELAY_STEP * lim.ts, DELAY_GROWTH * extra)
-        if entering:
-            return None
-        # a parcel on the surface must follow something: its most delayed try, the failure counted
-        self.failures += 1
-        return plan
