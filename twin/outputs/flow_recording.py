@@ -33,7 +33,7 @@ from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.playback import check_recording
 from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
 from twin.outputs.static_scene import log_surface
-from twin.tasks.flow import cells_under
+from twin.tasks.watch import cells_under
 
 if TYPE_CHECKING:
     from twin.episode import Result

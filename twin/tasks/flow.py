@@ -16,10 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from twin.conveyor.allocation import inside
-from twin.conveyor.layout import GridLayout
-from twin.conveyor.parcels import ParcelShape
-from twin.flow.geometry import distance, footprints_at
+from twin.flow.geometry import footprints_at
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits
 from twin.models import ParcelModel
@@ -27,6 +24,7 @@ from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_me
 from twin.status import Outcome, RunStatus
 from twin.tasks.crossings import EdgeCrossings, Exit
 from twin.tasks.replanning import Replanning
+from twin.tasks.watch import FlowWatch, least_clearance
 
 if TYPE_CHECKING:
     from twin.plant import Plant
@@ -62,7 +60,7 @@ class FlowTask:
         self.parcel_in: list[int | None] = [None] * slots
         self.crossings = EdgeCrossings(self.flow.section.world_half, self.ts)
         self.replanning = Replanning(self.planner, self.flow.section, s.flow.replan)
-        self.touching: set[tuple[int, int]] = set()
+        self.watch = FlowWatch(setup.layout)
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
@@ -135,9 +133,14 @@ class FlowTask:
         t = (k + 1) * self.ts
         active = self.active()
         outlines = {j: footprints_at(self.flow.shapes[self.parcel_in[j]].footprint, poses[j])[0] for j in active}
-        self._collisions(active, t)
-        self._clearance(active, outlines)
-        self._rollers(active, poses)
+        ids = {int(j): self.parcel_id(int(j)) for j in active}
+        for a, b in self.watch.new_collisions(self.plant.parcel_contacts(active), ids):
+            self.log.events.append(CollisionEvent(t, a, b))
+            self.log.records[a].collisions += 1
+            self.log.records[b].collisions += 1
+        self.log.clearance.append(least_clearance([outlines[j] for j in active]))
+        shapes = [self.flow.shapes[ids[int(j)]] for j in active]
+        self.log.rollers_active.append(self.watch.rollers_at_work(self.plant.log, shapes, poses[active]))
         for j in active.tolist():
             pid = self.parcel_id(j)
             out = self.crossings.update(pid, poses[j], outlines[j], t)
@@ -145,32 +148,6 @@ class FlowTask:
                 self._leave(j, pid, out)
         self.log.on_surface.append(len(active))  # during the step, as the trace has them
         self.log.delivered.append(len(self.log.deliveries))
-
-    def _collisions(self, active: np.ndarray, t: float) -> None:
-        touching = {(self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)}
-        touching = {(min(p), max(p)) for p in touching}
-        for a, b in sorted(touching - self.touching):
-            self.log.events.append(CollisionEvent(t, a, b))
-            self.log.records[a].collisions += 1
-            self.log.records[b].collisions += 1
-        self.touching = touching
-
-    def _clearance(self, active: np.ndarray, outlines: dict[int, np.ndarray]) -> None:
-        if len(active) < 2:
-            self.log.clearance.append(math.nan)
-            return
-        a, b = np.triu_indices(len(active), 1)
-        stack = np.array([outlines[j] for j in active])
-        self.log.clearance.append(float(np.min(distance(stack[a], stack[b]))))
-
-    def _rollers(self, active: np.ndarray, poses: np.ndarray) -> None:
-        """Rollers at work this step: those the contact plant drove, else the cells under the footprints."""
-        driven = getattr(self.plant.log, "driven", None)
-        if driven:
-            self.log.rollers_active.append(len(driven[-1]))
-            return
-        shapes = [self.flow.shapes[self.parcel_in[j]] for j in active]
-        self.log.rollers_active.append(len(cells_under(self.setup.layout, shapes, poses[active])))
 
     def _leave(self, j: int, pid: int, out: Exit) -> None:
         """Parcel `pid` left across an edge: delivered at the exit there (or lost), its slot parked."""
@@ -236,12 +213,3 @@ class FlowTask:
                 f"upstream when the drain time ended (flow.drain = {self.cfg.drain:g} s): the section did not keep up"
             )
         return out
-
-
-def cells_under(layout: GridLayout, shapes: list[ParcelShape], poses: np.ndarray) -> np.ndarray:
-    """The grid cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3)."""
-    cells = []
-    for shape, pose in zip(shapes, poses, strict=True):
-        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
-        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
-    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
