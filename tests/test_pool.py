@@ -69,10 +69,10 @@ def test_a_pooled_roller_takes_its_cells_state_and_faults():
     j = bank.joints
     assert m.actuator_biasprm[j.spin_actuator[dead], 2] == 0.0 < -m.actuator_biasprm[j.spin_actuator[healthy], 2]
     assert m.dof_damping[j.spin_dof[dead]] == 1e3 and m.dof_damping[j.spin_dof[healthy]] == pytest.approx(1e-4)
-    np.testing.assert_allclose(m.body_pos[j.steer_body[dead], :2], setup.layout.centers[cell])
+    np.testing.assert_allclose(m.body_pos[j.body[dead], :2], setup.layout.centers[cell])
     d.qpos[j.steer_qpos[healthy]] = 0.7  # the cell's roller turned to 0.7 rad …
     bank.place(d, np.array([cell]), 0.1, here)  # … leaves the pool …
-    assert bank.cell_angles(d)[cell + 1] == 0.7 and m.body_pos[j.steer_body[healthy], 2] < 0  # … parked
+    assert bank.cell_angles(d)[cell + 1] == 0.7 and m.body_pos[j.body[healthy], 2] < 0  # … parked
     bank.place(d, np.array([cell, cell + 1]), 0.2, here)  # … and a roller back there holds 0.7 rad again
     back = bank.bodies(np.array([cell + 1]))[0]
     assert d.qpos[j.steer_qpos[back]] == 0.7 and d.ctrl[j.steer_ctrl[back]] == 0.7

@@ -209,12 +209,9 @@ def test_ten_percent_dead_rollers_keep_tracking():
 
 
 def test_dead_rollers_are_drawn_with_the_seed_and_follow_their_mode():
-    from twin.conveyor.faults import roller_faults
     from twin.plant.contact import ContactPlant
 
-    a = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=4"]))
-    b = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=4"]))
-    c = roller_faults(load_scenario("conveyor", ["faults.dead_rollers=0.1", "seed=5"]))
+    a, b, c = (prepare(load_scenario("conveyor", ["faults.dead_rollers=0.1", f"seed={s}"])).faults for s in (4, 4, 5))
     assert a.dead.sum() == 40 and np.array_equal(a.dead, b.dead) and not np.array_equal(a.dead, c.dead)
     faulty = ["faults.dead_rollers=[[10,10]]", "faults.dead_mode=stuck", "faults.stuck_steering=[[10,11,0.5]]"]
     faulty.append("conveyor.rollers=all")  # a body per cell, its faults built in (the pool: test_pool.py)
@@ -248,7 +245,7 @@ def test_known_stuck_steering_spins_along_its_angle():
         margin=0.05,
         lookahead=False,
         spin_dead=dead,
-        stuck_angle=stuck,
+        fixed_angle=stuck,
     )
     i = int(np.flatnonzero(ds.cells == 210)[0])
     assert ds.angle[i] == 0.3 and ds.spin[i] == pytest.approx(0.4 * np.cos(0.3) / 0.025)

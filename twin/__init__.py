@@ -3,12 +3,13 @@
 The stages of a run, in order (each a module or package of its own):
 
     scenario/   TOML or built-in name → Scenario (frozen dataclasses that check themselves; no I/O)
-    setup.py    prepare(scenario) → Setup: references, parcel shapes, grid layout, faults, warnings
+    setup.py    prepare(scenario) → Setup: references, parcel shapes, cell kind and layout, faults, warnings
+    cells/      cell kinds (registry.py CELLS): where cells are, what they drive, one cell's MJCF, drawing
     models.py   what a controller predicts with: unicycle or holonomic, kinematic or friction dynamics
     control/    one controller per parcel (LMPC, NMPC, feed-forward; registry.py lists them)
     sensor.py   the pose measurement the controllers see (noise, delay)
     plant/      kinematic (paper Eq. 7) or contact (MuJoCo); the contact plant owns the
-                allocation stage (conveyor/allocation.py: twist → roller setpoints)
+                allocation stage (conveyor/allocation.py: twist → cell setpoints, per the kind's drives)
     loop.py     the closed loop: Setup → Result(trace, metrics, outcome)
     outputs/    trace, metrics, run files, Rerun recording, playback, figures, terminal tables
     sweep/      many variants in parallel;  cli/  the `twin` command

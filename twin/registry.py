@@ -1,7 +1,7 @@
-"""The tables of what a scenario can choose: controllers, plants, reference kinds.
+"""The tables of what a scenario can choose: controllers, plants, reference kinds, cell kinds.
 
 Scenario `choices`, the CLI's `choices`, `twin compare`, the controller shorthands and the README
-key table are all derived from these, so adding a controller (or plant, or reference kind) is one
+key table are all derived from these, so adding a controller (or plant, reference or cell kind) is one
 entry here plus its module. Entries name their implementation as "module:attribute" and import it
 on first use, so reading a scenario never loads MuJoCo or a solver.
 """
@@ -80,4 +80,13 @@ REFERENCES = Registry(
     Entry("lane_change", "twin.reference:lane_change_reference", "straight run with lateral shifts of size[1]"),
     Entry("route", "twin.reference:route_reference", "straight segments through waypoints with fillets"),
     Entry("csv", "twin.reference:csv_reference", "a CSV file t,x,y[,theta]"),
+)
+
+CELLS = Registry(
+    "cell",
+    Entry(
+        "steerable_roller",
+        "twin.cells.steerable_roller:SteerableRoller",
+        "the paper's steerable rollers (steering and spin) on a rows x cols grid at pitch",
+    ),
 )

@@ -1,7 +1,7 @@
 """Preparing a run: `prepare(scenario) → Setup`, everything a run needs, built once and checked.
 
 Loading a scenario only validates values; this stage reads the files it names (CSV references,
-meshes), builds the references, parcel shapes, grid layout and faults, and runs the checks that
+meshes), builds the references, parcel shapes, cell kind and its layout, faults, and runs the checks that
 need them: a reference that takes a parcel off the surface, a parcel larger than the surface and
 fault cells outside the grid are refused (ScenarioError naming where), a reference faster than the
 input bounds is a warning with the peak speed it needs (the MPC saturates but still runs).
@@ -16,8 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
+from twin.cells import cell_kind
+from twin.cells.base import CellKind, Layout
 from twin.conveyor.faults import RollerFaults, roller_faults
-from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape, parcel_shape
 from twin.errors import ScenarioError
 from twin.flow.geometry import footprints_at, overlapping
@@ -29,12 +30,13 @@ from twin.scenario.schema import ReferenceConfig, Scenario
 
 @dataclass(frozen=True)
 class Setup:
-    """A scenario with its references, parcel shapes, grid layout, faults and warnings, one per parcel."""
+    """A scenario with its references, parcel shapes, cell kind, its layout, faults and warnings, one per parcel."""
 
     scenario: Scenario
     references: tuple[Reference, ...]
     shapes: tuple[ParcelShape, ...]
-    layout: GridLayout
+    cell: CellKind  # conveyor.cell: what every cell's hardware is
+    layout: Layout
     faults: RollerFaults
     warnings: tuple[str, ...]
     flow: FlowSetup | None = None  # a flow's arrivals and slots ([flow]); the references then hold parked slots
@@ -81,8 +83,9 @@ def reference_for(cfg: ReferenceConfig, ts: float, where: str = "reference") -> 
 def prepare(scenario: Scenario) -> Setup:
     """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
     ctrl = scenario.controller
-    layout = GridLayout.of(scenario.conveyor)
-    faults = roller_faults(scenario)
+    cell = cell_kind(scenario.conveyor)
+    layout = cell.layout()
+    faults = roller_faults(scenario, layout)
     if scenario.flow.on:
         flow = prepare_flow(scenario, layout.half_extent)
         parked = [flow.parked_pose(j) for j in range(flow.slots)]
@@ -97,7 +100,7 @@ def prepare(scenario: Scenario) -> Setup:
                 "raise flow.rate or flow.duration",
             )
         )
-        return Setup(scenario, references, (flow.placeholder,) * flow.slots, layout, faults, notes, flow)
+        return Setup(scenario, references, (flow.placeholder,) * flow.slots, cell, layout, faults, notes, flow)
     references, shapes, warnings = [], [], []
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)
@@ -116,7 +119,7 @@ def prepare(scenario: Scenario) -> Setup:
         references.append(ref)
         shapes.append(shape)
     _check_apart(scenario, references, shapes)
-    return Setup(scenario, tuple(references), tuple(shapes), layout, faults, tuple(warnings))
+    return Setup(scenario, tuple(references), tuple(shapes), cell, layout, faults, tuple(warnings))
 
 
 def _model_warnings(scenario: Scenario, where: str, ref: Reference, shape: ParcelShape) -> list[str]:
@@ -152,7 +155,7 @@ def _check_apart(scenario: Scenario, references: list[Reference], shapes: list[P
                 )
 
 
-def _check_on_surface(scenario: Scenario, j: int, layout: GridLayout, shape: ParcelShape, ref: Reference) -> None:
+def _check_on_surface(scenario: Scenario, j: int, layout: Layout, shape: ParcelShape, ref: Reference) -> None:
     label = scenario.parcel_label(j)
     half = layout.half_extent
     extent = np.ptp(shape.footprint, axis=0)

@@ -1,4 +1,4 @@
-"""Roller allocation, the inverse kinematics stage (paper Eq. 4, Sec. IV-E): parcel (v, ω) → roller setpoints.
+"""Cell allocation, the inverse kinematics stage (paper Eq. 4, Sec. IV-E): parcel (v, ω) → cell setpoints.
 
 A parcel moving as a rigid body with the parcel-frame twist (v_x, v_y, ω) — the unicycle's v_y is
 0 — has, at a point Q of its footprint, the velocity
@@ -6,9 +6,11 @@ A parcel moving as a rigid body with the parcel-frame twist (v_x, v_y, ω) — t
     v_Q = v_P + ω ẑ × (Q − P),   v_P = R(θ) (v_x, v_y),
 
 which for v_y = 0 is the paper's Eq. 4 as printed: (P_y − Q_y, −P_x + Q_x)·θ̇ equals ω ẑ × (Q − P).
-A roller delivers v_Q with steer angle φ = atan2(v_Q,y, v_Q,x) and spin s = |v_Q| / r, or
+A steerable cell delivers v_Q with steer angle φ = atan2(v_Q,y, v_Q,x) and spin s = |v_Q| / r, or
 equivalently with φ + π and −s; the equivalent nearest the current angle is chosen, so a
-steering setpoint never moves by more than π/2.
+steering setpoint never moves by more than π/2. A cell with a fixed drive direction d (its kind's,
+or a stuck steering's) spins at s = d · v_Q / r. What each cell can do comes from its kind's
+`Drives` (`twin.cells`); this stage never asks which kind it drives.
 """
 
 from __future__ import annotations
@@ -17,8 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.cells.base import Drives, Layout
 from twin.conveyor.faults import RollerFaults
-from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
 from twin.models import scale_into
@@ -109,7 +111,10 @@ class QpStage:
         freewheeling: np.ndarray | None = None,
         stuck: np.ndarray | None = None,
     ) -> None:
-        """`points` (n, 2) every cell's centre; the masks (n,) are the known faults (None: none)."""
+        """`points` (n, 2) every cell's centre; the masks (n,) are the known faults (None: none).
+
+        `stuck` (n,) the drive direction of the cells that cannot steer (NaN where they can).
+        """
         self.allocator = QpAllocator(speed_max=speed_max, change_weight=CHANGE_WEIGHT, solver="auto")
         self.points = points
         self.speed_max = speed_max
@@ -149,7 +154,7 @@ class QpStage:
 
 
 def drive_set(
-    layout: GridLayout,
+    layout: Layout,
     shapes: list[ParcelShape],
     poses: np.ndarray,
     commands: np.ndarray,
@@ -160,7 +165,7 @@ def drive_set(
     margin: float,
     lookahead: bool,
     spin_dead: np.ndarray | None = None,
-    stuck_angle: np.ndarray | None = None,
+    fixed_angle: np.ndarray | None = None,
     reach: float = 0.0,
     qp: QpStage | None = None,
 ) -> DriveSet:
@@ -170,8 +175,9 @@ def drive_set(
     predicted footprint (the MPC horizon) is pre-steered for it. When two parcels claim a roller,
     the current footprint wins over a predicted one, then the nearer parcel centre. Known faults:
     a roller with a dead spin motor (`spin_dead`) is still steered along the field, so a
-    free-wheeling one rolls with the parcel, but never asked to spin; a roller whose steering is
-    stuck at `stuck_angle` (NaN where it steers) spins at the part of the field along its direction.
+    free-wheeling one rolls with the parcel, but never asked to spin; a cell with a fixed drive
+    direction `fixed_angle` (its kind's, or a stuck steering's; NaN where it steers) spins at the part
+    of the field along its direction.
     With `reach` > 0 the cells within that distance of a current footprint come back too (`reach`).
     With a `qp` stage the surface velocities of the rollers under each footprint are its solution
     instead of the rigid field (the steering and spin of every roller then follow from them alike).
@@ -217,8 +223,8 @@ def drive_set(
     angle, spin = roller_setpoints(velocity, current_angle[cells], radius)
     if spin_dead is not None:
         spin[spin_dead[cells]] = 0.0
-    if stuck_angle is not None:
-        fixed = stuck_angle[cells]
+    if fixed_angle is not None:
+        fixed = fixed_angle[cells]
         stuck = ~np.isnan(fixed)
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
@@ -236,41 +242,45 @@ def drive_set(
 
 @dataclass(frozen=True)
 class RollerAllocation:
-    """The IK stage of a contact plant: the grid, the parcels' shapes, the drive margins and the known faults.
+    """The IK stage of a contact plant: the layout, the parcels' shapes, the drive margins, what cells can do.
 
     Called once per control step with the parcels' poses, their commands and the MPC horizons
     (the lookahead), it returns the rollers to drive and their setpoints.
     """
 
-    layout: GridLayout
+    layout: Layout
     shapes: tuple[ParcelShape, ...]
     radius: float
     margin: float
     lookahead: bool
     spin_dead: np.ndarray | None = None
-    stuck_angle: np.ndarray | None = None
+    fixed_angle: np.ndarray | None = None  # (n,) drive direction of cells that cannot steer (NaN: steers)
     reach: float = 0.0  # also report the cells this close to a current footprint (pooled rollers)
     qp: QpStage | None = None  # conveyor.allocation = "qp"
 
     @classmethod
     def of(
         cls,
-        layout: GridLayout,
+        layout: Layout,
         shapes: tuple[ParcelShape, ...],
         faults: RollerFaults,
+        drives: Drives,
         *,
-        radius: float,
         margin: float,
         lookahead: bool,
         reach: float = 0.0,
         method: str = "rigid",
         speed_max: float = 0.0,
     ) -> RollerAllocation:
-        """The stage for a grid; it knows the faults only when the scenario says so (`faults.known`).
+        """The stage for a layout of cells that deliver `drives`; it knows the faults only when told (`faults.known`).
 
         `method` = "qp" solves for the surface velocities (within `speed_max` [m/s], 0: none).
         """
         stuck = ~np.isnan(faults.stuck_angle)
+        fixed = drives.direction.copy()
+        if faults.known:
+            fixed[stuck] = faults.stuck_angle[stuck]  # a stuck steering drives along its angle only
+        fixed_angle = fixed if (~np.isnan(fixed)).any() else None
         qp = None
         if method == "qp":
             dead = faults.dead if faults.known and faults.dead.any() else None
@@ -280,16 +290,16 @@ class RollerAllocation:
                 speed_max=speed_max or np.inf,
                 seized=seized,
                 freewheeling=dead if seized is None else None,
-                stuck=faults.stuck_angle if faults.known and stuck.any() else None,
+                stuck=fixed_angle,
             )
         return cls(
             layout,
             shapes,
-            radius,
+            drives.radius,
             margin,
             lookahead,
             spin_dead=faults.dead if faults.known and faults.dead.any() else None,
-            stuck_angle=faults.stuck_angle if faults.known and stuck.any() else None,
+            fixed_angle=fixed_angle,
             reach=reach,
             qp=qp,
         )
@@ -309,7 +319,7 @@ class RollerAllocation:
             margin=self.margin,
             lookahead=self.lookahead,
             spin_dead=self.spin_dead,
-            stuck_angle=self.stuck_angle,
+            fixed_angle=self.fixed_angle,
             reach=self.reach,
             qp=self.qp,
         )

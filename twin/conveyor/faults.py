@@ -1,16 +1,18 @@
-"""Which rollers are faulty in a scenario: the seeded draw of dead rollers and the stuck steering list.
+"""Which cells are faulty in a scenario: the seeded draw of dead cells and the stuck steering list.
 
-Faults belong to cells (row-major index), whatever body simulates the cell.
+Faults belong to cells (the layout's index), whatever body simulates the cell.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from twin.errors import ScenarioError
-from twin.scenario.schema import Scenario
+if TYPE_CHECKING:
+    from twin.cells.base import Layout
+    from twin.scenario.schema import Scenario
 
 
 @dataclass(frozen=True)
@@ -23,28 +25,18 @@ class RollerFaults:
     known: bool
 
 
-def roller_faults(scenario: Scenario) -> RollerFaults:
-    """Draw the dead rollers with the scenario seed (its own stream) or take the listed cells."""
-    cfg, faults = scenario.conveyor, scenario.faults
-    n = cfg.rows * cfg.cols
+def roller_faults(scenario: Scenario, layout: Layout) -> RollerFaults:
+    """Draw the dead cells with the scenario seed (its own stream) or take the listed cells."""
+    faults = scenario.faults
+    n = len(layout.centers)
     dead = np.zeros(n, dtype=bool)
     if isinstance(faults.dead_rollers, tuple):
         for i, (row, col) in enumerate(faults.dead_rollers):
-            dead[_cell(cfg.rows, cfg.cols, row, col, f"faults.dead_rollers[{i}]")] = True
+            dead[layout.index(row, col, f"faults.dead_rollers[{i}]")] = True
     elif faults.dead_rollers > 0:
         rng = np.random.default_rng([scenario.seed, 2])
         dead[rng.choice(n, size=round(faults.dead_rollers * n), replace=False)] = True
     stuck = np.full(n, np.nan)
     for i, (row, col, angle) in enumerate(faults.stuck_steering):
-        stuck[_cell(cfg.rows, cfg.cols, row, col, f"faults.stuck_steering[{i}]")] = angle
+        stuck[layout.index(row, col, f"faults.stuck_steering[{i}]")] = angle
     return RollerFaults(dead=dead, stuck_angle=stuck, dead_mode=faults.dead_mode, known=faults.known)
-
-
-def _cell(rows: int, cols: int, row: float, col: float, where: str) -> int:
-    """The row-major index of (row, col), refused when it is not a cell of the grid."""
-    if not (0 <= row < rows and 0 <= col < cols) or row != int(row) or col != int(col):
-        raise ScenarioError(
-            f"{where} = [{row:g}, {col:g}]: not a cell of the {rows} x {cols} grid; "
-            f"allowed: row 0..{rows - 1}, col 0..{cols - 1}"
-        )
-    return int(row) * cols + int(col)

@@ -1,4 +1,4 @@
-"""Where the rollers are: the grid's pure geometry (no MuJoCo), shared by the plants, the IK and the plots."""
+"""Where the cells of a square grid are: pure geometry (no MuJoCo), shared by the plants, the IK and the plots."""
 
 from __future__ import annotations
 
@@ -8,12 +8,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.errors import ScenarioError
 from twin.scenario.schema import ConveyorConfig
 
 
 @dataclass(frozen=True)
 class GridLayout:
-    """Where the rollers are: cell centres (n, 2) [m], row-major, surface centred on the origin."""
+    """Where the cells are: cell centres (n, 2) [m], row-major, surface centred on the origin."""
 
     rows: int
     cols: int
@@ -42,3 +43,19 @@ class GridLayout:
         if c0 > c1 or r0 > r1:
             return np.zeros(0, dtype=int)
         return (np.arange(r0, r1 + 1)[:, None] * self.cols + np.arange(c0, c1 + 1)).ravel()
+
+    def named_rows(self) -> list[tuple[str, list[tuple[str, int]]]]:
+        """Row r{row} holds cells c{col}: the full model's cell r{row}c{col} is cell row · cols + col."""
+        return [
+            (f"r{row}", [(f"c{col}", row * self.cols + col) for col in range(self.cols)]) for row in range(self.rows)
+        ]
+
+    def index(self, row: float, col: float, where: str) -> int:
+        """The row-major index of (row, col), refused when it is not a cell of the grid."""
+        rows, cols = self.rows, self.cols
+        if not (0 <= row < rows and 0 <= col < cols) or row != int(row) or col != int(col):
+            raise ScenarioError(
+                f"{where} = [{row:g}, {col:g}]: not a cell of the {rows} x {cols} grid; "
+                f"allowed: row 0..{rows - 1}, col 0..{cols - 1}"
+            )
+        return int(row) * cols + int(col)

@@ -1,200 +1,89 @@
-"""The conveyor as a generated MuJoCo model, built with MjSpec.
+"""The conveyor as a generated MuJoCo model, built with MjSpec: the cells of its kind, the parcels, their contacts.
 
-Each grid cell is a steerable roller: a body on a steering hinge about z carrying a roller on a
-spin hinge about its own axis (local y). At steer angle φ and spin rate s the top of the roller
-moves at s·r along (cos φ, sin φ). Both joints are driven by MuJoCo's native `pid` actuators, so
-the setpoint tracking runs inside `mj_step`:
-
-- steering: input `pos` (angle setpoint) with kp, kv (damping), ki with anti-windup `imax`, and a
-  setpoint slew limit `slewmax`;
-- spin: input `vel` only (kp = 0; MuJoCo's kp defaults to 1), force kv·(s_set − s). Integral action
-  would need the `pos` input, i.e. an angle setpoint integrated every physics step, which is what
-  the speed loop avoids: a rolling parcel loads the roller only while it accelerates.
-
-Physics choices (checked in tests against the analytic motion of a box on a uniform field):
-dt = 2 ms, implicitfast (the PID damping terms are integrated implicitly), Newton solver,
-elliptic friction cones, condim 3, friction 1.0. Collisions are explicit parcel–roller pairs
-only (roller geoms have contype = conaffinity = 0), so there is no broad phase over the grid,
-and idle rollers are allowed to sleep. Rows are built in small specs and attached, since
-`add_body` slows down as one spec grows.
+The cell kind (`setup.cell`) builds each cell; this module lays them out, a row of the layout (or
+a chunk of pool slots) per small spec attached to the main one, since `add_body` slows down as one
+spec grows. Physics choices (checked in tests against the analytic motion of a box on a uniform
+field): dt = 2 ms, implicitfast (the PID damping terms are integrated implicitly), Newton solver,
+elliptic friction cones, condim 3, friction 1.0. Collisions are explicit parcel–cell pairs only
+(cell geoms have contype = conaffinity = 0), so there is no broad phase over the surface, and
+idle cells are allowed to sleep.
 """
 
 from __future__ import annotations
 
 import copy
 import hashlib
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
+from twin.cells.base import CellBuild, CellKind, Layout
 from twin.conveyor.faults import RollerFaults
-from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
-from twin.palette import ROLLER, SURFACE, parcel_rgba
-from twin.scenario.schema import ConveyorConfig
+from twin.palette import SURFACE, parcel_rgba
 
 if TYPE_CHECKING:
     from twin.setup import Setup
 
-BRAKE = 1e3  # joint damping of a seized joint [N m s/rad]: a parcel's friction barely moves it
-_QUAT_Z_TO_Y = (np.sqrt(0.5), -np.sqrt(0.5), 0.0, 0.0)  # rotates a capsule's z axis onto y
 
-
-def roller_name(row: int, col: int) -> str:
-    """The name of the roller of cell (row, col) in the model (its bodies, joints and actuators add suffixes)."""
-    return f"r{row}c{col}"
-
-
-@dataclass(frozen=True)
-class _Roller:
-    """One roller to build: its name inside the attached row, position, and (full grid only) its faults."""
-
-    name: str
-    x: float
-    y: float
-    z: float
-    dead: bool = False
-    seized: bool = False  # a dead spin that brakes (dead_mode = stuck)
-    stuck_steer: bool = False
-
-
-def _row_spec(cfg: ConveyorConfig, rollers: list[_Roller], *, sleep: bool) -> mujoco.MjSpec:
-    """A row of rollers with their joints and actuators, to be attached to the main spec."""
+def _row_spec(kind: CellKind, cells: list[CellBuild], *, sleep: bool) -> mujoco.MjSpec:
+    """A row of cells with their joints and actuators, to be attached to the main spec."""
     spec = mujoco.MjSpec()
-    r, half_len = cfg.roller_radius, 0.5 * cfg.roller_length
-    geom_type = mujoco.mjtGeom.mjGEOM_CAPSULE if cfg.roller_shape == "capsule" else mujoco.mjtGeom.mjGEOM_CYLINDER
-    # a capsule's length includes its caps: keep the overall length equal to roller_length
-    size = [r, max(half_len - r, 1e-4), 0.0] if cfg.roller_shape == "capsule" else [r, half_len, 0.0]
-    m = cfg.roller_mass
-    i_axis = 0.5 * m * r**2
-    i_cross = m * (3 * r**2 + cfg.roller_length**2) / 12
-    for roller in rollers:
-        name = roller.name
-        # a dead roller's spin motor gives no torque, and a seized one is braked; stuck steering is braked
-        steer = spec.worldbody.add_body(name=f"{name}_steer", pos=[roller.x, roller.y, roller.z])
-        if sleep:
-            steer.sleep = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
-        steer.explicitinertial = True
-        steer.mass, steer.ipos, steer.inertia = 0.05 * m, [0, 0, 0], [1e-5, 1e-5, 1e-5]
-        steer.add_joint(
-            name=f"{name}_steer",
-            type=mujoco.mjtJoint.mjJNT_HINGE,
-            axis=[0, 0, 1],
-            armature=cfg.armature,
-            damping=BRAKE if roller.stuck_steer else cfg.damping,
-        )
-        roll = steer.add_body(name=f"{name}_roll")
-        roll.explicitinertial = True
-        roll.mass, roll.ipos, roll.inertia = m, [0, 0, 0], [i_cross, i_axis, i_cross]
-        roll.add_joint(
-            name=f"{name}_spin",
-            type=mujoco.mjtJoint.mjJNT_HINGE,
-            axis=[0, 1, 0],
-            armature=cfg.armature,
-            damping=BRAKE if roller.seized else cfg.damping,
-        )
-        roll.add_geom(
-            name=name,
-            type=geom_type,
-            size=size,
-            quat=list(_QUAT_Z_TO_Y),
-            contype=0,
-            conaffinity=0,
-            friction=[cfg.friction, 0.005, 0.0001],
-            rgba=[*ROLLER, 1.0],
-            mass=0.0,
-        )
-        stuck = roller.stuck_steer
-        steer_act = spec.add_actuator(name=f"{name}_steer", target=f"{name}_steer", trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        steer_act.set_to_pid(
-            kp=0.0 if stuck else cfg.steer_kp,
-            kv=0.0 if stuck else cfg.steer_kv,
-            ki=0.0 if stuck else cfg.steer_ki,
-            imax=cfg.steer_imax,
-            slewmax=cfg.steer_slewmax,
-            ctrlspec=int(mujoco.mjtCtrlInput.mjINPUT_POS),
-        )
-        steer_act.forcelimited, steer_act.forcerange = True, [-cfg.steer_torque, cfg.steer_torque]
-        spin_act = spec.add_actuator(name=f"{name}_spin", target=f"{name}_spin", trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        kv = 0.0 if roller.dead else cfg.spin_kv
-        spin_act.set_to_pid(kp=0.0, kv=kv, ctrlspec=int(mujoco.mjtCtrlInput.mjINPUT_VEL))
-        spin_act.forcelimited, spin_act.forcerange = True, [-cfg.spin_torque, cfg.spin_torque]
+    for cell in cells:
+        kind.add_cell(spec, cell, sleep=sleep)
     return spec
 
 
-def _grid_rows(cfg: ConveyorConfig, layout: GridLayout, faults: RollerFaults) -> list[tuple[str, list[_Roller]]]:
-    """Every cell of the grid, a row at a time (prefix r{row}, names c{col}): the full-grid model."""
+def _grid_rows(kind: CellKind, layout: Layout, faults: RollerFaults) -> list[tuple[str, list[CellBuild]]]:
+    """Every cell of the layout, a row at a time, with its faults built in: the full model."""
+    direction = kind.drives(layout).direction
     rows = []
-    for row in range(cfg.rows):
-        rollers = []
-        for col in range(cfg.cols):
-            cell = row * cfg.cols + col
+    for prefix, named in layout.named_rows():
+        cells = []
+        for name, cell in named:
             x, y = layout.centers[cell]
             dead = bool(faults.dead[cell])
-            rollers.append(
-                _Roller(
-                    f"c{col}",
-                    float(x),
-                    float(y),
-                    cfg.roller_radius,
+            cells.append(
+                CellBuild(
+                    name,
+                    (float(x), float(y), kind.mount_height),
+                    direction=0.0 if np.isnan(direction[cell]) else float(direction[cell]),
                     dead=dead,
                     seized=dead and faults.dead_mode == "stuck",
-                    stuck_steer=not np.isnan(faults.stuck_angle[cell]),
+                    stuck=not np.isnan(faults.stuck_angle[cell]),
                 )
             )
-        rows.append((f"r{row}", rollers))
+        rows.append((prefix, cells))
     return rows
 
 
-def parked_position(slot: int, layout: GridLayout) -> tuple[float, float, float]:
-    """Where a pooled roller waits while it stands at no cell: in a row well below the surface."""
+def cell_names(layout: Layout) -> list[str]:
+    """The model's name of every cell of the full model, by cell index (its bodies, joints, actuators add suffixes)."""
+    names = [""] * len(layout.centers)
+    for prefix, named in layout.named_rows():
+        for name, cell in named:
+            names[cell] = prefix + name
+    return names
+
+
+def parked_position(slot: int, layout: Layout) -> tuple[float, float, float]:
+    """Where a pooled cell body waits while it stands at no cell: in a row well below the surface."""
     return float(layout.half_extent[0] + 1.0 + 0.1 * slot), 0.0, -5.0
 
 
 _SLOT_CHUNK = 64  # slots per attached spec: add_body slows down as one spec grows
 
 
-def _pool_rows(cfg: ConveyorConfig, layout: GridLayout, size: int) -> list[tuple[str, list[_Roller]]]:
+def _pool_rows(layout: Layout, size: int) -> list[tuple[str, list[CellBuild]]]:
     """`size` healthy slots, parked, named by `slot_name`; the plant places them and applies cell faults."""
     return [
         (
             f"p{a // _SLOT_CHUNK}s",
-            [_Roller(str(i), *parked_position(i, layout)) for i in range(a, min(a + _SLOT_CHUNK, size))],
+            [CellBuild(str(i), parked_position(i, layout)) for i in range(a, min(a + _SLOT_CHUNK, size))],
         )
         for a in range(0, size, _SLOT_CHUNK)
     ]
-
-
-@dataclass(frozen=True)
-class ActuatorRows:
-    """gainprm and biasprm rows of a roller's steering and spin actuators, healthy and faulty (index 0, 1)."""
-
-    steer_gain: np.ndarray  # (2, n)
-    steer_bias: np.ndarray
-    spin_gain: np.ndarray
-    spin_bias: np.ndarray
-
-
-def actuator_rows(cfg: ConveyorConfig) -> ActuatorRows:
-    """The actuator parameters a full-grid model gives a healthy and a dead, stuck-steering roller.
-
-    A pooled roller takes the rows of its cell's faults, so it behaves exactly as that cell's own
-    body would (clamping the force instead would leave the PID's damping in the implicit integrator).
-    """
-    spec = mujoco.MjSpec()
-    rollers = [_Roller("h", 0.0, 0.0, 0.0), _Roller("f", 1.0, 0.0, 0.0, dead=True, stuck_steer=True)]
-    spec.attach(_row_spec(cfg, rollers, sleep=False), frame=spec.worldbody.add_frame(), prefix="t")
-    m = spec.compile()
-    steer = [m.actuator(f"t{n}_steer").id for n in ("h", "f")]
-    spin = [m.actuator(f"t{n}_spin").id for n in ("h", "f")]
-    return ActuatorRows(
-        m.actuator_gainprm[steer].copy(),
-        m.actuator_biasprm[steer].copy(),
-        m.actuator_gainprm[spin].copy(),
-        m.actuator_biasprm[spin].copy(),
-    )
 
 
 def slot_name(slot: int) -> str:
@@ -252,7 +141,7 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
     With `pool` > 0 the model holds that many roller slots, parked, instead of one roller per cell
     (conveyor.rollers = "pool"); the plant places them under the parcels.
     """
-    cfg = setup.scenario.conveyor
+    cfg, kind = setup.scenario.conveyor, setup.cell
     layout, faults, shapes = setup.layout, setup.faults, setup.shapes
     start_poses = setup.start_poses if start_poses is None else start_poses
     sleep = cfg.sleep  # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken
@@ -279,16 +168,16 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
     spec.worldbody.add_light(
         name="sun", pos=[0, 0, 3.0], dir=[0, 0, -1], type=int(mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     )
-    rows = _pool_rows(cfg, layout, pool) if pool else _grid_rows(cfg, layout, faults)
-    for prefix, rollers in rows:
+    rows = _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
+    for prefix, cells in rows:
         frame = spec.worldbody.add_frame()
-        spec.attach(_row_spec(cfg, rollers, sleep=sleep), frame=frame, prefix=prefix)
-    roller_names = [prefix + roller.name for prefix, rollers in rows for roller in rollers]
+        spec.attach(_row_spec(kind, cells, sleep=sleep), frame=frame, prefix=prefix)
+    roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]
     flow = setup.flow is not None
     for j, shape in enumerate(shapes):
-        _add_parcel(spec, j, shape, start_poses[j], 2.0 * cfg.roller_radius, parked=flow)
+        _add_parcel(spec, j, shape, start_poses[j], kind.top, parked=flow)
     if flow:
-        _add_outfeed(spec, half, 2.0 * cfg.roller_radius, len(shapes))
+        _add_outfeed(spec, half, kind.top, len(shapes))
     for j in range(len(shapes)):
         for name in roller_names:
             spec.add_pair(

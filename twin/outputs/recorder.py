@@ -6,12 +6,12 @@ progress and an interrupted run still leaves a readable file.
 
 Entity layout (timelines `step` and `sim_time`):
 
-    world/surface, world/rollers          static surface and every roller (from the compiled model)
+    world/surface, world/rollers          static surface and every cell (as its kind draws it)
     world/reference/p{j}                  static reference path
     world/parcels/p{j}  (+ /shape)        pose per step; box or mesh under it
     world/trails/p{j}                     position per step (shown as a trail)
     world/mpc/p{j}                        predicted horizon per step
-    world/field/commanded, /achieved      roller surface velocity at every driven roller (Fig. 5)
+    world/field/commanded, /achieved      surface velocity at every driven cell (Fig. 5)
     plots/<signal>/<series>               x, y, θ vs reference; errors; v, ω vs bounds; timings; slip
     events                                solver failures, saturation, end of run
     meta/scenario, meta/metrics           the validated scenario and the final metrics (JSON)
@@ -34,11 +34,12 @@ from twin.outputs.blueprint import blueprint
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
 from twin.outputs.report import metrics_markdown
-from twin.outputs.static_scene import log_static
+from twin.outputs.static_scene import cell_pose, log_static
 from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
 
 if TYPE_CHECKING:
+    from twin.cells.base import CellDrawing
     from twin.setup import Setup
 
 APP_ID = "conveyor_twin"
@@ -71,6 +72,7 @@ class RerunRecorder:
         self._tmp_path: Path | None = None
         self._sent = 0
         self._z = 0.0
+        self._cells: CellDrawing | None = None
         self._centers: np.ndarray | None = None
         self._bounds = (0.0, 0.0)
         self._lateral = False
@@ -94,8 +96,8 @@ class RerunRecorder:
         self._bounds = (scenario.controller.v_max, scenario.controller.omega_max)
         self._lateral = scenario.controller.model == "holonomic"
         self._z = log_static(rec, setup, scene, camera=camera)
-        self._centers = scene.roller_centers
-        self._roller = scene
+        self._cells = scene.cells
+        self._centers = None if scene.cells is None else scene.cells.centers
         self._saturated = np.zeros((n, 2), dtype=bool)
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None:
@@ -200,17 +202,12 @@ class RerunRecorder:
             self._send_rollers(index, log, a, b, cells, counts)
 
     def _send_rollers(self, index: list, log: StepLog, a: int, b: int, cells: np.ndarray, counts: list[int]) -> None:
-        """The driven rollers as they are: turned to their achieved steering angle, coloured by their spin."""
-        scene = self._roller
+        """The driven cells as they are: turned to their achieved direction, coloured by their spin."""
+        drawing = self._cells
         angle = np.concatenate(log.roller_angle[a:b]) if sum(counts) else np.zeros(0)
         spin = np.concatenate(log.roller_spin[a:b]) if sum(counts) else np.zeros(0)
-        half = np.sin(0.5 * angle), np.cos(0.5 * angle)
-        # q = q_z(φ) ⊗ q_x(−90°): the capsule's z axis onto y, then the steering angle about z (xyzw)
-        c45 = np.sqrt(0.5)
-        quats = np.column_stack([-c45 * half[1], -c45 * half[0], c45 * half[0], c45 * half[1]])
-        axis = np.column_stack([-np.sin(angle), np.cos(angle), np.zeros(len(angle))])
-        centers = self._centers[cells]
-        speed = np.abs(spin) * scene.roller_radius
+        where, quats = cell_pose(drawing, self._centers[cells], angle)
+        speed = np.abs(spin) * drawing.radius
         level = np.sqrt(np.clip(speed / max(self._bounds[0], 1e-9), 0.0, 1.0))[:, None]
         colors = (1 - level) * np.array(palette.rgb8(palette.ROLLER)) + level * np.array(
             palette.rgb8(palette.COMMANDED)
@@ -218,15 +215,15 @@ class RerunRecorder:
         n = len(cells)
         common = {
             "quaternions": quats,
-            "lengths": np.full(n, 2 * scene.roller_half_length),
-            "radii": np.full(n, 1.08 * scene.roller_radius),  # just over the idle roller drawn beneath
+            "lengths": np.full(n, 2 * drawing.half_length),
+            "radii": np.full(n, 1.08 * drawing.radius),  # just over the idle cell drawn beneath
             "colors": colors.astype(np.uint8),
             "fill_mode": ["solid"] * n,
         }
-        if scene.roller_shape == "capsule":
-            columns = rr.Capsules3D.columns(translations=centers - scene.roller_half_length * axis, **common)
+        if drawing.primitive == "capsule":
+            columns = rr.Capsules3D.columns(translations=where, **common)
         else:
-            columns = rr.Cylinders3D.columns(centers=centers, **common)
+            columns = rr.Cylinders3D.columns(centers=where, **common)
         self._rec.send_columns("world/rollers/driven", index, columns.partition(counts))
 
     def _at(self, trace: Trace, k: int) -> None:

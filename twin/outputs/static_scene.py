@@ -9,14 +9,13 @@ import numpy as np
 import rerun as rr
 
 from twin import palette
+from twin.cells.base import CellDrawing
 from twin.outputs.base import series_name
 from twin.outputs.blueprint import SERIES_COLORS, legend
 from twin.plant.base import Scene
 
 if TYPE_CHECKING:
     from twin.setup import Setup
-
-_Z_TO_Y = rr.RotationAxisAngle(axis=(1.0, 0.0, 0.0), degrees=-90.0)
 
 
 def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: bool = False) -> float:
@@ -97,26 +96,40 @@ def log_surface(rec: rr.RecordingStream, scene: Scene, half: np.ndarray | None =
             ),
             static=True,
         )
-    if scene.roller_centers is not None:
-        _log_rollers(rec, scene)
-    return 2.0 * scene.roller_radius
+    if scene.cells is None:
+        return 0.0
+    _log_rollers(rec, scene.cells)
+    return scene.cells.top
 
 
-def _log_rollers(rec: rr.RecordingStream, scene: Scene) -> None:
-    c = scene.roller_centers
-    n = len(c)
-    r, half = scene.roller_radius, scene.roller_half_length
+def cell_pose(cells: CellDrawing, centers: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where Rerun places the cells at `centers` (m, 3) turned to `angles` (m,) [rad], and their xyzw quaternions.
+
+    q = q_z(φ) ⊗ q_x(−90°): the primitive's z axis onto y (across the drive direction), then φ about z.
+    A capsule starts at its first cap centre and extends along its axis; a cylinder is placed by its centre.
+    """
+    half = np.sin(0.5 * angles), np.cos(0.5 * angles)
+    c45 = np.sqrt(0.5)
+    quats = np.column_stack([-c45 * half[1], -c45 * half[0], c45 * half[0], c45 * half[1]])
+    if cells.primitive != "capsule":
+        return centers, quats
+    axis = np.column_stack([-np.sin(angles), np.cos(angles), np.zeros(len(angles))])
+    return centers - cells.half_length * axis, quats
+
+
+def _log_rollers(rec: rr.RecordingStream, cells: CellDrawing) -> None:
+    n = len(cells.centers)
+    where, quats = cell_pose(cells, cells.centers, cells.angles)
     # every instance needs its own length and radius: a single value is not broadcast
     common = {
-        "lengths": np.full(n, 2 * half),
-        "radii": np.full(n, r),
-        "rotation_axis_angles": [_Z_TO_Y] * n,
+        "lengths": np.full(n, 2 * cells.half_length),
+        "radii": np.full(n, cells.radius),
+        "quaternions": quats,
         "colors": np.tile(palette.rgb8(palette.ROLLER), (n, 1)),
         "fill_mode": "solid",
     }
-    if scene.roller_shape == "capsule":
-        # a capsule starts at its first cap centre and extends along +z, turned here onto +y
-        rollers: Any = rr.Capsules3D(translations=c - [0.0, half, 0.0], **common)
+    if cells.primitive == "capsule":
+        drawn: Any = rr.Capsules3D(translations=where, **common)
     else:
-        rollers = rr.Cylinders3D(centers=c, **common)
-    rec.log("world/rollers", rollers, static=True)
+        drawn = rr.Cylinders3D(centers=where, **common)
+    rec.log("world/rollers", drawn, static=True)

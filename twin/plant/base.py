@@ -12,6 +12,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from twin.cells.base import CellDrawing
 from twin.status import Outcome
 
 
@@ -26,14 +27,11 @@ class ParcelGeometry:
 
 @dataclass(frozen=True)
 class Scene:
-    """Static geometry of a run: the surface and rollers (none on the kinematic plant) and the parcels."""
+    """Static geometry of a run: the surface and its cells (none on the kinematic plant) and the parcels."""
 
     parcels: list[ParcelGeometry]
-    surface_half: np.ndarray | None = None  # (2,) half width and height of the roller surface
-    roller_centers: np.ndarray | None = None  # (n, 3) roller axis centres
-    roller_radius: float = 0.0
-    roller_half_length: float = 0.0  # of the cylinder part, the caps excluded
-    roller_shape: str = "capsule"
+    surface_half: np.ndarray | None = None  # (2,) half width and height of the surface
+    cells: CellDrawing | None = None  # how the cell kind draws every cell
 
 
 @dataclass

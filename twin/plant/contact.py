@@ -52,8 +52,7 @@ class ContactPlant:
         # the parcels on the surface: a flow's slots start parked
         self.active = np.full(len(self.shapes), not self.open_edges)
         faults = setup.faults
-        stuck = ~np.isnan(faults.stuck_angle)
-        self._healthy = ~faults.dead & ~stuck
+        self._healthy = ~faults.dead & np.isnan(faults.stuck_angle)
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
         self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
@@ -61,15 +60,16 @@ class ContactPlant:
         if slots:
             self.bank: FullGrid | PooledGrid = PooledGrid(self.model, setup, slots)
         else:
-            self.bank = FullGrid(self.model, cfg)
-            self.data.qpos[self.bank.joints.steer_qpos[stuck]] = faults.stuck_angle[stuck]  # seized at their angle
+            self.bank = FullGrid(self.model, self.data, setup)
         self.rollers = self.bank.joints
-        self.radius = cfg.roller_radius
+        self.cell = setup.cell  # the cells' hardware: their tops, drives and drawing
+        drives = self.cell.drives(self.layout)
+        self.radius = drives.radius
         self.allocation = RollerAllocation.of(
             self.layout,
             tuple(self.shapes),
             faults,
-            radius=cfg.roller_radius,
+            drives,
             margin=cfg.drive_margin,
             lookahead=cfg.lookahead,
             reach=self.bank.reach + self.bank.guard if slots else 0.0,
@@ -113,21 +113,10 @@ class ContactPlant:
         return (spin * self.radius)[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
 
     def scene(self) -> Scene:
-        """Geometry read back from the compiled model, so what is drawn is what is simulated."""
-        m = self.model
-        roller = m.geom(self.rollers.names[0])
-        # every cell, pooled or not, drawn where it is: the grid's centres at the roller axis height
-        centers = np.column_stack([self.layout.centers, np.full(len(self.layout.centers), self.radius)])
+        """The surface read back from the compiled model, every cell (pooled or not) drawn where it is."""
         parcels = [self._parcel_geometry(j) for j in range(len(self.shapes))]
-        shape = "capsule" if roller.type[0] == mujoco.mjtGeom.mjGEOM_CAPSULE else "cylinder"
-        return Scene(
-            parcels=parcels,
-            surface_half=m.geom("surface").size[:2].copy(),
-            roller_centers=centers,
-            roller_radius=float(roller.size[0]),
-            roller_half_length=float(roller.size[1]),
-            roller_shape=shape,
-        )
+        surface = self.model.geom("surface").size[:2].copy()
+        return Scene(parcels=parcels, surface_half=surface, cells=self.cell.drawing(self.layout))
 
     def _parcel_geometry(self, j: int) -> ParcelGeometry:
         m = self.model
@@ -253,7 +242,7 @@ class ContactPlant:
                 mu = min(self._roller_friction, shape.friction)
             m.pair_friction[pair, :2] = mu
         adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
-        top = 2.0 * self.radius
+        top = self.cell.top
         d.qpos[adr : adr + 7] = [
             pose[0],
             pose[1],

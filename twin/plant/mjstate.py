@@ -1,16 +1,14 @@
-"""Reading the MuJoCo state of the parcels and rollers by address, and spotting a diverging simulation.
+"""Reading the MuJoCo state of the parcels by address, and spotting a diverging simulation.
 
 The contact plant composes these: `ParcelBodies` reads poses, velocities and tilts of the free
-parcels; `RollerJoints` reads and drives the steering and spin joints of every cell;
-`physics_fault` turns MuJoCo's own warnings into a stop reason.
+parcels (the cells' joints are their kind's: `twin.cells`); `physics_fault` turns MuJoCo's own
+warnings into a stop reason.
 """
 
 from __future__ import annotations
 
 import mujoco
 import numpy as np
-
-from twin.conveyor.mjcf import roller_name
 
 _FATAL_WARNINGS = {
     mujoco.mjtWarning.mjWARN_BADQACC: "physics unstable (bad qacc)",
@@ -69,53 +67,6 @@ class ParcelBodies:
             q = data.qpos[adr : adr + 7]
             out[j] = *q[:3], q[4], q[5], q[6], q[3]
         return out
-
-
-class RollerJoints:
-    """Steering and spin joints and actuators of the roller bodies `names` (cells, or pool slots), by index."""
-
-    def __init__(self, model: mujoco.MjModel, names: list[str]) -> None:
-        self.names = names
-        steer = np.array([model.joint(f"{nm}_steer").id for nm in names])
-        spin = np.array([model.joint(f"{nm}_spin").id for nm in names])
-        self.steer_qpos, self.steer_dof = model.jnt_qposadr[steer], model.jnt_dofadr[steer]
-        self.spin_qpos, self.spin_dof = model.jnt_qposadr[spin], model.jnt_dofadr[spin]
-        steer_act = np.array([model.actuator(f"{nm}_steer").id for nm in names])
-        spin_act = np.array([model.actuator(f"{nm}_spin").id for nm in names])
-        self.steer_actuator, self.spin_actuator = steer_act, spin_act
-        # with multi-input actuators nu != nactuator: controls are addressed through actuator_ctrladr
-        self.steer_ctrl, self.spin_ctrl = model.actuator_ctrladr[steer_act], model.actuator_ctrladr[spin_act]
-        # the steering PID's own state (integrator, slew-limited setpoint) lives in data.act
-        self.steer_actnum = int(model.actuator_actnum[steer_act[0]]) if len(names) else 0
-        self.steer_act = model.actuator_actadr[steer_act][:, None] + np.arange(self.steer_actnum)
-        self.steer_body = np.array([model.body(f"{nm}_steer").id for nm in names])
-        self.geom = np.array([model.geom(nm).id for nm in names])
-
-    @classmethod
-    def of_grid(cls, model: mujoco.MjModel, rows: int, cols: int) -> RollerJoints:
-        """The roller of every cell, by row-major cell index (rollers = all)."""
-        return cls(model, [roller_name(*divmod(i, cols)) for i in range(rows * cols)])
-
-    def angles(self, data: mujoco.MjData, rollers: np.ndarray | slice = slice(None)) -> np.ndarray:
-        """Achieved steer angles [rad] of `rollers`."""
-        return data.qpos[self.steer_qpos[rollers]]
-
-    def spins(self, data: mujoco.MjData, rollers: np.ndarray) -> np.ndarray:
-        """Achieved spin rates [rad/s] of `rollers`."""
-        return data.qvel[self.spin_dof[rollers]]
-
-    def drive(self, data: mujoco.MjData, rollers: np.ndarray, angle: np.ndarray, spin: np.ndarray) -> None:
-        """Set the setpoints of `rollers` and wake the ones asleep (-0.0 wakes a tree and changes nothing else)."""
-        data.ctrl[self.steer_ctrl[rollers]] = angle
-        data.ctrl[self.spin_ctrl[rollers]] = spin
-        for dofs in (self.steer_dof[rollers], self.spin_dof[rollers]):
-            still = dofs[data.qvel[dofs] == 0.0]
-            data.qvel[still] = -0.0
-
-    def hold(self, data: mujoco.MjData, rollers: np.ndarray) -> None:
-        """Stop the spin of `rollers` and hold their current steering angle."""
-        data.ctrl[self.spin_ctrl[rollers]] = 0.0
-        data.ctrl[self.steer_ctrl[rollers]] = data.qpos[self.steer_qpos[rollers]]
 
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:

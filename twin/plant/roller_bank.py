@@ -1,9 +1,10 @@
-"""Which MuJoCo body simulates each grid cell: one body per cell (`FullGrid`), or a pool (`PooledGrid`).
+"""Which MuJoCo body simulates each cell: one body per cell (`FullGrid`), or a pool (`PooledGrid`).
 
 The contact plant asks the bank for the bodies of the cells it drives and reads back their
-angles and spins; with the pool, it first tells the bank which cells need a roller this step.
-A cell without a roller keeps its state: the steering angle it holds, its spin decaying to rest
-(free-wheeling dead rollers slowly, healthy ones within milliseconds) and its PID's internal state.
+directions and spins through the cell kind's joints; with the pool, it first tells the bank which
+cells need a body this step. A cell without a body keeps its state (the kind's joints save and
+restore it): the direction it holds, its spin decaying to rest (free-wheeling dead rollers slowly,
+healthy ones within milliseconds) and its PID's internal state.
 """
 
 from __future__ import annotations
@@ -14,11 +15,9 @@ import mujoco
 import numpy as np
 
 from twin.conveyor.allocation import inside
-from twin.conveyor.mjcf import BRAKE, actuator_rows, parked_position, slot_name
+from twin.conveyor.mjcf import cell_names, parked_position, slot_name
 from twin.conveyor.pool import PoolExhausted, RollerPool, pool_size
 from twin.models import wrap_angle
-from twin.plant.mjstate import RollerJoints
-from twin.scenario.schema import ConveyorConfig
 
 if TYPE_CHECKING:
     from twin.conveyor.parcels import ParcelShape
@@ -27,17 +26,12 @@ if TYPE_CHECKING:
 GUARD_PITCHES = 0.5  # extra band of pooled rollers around what a step can reach [pitches]
 
 
-def contact_reach(cfg: ConveyorConfig) -> float:
-    """How far outside a footprint a roller's centre can be and still touch the parcel [m]."""
-    return float(np.hypot(0.5 * cfg.roller_length, cfg.roller_radius))
-
-
 def motion_guard(setup: Setup) -> float:
     """How far a parcel's footprint can move in one control step at the bounds, plus half a pitch [m]."""
     s = setup.scenario
     radius = max(shape.radius for shape in setup.shapes)
     speed = s.controller.v_max + s.controller.omega_max * radius
-    return speed * s.controller.ts + GUARD_PITCHES * s.conveyor.pitch
+    return speed * s.controller.ts + GUARD_PITCHES * setup.layout.pitch
 
 
 def pooled_slots(setup: Setup) -> int:
@@ -47,10 +41,10 @@ def pooled_slots(setup: Setup) -> int:
     if cfg.pool_size:
         return min(cfg.pool_size, len(setup.layout.centers))
     ctrl = s.controller
-    reach = max(cfg.drive_margin, contact_reach(cfg) + motion_guard(setup))
+    reach = max(cfg.drive_margin, setup.cell.reach + motion_guard(setup))
     return pool_size(
         [shape.radius for shape in setup.shapes],
-        pitch=cfg.pitch,
+        pitch=setup.layout.pitch,
         reach=reach,
         lookahead_length=ctrl.v_max * ctrl.ts * ctrl.horizon if cfg.lookahead else 0.0,
         cells=len(setup.layout.centers),
@@ -60,9 +54,11 @@ def pooled_slots(setup: Setup) -> int:
 class FullGrid:
     """rollers = all: the body of cell c is roller c, for ever."""
 
-    def __init__(self, model: mujoco.MjModel, cfg: ConveyorConfig) -> None:
-        self.joints = RollerJoints.of_grid(model, cfg.rows, cfg.cols)
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, setup: Setup) -> None:
+        self.joints = setup.cell.joints(model, cell_names(setup.layout))
         self.size = self.in_use_max = len(self.joints.names)
+        stuck = np.flatnonzero(~np.isnan(setup.faults.stuck_angle))
+        self.joints.set_angles(data, stuck, setup.faults.stuck_angle[stuck])  # seized at their angle
 
     def bodies(self, cells: np.ndarray) -> np.ndarray:
         return cells
@@ -91,34 +87,27 @@ class PooledGrid:
     """rollers = pool: `size` roller bodies placed (model.body_pos) at the cells that need one."""
 
     def __init__(self, model: mujoco.MjModel, setup: Setup, size: int) -> None:
-        cfg, layout, faults = setup.scenario.conveyor, setup.layout, setup.faults
+        layout, faults = setup.layout, setup.faults
         self.model, self.layout, self.size, self.shapes = model, layout, size, setup.shapes
-        self.reach, self.guard = contact_reach(cfg), motion_guard(setup)
+        self.reach, self.guard, self.mount_height = setup.cell.reach, motion_guard(setup), setup.cell.mount_height
         self._radii = np.array([shape.radius for shape in setup.shapes])
         self._placed_for = setup.start_poses
         self._needed = np.zeros(0, dtype=int)  # the cells placed for last step (sorted)
-        self.joints = RollerJoints(model, [slot_name(i) for i in range(size)])
+        self.joints = setup.cell.joints(model, [slot_name(i) for i in range(size)])
         self.pool = RollerPool(size, len(layout.centers))
         self.in_use_max = 0
-        n = len(layout.centers)
         stuck = ~np.isnan(faults.stuck_angle)
-        # each cell's state while it has no roller (the angle it holds, its spin, its PID state)
-        self.angle = np.where(stuck, faults.stuck_angle, 0.0)
-        self.spin_angle = np.zeros(n)
-        self.spin = np.zeros(n)
-        self.act = np.zeros((n, self.joints.steer_actnum))
-        self.released_at = np.zeros(n)
-        # a cell's faults become its roller's: no motor torque, braked joints
+        # each cell's state while it has no body (the direction it holds, its spin, its PID state)
+        direction = setup.cell.drives(layout).direction
+        held = np.where(stuck, faults.stuck_angle, np.where(np.isnan(direction), 0.0, direction))
+        self.state = self.joints.rest_state(held)
+        self.released_at = np.zeros(len(layout.centers))
+        # a cell's faults become its body's: no motor torque, braked joints
         self._dead, self._stuck = faults.dead, stuck
         self._seized = faults.dead & (faults.dead_mode == "stuck")
-        self._cfg = cfg
-        self._rows = actuator_rows(cfg)
-        dof = model.dof_armature[self.joints.spin_dof[0]] if size else 0.0
-        inertia = 0.5 * cfg.roller_mass * cfg.roller_radius**2 + dof
-        friction = np.where(self._seized, BRAKE, cfg.damping) + np.where(self._dead, 0.0, cfg.spin_kv)
-        self.spin_decay = inertia / friction  # time constant [s] of an idle cell's spin
+        self.spin_decay = self.joints.idle_decay(self._dead, self._seized)  # time constant [s] of an idle cell's spin
         for slot in range(size):
-            model.body_pos[self.joints.steer_body[slot]] = parked_position(slot, layout)
+            model.body_pos[self.joints.body[slot]] = parked_position(slot, layout)
 
     def set_shapes(self, shapes: tuple[ParcelShape, ...]) -> None:
         """The parcels' shapes changed (a flow placed one in a slot)."""
@@ -141,8 +130,8 @@ class PooledGrid:
         return np.asarray(cells)[self.pool.slot_of[cells] >= 0]
 
     def cell_angles(self, data: mujoco.MjData) -> np.ndarray:
-        """The steering angle of every cell [rad]: live where a roller stands, held elsewhere."""
-        angles = self.angle.copy()
+        """The drive direction of every cell [rad]: live where a body stands, held elsewhere."""
+        angles = self.state[:, 0].copy()
         busy = self.pool.cell_of >= 0
         angles[self.pool.cell_of[busy]] = self.joints.angles(data, np.flatnonzero(busy))
         return angles
@@ -191,36 +180,15 @@ class PooledGrid:
         return None
 
     def _save(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
-        j = self.joints
-        self.angle[cells] = data.qpos[j.steer_qpos[slots]]
-        self.spin_angle[cells] = data.qpos[j.spin_qpos[slots]]
-        self.spin[cells] = data.qvel[j.spin_dof[slots]]
-        self.act[cells] = data.act[j.steer_act[slots]]
+        self.state[cells] = self.joints.save(data, slots)
         self.released_at[cells] = t
         for slot in slots:
-            self.model.body_pos[j.steer_body[slot]] = parked_position(int(slot), self.layout)
-        data.qvel[j.steer_dof[slots]] = data.qvel[j.spin_dof[slots]] = 0.0
-        data.ctrl[j.steer_ctrl[slots]] = data.ctrl[j.spin_ctrl[slots]] = 0.0
+            self.model.body_pos[self.joints.body[slot]] = parked_position(int(slot), self.layout)
 
     def _restore(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
-        """A slot takes over a cell: its held angle, its spin decayed since it was left, its PID state, its faults."""
-        j, m, cfg = self.joints, self.model, self._cfg
+        """A slot takes over a cell: its held direction, its spin decayed since it was left, its PID state, faults."""
+        j, m = self.joints, self.model
         x, y = self.layout.centers[cells].T
-        m.body_pos[j.steer_body[slots]] = np.column_stack([x, y, np.full(len(cells), cfg.roller_radius)])
-        tau = self.spin_decay[cells]
-        idle = t - self.released_at[cells]
-        fade = np.exp(-idle / tau)
-        data.qpos[j.steer_qpos[slots]] = self.angle[cells]
-        data.qpos[j.spin_qpos[slots]] = self.spin_angle[cells] + self.spin[cells] * tau * (1.0 - fade)
-        data.qvel[j.steer_dof[slots]] = -0.0  # -0.0 wakes a parked roller that fell asleep
-        data.qvel[j.spin_dof[slots]] = self.spin[cells] * fade
-        data.act[j.steer_act[slots]] = self.act[cells]
-        data.ctrl[j.steer_ctrl[slots]] = self.angle[cells]  # an idle cell holds its angle
-        data.ctrl[j.spin_ctrl[slots]] = 0.0
-        rows, dead, stuck = self._rows, self._dead[cells].astype(int), self._stuck[cells].astype(int)
-        m.actuator_gainprm[j.spin_actuator[slots]] = rows.spin_gain[dead]
-        m.actuator_biasprm[j.spin_actuator[slots]] = rows.spin_bias[dead]
-        m.actuator_gainprm[j.steer_actuator[slots]] = rows.steer_gain[stuck]
-        m.actuator_biasprm[j.steer_actuator[slots]] = rows.steer_bias[stuck]
-        m.dof_damping[j.spin_dof[slots]] = np.where(self._seized[cells], BRAKE, cfg.damping)
-        m.dof_damping[j.steer_dof[slots]] = np.where(self._stuck[cells], BRAKE, cfg.damping)
+        m.body_pos[j.body[slots]] = np.column_stack([x, y, np.full(len(cells), self.mount_height)])
+        j.restore(m, data, slots, self.state[cells], t - self.released_at[cells], self.spin_decay[cells])
+        j.set_faults(m, slots, self._dead[cells], self._seized[cells], self._stuck[cells])

@@ -16,7 +16,7 @@ from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
 from twin.models import DYNAMICS, KINDS
-from twin.registry import CONTROLLERS, PLANTS, REFERENCES
+from twin.registry import CELLS, CONTROLLERS, PLANTS, REFERENCES, Registry
 
 SPAN = 1e4  # largest coordinate or extent a scenario may name [m]: squares over a run stay finite
 MAX_STEPS = 1_000_000  # longest run [control steps]
@@ -185,18 +185,24 @@ class _ControllerShared(Checked):
         return getattr(self, self.kind)
 
 
-ControllerConfig = dataclasses.make_dataclass(
+def with_tables(name: str, shared: type, registry: Registry, doc: str) -> type:
+    """The config class `name`: the `shared` settings plus one table per entry of `registry` that has one.
+
+    An entry's table is the key of its name (`[controller.lmpc]`, `[conveyor.<cell kind>]`), so a
+    new kind brings its keys with its registry row and this schema stays as it is.
+    """
+    tables = [(n, entry.table, spec(entry.table(), doc=entry.doc)) for n, entry in registry.items() if entry.table]
+    made = dataclasses.make_dataclass(name, tables, bases=(shared,), frozen=True, namespace={"__module__": __name__})
+    made.__doc__ = doc
+    return made
+
+
+ControllerConfig = with_tables(
     "ControllerConfig",
-    [
-        (name, entry.table, spec(entry.table(), doc=entry.doc))
-        for name, entry in CONTROLLERS.items()
-        if entry.table is not None
-    ],
-    bases=(_ControllerShared,),
-    frozen=True,
-    namespace={"__module__": __name__},
+    _ControllerShared,
+    CONTROLLERS,
+    "The shared controller settings plus one table per registered controller kind.",
 )
-ControllerConfig.__doc__ = "The shared controller settings plus one table per registered controller kind."
 
 
 @dataclass(frozen=True)
@@ -216,10 +222,16 @@ class PlantConfig(Checked):
 
 
 @dataclass(frozen=True)
-class ConveyorConfig(Checked):
-    """The roller grid and its physics; defaults are a 2 m × 2 m surface of 50 mm rollers at 0.1 m pitch."""
+class _ConveyorShared(Checked):
+    """The conveyor settings of every cell kind (the steerable roller's keys among them, as scenarios name them)."""
 
     SECTION = "conveyor"
+    # the live registry, so a kind registered later (a plug-in, a test) is accepted and listed
+    cell: str = spec(
+        "steerable_roller",
+        choices=CELLS,
+        doc="cell kind: the hardware of one cell (twin.registry.CELLS); its keys are the roller keys below",
+    )
     rows: int = spec(20, lo=1, hi=400, doc="roller rows (along y)")
     cols: int = spec(20, lo=1, hi=400, doc="roller columns (along x)")
     pitch: float = spec(0.1, lo=0.0, lo_open=True, hi=10.0, doc="distance between roller centres [m]")
@@ -285,6 +297,14 @@ class ConveyorConfig(Checked):
                 f"{key(where, 'rows')} × {key(where, 'cols')} = {self.rows * self.cols} cells with "
                 f"{key(where, 'rollers')} = 'all': allowed: at most {MAX_CELLS_ALL} (the pool has no such limit)"
             )
+
+
+ConveyorConfig = with_tables(
+    "ConveyorConfig",
+    _ConveyorShared,
+    CELLS,
+    "The surface and its cells; defaults are a 2 m × 2 m grid of 50 mm steerable rollers at 0.1 m pitch.",
+)
 
 
 @dataclass(frozen=True)
