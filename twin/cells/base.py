@@ -60,7 +60,7 @@ class Layout(Protocol):
     """Where the cells are: centres (n, 2) [m] on a surface centred on the origin, and which lie near a box."""
 
     centers: np.ndarray
-    pitch: float  # the cells' spacing [m] (pool sizing, guard bands, figures)
+    pitch: float  # the cells' spacing [m]: each cell covers about pitch² of surface (pool sizing, guard bands)
 
     @property
     def half_extent(self) -> np.ndarray:

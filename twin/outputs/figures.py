@@ -16,8 +16,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from twin import palette
+from twin.cells.base import Layout
 from twin.conveyor.allocation import inside, rigid_field
-from twin.conveyor.layout import GridLayout
 from twin.errors import TwinError
 from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
@@ -157,7 +157,7 @@ def slip_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
     return _finish_time_plots(fig, np.array([ax]), f"{title}: slip (start-up peak off scale)")
 
 
-def _draw_surface(ax: plt.Axes, layout: GridLayout, contact: bool) -> GridLayout | None:
+def _draw_surface(ax: plt.Axes, layout: Layout, contact: bool) -> Layout | None:
     if not contact:
         return None
     hx, hy = layout.half_extent

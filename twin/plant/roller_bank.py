@@ -64,7 +64,7 @@ class FullGrid:
         return cells
 
     def cell_angles(self, data: mujoco.MjData) -> np.ndarray:
-        """The steering angle of every cell [rad]."""
+        """The drive direction of every cell [rad]."""
         return self.joints.angles(data)
 
     def place(self, data: mujoco.MjData, needed: np.ndarray, t: float, poses: np.ndarray) -> str | None:
