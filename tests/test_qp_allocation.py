@@ -217,3 +217,29 @@ def test_all_dead_rollers_deliver_nothing():
 def test_bad_settings_are_refused(kwargs):
     with pytest.raises(ValueError):
         QpAllocator(**kwargs)
+
+
+# omni-wheels: drive directions at 120° repeating over the grid (as three wheels of a hexagonal module)
+OMNI = np.arange(20) % 3 * (2.0 * math.pi / 3.0) + 0.5
+
+
+def test_a_fit_where_no_roller_slides_is_the_closed_form():
+    jt = qp_allocation._jacobians(POINTS - CENTER)
+    slides = np.zeros(20, bool)
+    np.testing.assert_allclose(
+        qp_allocation._sliding_fit(jt, WEIGHTS, OMNI, slides), qp_allocation._fit_matrix(jt, WEIGHTS), atol=1e-12
+    )
+
+
+def test_rollers_that_slide_across_their_direction_count_only_along_it():
+    d = np.column_stack([np.cos(OMNI), np.sin(OMNI)])
+    along = np.sum(rigid_velocity(POINTS, CENTER, TWIST) * d, axis=1)
+    across = np.random.default_rng(3).normal(size=20)[:, None] * np.column_stack([-d[:, 1], d[:, 0]])
+    fit = qp_allocation._sliding_fit(qp_allocation._jacobians(POINTS - CENTER), WEIGHTS, OMNI, np.ones(20, bool))
+    # the wheels' speeds along their directions deliver the twist; what they do across moves nothing
+    np.testing.assert_allclose(fit @ (along[:, None] * d + across).reshape(-1), TWIST, atol=1e-9)
+    result = QpAllocator().allocate(
+        POINTS, CENTER, WEIGHTS, TWIST, GYRATION, stuck_angle=OMNI, slides=np.ones(20, bool)
+    )
+    assert result.ok and result.residual < 1e-6
+    np.testing.assert_allclose(result.velocity, along[:, None] * d, atol=1e-6)  # each wheel along its direction

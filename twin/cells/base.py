@@ -25,11 +25,14 @@ class Drives:
     """What the cells' actuators deliver: a top surface speed spin · `radius` along each cell's drive direction.
 
     `direction` (n,) [rad] is NaN where a cell steers (it can drive any direction: steering + spin)
-    and the only drive direction where it can just spin; the allocation reads it, never the kind.
+    and the only drive direction where it can just spin; the allocation reads these, never the kind.
     """
 
     radius: float  # [m]: surface speed [m/s] per spin rate [rad/s]
     direction: np.ndarray  # (n,) [rad], NaN: steerable
+    # (n,) cells that hold a parcel along their direction only, letting it slide across (an omni-wheel's
+    # passive rollers): the QP fits only their speed along it; None: every cell grips in every direction
+    slides: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

@@ -110,15 +110,17 @@ class QpStage:
         seized: np.ndarray | None = None,
         freewheeling: np.ndarray | None = None,
         stuck: np.ndarray | None = None,
+        slides: np.ndarray | None = None,
     ) -> None:
         """`points` (n, 2) every cell's centre; the masks (n,) are the known faults (None: none).
 
-        `stuck` (n,) the drive direction of the cells that cannot steer (NaN where they can).
+        `stuck` (n,) the drive direction of the cells that cannot steer (NaN where they can), `slides`
+        (n,) the cells that hold a parcel along it only (their kind's `Drives.slides`).
         """
         self.allocator = QpAllocator(speed_max=speed_max, change_weight=CHANGE_WEIGHT, solver="auto")
         self.points = points
         self.speed_max = speed_max
-        self.seized, self.freewheeling, self.stuck = seized, freewheeling, stuck
+        self.seized, self.freewheeling, self.stuck, self.slides = seized, freewheeling, stuck, slides
         self.last = np.full((len(points), 2), np.nan)
 
     def solve(
@@ -146,6 +148,7 @@ class QpStage:
             shape.gyration,
             dead=dead,
             stuck_angle=None if self.stuck is None else self.stuck[idx],
+            slides=None if self.slides is None else self.slides[idx],
             previous=self.last[idx],
         )
         velocity[under] = result.velocity
@@ -291,6 +294,7 @@ class RollerAllocation:
                 seized=seized,
                 freewheeling=dead if seized is None else None,
                 stuck=fixed_angle,
+                slides=drives.slides,
             )
         return cls(
             layout,

@@ -83,6 +83,23 @@ def _fit_matrix(jt: np.ndarray, weights: np.ndarray) -> np.ndarray:
     return np.array([*inverse, [a * c / det, -a * d / det, a * a / det]]) @ weighted
 
 
+def _sliding_fit(jt: np.ndarray, weights: np.ndarray, angle: np.ndarray, slides: np.ndarray) -> np.ndarray:
+    """M (3, 2m) when the rollers in `slides` (m,) hold the parcel along their `angle` (m,) only.
+
+    An omni-wheel's passive rollers let the parcel slide across its drive direction d, so only
+    d · w enters the fit: M = (Σ α JᵀP J)⁻¹ [α JᵀP … ] with P = d dᵀ for those and I for the rest
+    (`_fit_matrix` is the closed form of P = I), with the same ridge.
+    """
+    m = len(weights)
+    projector = np.tile(np.eye(2), (m, 1, 1))
+    d = np.column_stack([np.cos(angle[slides]), np.sin(angle[slides])])
+    projector[slides] = d[:, :, None] * d[:, None, :]
+    weighted = np.einsum("kmi,mij->kmj", jt.reshape(3, m, 2), projector).reshape(3, 2 * m) * np.repeat(weights, 2)
+    normal = weighted @ jt.T
+    normal += RIDGE * (np.trace(normal) / 3.0 or 1.0) * np.eye(3)
+    return np.linalg.solve(normal, weighted)
+
+
 def rigid_velocity(points: np.ndarray, center: np.ndarray, twist: np.ndarray) -> np.ndarray:
     """Velocities (m, 2) [m/s] of `points` (m, 2) on a rigid body at `center` moving with world twist (V_x, V_y, ω)."""
     return (twist @ _jacobians(points - center)).reshape(-1, 2)
@@ -160,6 +177,7 @@ class QpAllocator:
         *,
         dead: np.ndarray | None = None,
         stuck_angle: np.ndarray | None = None,
+        slides: np.ndarray | None = None,
         previous: np.ndarray | None = None,
     ) -> AllocationResult:
         """Surface velocities for rollers at `points` (m, 2) under a parcel at `center` commanded to world `twist`.
@@ -167,13 +185,17 @@ class QpAllocator:
         `weights` (m,) are the footprint weights α, `gyration` the footprint's radius of gyration [m]
         (> 0). `dead` (m,) marks seized rollers (held at 0, still in the fit), `stuck_angle` (m,) the
         steer angle of rollers that cannot steer (NaN where they can; a dead one stays dead).
+        `slides` (m,) marks rollers that hold the parcel along their `stuck_angle` only (omni-wheels).
         `previous` (m, 2) are these rollers' last velocities; where None or NaN, the rigid field.
         """
         if not gyration > 0.0:
             raise ValueError(f"the radius of gyration must be > 0, not {gyration}")
         m = len(points)
         jt = _jacobians(points - center)
-        fit = _fit_matrix(jt, weights)
+        if slides is not None and slides.any():
+            fit = _sliding_fit(jt, weights, stuck_angle, slides)
+        else:
+            fit = _fit_matrix(jt, weights)
         scale = np.array([1.0, 1.0, gyration])
         rigid = twist @ jt
         last = rigid if previous is None else np.where(np.isnan(previous.reshape(-1)), rigid, previous.reshape(-1))
