@@ -16,7 +16,6 @@ from pathlib import Path
 
 import numpy as np
 
-from twin.cells import cell_kind
 from twin.cells.base import CellKind, Layout
 from twin.conveyor.faults import RollerFaults, roller_faults
 from twin.conveyor.parcels import ParcelShape, parcel_shape
@@ -25,6 +24,7 @@ from twin.flow.geometry import footprints_at, overlapping
 from twin.flow.setup import FlowSetup, prepare_flow
 from twin.models import ParcelModel
 from twin.reference import Reference, build_reference
+from twin.registry import CELLS
 from twin.scenario.schema import ReferenceConfig, Scenario
 
 
@@ -83,7 +83,7 @@ def reference_for(cfg: ReferenceConfig, ts: float, where: str = "reference") -> 
 def prepare(scenario: Scenario) -> Setup:
     """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
     ctrl = scenario.controller
-    cell = cell_kind(scenario.conveyor)
+    cell = CELLS.load(scenario.conveyor.cell)(scenario.conveyor)
     layout = cell.layout()
     faults = roller_faults(scenario, layout)
     if scenario.flow.on:

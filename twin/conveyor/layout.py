@@ -5,11 +5,14 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from twin.errors import ScenarioError
-from twin.scenario.schema import ConveyorConfig
+
+if TYPE_CHECKING:
+    from twin.scenario.schema import ConveyorConfig
 
 
 @dataclass(frozen=True)
