@@ -230,7 +230,8 @@ class _ConveyorShared(Checked):
     cell: str = spec(
         "steerable_roller",
         choices=CELLS,
-        doc="cell kind: the hardware of one cell (twin.registry.CELLS); its keys are the roller keys below",
+        doc="cell kind, the hardware of every cell (twin.registry.CELLS); steerable_roller reads the roller, "
+        "spin and steer keys, a kind with keys of its own reads [conveyor.<kind>]",
     )
     rows: int = spec(20, lo=1, hi=400, doc="roller rows (along y)")
     cols: int = spec(20, lo=1, hi=400, doc="roller columns (along x)")
