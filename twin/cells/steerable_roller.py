@@ -19,6 +19,7 @@ backend before MuJoCo loads.
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -30,7 +31,7 @@ from twin.palette import ROLLER
 if TYPE_CHECKING:
     import mujoco
 
-    from twin.cells.rollers import RollerJoints
+    from twin.cells.rollers import FaultRows, RollerJoints
     from twin.scenario.schema import ConveyorConfig
 
 BRAKE = 1e3  # joint damping of a seized joint [N m s/rad]: a parcel's friction barely moves it
@@ -143,13 +144,19 @@ class SteerableRoller:
         steer_act.forcelimited, steer_act.forcerange = True, [-cfg.steer_torque, cfg.steer_torque]
         add_spin_actuator(spec, cfg, cell)
 
+    @functools.cached_property
+    def fault_rows(self) -> FaultRows:
+        """A healthy and a faulty roller's parameters, compiled once per kind (every plant of a setup shares them)."""
+        from twin.cells.rollers import FaultRows
+
+        return FaultRows.of(self, steers=True)
+
     def joints(self, model: mujoco.MjModel, names: list[str]) -> RollerJoints:
-        from twin.cells.rollers import FaultRows, RollerJoints
+        from twin.cells.rollers import RollerJoints
 
         cfg = self.cfg
-        rows = FaultRows.of(self, steers=True)
         inertia = 0.5 * cfg.roller_mass * cfg.roller_radius**2
-        return RollerJoints(model, names, rows=rows, spin_inertia=inertia, spin_kv=cfg.spin_kv)
+        return RollerJoints(model, names, rows=self.fault_rows, spin_inertia=inertia, spin_kv=cfg.spin_kv)
 
     def drawing(self, layout: GridLayout) -> CellDrawing:
         """Every roller across y at rest (steering angle 0)."""

@@ -52,7 +52,8 @@ class ContactPlant:
         # the parcels on the surface: a flow's slots start parked
         self.active = np.full(len(self.shapes), not self.open_edges)
         faults = setup.faults
-        self._healthy = ~faults.dead & np.isnan(faults.stuck_angle)
+        stuck = ~np.isnan(faults.stuck_angle)
+        self._healthy = ~faults.dead & ~stuck
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
         self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
