@@ -49,7 +49,7 @@ class StepLog:
     slip: list[np.ndarray] = field(default_factory=list)  # (N,) |commanded − achieved parcel velocity|
     residual: list[np.ndarray] = field(default_factory=list)  # (N,) twist the rollers could not deliver (qp)
     roller_error: list[float] = field(default_factory=list)  # RMS roller surface-speed error [m/s]
-    roller_angle: list[np.ndarray] = field(default_factory=list)  # (m,) achieved drive direction of each driven cell
+    roller_angle: list[np.ndarray] = field(default_factory=list)  # (m,) achieved steer angle of each driven roller
     roller_spin: list[np.ndarray] = field(default_factory=list)  # (m,) achieved spin rate [rad/s] of each
     frames: list[tuple[int, np.ndarray]] = field(default_factory=list)  # (step, RGB image) with --render
 
