@@ -352,7 +352,7 @@ def test_a_placed_slot_takes_the_parcels_size_mass_and_friction(contact_slots):
             normal += force[0]
     assert normal == pytest.approx(2.0 * 9.81, rel=0.03)  # its weight: the mass was set
     geom = plant.parcels.geom[0]
-    pairs = plant._pairs_of(geom)
+    pairs = plant.slots.pairs_of(geom)
     others = np.where(m.pair_geom1[pairs] == geom, m.pair_geom2[pairs], m.pair_geom1[pairs])
     rollers = pairs[[m.geom(int(o)).name.startswith("p") and "parcel" not in m.geom(int(o)).name for o in others]]
     assert len(rollers) == plant.bank.size

@@ -19,11 +19,12 @@ import mujoco
 import numpy as np
 
 from twin.conveyor.allocation import DriveSet, RollerAllocation
-from twin.conveyor.mjcf import PARK_Z, compiled_model
+from twin.conveyor.mjcf import compiled_model
 from twin.models import wrap_angle
-from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface
+from twin.plant.base import Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
+from twin.plant.parcel_slots import ParcelSlots
 from twin.plant.roller_bank import FullGrid, PooledGrid, pooled_slots
 from twin.status import OK, Outcome, RunStatus
 
@@ -48,7 +49,6 @@ class ContactPlant:
         self._ts = setup.scenario.controller.ts
         self.substeps = setup.scenario.substeps
         self.layout, self.shapes = setup.layout, list(setup.shapes)
-        self._roller_friction = cfg.friction
         self.open_edges = setup.flow is not None  # a flow's parcels leave across the edges by design
         # the parcels on the surface: a flow's slots start parked
         self.active = np.full(len(self.shapes), not self.open_edges)
@@ -59,6 +59,7 @@ class ContactPlant:
         self.model = compiled_model(setup, start_poses, pool=slots)
         self.data = mujoco.MjData(self.model)
         self.parcels = ParcelBodies(self.model, len(self.shapes))
+        self.slots = ParcelSlots(self.model, self.data, self.parcels, self.shapes, cfg.friction, setup.cell.top)
         if slots:
             self.bank: FullGrid | PooledGrid = PooledGrid(self.model, setup, slots)
         else:
@@ -113,23 +114,9 @@ class ContactPlant:
 
     def scene(self) -> Scene:
         """The surface read back from the compiled model, every cell (pooled or not) drawn where it is."""
-        parcels = [self._parcel_geometry(j) for j in range(len(self.shapes))]
+        parcels = [self.slots.geometry(j) for j in range(len(self.shapes))]
         surface = self.model.geom("surface").size[:2].copy()
         return Scene(parcels=parcels, surface_half=surface, cells=self.cell.drawing(self.layout))
-
-    def _parcel_geometry(self, j: int) -> ParcelGeometry:
-        m = self.model
-        geom = m.geom(f"parcel{j}")
-        if geom.type[0] == mujoco.mjtGeom.mjGEOM_BOX:
-            return ParcelGeometry(half_size=geom.size.copy())
-        mesh = m.mesh(int(geom.dataid[0]))
-        start, count = int(mesh.vertadr[0]), int(mesh.vertnum[0])
-        fstart, fcount = int(mesh.faceadr[0]), int(mesh.facenum[0])
-        # mesh data are in the geom frame: bring them into the body frame for drawing
-        rot = np.empty(9)
-        mujoco.mju_quat2Mat(rot, geom.quat)
-        verts = m.mesh_vert[start : start + count] @ rot.reshape(3, 3).T + geom.pos
-        return ParcelGeometry(half_size=None, vertices=verts, faces=m.mesh_face[fstart : fstart + fcount])
 
     def step(self, u: np.ndarray) -> None:
         d = self.data
@@ -208,79 +195,19 @@ class ContactPlant:
         return dataclasses.replace(drive, owner=on[drive.owner], residual=residual)
 
     def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
-        """Put parcel slot j (a box) on the rollers at `pose` moving with parcel-frame `twist` (a flow's arrival).
-
-        The slot's geom takes the box's size (with its bounding sphere and box), its body the mass
-        and inertia (and the inverse weights the constraint solver scales contacts by), and its
-        contact pairs the friction of the new parcel: one compiled model serves every arrival.
-        """
-        m, d = self.model, self.data
-        body, geom = self.parcels.body[j], self.parcels.geom[j]
-        half = np.asarray(shape.half_size, dtype=float)
-        m.geom_size[geom] = half
-        m.geom_rbound[geom] = float(np.linalg.norm(half))
-        m.geom_aabb[geom] = [0.0, 0.0, 0.0, *half]
-        m.geom_friction[geom, 0] = shape.friction
-        inertia = np.diag(shape.inertia).copy()
-        m.body_mass[body] = shape.mass
-        m.body_inertia[body] = inertia
-        m.body_invweight0[body] = [1.0 / shape.mass, float(np.mean(1.0 / inertia))]
-        dof = self.parcels.dof[j]
-        m.dof_invweight0[dof : dof + 3] = 1.0 / shape.mass
-        m.dof_invweight0[dof + 3 : dof + 6] = float(np.mean(1.0 / inertia))
-        m.body_gravcomp[body] = 0.0
-        self.shapes[j] = shape
-        for pair in self._pairs_of(geom):
-            other = int(m.pair_geom2[pair] if m.pair_geom1[pair] == geom else m.pair_geom1[pair])
-            slot = np.flatnonzero(self.parcels.geom == other)
-            if slot.size:
-                mu = min(shape.friction, self.shapes[int(slot[0])].friction)
-            elif m.geom(other).name.startswith("outfeed"):
-                continue
-            else:
-                mu = min(self._roller_friction, shape.friction)
-            m.pair_friction[pair, :2] = mu
-        adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
-        top = self.cell.top
-        d.qpos[adr : adr + 7] = [
-            pose[0],
-            pose[1],
-            top + shape.bottom,
-            np.cos(pose[2] / 2),
-            0.0,
-            0.0,
-            np.sin(pose[2] / 2),
-        ]
-        c, s = np.cos(pose[2]), np.sin(pose[2])
-        d.qvel[vadr : vadr + 6] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], -0.0, 0.0, 0.0, twist[2]]
+        """Put parcel slot j (a box) on the cells at `pose` moving with parcel-frame `twist` (a flow's arrival)."""
+        self.slots.place(j, shape, pose, twist)
         self.active[j] = True
         self.bank.set_shapes(tuple(self.shapes))
 
     def park(self, j: int, pose: np.ndarray) -> None:
         """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""
-        m, d = self.model, self.data
-        adr, vadr = self.parcels.qpos[j], self.parcels.dof[j]
-        d.qpos[adr : adr + 7] = [pose[0], pose[1], PARK_Z, 1.0, 0.0, 0.0, 0.0]
-        d.qvel[vadr : vadr + 6] = 0.0
-        m.body_gravcomp[self.parcels.body[j]] = 1.0
+        self.slots.park(j, pose)
         self.active[j] = False
-
-    def _pairs_of(self, geom: int) -> np.ndarray:
-        m = self.model
-        return np.flatnonzero((m.pair_geom1 == geom) | (m.pair_geom2 == geom))
 
     def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
         """Pairs of `slots` whose parcels touch now, from MuJoCo's contacts."""
-        d = self.data
-        geoms = d.contact.geom[: d.ncon]
-        dist = d.contact.dist[: d.ncon]
-        slot_of = {int(self.parcels.geom[j]): int(j) for j in slots}
-        out = set()
-        for (g1, g2), gap in zip(geoms, dist, strict=True):
-            if gap <= 0.0 and int(g1) in slot_of and int(g2) in slot_of:
-                a, b = slot_of[int(g1)], slot_of[int(g2)]
-                out.add((min(a, b), max(a, b)))
-        return out
+        return self.slots.contacts(slots)
 
     def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
         fault = physics_fault(self.data, self._warnings)
