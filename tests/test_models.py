@@ -6,7 +6,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 from paper_model import dynamics, euler_step, linearize
 
-from twin.models import tracking_error, wrap_angle
+from twin.models import tracking_error
+from twin.planar import wrap_angle
 
 finite = st.floats(-20, 20, allow_nan=False)
 
@@ -57,7 +58,7 @@ def test_heading_error_is_wrapped():
 
 @given(angle=st.floats(-1e4, 1e4, allow_nan=False))
 def test_scalar_wrap_agrees_with_the_vectorized_one(angle):
-    from twin.models import wrap_scalar
+    from twin.planar import wrap_scalar
 
     assert wrap_scalar(angle) == pytest.approx(wrap_angle(angle), abs=1e-9) or abs(wrap_angle(angle)) == pytest.approx(
         np.pi

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from twin.control.qp import qp_backends
 from twin.conveyor import qp_allocation
-from twin.conveyor.qp_allocation import QpAllocator, fitted_twist, rigid_velocity
+from twin.conveyor.qp_allocation import QpAllocator, _fit_matrix, _jacobians
 
 # a 5 × 4 grid of rollers 0.1 m apart under a 0.5 m × 0.4 m parcel whose centre is off the grid's
 CENTER = np.array([0.03, -0.02])
@@ -20,6 +20,16 @@ TWIST = np.array([0.4, -0.1, 0.8])
 DEAD = np.isin(np.arange(20), [0, 1, 4, 5, 8, 13])  # 30 %, bunched on one side so the rest must turn harder
 STUCK = np.full(20, np.nan)
 STUCK[[10, 15, 18]] = [0.3, 2.0, -1.2]
+
+
+def rigid_velocity(points: np.ndarray, center: np.ndarray, twist: np.ndarray) -> np.ndarray:
+    """Velocities (m, 2) [m/s] of `points` (m, 2) on a rigid body at `center` moving with world twist (V_x, V_y, ω)."""
+    return (twist @ _jacobians(points - center)).reshape(-1, 2)
+
+
+def fitted_twist(points: np.ndarray, center: np.ndarray, weights: np.ndarray, velocity: np.ndarray) -> np.ndarray:
+    """The twist (V_x, V_y, ω) a parcel at `center` takes from rollers at `points` moving at `velocity` (m, 2)."""
+    return _fit_matrix(_jacobians(points - center), weights) @ velocity.reshape(-1)
 
 
 def _independent_fit(points, center, weights):

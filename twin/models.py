@@ -26,23 +26,13 @@ from typing import Any
 
 import numpy as np
 
+from twin.planar import wrap_angle
+
 NX = 3  # the pose (x, y, θ)
 NU = 2  # the unicycle's input (v, ω)
 GRAVITY = 9.81  # [m/s²]
 KINDS = ("unicycle", "holonomic")
 DYNAMICS = ("kinematic", "friction")
-
-
-def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
-    """Wrap to (−π, π]: heading errors are always compared on this interval."""
-    wrapped = np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2.0 * np.pi)
-    return float(wrapped) if np.ndim(wrapped) == 0 else wrapped
-
-
-def wrap_scalar(angle: float) -> float:
-    """`wrap_angle` for one float without numpy's per-call overhead (the controllers' hot path)."""
-    r = math.remainder(angle, 2.0 * math.pi)
-    return math.pi if r == -math.pi else r
 
 
 def unicycle_rates(theta: Any, v: Any, omega: Any, lib: Any) -> tuple[Any, Any, Any]:

@@ -22,6 +22,7 @@ import numpy as np
 
 from twin.errors import ScenarioError
 from twin.inputs import read_text
+from twin.planar import to_body
 from twin.registry import REFERENCES
 from twin.scenario.schema import SPAN, ReferenceConfig
 
@@ -80,10 +81,8 @@ def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | float | None =
         theta = np.unwrap(np.broadcast_to(np.asarray(theta, dtype=float), (len(xy),)))
     omega = np.gradient(theta, ts, edge_order=edge)
     # the velocity in the parcel frame: a reference driven backwards keeps its sign
-    c, s = np.cos(theta), np.sin(theta)
-    v = vel[:, 0] * c + vel[:, 1] * s
-    v_y = -vel[:, 0] * s + vel[:, 1] * c
-    return Reference(ts=ts, states=np.column_stack([xy, theta]), twist=np.column_stack([v, v_y, omega]))
+    along = to_body(vel, theta)
+    return Reference(ts=ts, states=np.column_stack([xy, theta]), twist=np.column_stack([along, omega]))
 
 
 Heading = np.ndarray | float | None  # per point, constant, or None for the tangent

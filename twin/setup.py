@@ -164,15 +164,12 @@ def _check_on_surface(scenario: Scenario, j: int, layout: Layout, shape: ParcelS
             f"{label}: footprint {extent[0]:.3g} x {extent[1]:.3g} m is larger than the "
             f"{2 * half[0]:.3g} x {2 * half[1]:.3g} m surface (conveyor.rows, conveyor.cols, conveyor.pitch)"
         )
-    states = ref.states
-    c, s = np.cos(states[:, 2]), np.sin(states[:, 2])
-    fx, fy = shape.footprint[:, 0], shape.footprint[:, 1]
-    corners_x = states[:, :1] + c[:, None] * fx - s[:, None] * fy
-    corners_y = states[:, 1:2] + s[:, None] * fx + c[:, None] * fy
-    out = (np.abs(corners_x) > half[0]).any(axis=1) | (np.abs(corners_y) > half[1]).any(axis=1)
+    corners = footprints_at(shape.footprint, ref.states)  # (steps, corners, 2)
+    out = (np.abs(corners) > half).any(axis=(1, 2))
     if out.any():
         k = int(np.argmax(out))
         raise ScenarioError(
             f"{scenario.reference_label(j)}: the parcel leaves the surface at t = {k * scenario.controller.ts:.2f} s "
-            f"(x = {states[k, 0]:.3f}, y = {states[k, 1]:.3f} m); the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
+            f"(x = {ref.states[k, 0]:.3f}, y = {ref.states[k, 1]:.3f} m); "
+            f"the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
         )

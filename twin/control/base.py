@@ -7,7 +7,8 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from twin.models import ParcelModel, wrap_scalar
+from twin.models import ParcelModel
+from twin.planar import wrap_scalar
 from twin.registry import CONTROLLERS
 
 if TYPE_CHECKING:

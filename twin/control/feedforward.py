@@ -23,7 +23,8 @@ import math
 import numpy as np
 
 from twin.control.base import ControlResult, model_state
-from twin.models import NX, ParcelModel, held_rollout, scale_into, wrap_scalar
+from twin.models import NX, ParcelModel, held_rollout, scale_into
+from twin.planar import wrap_scalar
 from twin.scenario.schema import ControllerConfig
 
 

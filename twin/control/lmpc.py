@@ -38,7 +38,8 @@ import numpy as np
 
 from twin.control.base import ControlResult, align_heading, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
-from twin.models import NX, ParcelModel, wrap_scalar
+from twin.models import NX, ParcelModel
+from twin.planar import wrap_scalar
 from twin.scenario.schema import ControllerConfig
 
 

@@ -24,25 +24,13 @@ from twin.conveyor.faults import RollerFaults
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
 from twin.models import scale_into
+from twin.planar import rigid_field, to_world, twist_to_world
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 # The QP's pull towards the rollers' last velocities (QpAllocator's default is 1e-2): at 1e-2 the twist
 # trailed every change of command, which cost free-wheeling faults 1.8 -> 3.7 mm RMS against rigid; at
 # 1e-4 they match rigid (1.9 mm) and seized rollers do as well as before (conveyor, seeds 0-4).
 CHANGE_WEIGHT = 1e-4
-
-
-def centre_velocity(pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
-    """World-frame velocity (2,) of the parcel's centre under its parcel-frame twist (v_x, v_y, ω)."""
-    c, s = np.cos(pose[2]), np.sin(pose[2])
-    return np.array([twist[0] * c - twist[1] * s, twist[0] * s + twist[1] * c])
-
-
-def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
-    """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under its twist (3,)."""
-    v_p, omega = centre_velocity(pose, twist), twist[2]
-    rel = points - pose[:2]
-    return np.column_stack([v_p[0] - omega * rel[:, 1], v_p[1] + omega * rel[:, 0]])
 
 
 def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -66,8 +54,7 @@ def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, *margins: f
     poses = np.atleast_2d(pose)
     normals, offsets = shape.halfplanes
     # edge normals turned into the world frame, for every pose at once: (k, edges, 2)
-    c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
-    world = np.stack([c * normals[:, 0] - s * normals[:, 1], s * normals[:, 0] + c * normals[:, 1]], axis=-1)
+    world = to_world(normals[None], poses[:, 2:3])
     along = np.einsum("ked,kd->ke", world, poses[:, :2])
     projected = np.einsum("ked,nd->kne", world, points)
     masks = tuple(
@@ -137,7 +124,7 @@ class QpStage:
         idx = cells[under]
         if not len(idx):
             return velocity, 0.0, 0.0
-        world = np.array([*centre_velocity(pose, twist), twist[2]])
+        world = twist_to_world(twist, pose[2])
         weights = np.ones(len(idx)) if self.freewheeling is None else (~self.freewheeling[idx]).astype(float)
         dead = None if self.seized is None else self.seized[idx]
         result = self.allocator.allocate(

@@ -100,16 +100,6 @@ def _sliding_fit(jt: np.ndarray, weights: np.ndarray, angle: np.ndarray, slides:
     return np.linalg.solve(normal, weighted)
 
 
-def rigid_velocity(points: np.ndarray, center: np.ndarray, twist: np.ndarray) -> np.ndarray:
-    """Velocities (m, 2) [m/s] of `points` (m, 2) on a rigid body at `center` moving with world twist (V_x, V_y, ω)."""
-    return (twist @ _jacobians(points - center)).reshape(-1, 2)
-
-
-def fitted_twist(points: np.ndarray, center: np.ndarray, weights: np.ndarray, velocity: np.ndarray) -> np.ndarray:
-    """The twist (V_x, V_y, ω) a parcel at `center` takes from rollers at `points` moving at `velocity` (m, 2)."""
-    return _fit_matrix(_jacobians(points - center), weights) @ velocity.reshape(-1)
-
-
 @functools.cache
 def _octagon(m: int) -> np.ndarray:
     """The diagonal octagon rows (4m, 2m) on the velocities of m rollers, block-diagonal (built once per m)."""

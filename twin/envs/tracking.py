@@ -34,6 +34,7 @@ import numpy as np
 from twin.envs.base import TwinEnv, env_scenario, positive, weight
 from twin.episode import Command
 from twin.errors import TwinError
+from twin.planar import wrap_scalar
 from twin.plant import Plant
 from twin.scenario.schema import Scenario
 from twin.setup import Setup, prepare
@@ -116,7 +117,7 @@ class TrackingEnv(TwinEnv):
         obs = self._now
         ref, true = obs.windows[0][0][0], obs.true[0]
         dx, dy = float(ref[0]) - float(true[0]), float(ref[1]) - float(true[1])
-        dtheta = math.remainder(float(ref[2]) - float(true[2]), 2.0 * math.pi)
+        dtheta = wrap_scalar(float(ref[2]) - float(true[2]))
         pos, head = self._tolerance
         position, heading = (dx * dx + dy * dy) / pos**2, dtheta * dtheta / head**2
         scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
@@ -179,8 +180,8 @@ class TrackingEnv(TwinEnv):
     def _observation(self) -> np.ndarray:
         """Pose error, twist, the window's poses seen from the parcel and its twists (see the module's doc).
 
-        Each reference pose is (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped); in plain floats, as a few dozen
-        numbers cost less that way than through numpy's per-call overhead.
+        Each reference pose is (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped): `twin.planar.to_body` written out in
+        plain floats, as a few dozen numbers cost less that way than through numpy's per-call overhead.
         """
         obs = self._now
         states, ref_twist = obs.windows[0]
@@ -189,7 +190,7 @@ class TrackingEnv(TwinEnv):
         seen = []
         for rx, ry, rtheta in states.tolist():
             dx, dy = rx - x, ry - y
-            seen.append((c * dx + s * dy, c * dy - s * dx, math.remainder(rtheta - theta, 2.0 * math.pi)))
+            seen.append((c * dx + s * dy, c * dy - s * dx, wrap_scalar(rtheta - theta)))
         flat = [*seen[0], *twist[:3]]
         for row in seen[1:]:
             flat.extend(row)

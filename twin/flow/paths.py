@@ -17,6 +17,7 @@ import numpy as np
 
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.section import Exit, Section
+from twin.planar import wrap_scalar
 
 MIN_CRAWL = 0.02  # slowest planned transport speed [m/s]
 DS = 0.005  # arc-length resolution of paths [m]
@@ -148,7 +149,7 @@ def route(motion: Motion, ex: Exit, shape: ParcelShape, *, speed: float, accel: 
         motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=min(EXIT_ZONE, 0.5 * _room(motion, ex))
     )
     limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
-    turn = math.remainder(ex.heading - motion.pose[2], 2 * math.pi)
+    turn = wrap_scalar(ex.heading - motion.pose[2])
     theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
     # a delay is taken after the entry run, and never before the parcel could brake to a crawl
     brake = motion.speed**2 / (2.0 * accel)

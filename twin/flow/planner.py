@@ -31,6 +31,7 @@ from twin.flow.reservations import Limits, Plan, Reservations
 from twin.flow.section import Section
 from twin.flow.timing import REPLAN_SKIP, search
 from twin.models import GRAVITY
+from twin.planar import wrap_scalar
 from twin.reference import from_positions
 
 ACCEL_SHARE = 0.5  # of the friction limit μ g that the plan uses (the rest is the controller's margin)
@@ -124,7 +125,7 @@ class Planner(Reservations):
             return None
         pose = section.poses_to_world(motion.pose)
         offset = pose - old[0]
-        offset[2] = math.remainder(offset[2], 2 * math.pi)
+        offset[2] = wrap_scalar(offset[2])
         steps = max(REJOIN_STEPS, math.ceil(1.875 * np.hypot(*offset[:2]) / (REJOIN_SPEED * lim.speed * lim.ts)))
         if steps >= len(old):
             return None

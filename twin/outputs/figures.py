@@ -17,11 +17,12 @@ import numpy as np
 
 from twin import palette
 from twin.cells.base import Layout
-from twin.conveyor.allocation import inside, rigid_field
+from twin.conveyor.allocation import inside
 from twin.errors import TwinError
 from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
 from twin.outputs.trace import ADDED_COLUMNS, CSV_COLUMNS
+from twin.planar import rigid_field, to_world
 from twin.scenario import Scenario, from_dict
 from twin.setup import Setup, prepare
 
@@ -222,8 +223,7 @@ def field_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str,
         if j == 0:
             ax.set_xlim(pose[0] - reach, pose[0] + reach)
             ax.set_ylim(pose[1] - reach, pose[1] + reach)
-        c, s = np.cos(pose[2]), np.sin(pose[2])
-        outline = np.vstack([shape.footprint, shape.footprint[:1]]) @ np.array([[c, s], [-s, c]]) + pose[:2]
+        outline = to_world(np.vstack([shape.footprint, shape.footprint[:1]]), pose[2]) + pose[:2]
         ax.plot(outline[:, 0], outline[:, 1], color="0.2", lw=1.2, zorder=5)
         ax.plot(p["x_ref"], p["y_ref"], "--", color="0.6", lw=0.8, zorder=2)
         ax.set_title(

@@ -20,7 +20,7 @@ import numpy as np
 
 from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import compiled_model
-from twin.models import wrap_angle
+from twin.planar import to_world, twist_to_body, wrap_angle
 from twin.plant.base import Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
@@ -99,10 +99,7 @@ class ContactPlant:
 
     def twists(self) -> np.ndarray:
         """Parcel-frame (v_x, v_y, ω) of every parcel, from MuJoCo's velocities."""
-        vel = self.parcels.velocities(self.data)
-        theta = self.observe()[:, 2]
-        c, s = np.cos(theta), np.sin(theta)
-        return np.column_stack([c * vel[:, 0] + s * vel[:, 1], -s * vel[:, 0] + c * vel[:, 1], vel[:, 2]])
+        return twist_to_body(self.parcels.velocities(self.data), self.observe()[:, 2])
 
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
@@ -151,8 +148,7 @@ class ContactPlant:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
         vel = self.parcels.velocities(self.data)
         poses = self.observe()
-        c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
-        commanded = np.column_stack([u[:, 0] * c - u[:, 1] * s, u[:, 0] * s + u[:, 1] * c])
+        commanded = to_world(u[:, :2], poses[:, 2])
         log = self.log
         log.body_pose.append(start_pose)
         log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))

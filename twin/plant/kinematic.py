@@ -16,6 +16,7 @@ import numpy as np
 from twin.errors import TwinError
 from twin.flow.geometry import footprints_at, overlapping
 from twin.models import scale_into, twist_step
+from twin.planar import twist_to_body, twist_to_world
 from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface, planar_body_pose
 from twin.status import OK, Outcome, RunStatus
 
@@ -95,9 +96,7 @@ class KinematicPlant:
         """The twist commanded last (kinematic dynamics: what the parcels moved with), or the dragged velocity now."""
         if self._limits is None:
             return self._twist.copy()
-        c, s = np.cos(self._x[:, 2]), np.sin(self._x[:, 2])
-        vx, vy = self._velocity[:, 0], self._velocity[:, 1]
-        return np.column_stack([c * vx + s * vy, -s * vx + c * vy, self._velocity[:, 2]])
+        return twist_to_body(self._velocity, self._x[:, 2])
 
     def step(self, u: np.ndarray) -> None:
         pose = planar_body_pose(self._x)
@@ -126,8 +125,7 @@ class KinematicPlant:
 
     def _drag(self, u: np.ndarray) -> None:
         """Friction dynamics: velocities move toward the surface's at ≤ (a_max, α_max); slip is what is left."""
-        c, s = np.cos(self._x[:, 2]), np.sin(self._x[:, 2])
-        target = np.column_stack([c * u[:, 0] - s * u[:, 1], s * u[:, 0] + c * u[:, 1], u[:, 2]])
+        target = twist_to_world(u, self._x[:, 2])
         dt = self._ts / FRICTION_SUBSTEPS
         reach_lin, reach_ang = self._limits[:, 0] * dt, self._limits[:, 1] * dt
         for _ in range(FRICTION_SUBSTEPS):
@@ -141,8 +139,7 @@ class KinematicPlant:
         """Put parcel slot j on the surface at `pose` moving with parcel-frame `twist` (a flow's arrival)."""
         self._x[j] = pose
         self._twist[j] = twist
-        c, s = np.cos(pose[2]), np.sin(pose[2])
-        self._velocity[j] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], twist[2]]
+        self._velocity[j] = twist_to_world(twist, pose[2])
         self._heights[j] = shape.bottom
         self._geometry[j] = ParcelGeometry(shape.half_size, shape.vertices, shape.faces)
         self._shapes[j] = shape

@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from twin.conveyor.mjcf import PARK_Z
+from twin.planar import to_world
 from twin.plant.base import ParcelGeometry
 from twin.plant.mjstate import ParcelBodies
 
@@ -79,8 +80,8 @@ class ParcelSlots:
             0.0,
             np.sin(pose[2] / 2),
         ]
-        c, s = np.cos(pose[2]), np.sin(pose[2])
-        d.qvel[vadr : vadr + 6] = [c * twist[0] - s * twist[1], s * twist[0] + c * twist[1], -0.0, 0.0, 0.0, twist[2]]
+        vx, vy = to_world(twist[:2], pose[2])
+        d.qvel[vadr : vadr + 6] = [vx, vy, -0.0, 0.0, 0.0, twist[2]]
 
     def park(self, j: int, pose: np.ndarray) -> None:
         """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""

@@ -17,7 +17,7 @@ import numpy as np
 from twin.conveyor.allocation import inside
 from twin.conveyor.mjcf import cell_names, parked_position, slot_name
 from twin.conveyor.pool import PoolExhausted, RollerPool, pool_size
-from twin.models import wrap_angle
+from twin.planar import wrap_angle
 
 if TYPE_CHECKING:
     from twin.conveyor.parcels import ParcelShape

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from twin.flow.section import EDGE_NORMALS
+from twin.planar import wrap_scalar
 
 
 @dataclass(frozen=True)
@@ -64,7 +65,7 @@ class EdgeCrossings:
                     track.front_t[edge] = float(at[0])
                 if crossed[1]:
                     step = pose - track.prev_pose
-                    step[2] = math.remainder(step[2], 2.0 * math.pi)  # a heading read in (−π, π] may wrap
+                    step[2] = wrap_scalar(step[2])  # a heading read in (−π, π] may wrap
                     track.centre[edge] = (track.prev_pose + share[1] * step, float(at[1]))
                 if crossed[2]:
                     del self._tracks[pid]

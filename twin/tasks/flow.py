@@ -21,6 +21,7 @@ from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_metrics
+from twin.planar import wrap_scalar
 from twin.status import Outcome, RunStatus
 from twin.tasks.crossings import EdgeCrossings, Exit
 from twin.tasks.replanning import Replanning
@@ -166,7 +167,7 @@ class FlowTask:
                 rec.gap_to_previous = self.cfg.speed * (rec.front_t - prev.exit_t)
             self._last_delivered[rec.exit] = rec
             target = section.exits[rec.exit].heading + section.angle
-            rec.exit_heading_error_deg = math.degrees(math.remainder(float(where[2]) - target, 2 * math.pi))
+            rec.exit_heading_error_deg = math.degrees(wrap_scalar(float(where[2]) - target))
             self.log.deliveries.append(rec)
         self.log.plans[pid] = plan
         self.planner.finish(pid)

@@ -6,7 +6,6 @@ whose replans find no clear plan (blocked, or not following) is tried again ever
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -14,6 +13,7 @@ import numpy as np
 from twin.flow.paths import Motion
 from twin.flow.planner import Planner
 from twin.flow.section import Section
+from twin.planar import to_world
 
 REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
 REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
@@ -62,7 +62,6 @@ class Replanning:
         if np.linalg.norm(ahead) < 1e-9:
             ahead = section.exits[plan.exit].normal
         ahead = ahead / np.linalg.norm(ahead)
-        c, s = math.cos(measured[2]), math.sin(measured[2])
-        world = np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
+        world = to_world(measured[3:5], measured[2])
         speed = max(float(section.vector_to_flow(world) @ ahead), 0.0)
         return Motion(pose, speed, ahead)
