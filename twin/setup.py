@@ -41,7 +41,7 @@ class Setup:
     warnings: tuple[str, ...]
     flow: FlowSetup | None = None  # a flow's arrivals and slots ([flow]); the references then hold parked slots
 
-    def model(self, j: int) -> ParcelModel:
+    def parcel_model(self, j: int) -> ParcelModel:
         """What parcel j's controller predicts with: the scenario's model and dynamics, its friction limits."""
         ctrl = self.scenario.controller
         return ParcelModel(ctrl.model, ctrl.dynamics, *self.friction_limits(j))

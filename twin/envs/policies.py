@@ -47,7 +47,7 @@ class MpcPolicy:
         env.propose(command.predicted)
         if self.flow:
             return command.u.ravel().astype(np.float32)
-        return env.model.inputs(command.u[0]).astype(np.float32)
+        return env.parcel_model.inputs(command.u[0]).astype(np.float32)
 
 
 def zero_policy(env: gym.Env) -> Policy:

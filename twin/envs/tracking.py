@@ -77,14 +77,14 @@ class TrackingEnv(TwinEnv):
         self._options(base, render_mode, record, plant_factory)
         self.scenario, self.effort, self.cost_cap = base, effort, cost_cap
         ctrl = base.controller
-        self.model = prepare(base).model(0)  # the parcel's friction limits are the same for every seed
+        self.parcel_model = prepare(base).parcel_model(0)  # the parcel's friction limits are the same for every seed
         bounds = np.array(
-            [ctrl.v_max, ctrl.omega_max] if self.model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
+            [ctrl.v_max, ctrl.omega_max] if self.parcel_model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
         )
         self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
         self._bounds = bounds
         self._bound_list = bounds.tolist()
-        self._twist_index = list(self.model.twist_index)
+        self._twist_index = list(self.parcel_model.twist_index)
         self.horizon = ctrl.horizon
         size = 6 + 6 * self.horizon
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)

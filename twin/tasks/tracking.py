@@ -39,7 +39,7 @@ class TrackingTask:
         return j
 
     def parcel_model(self, pid: int) -> ParcelModel:
-        return self.setup.model(pid)
+        return self.setup.parcel_model(pid)
 
     def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:
         return self.references[j].window(k, self.horizon)
