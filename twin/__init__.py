@@ -5,15 +5,19 @@ The stages of a run, in order (each a module or package of its own):
     scenario/   TOML or built-in name → Scenario (frozen dataclasses that check themselves; no I/O)
     setup.py    prepare(scenario) → Setup: references, parcel shapes, cell kind and layout, faults, warnings
     cells/      cell kinds (registry.py CELLS): where cells are, what they drive, one cell's MJCF, drawing
+    tasks/      what the parcels should do: tracking their references, or a flow (arrivals, plans, exits)
     models.py   what a controller predicts with: unicycle or holonomic, kinematic or friction dynamics
-    control/    one controller per parcel (LMPC, NMPC, feed-forward; registry.py lists them)
+    control/    one controller per parcel (LMPC, NMPC, feed-forward; registry.py lists them) and the
+                policy that runs them (control/policy.py)
     sensor.py   the pose measurement the controllers see (noise, delay)
+    episode.py  the episode core, the one place a step happens: task, sensor, command, plant, trace
     plant/      kinematic (paper Eq. 7) or contact (MuJoCo); the contact plant owns the
                 allocation stage (conveyor/allocation.py: twist → cell setpoints, per the kind's drives)
-    loop.py     the closed loop: Setup → Result(trace, metrics, outcome)
+    loop.py     twin.run: the episode driven by the scenario's controllers (stops, failures, progress)
     outputs/    trace, metrics, run files, Rerun recording, playback, figures, terminal tables
     sweep/      many variants in parallel;  cli/  the `twin` command
-    envs/       Gymnasium environments (twin/Tracking-v0) and the policies scored in them
+    envs/       Gymnasium environments (twin/Tracking-v0, twin/Flow-v0) on the same episode core
+    planar.py   the plane's maths (rotations, angle wrap, rigid field), used by all of the above
 
 The public API:
 
