@@ -171,6 +171,20 @@ CASES = [
     # 5. sweeps
     *(case(f"sweep-{id}", sweep(), key, {"s.toml": f"{SWEEP}[sample]\nn = 2\n{body}\n"}) for id, key, body in SAMPLES),
     case("sweep-axis-repeat", sweep(), "plant.noise_variance", {"s.toml": SWEEP + AXIS_REPEAT}),
+    case("sweep-axis-is-a-table", sweep(), "axes.parcel.mass", {"s.toml": SWEEP + '[axes]\n"parcel.mass" = {a = 1}\n'}),
+    case(
+        "sweep-axis-value-table",
+        sweep(),
+        "axes.parcel.mass[1]",
+        {"s.toml": SWEEP + '[axes]\n"parcel.mass" = [1, {a = 1}]\n'},
+    ),
+    case("sweep-set-value-table", sweep(), "set.parcel.mass", {"s.toml": 'set = { "parcel.mass" = {a = 1} }\n'}),
+    case(
+        "sweep-choice-table",
+        sweep(),
+        "choice[0]",
+        {"s.toml": f'{SWEEP}[sample]\n"parcel.mass" = {{choice = [{{a = 1}}]}}\n'},
+    ),
     # found by a hostile review after the redesign
     case("model-o-is-a-fifo", ["model", "conveyor", "-o", "{tmp}/pipe"], "not a regular file", {"pipe": os.mkfifo}),
     case("rrd-is-a-fifo", run(args=("--rrd", "{tmp}/pipe"), rrd=True), "not a regular file", {"pipe": os.mkfifo}),

@@ -7,7 +7,10 @@ a terminal (Ctrl-C) or `timeout`/Slurm/docker (SIGTERM) would.
 import json
 import os
 import signal
+import subprocess
+import sys
 import threading
+import time
 
 import pytest
 
@@ -57,3 +60,83 @@ def test_a_signal_stops_a_sweep_and_a_rerun_finishes_it(tmp_path):
     assert 1 <= len(first) - 1 < 6  # some variants finished, not all
     assert main(["sweep", str(sweep), "--out", str(out), "--workers", "1"]) == 0
     assert len((out / "results.csv").read_text().splitlines()) == 7
+
+
+def _stopped_variants(out):
+    """Each variant folder's metrics status (None: no metrics.json), and whether any error.txt was written."""
+    folders = sorted((out / "runs").iterdir()) if (out / "runs").exists() else []
+    statuses = [
+        json.loads((f / "metrics.json").read_text())["status"] if (f / "metrics.json").exists() else None
+        for f in folders
+    ]
+    return statuses, any((f / "error.txt").exists() for f in folders)
+
+
+LONG_SWEEP = 'base = "paper"\nset = { "reference.points" = 1000000, "reference.laps" = 50 }\n[axes]\nseed = [1, 2, 3]\n'
+
+
+def test_sigterm_to_a_sweep_stops_its_running_variants_and_exits_1(tmp_path, capsys):
+    """docker and systemd signal the sweep's main process only: the variants under way must stop too."""
+    sweep = tmp_path / "s.toml"
+    sweep.write_text(LONG_SWEEP)
+    out = tmp_path / "out"
+    timer = _signal_after(3.0, signal.SIGTERM)
+    code = main(["sweep", str(sweep), "--out", str(out), "--workers", "1"])
+    timer.join()
+    assert code == 1
+    assert "sweep stopped by SIGTERM: 0 of 3 variants done" in capsys.readouterr().err
+    statuses, errors = _stopped_variants(out)
+    assert statuses == ["interrupted"] and not errors  # stopped at a step and saved; the queued ones never ran
+    metrics = json.loads(next((out / "runs").iterdir()).joinpath("metrics.json").read_text())
+    assert 0 < metrics["steps"] < 1_000_000
+    assert "error" not in (out / "results.csv").read_text()
+
+
+def _sweep_process(tmp_path, sweep_text: str) -> subprocess.Popen:
+    """`twin sweep` in its own session, as from a terminal; returns once its variants are under way."""
+    (tmp_path / "s.toml").write_text(sweep_text)
+    cmd = [sys.executable, "-m", "twin", "sweep", str(tmp_path / "s.toml"), "--out", str(tmp_path / "out")]
+    proc = subprocess.Popen(
+        [*cmd, "--workers", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    for line in proc.stdout:
+        if line.startswith("sweep 's'"):  # validated: the pool starts now
+            break
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and len(_children(proc.pid)) < 2:
+        time.sleep(0.2)
+    time.sleep(1.0)  # the variants past their start
+    return proc
+
+
+def _children(pid: int) -> list[int]:
+    path = f"/proc/{pid}/task/{pid}/children"
+    return [int(c) for c in open(path).read().split()] if os.path.exists(path) else []
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/task"), reason="reads the process tree from /proc")
+def test_ctrl_c_to_a_sweep_records_no_errors_and_exits_1(tmp_path):
+    """A terminal's Ctrl-C goes to the whole process group: the stop is one stop, not an error per variant."""
+    proc = _sweep_process(tmp_path, LONG_SWEEP)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 1, err
+    assert "sweep stopped by SIGINT: 0 of 3 variants done" in err and "Traceback" not in err
+    statuses, errors = _stopped_variants(tmp_path / "out")
+    assert statuses == ["interrupted", "interrupted"] and not errors
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/task"), reason="reads the process tree from /proc")
+def test_a_killed_sweep_leaves_no_worker_running(tmp_path):
+    proc = _sweep_process(tmp_path, LONG_SWEEP)
+    workers = _children(proc.pid)
+    assert len(workers) == 2
+    proc.kill()
+    proc.communicate(timeout=60)
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and any(os.path.exists(f"/proc/{w}") for w in workers):
+        time.sleep(0.2)
+    alive = [w for w in workers if os.path.exists(f"/proc/{w}")]
+    for w in alive:  # left behind: clean up before failing
+        os.kill(w, signal.SIGKILL)
+    assert not alive, "the workers outlived the sweep"

@@ -156,3 +156,39 @@ def test_the_sweep_command_reports_failed_variants_and_their_warnings(tmp_path, 
     err = capsys.readouterr().err
     assert err.count("warning: variant") == 2 and "error: ScenarioError" in err
     assert "2 of the 2 variants run now did not end ok" in err
+
+
+def test_resume_runs_a_flow_variant_again_without_its_flow_csv(tmp_path):
+    text = 'base = "singulate"\nset = { "plant.kind" = "kinematic", "flow.duration" = 2.0, "flow.drain" = 5.0 }\n'
+    sweep = load_sweep(_write(tmp_path, text + "[axes]\nseed = [1, 2]\n"))
+    out = tmp_path / "out"
+    run_sweep(sweep, out, local_engine(1))
+    calls = []
+
+    def counting(jobs, keep_rrd):
+        calls.extend(jobs)
+        yield from local_engine(1)(jobs, keep_rrd)
+
+    (out / "runs" / sweep.variants[1].id / "flow.csv").unlink()
+    run_sweep(sweep, out, counting)
+    assert [job.variant.id for job in calls] == [sweep.variants[1].id]
+    assert (out / "runs" / sweep.variants[1].id / "flow.csv").is_file()
+
+
+def test_a_full_disk_while_writing_the_results_is_a_failed_write(tmp_path):
+    """Under a file-size limit (a full disk for the writer) the results cannot be written: exit 1, one line."""
+    import resource
+    import signal
+    import subprocess
+    import sys
+
+    def limit() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes fail with EFBIG instead of killing the process
+        resource.setrlimit(resource.RLIMIT_FSIZE, (8000, 8000))  # a variant's files fit, the plots do not
+
+    sweep = _write(tmp_path, 'base = "paper"\nset = { "reference.points" = 12 }\n[axes]\nseed = [1, 2]\n')
+    cmd = [sys.executable, "-m", "twin", "sweep", str(sweep), "--out", str(tmp_path / "out"), "--workers", "1"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=limit, timeout=300)
+    errors = [line for line in proc.stderr.splitlines() if line.startswith("error:")]
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert len(errors) == 1 and "writing the sweep's results failed" in errors[0], proc.stderr

@@ -9,7 +9,9 @@ exception from the first signal and cannot turn it into an error of their own.
 from __future__ import annotations
 
 import contextlib
+import os
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from types import FrameType
@@ -56,6 +58,30 @@ def catching_stops() -> Iterator[StopFlag]:
         if _depth == 0:
             for s, handler in previous.items():
                 signal.signal(s, handler)
+
+
+def die_with_parent(signum: int = signal.SIGKILL) -> None:
+    """Have the kernel send `signum` to this process when its parent dies (Linux; elsewhere nothing).
+
+    For helper processes (a sweep's pool workers, the web viewer's server): a parent killed with
+    SIGKILL cannot stop them itself, and an orphan would keep its CPU or its ports.
+    """
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    pr_set_pdeathsig = 1
+    ctypes.CDLL(None, use_errno=True).prctl(pr_set_pdeathsig, signum)
+
+
+def _forget_in_child() -> None:
+    """A forked child (a sweep's pool worker) starts with no handler of ours and no stop, whatever its parent had."""
+    global _depth
+    _depth = 0
+    STOP.clear()
+
+
+os.register_at_fork(after_in_child=_forget_in_child)
 
 
 class Interrupted(Exception):

@@ -17,7 +17,7 @@ from twin.outputs.files import check_output_dir, check_output_file
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from twin.sweep import dask_engine, load_sweep, local_engine, run_sweep
+    from twin.sweep import dask_engine, finished, load_sweep, local_engine, run_sweep
 
     cap = 4 * (os.cpu_count() or 1)
     if args.workers < 1 or (args.engine == "local" and args.workers > cap):
@@ -37,7 +37,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     def progress(done: int, total: int, metrics: dict | None) -> None:
         if metrics is None and done:
             info(f"{done} of {total} variants already finished in {args.out}: not run again")
-        if metrics is not None:  # a variant just finished (None: the count found finished on disk)
+        if metrics is not None and finished(metrics):  # a variant just finished (None: the count found on disk)
             tally["run"] += 1
             if metrics.get("status") != "ok":
                 tally["failed"] += 1
@@ -55,9 +55,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     info(f"wrote {args.out}/results.csv, summary.json, plots/; {len(failed)} of {len(rows)} variants not ok")
     if tally["failed"]:
         warn(f"{tally['failed']} of the {tally['run']} variants run now did not end ok (status in results.csv)")
-    if STOP.requested and len(rows) < len(sweep.variants):
+    if len(rows) < len(sweep.variants):  # only a stop leaves variants unfinished
         done = f"{len(rows)} of {len(sweep.variants)} variants done"
-        error(f"sweep stopped by {STOP.signal}: {done}; give the same command again to finish")
+        error(f"sweep stopped by {STOP.signal or 'a signal'}: {done}; give the same command again to finish")
         return codes.STOPPED
     return 0
 

@@ -7,12 +7,14 @@ already finished and a failed variant never stops the others.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from twin.errors import WriteError
 from twin.interrupt import catching_stops
 from twin.outputs.files import write_atomic
 from twin.sweep.engines import Engine, Job, dask_engine, local_engine, run_variant
@@ -26,6 +28,7 @@ __all__ = [
     "Variant",
     "builtin_sweeps",
     "dask_engine",
+    "finished",
     "finished_metrics",
     "load_sweep",
     "local_engine",
@@ -35,17 +38,23 @@ __all__ = [
 
 
 def finished_metrics(folder: Path) -> dict[str, Any] | None:
-    """The metrics of a variant folder whose run finished (metrics.json and trace.csv whole), else None.
+    """The metrics of a variant folder whose run finished (metrics.json, trace.csv and a flow's flow.csv), else None.
 
-    An interrupted run, a truncated metrics.json or a missing trace.csv count as not finished.
+    An interrupted run, a truncated metrics.json or a missing trace.csv (or flow.csv) count as not finished.
     """
     try:
         metrics = json.loads((folder / "metrics.json").read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return None
-    if not isinstance(metrics, dict) or metrics.get("status") in (None, "interrupted"):
+    if not finished(metrics):
         return None
-    return metrics if (folder / "trace.csv").is_file() else None
+    files = ("trace.csv", "flow.csv") if "throughput_pph" in metrics else ("trace.csv",)
+    return metrics if all((folder / name).is_file() for name in files) else None
+
+
+def finished(metrics: Any) -> bool:
+    """Whether a variant's metrics are a finished run (an interrupted one runs again with the next sweep)."""
+    return isinstance(metrics, dict) and metrics.get("status") not in (None, "interrupted")
 
 
 def run_sweep(
@@ -58,10 +67,11 @@ def run_sweep(
 ) -> list[dict[str, Any]]:
     """Run every unfinished variant, then write results.csv (+ .parquet), summary and plots.
 
-    `progress(done, total, metrics)` is called as each variant finishes (metrics None for the
-    ones found finished on disk). Ctrl-C/SIGTERM stops handing out variants; the results of those
-    that finished are written (`twin.interrupt.STOP.requested` tells), and the rest run when the
-    same command is given again.
+    `progress(done, total, metrics)` is called as each variant ends (metrics None for the
+    ones found finished on disk). Ctrl-C/SIGTERM stops handing out variants and stops the running
+    ones; the results of those that finished are written (`twin.interrupt.STOP.requested` tells),
+    and the rest (those stopped and those never started) run when the same command is given again.
+    A failed write of the results raises WriteError.
     """
     runs = out / "runs"
     rows: dict[str, dict[str, Any]] = {}
@@ -75,17 +85,28 @@ def run_sweep(
             jobs.append(Job(variant, sweep.base, sweep.overrides(variant), str(folder)))
     if progress:
         progress(len(rows), len(sweep.variants), None)
-    started = time.perf_counter()
-    with catching_stops():
-        for variant, metrics in engine(jobs, keep_rrd):
-            rows[variant.id] = row(sweep, variant, metrics)
+    started, ran = time.perf_counter(), 0
+    with catching_stops(), contextlib.closing(engine(jobs, keep_rrd)) as ended:
+        for variant, metrics in ended:
+            if finished(metrics):
+                rows[variant.id] = row(sweep, variant, metrics)
+                ran += 1
             if metrics.get("status") == "error":
-                folder = runs / variant.id
-                folder.mkdir(parents=True, exist_ok=True)
-                text = f"{metrics.get('status_detail', '')}\n"
-                write_atomic(folder / "error.txt", lambda tmp, text=text: tmp.write_text(text))
+                _write_error(runs / variant.id, metrics)
             if progress:
                 progress(len(rows), len(sweep.variants), metrics)
-    ordered = [rows[v.id] for v in sweep.variants if v.id in rows]
-    write_results(out, sweep, ordered, ran=len(jobs), seconds=time.perf_counter() - started)
+        ordered = [rows[v.id] for v in sweep.variants if v.id in rows]
+        try:
+            write_results(out, sweep, ordered, ran=ran, seconds=time.perf_counter() - started)
+        except OSError as exc:
+            raise WriteError(f"{out}: writing the sweep's results failed ({exc.strerror or exc})") from None
     return ordered
+
+
+def _write_error(folder: Path, metrics: dict[str, Any]) -> None:
+    """A failed variant's error beside its outputs (error.txt), so its folder says why it has no metrics."""
+    text = f"{metrics.get('status_detail', '')}\n"
+    try:
+        write_atomic(folder / "error.txt", lambda tmp: tmp.write_text(text))
+    except OSError as exc:
+        raise WriteError(f"{folder / 'error.txt'}: write failed ({exc.strerror or exc})") from None

@@ -1,11 +1,16 @@
 """Where sweep variants run: a process pool on this machine, or a Dask cluster.
 
 An engine takes the jobs and yields (variant, metrics) as runs finish. Ctrl-C or SIGTERM stops
-handing out new jobs (the running ones finish or stop at their next step); what finished is kept.
+handing out new jobs and stops the running ones at their next step (their outputs kept); a variant
+that never started is not yielded, so the same command later runs it.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import signal
+import threading
 import warnings
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -13,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from twin.errors import TwinError
-from twin.interrupt import STOP
+from twin.interrupt import STOP, Interrupted, catching_stops, die_with_parent
 from twin.sweep.spec import Variant
 
 
@@ -30,21 +35,53 @@ class Job:
 Engine = Callable[[list[Job], bool], Iterator[tuple[Variant, dict[str, Any]]]]
 
 
-def run_variant(base: str, overrides: list[str], out_dir: str, keep_rrd: bool) -> dict[str, Any]:
-    """Run one variant into `out_dir` and return its metrics, or its error; never raises.
+def run_variant(base: str, overrides: list[str], out_dir: str, keep_rrd: bool) -> dict[str, Any] | None:
+    """Run one variant into `out_dir` and return its metrics, or its error; None if a stop came first.
 
-    Top-level and plain-argument so a process pool or a Dask worker can call it.
+    Top-level and plain-argument so a process pool or a Dask worker can call it. The stop handler
+    covers the save too, so a stop while the files are written does not cut them short.
     """
     import twin
 
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", twin.TwinWarning)  # they are in the metrics' warnings
-            result = twin.run(twin.load_scenario(base, overrides))
-        twin.save(result, Path(out_dir), rrd=keep_rrd)
-        return result.metrics
-    except Exception as exc:
-        return {"status": "error", "status_detail": f"{type(exc).__name__}: {exc}".splitlines()[0]}
+    with catching_stops():
+        if _STOP_RELAY is not None and _STOP_RELAY.is_set():
+            return None  # the sweep was stopped before this variant started
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", twin.TwinWarning)  # they are in the metrics' warnings
+                result = twin.run(twin.load_scenario(base, overrides))
+            twin.save(result, Path(out_dir), rrd=keep_rrd)
+            return result.metrics
+        except Interrupted:
+            return None  # stopped before it ran: not a result, the next sweep runs it
+        except Exception as exc:
+            return {"status": "error", "status_detail": f"{type(exc).__name__}: {exc}".splitlines()[0]}
+
+
+_STOP_RELAY: Any = None  # in a pool worker: the sweep's event that says "stop" (see _pool_worker)
+
+
+def _pool_worker(stop: Any, now: Any) -> None:
+    """Set up a pool worker: its own process group, signals only through the sweep's events.
+
+    A terminal's Ctrl-C then reaches the sweep alone, and a SIGTERM to the sweep (docker, systemd)
+    stops the workers as well: the sweep sets `stop` (a run ends at its next step and is saved),
+    then `now` on a second signal (a run ends at once). Between runs the worker ignores signals.
+    """
+    global _STOP_RELAY
+    _STOP_RELAY = stop
+    os.setpgrp()
+    die_with_parent()  # outside the sweep's process group, a killed sweep must not leave it running
+    for s in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(s, signal.SIG_IGN)
+    threading.Thread(target=_relay, args=(stop, now), daemon=True).start()
+
+
+def _relay(stop: Any, now: Any) -> None:
+    """Turn each event into a SIGTERM to this worker, which `catching_stops` handles during a run."""
+    for event in (stop, now):
+        event.wait()
+        os.kill(os.getpid(), signal.SIGTERM)
 
 
 def local_engine(workers: int) -> Engine:
@@ -52,17 +89,30 @@ def local_engine(workers: int) -> Engine:
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     def engine(jobs: list[Job], keep_rrd: bool) -> Iterator[tuple[Variant, dict]]:
-        with ProcessPoolExecutor(max_workers=max(1, min(workers, len(jobs)))) as pool:
+        context = multiprocessing.get_context()
+        stop, now = context.Event(), context.Event()
+        pool = ProcessPoolExecutor(
+            max_workers=max(1, min(workers, len(jobs))), initializer=_pool_worker, initargs=(stop, now)
+        )
+        try:
             futures = {pool.submit(run_variant, j.base, j.overrides, j.out_dir, keep_rrd): j.variant for j in jobs}
             pending = set(futures)
             while pending:
                 done, pending = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
                 for future in done:
-                    if not future.cancelled():
-                        yield futures[future], future.result()
-                if STOP.requested:
+                    metrics = None if future.cancelled() else future.result()
+                    if metrics is not None:
+                        yield futures[future], metrics
+                if STOP.requested and not stop.is_set():
+                    stop.set()
                     for future in pending:
                         future.cancel()
+        except KeyboardInterrupt:  # the second signal: the workers stop at once too
+            now.set()
+            raise
+        finally:
+            stop.set()
+            pool.shutdown(wait=True, cancel_futures=True)
 
     return engine
 
@@ -94,7 +144,9 @@ def dask_engine(workers: int, scheduler: str | None) -> Engine:
                     for j in jobs
                 }
                 for future in as_completed(futures):
-                    yield futures[future], future.result()
+                    metrics = future.result()
+                    if metrics is not None:
+                        yield futures[future], metrics
                     if STOP.requested:
                         client.cancel([f for f in futures if not f.done()])
                         break

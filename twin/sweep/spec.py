@@ -101,6 +101,7 @@ def _draw(key: str, spec: Any, rng: np.random.Generator) -> Any:
     if not isinstance(args, list) or not args:
         raise ScenarioError(f"{where}.{kind} = {args!r}: allowed: an array of parameters")
     if kind == "choice":
+        _check_plain(f"{where}.choice", args)
         return args[int(rng.integers(len(args)))]
     if len(args) != 2 or not all(_number(a) and math.isfinite(a) for a in args):
         raise ScenarioError(f"{where}.{kind} = {args!r}: allowed: two finite numbers")
@@ -120,6 +121,17 @@ def _draw(key: str, spec: Any, rng: np.random.Generator) -> Any:
     if lo != int(lo) or hi != int(hi):
         raise ScenarioError(f"{where}.integers = {args!r}: allowed: two whole numbers")
     return int(rng.integers(int(lo), int(hi), endpoint=True))
+
+
+def _check_plain(where: str, value: Any) -> None:
+    """Refuse a table as an override value: `--set` and the variant ids take numbers, strings, booleans and arrays."""
+    if isinstance(value, list):
+        for i, item in enumerate(value):
+            _check_plain(f"{where}[{i}]", item)
+    elif not isinstance(value, (bool, int, float, str)):
+        raise ScenarioError(
+            f"{where} = {value!r}: allowed: a number, string, boolean or an array of them (not a table)"
+        )
 
 
 def _table(raw: dict[str, Any], name: str) -> dict[str, Any]:
@@ -163,6 +175,7 @@ def load_sweep(source: str | Path, *, progress: Callable[[int, int], None] | Non
     for name, values in axes.items():
         if not isinstance(values, list) or not values:
             raise ScenarioError(f"axes.{name} = {values!r}: allowed: a non-empty array of values")
+        _check_plain(f"axes.{name}", values)
         seen: dict[str, Any] = {}
         for value in values:
             if _same(value) in seen:
@@ -174,6 +187,8 @@ def load_sweep(source: str | Path, *, progress: Callable[[int, int], None] | Non
     n = _whole("sample.n", sample.pop("n", 0 if not sample else 1), 0, MAX_VARIANTS)
     if n == 0 and any(k != "seed" for k in sample):
         raise ScenarioError("sample.n = 0: the [sample] table names distributions; allowed: n ≥ 1")
+    for name, value in fixed.items():
+        _check_plain(f"set.{name}", value)
     for name in axes:
         if name in fixed:
             raise ScenarioError(f"axes.{name}: also set in `set`; allowed: a key in one of them")
