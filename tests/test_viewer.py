@@ -1,5 +1,6 @@
 """`twin view --web`: loopback only by default, the ports it is given, one URL, and no server left behind."""
 
+import contextlib
 import os
 import signal
 import socket
@@ -51,7 +52,7 @@ def test_the_command_and_url():
 def test_bad_web_viewer_options_are_one_line(options, message, tmp_path, capsys):
     from twin.cli import main
 
-    (tmp_path / "run.rrd").write_bytes(b"")
+    (tmp_path / "run.rrd").write_bytes(b"RRF2")  # a recording's header: the options are what is refused
     assert main(["view", "--web", str(tmp_path), *options]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and message in err[0]
@@ -77,3 +78,84 @@ def test_web_viewer_listens_on_loopback_only_and_stops_with_twin(tmp_path):
     assert f"open http://127.0.0.1:{port}/?url=" in out
     time.sleep(0.5)
     assert not {port, grpc} & set(_listening())  # the viewer server stopped with twin
+
+
+def _refused(argv, fragment, capsys) -> None:
+    from twin.cli import main
+
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error:") and fragment in err[0], err
+
+
+@pytest.mark.parametrize("option", ["--port", "--grpc-port"])
+def test_a_taken_port_is_refused_before_the_server_starts(option, tmp_path, capsys):
+    (tmp_path / "run.rrd").write_bytes(b"RRF2")
+    ports = {"--port": _free_port(), "--grpc-port": _free_port()}
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", ports[option]))
+        taken.listen()
+        argv = [
+            "view",
+            "--web",
+            str(tmp_path),
+            "--port",
+            str(ports["--port"]),
+            "--grpc-port",
+            str(ports["--grpc-port"]),
+        ]
+        _refused(argv, f"{option} {ports[option]}: 127.0.0.1:{ports[option]} cannot be used", capsys)
+
+
+@pytest.mark.parametrize("web", [True, False])
+def test_a_file_that_is_not_a_recording_is_refused(web, tmp_path):
+    (tmp_path / "run.rrd").write_bytes(b"garbage, not a Rerun file\n")
+    options = ["--web", "--port", str(_free_port()), "--grpc-port", str(_free_port())] if web else []
+    cmd = [sys.executable, "-m", "twin", "view", str(tmp_path), *options]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        _, err = proc.communicate(timeout=60)  # a server that started would never end by itself
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+    lines = err.strip().splitlines()
+    assert proc.returncode == 2 and len(lines) == 1, err
+    assert f"{tmp_path / 'run.rrd'}: not a Rerun recording" in lines[0]
+
+
+def test_bind_localhost_is_served_on_127_0_0_1(tmp_path, monkeypatch, capsys):
+    from twin.cli import main
+
+    (tmp_path / "run.rrd").write_bytes(b"RRF2")
+    served = []
+    monkeypatch.setattr("twin.cli.viewing._serve", lambda command: served.append(command) or 0)
+    port, grpc = _free_port(), _free_port()
+    assert (
+        main(["view", "--web", str(tmp_path), "--bind", "localhost", "--port", str(port), "--grpc-port", str(grpc)])
+        == 0
+    )
+    command = served[0]
+    assert command[command.index("--bind") + 1] == "127.0.0.1"  # rerun refuses a host name
+    assert f"open http://127.0.0.1:{port}/" in capsys.readouterr().out
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/net/tcp"), reason="reads the listening sockets from /proc")
+def test_the_server_dies_with_a_killed_twin(tmp_path):
+    import twin
+
+    twin.save(twin.run(twin.load_scenario("paper", {"reference.points": 20})), tmp_path)
+    port, grpc = _free_port(), _free_port()
+    cmd = [sys.executable, "-m", "twin", "view", "--web", str(tmp_path), "--port", str(port), "--grpc-port", str(grpc)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not {port, grpc} <= set(_listening()):
+            time.sleep(0.2)
+        assert {port, grpc} <= set(_listening()), "the server never listened"
+    finally:
+        proc.kill()  # SIGKILL: twin cannot stop the server itself
+        proc.wait(timeout=30)
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and {port, grpc} & set(_listening()):
+        time.sleep(0.2)
+    assert not {port, grpc} & set(_listening()), "the viewer server outlived twin"

@@ -69,6 +69,20 @@ def _static_text(chunks: list[Any], entity: str) -> str | None:
     return None
 
 
+RRD_MAGIC = b"RRF"  # every Rerun file starts with it (then a format version: RRF2 today)
+
+
+def check_recording(path: Path) -> None:
+    """Refuse a file that is not a Rerun recording (checked from its header, so a large one costs nothing)."""
+    try:
+        with path.open("rb") as fh:
+            head = fh.read(len(RRD_MAGIC))
+    except OSError as exc:
+        raise TwinError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    if head != RRD_MAGIC:
+        raise TwinError(f"{path}: not a Rerun recording (no RRF header); allowed: an .rrd file written by Rerun")
+
+
 def read_recording(path: Path) -> Recording:
     """Load an .rrd written by `twin run` (any Rerun recording is accepted; missing metadata reads as empty)."""
     import rerun.chunk as rc
