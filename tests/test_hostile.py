@@ -239,6 +239,24 @@ def test_bad_input_is_one_error_line_and_nothing_runs(files, argv, fragment, tmp
     refused(capsys, tmp_path, argv, fragment)
 
 
+@pytest.mark.parametrize(
+    ("source", "fragment"),
+    [
+        pytest.param("def make(env)\n", "cannot import (SyntaxError", id="syntax-error"),
+        pytest.param("raise RuntimeError('boom')\n", "cannot import (RuntimeError: boom)", id="raises-at-import"),
+        pytest.param("def make(env):\n    return 'abc'\n", "returned str", id="factory-returns-a-string"),
+        pytest.param("def make(env):\n    return lambda obs: 'abc'\n", "acted with 'abc'", id="acts-with-a-string"),
+    ],
+)
+def test_evaluate_refuses_a_broken_policy_module(source, fragment, request, tmp_path, monkeypatch, capsys):
+    module = f"hostile_policy_{request.node.callspec.id.replace('-', '_')}"
+    (tmp_path / f"{module}.py").write_text(source)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.setattr(sys, "dont_write_bytecode", True)  # no __pycache__: nothing may be written
+    argv = ["evaluate", f"{module}:make", "--plant", "kinematic", "--set", "reference.points=12"]
+    refused(capsys, tmp_path, argv, fragment)
+
+
 def test_unreachable_dask_scheduler_is_one_line(tmp_path, capsys):
     pytest.importorskip("distributed")
     make(tmp_path, {"s.toml": SWEEP_OK})

@@ -140,3 +140,23 @@ def test_a_killed_sweep_leaves_no_worker_running(tmp_path):
     for w in alive:  # left behind: clean up before failing
         os.kill(w, signal.SIGKILL)
     assert not alive, "the workers outlived the sweep"
+
+
+def test_sigterm_stops_evaluate_after_the_episode_under_way(capsys):
+    def unhandled(signum, frame):  # as the default handler would end the process, without ending pytest
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, unhandled)
+    try:
+        timer = _signal_after(3.0, signal.SIGTERM)
+        argv = ["evaluate", "zero", "--plant", "kinematic", "--episodes", "1000", "--set", "reference.points=2000"]
+        code = main([*argv, "--set", "reference.laps=1"])
+        timer.join()
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    out, err = capsys.readouterr()
+    assert code == 1, err
+    stopped = [line for line in err.splitlines() if line.startswith("error:")]
+    assert len(stopped) == 1 and "evaluation stopped by SIGTERM" in stopped[0]
+    ran = int(stopped[0].split(": ")[2].split(" of ")[0])
+    assert 1 <= ran < 1000 and f"over {ran} episode(s)" in out  # the episodes that ran are printed

@@ -6,8 +6,10 @@ import argparse
 
 import numpy as np
 
-from twin.cli.console import console, info
+from twin.cli import codes
+from twin.cli.console import console, error, info
 from twin.errors import TwinError
+from twin.interrupt import STOP, catching_stops
 from twin.scenario import load_scenario
 from twin.scenario.loading import DEFAULT_SCENARIO
 
@@ -29,7 +31,10 @@ EPISODE_COLUMNS = tuple(SHOWN)
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    """Episodes seeded seed, seed + 1, …; prints each episode and the mean return and metrics."""
+    """Episodes seeded seed, seed + 1, …; prints each episode and the mean return and metrics.
+
+    A first Ctrl-C or SIGTERM stops after the episode under way: the episodes run are printed, exit 1.
+    """
     import gymnasium
     from rich.table import Table
 
@@ -49,7 +54,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     try:
         policy = load_policy(args.policy, env)
         seed = scenario.seed if args.seed is None else args.seed
-        episodes = evaluate(env, policy, args.episodes, seed=seed)
+        episodes = []
+        with catching_stops():  # the first Ctrl-C or SIGTERM ends the evaluation after the episode under way
+            for i in range(args.episodes):
+                episodes += evaluate(env, policy, 1, seed=seed + i)
+                if STOP.requested:
+                    break
     finally:
         env.close()
     table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
@@ -66,6 +76,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         f"RMS position {1e3 * mean['rms_pos']:.3f} mm, max {1e3 * mean['max_pos']:.3f} mm, "
         f"RMS heading {np.degrees(mean['rms_theta']):.3f} deg"
     )
+    if len(episodes) < args.episodes:
+        error(f"evaluation stopped by {STOP.signal}: {len(episodes)} of {args.episodes} episode(s) ran")
+        return codes.STOPPED
     return 0
 
 

@@ -79,10 +79,11 @@ def load_policy(name: str, env: gym.Env) -> Policy:
     module, _, attribute = name.partition(":")
     if not module or not attribute:
         raise TwinError(f"policy {name!r}: allowed: mpc, zero, or module:callable")
-    try:
+    try:  # any exception: a module may fail at import with its own (a SyntaxError, a raise at top level)
         factory: Any = getattr(importlib.import_module(module), attribute)
-    except (ImportError, AttributeError) as exc:
-        raise TwinError(f"policy {name!r}: cannot import ({type(exc).__name__}: {exc})") from None
+    except Exception as exc:
+        detail = str(exc).splitlines()[0] if str(exc) else ""
+        raise TwinError(f"policy {name!r}: cannot import ({type(exc).__name__}: {detail})") from None
     if not callable(factory):
         raise TwinError(f"policy {name!r}: not callable; allowed: a callable taking the env")
     try:
@@ -91,7 +92,15 @@ def load_policy(name: str, env: gym.Env) -> Policy:
         raise TwinError(f"policy {name!r}: building it failed ({type(exc).__name__}: {exc})") from None
     if not callable(policy):
         raise TwinError(f"policy {name!r}: returned {type(policy).__name__}; allowed: a callable obs -> action")
-    return policy
+
+    def numeric(observation: np.ndarray) -> np.ndarray:
+        """The user's action, refused unless it is numbers (a string would reach the env as a ValueError)."""
+        action = policy(observation)
+        if not np.issubdtype(np.asarray(action).dtype, np.number):
+            raise TwinError(f"policy {name!r}: acted with {action!r}; allowed: an array of numbers")
+        return action
+
+    return numeric
 
 
 def evaluate(env: gym.Env, policy: Policy, episodes: int, seed: int = 0) -> list[dict[str, Any]]:
