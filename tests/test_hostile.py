@@ -227,6 +227,14 @@ CASES = [
     case("evaluate-zero-episodes", ["evaluate", "mpc", "--episodes", "0"], "--episodes"),
     case("evaluate-bad-set", ["evaluate", "mpc", "--set", "controller.horizon=-1"], "controller.horizon"),
     case("evaluate-two-parcels", ["evaluate", "mpc", "two_parcels"], "one parcel per episode"),
+    # issue 20: bad input that reached the user as an internal error
+    case("out-name-over-255-bytes", run(out="{tmp}/" + "a" * 300), "--out"),
+    case("name-over-255-bytes", run(scenario="{tmp}/s.toml", out=None), "name", {"s.toml": f'name = "{"€" * 100}"\n'}),
+    case(
+        "flow-weights-overflow",
+        run("flow.weights=[1e308, 1e308, 1e308]", scenario="singulate", tiny=()),
+        "flow.weights",
+    ),
     # 7. argparse errors are one line too
     case("argparse-unknown-option", run(args=("--bogus",)), "--bogus"),
     case("argparse-bad-choice", run(args=("--controller", "xyz")), "--controller"),
@@ -287,6 +295,77 @@ def test_plot_refuses_a_damaged_run_folder(damage, args, fragment, run_dir, tmp_
     elif damage == "metrics.json":
         (folder / damage).write_text('{"status": ')
     refused(capsys, tmp_path, ["plot", folder, *args], fragment)
+
+
+@pytest.fixture(scope="module")
+def flow_dir(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("plot") / "flow"
+    assert cli(run("flow.duration=3", "flow.drain=5", scenario="singulate", tiny=(), out=str(out))) == 0
+    return out
+
+
+def _edit_line(path: Path, line: int, edit) -> None:
+    lines = path.read_text().splitlines()
+    lines[line] = edit(lines[line])
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _set_cell(path: Path, column: str, value: str) -> None:
+    """Set one cell of the first data row of a CSV file."""
+    names = path.read_text().splitlines()[0].split(",")
+    _edit_line(
+        path, 1, lambda row: ",".join(value if n == column else c for n, c in zip(names, row.split(","), strict=True))
+    )
+
+
+FLOW_DAMAGE = [
+    pytest.param(lambda p: p.write_text("garbage\nxx\n"), "not a flow.csv", id="garbage"),
+    pytest.param(lambda p: p.write_bytes(b"\xff\xfe\x00garbage"), "unreadable", id="binary"),
+    pytest.param(lambda p: _edit_line(p, 1, lambda row: row[:20]), "line 2 is ragged", id="ragged-short"),
+    pytest.param(lambda p: _edit_line(p, 1, lambda row: row + ",1,2"), "line 2 is ragged", id="ragged-long"),
+    pytest.param(lambda p: _set_cell(p, "target_exit", "abc"), "line 2", id="not-a-number"),
+    pytest.param(lambda p: _set_cell(p, "id", "999"), "id 999", id="unknown-parcel"),
+]
+
+
+@pytest.mark.parametrize(("damage", "fragment"), FLOW_DAMAGE)
+def test_plot_refuses_a_damaged_flow_csv(damage, fragment, flow_dir, tmp_path, capsys):
+    folder = tmp_path / "flow"
+    shutil.copytree(flow_dir, folder)
+    damage(folder / "flow.csv")
+    assert fragment in refused(capsys, tmp_path, ["plot", folder], "flow.csv")
+
+
+@pytest.mark.parametrize("value", ["nan", "7", "-1", "0.5"])
+def test_plot_refuses_a_trace_with_a_parcel_the_run_does_not_have(value, run_dir, tmp_path, capsys):
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    _set_cell(folder / "trace.csv", "parcel", value)
+    assert "parcel" in refused(capsys, tmp_path, ["plot", folder], "trace.csv")
+
+
+def test_a_full_disk_during_plots_is_a_failed_write(run_dir, tmp_path):
+    """Under a file-size limit (a full disk for the writer) the figures cannot be written: exit 1, one line."""
+    import resource
+    import signal
+
+    def limit() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes fail with EFBIG instead of killing the process
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4000, 4000))  # below any figure
+
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    proc = subprocess.run(
+        [sys.executable, "-m", "twin", "plot", str(folder)],
+        capture_output=True,
+        text=True,
+        preexec_fn=limit,
+        timeout=300,
+    )
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert len(lines) == 1 and "writing the figure failed" in lines[0], proc.stderr
+    assert not list(folder.glob("*.png"))  # no half figure under its name
 
 
 def test_plot_refuses_an_empty_trace_and_a_step_on_a_kinematic_run(run_dir, tmp_path, capsys):

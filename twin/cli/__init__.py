@@ -34,12 +34,23 @@ from twin.interrupt import Interrupted
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
 
+NAME_MAX = 255  # bytes in one file or folder name (Linux, macOS, Windows filesystems)
+
 
 def _path(text: str) -> Path:
-    """argparse type of every path option: a non-empty path (argparse would read "" as the current folder)."""
+    """argparse type of every path option: a non-empty path whose every name fits a filesystem.
+
+    argparse would read "" as the current folder; a name over 255 bytes fails only when written.
+    """
     if not text.strip():
         raise argparse.ArgumentTypeError("'': allowed: a path")
-    return Path(text)
+    path = Path(text)
+    for part in path.parts:
+        if len(os.fsencode(part)) > NAME_MAX:
+            raise argparse.ArgumentTypeError(
+                f"{part[:20]!r}…: a name of {len(os.fsencode(part))} bytes; allowed: at most {NAME_MAX} bytes per name"
+            )
+    return path
 
 
 class _Parser(argparse.ArgumentParser):

@@ -15,6 +15,7 @@ from twin.fields import Checked, key, spec
 TASKS = ("none", "singulate", "sort")
 EDGES = ("west", "east", "south", "north")
 EDGE_TOLERANCE = 1e-6  # how far [m] an exit or outlet may lie from its edge line
+MAX_WEIGHT = 1e6  # largest flow.weights entry: a hundred of them still sum (and normalise) to finite numbers
 _TASK_KEYS = {"singulate": {"outlet", "gap"}, "sort": {"exits", "route"}}
 
 
@@ -106,8 +107,11 @@ class FlowConfig(Checked):
                 f"{key(where, 'weights')}: {len(self.weights)} weights for {len(self.sizes)} sizes; "
                 "allowed: one weight per size, or [] for equal weights"
             )
-        if self.weights and sum(self.weights) <= 0.0:
-            raise ScenarioError(f"{key(where, 'weights')} = {list(self.weights)}: allowed: weights summing to > 0")
+        if self.weights and (sum(self.weights) <= 0.0 or max(self.weights) > MAX_WEIGHT):
+            raise ScenarioError(
+                f"{key(where, 'weights')} = {list(self.weights)}: allowed: 0 ≤ weight ≤ {MAX_WEIGHT:g}, "
+                "summing to > 0 (they are normalised: only their ratios matter)"
+            )
         for name in ("mass", "friction"):
             lo, hi = getattr(self, name)
             if lo > hi:

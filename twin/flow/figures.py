@@ -16,6 +16,7 @@ import numpy as np
 from twin import palette
 from twin.errors import TwinError
 from twin.flow.geometry import footprints_at
+from twin.flow.record import FLOW_COLUMNS
 from twin.setup import Setup
 
 
@@ -23,11 +24,42 @@ def _exit_color(exit_: int) -> str:
     return palette.hex_color(palette.parcel_color(exit_)) if exit_ >= 0 else "#888888"
 
 
-def read_flow_csv(path: Path) -> list[dict[str, str]]:
+def read_flow_csv(path: Path, parcels: int) -> list[dict[str, str]]:
+    """flow.csv's rows, each checked for what the figures read, so a damaged file is refused naming its line."""
     if not path.is_file():
         raise TwinError(f"{path}: missing (a flow run writes it)")
-    with path.open(newline="") as fh:
-        return list(csv.DictReader(fh))
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            reader = csv.DictReader(fh)
+            records = list(reader)
+            header = reader.fieldnames or []
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise TwinError(f"{path}: unreadable ({str(exc).splitlines()[0]})") from None
+    missing = [name for name in FLOW_COLUMNS if name not in header]
+    if missing:
+        raise TwinError(
+            f"{path}: not a flow.csv (no column {', '.join(missing[:3])}{', …' if len(missing) > 3 else ''})"
+        )
+    for line, record in enumerate(records, start=2):
+        _check_record(path, line, record, len(header), parcels)
+    return records
+
+
+def _check_record(path: Path, line: int, record: dict[str, str], columns: int, parcels: int) -> None:
+    """One flow.csv row: a cell per column, and numbers where the figures read them."""
+    if None in record or None in record.values():
+        raise TwinError(f"{path}: line {line} is ragged; allowed: {columns} cells, one per column")
+    try:
+        pid = int(record["id"])
+        int(record["target_exit"])
+        if record["status"] == "delivered" and record["gap_to_previous"]:
+            int(record["exit"])
+        for name in ("exit_t", "gap_to_previous"):
+            _float(record[name])
+    except ValueError as exc:
+        raise TwinError(f"{path}: line {line}: {exc}; allowed: the numbers a flow run writes") from None
+    if not 0 <= pid < parcels:
+        raise TwinError(f"{path}: line {line}: id {pid}; allowed: 0 ≤ id < {parcels} (the run's parcels)")
 
 
 def _float(text: str) -> float:
@@ -127,7 +159,7 @@ def gaps_figure(records: list[dict[str, str]], setup: Setup, title: str):
 
 def flow_figures(run_dir: Path, trace: dict[str, np.ndarray], setup: Setup, title: str) -> dict[str, plt.Figure]:
     """The figures of a flow run folder."""
-    records = read_flow_csv(run_dir / "flow.csv")
+    records = read_flow_csv(run_dir / "flow.csv", len(setup.flow.shapes))
     return {
         "space_time": space_time_figure(trace, records, setup, title),
         "paths": paths_figure(trace, records, setup, title),

@@ -18,7 +18,7 @@ import numpy as np
 from twin import palette
 from twin.conveyor.allocation import inside, rigid_field
 from twin.conveyor.layout import GridLayout
-from twin.errors import TwinError
+from twin.errors import TwinError, WriteError
 from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
 from twin.outputs.trace import ADDED_COLUMNS, CSV_COLUMNS
@@ -68,7 +68,17 @@ def load_run(run_dir: Path) -> tuple[dict[str, np.ndarray], dict, Setup]:
     if len(trace["t"]) == 0 or not np.all(np.isfinite(trace["t"])):
         raise TwinError(f"{files['trace.csv']}: holds no steps to plot")
     scenario: Scenario = from_dict(_read_json(files["scenario.json"]), run_dir)
-    return trace, metrics, prepare(scenario)
+    setup = prepare(scenario)
+    _check_parcel_ids(files["trace.csv"], trace["parcel"], setup)
+    return trace, metrics, setup
+
+
+def _check_parcel_ids(path: Path, ids: np.ndarray, setup: Setup) -> None:
+    """The trace's parcel column holds the run's parcel numbers (the figures index their parcels by it)."""
+    parcels = len(setup.flow.shapes) if setup.flow is not None else len(setup.references)
+    bad = ids[~np.isin(ids, np.arange(parcels))]
+    if bad.size:
+        raise TwinError(f"{path}: parcel {bad[0]:g}; allowed: whole numbers 0 ≤ parcel < {parcels} (the run's parcels)")
 
 
 def _per_parcel(trace: dict[str, np.ndarray]) -> list[dict[str, np.ndarray]]:
@@ -247,7 +257,7 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
     trace, metrics, setup = load_run(run_dir)
     scenario = setup.scenario
     title = (
-        f"{metrics.get('scenario', scenario.name)} — {metrics.get('controller', '').upper()} on "
+        f"{metrics.get('scenario', scenario.name)} — {str(metrics.get('controller', '')).upper()} on "
         f"{metrics.get('plant', scenario.plant.kind)}"
     )
     contact = metrics.get("plant") == "contact"
@@ -283,7 +293,11 @@ def _save_figures(figures: dict[str, plt.Figure], run_dir: Path, fmt: str, dpi: 
     written = []
     for name, fig in figures.items():
         path = run_dir / f"{name}.{fmt}"
-        write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=dpi, format=fmt))
-        plt.close(fig)
+        try:
+            write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=dpi, format=fmt))
+        except OSError as exc:
+            raise WriteError(f"{path}: writing the figure failed ({exc.strerror or exc})") from None
+        finally:
+            plt.close(fig)
         written.append(path)
     return written

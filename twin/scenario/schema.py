@@ -22,6 +22,7 @@ SPAN = 1e4  # largest coordinate or extent a scenario may name [m]: squares over
 MAX_STEPS = 1_000_000  # longest run [control steps]
 MAX_CELLS_ALL = 10_000  # largest grid with a body per cell (rollers = "all": 100 × 100 builds in ~20 s)
 _NAME = re.compile(r"[\w][\w .+-]*")
+NAME_BYTES = 200  # a name's UTF-8 bytes: its run folder adds at most "-feedforward-kinematic" within 255
 
 
 # the reference keys each kind reads; a key given for a kind that ignores it is refused (it would do nothing)
@@ -372,10 +373,12 @@ class Scenario(Checked):
                     f"controller.model = {self.controller.model!r}: a flow's plans move parcels sideways at a set "
                     "heading; allowed: 'holonomic' with [flow]"
                 )
-        if not _NAME.fullmatch(self.name) or self.name in (".", "..") or len(self.name) > 100:
+        too_long = len(self.name) > 100 or len(self.name.encode()) > NAME_BYTES
+        if not _NAME.fullmatch(self.name) or self.name in (".", "..") or too_long:
             raise ScenarioError(
                 f"name = {self.name!r}: allowed: letters, digits, spaces and . _ + - "
-                "(no path separators), starting with a letter or digit, at most 100 characters"
+                f"(no path separators), starting with a letter or digit, at most 100 characters and "
+                f"{NAME_BYTES} bytes in UTF-8 (run folders are named after it, and a folder name holds 255 bytes)"
             )
         if self.plant.kind == "contact" and self.plant.dynamics != "kinematic":
             raise ScenarioError(
