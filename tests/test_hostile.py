@@ -235,6 +235,15 @@ CASES = [
         run("flow.weights=[1e308, 1e308, 1e308]", scenario="singulate", tiny=()),
         "flow.weights",
     ),
+    # allowed values whose work would exhaust the machine (each refused before the arrivals are drawn)
+    case("flow-speed-crawl", run("flow.speed=1e-6", scenario="singulate", tiny=()), "flow.speed = 1e-06"),
+    case("flow-arrivals", run("flow.rate=1e5", "flow.duration=1e5", scenario="singulate", tiny=()), "arrivals"),
+    case("flow-steps", run("flow.rate=100", "flow.duration=1e5", scenario="singulate", tiny=()), "flow.drain"),
+    case(
+        "flow-planned",
+        run("flow.rate=6000", "flow.duration=600", "flow.speed=0.002", scenario="singulate", tiny=()),
+        "planned steps",
+    ),
     # 7. argparse errors are one line too
     case("argparse-unknown-option", run(args=("--bogus",)), "--bogus"),
     case("argparse-bad-choice", run(args=("--controller", "xyz")), "--controller"),

@@ -14,11 +14,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.conveyor.parcels import ParcelShape, box_shape
+from twin.errors import ScenarioError
 from twin.flow.arrivals import Arrival, arrivals
 from twin.flow.section import Section
-from twin.scenario.schema import ParcelConfig, Scenario
+from twin.scenario.schema import MAX_STEPS, ParcelConfig, Scenario
 
 PARK_SPACING = 0.5  # free space between parked parcels [m]
+MAX_ARRIVALS = 10_000  # expected arrivals of one run (rate × duration): 100 minutes at 6000/h
+MAX_TRANSIT_STEPS = 100_000  # control steps across the section at flow.speed (each plan samples every one)
+MAX_PLANNED_STEPS = 10_000_000  # arrivals × transit steps: the plans' samples, ~120 bytes each (~1.2 GB)
 SLOT_MARGIN = 3  # slots beyond Little's law's estimate
 
 
@@ -53,19 +57,60 @@ def slot_estimate(scenario: Scenario, section: Section) -> int:
     cfg = scenario.flow
     if cfg.pool:
         return cfg.pool
-    radius = max(0.5 * math.hypot(l_, w) for l_, w, _ in cfg.sizes)
-    transit = (2.0 * section.half[0] + 2.0 * radius) / cfg.speed
-    estimate = math.ceil(cfg.rate / 3600.0 * 2.0 * transit) + SLOT_MARGIN
+    estimate = math.ceil(cfg.rate / 3600.0 * 2.0 * free_transit(scenario, section)) + SLOT_MARGIN
     area = 4.0 * section.half[0] * section.half[1]
     smallest = min(l_ * w for l_, w, _ in cfg.sizes)
     return max(1, min(estimate, math.ceil(area / smallest)))
 
 
+def free_transit(scenario: Scenario, section: Section) -> float:
+    """Seconds a parcel takes across the section at flow.speed (its length plus the largest parcel's diagonal)."""
+    cfg = scenario.flow
+    radius = max(0.5 * math.hypot(l_, w) for l_, w, _ in cfg.sizes)
+    return (2.0 * section.half[0] + 2.0 * radius) / cfg.speed
+
+
+def check_work(scenario: Scenario, section: Section) -> None:
+    """Refuse a flow that asks more work than a machine has, before any is done (values each allowed alone).
+
+    The arrivals are drawn before the first step, the run's arrays are sized by its steps, and each
+    plan is sampled every control step along its transit: 10⁵ arrivals over 10⁵ s drew 2.8 million
+    parcels before the first step; flow.speed = 1e-6 sampled plans of 8·10⁷ steps (GBs).
+    """
+    cfg, ts = scenario.flow, scenario.controller.ts
+    expected = cfg.rate * cfg.duration / 3600.0
+    if expected > MAX_ARRIVALS:
+        raise ScenarioError(
+            f"flow.rate × flow.duration = {cfg.rate:g}/h × {cfg.duration:g} s = {expected:.4g} arrivals; "
+            f"allowed: at most {MAX_ARRIVALS} arrivals per run"
+        )
+    steps = (cfg.duration + cfg.drain) / ts
+    if steps > MAX_STEPS:
+        raise ScenarioError(
+            f"flow.duration + flow.drain = {cfg.duration + cfg.drain:g} s = {steps:.4g} control steps of "
+            f"controller.ts = {ts:g} s; allowed: at most {MAX_STEPS} steps"
+        )
+    transit = free_transit(scenario, section) / ts
+    if transit > MAX_TRANSIT_STEPS:
+        raise ScenarioError(
+            f"flow.speed = {cfg.speed:g}: a parcel would take {transit:.4g} control steps across the section, "
+            f"every one of them planned; allowed: at most {MAX_TRANSIT_STEPS} steps "
+            f"(flow.speed ≥ {free_transit(scenario, section) * cfg.speed / (MAX_TRANSIT_STEPS * ts):.3g} m/s here)"
+        )
+    if expected * transit > MAX_PLANNED_STEPS:
+        raise ScenarioError(
+            f"flow.rate, flow.duration, flow.speed: {expected:.4g} arrivals × {transit:.4g} control steps across "
+            f"the section = {expected * transit:.3g} planned steps (about 120 bytes each); allowed: at most "
+            f"{MAX_PLANNED_STEPS:.0e} (fewer arrivals, or a faster flow.speed)"
+        )
+
+
 def prepare_flow(scenario: Scenario, world_half: np.ndarray) -> FlowSetup:
     cfg = scenario.flow
+    section = Section.of(cfg, world_half)
+    check_work(scenario, section)
     stream = arrivals(cfg, scenario.seed)
     shapes = parcel_shapes(scenario, stream)
-    section = Section.of(cfg, world_half)
     largest = max(cfg.sizes, key=lambda size: size[0] * size[1] * size[2])
     placeholder = box_shape(ParcelConfig(size=largest, mass=cfg.mass[1], friction=cfg.friction[1]))
     last = stream[-1].t if stream else 0.0
