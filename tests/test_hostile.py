@@ -235,6 +235,14 @@ CASES = [
         run("flow.weights=[1e308, 1e308, 1e308]", scenario="singulate", tiny=()),
         "flow.weights",
     ),
+    case(
+        "mesh-random-bytes",
+        run("parcel.mesh={tmp}/r.stl"),
+        "neither a binary STL",
+        {"r.stl": bytes(range(256)) * 2},  # not UTF-8, and no binary STL's size: trimesh's loader failed inside
+    ),
+    case("mesh-not-stl-or-obj", run("parcel.mesh={tmp}/m.glb"), "allowed: .stl or .obj", {"m.glb": b"glTF"}),
+    case("pool-size-with-all-rollers", run("conveyor.rollers=all", "conveyor.pool_size=50"), "conveyor.pool_size"),
     # allowed values whose work would exhaust the machine (each refused before the arrivals are drawn)
     case("flow-speed-crawl", run("flow.speed=1e-6", scenario="singulate", tiny=()), "flow.speed = 1e-06"),
     case("flow-arrivals", run("flow.rate=1e5", "flow.duration=1e5", scenario="singulate", tiny=()), "arrivals"),
@@ -272,6 +280,14 @@ def test_evaluate_refuses_a_broken_policy_module(source, fragment, request, tmp_
     monkeypatch.setattr(sys, "dont_write_bytecode", True)  # no __pycache__: nothing may be written
     argv = ["evaluate", f"{module}:make", "--plant", "kinematic", "--set", "reference.points=12"]
     refused(capsys, tmp_path, argv, fragment)
+
+
+def test_qp_allocation_on_the_kinematic_plant_warns_that_it_does_nothing():
+    """A warning, not a refusal: `twin compare` runs a qp scenario on both plants."""
+    setup = twin.prepare(twin.load_scenario("paper", {"conveyor.allocation": "qp", "plant.kind": "kinematic"}))
+    assert any("conveyor.allocation = 'qp'" in w and "no effect" in w for w in setup.warnings)
+    contact = twin.prepare(twin.load_scenario("conveyor", {"conveyor.allocation": "qp"}))
+    assert not any("conveyor.allocation" in w for w in contact.warnings)
 
 
 def test_unreachable_dask_scheduler_is_one_line(tmp_path, capsys):

@@ -89,7 +89,7 @@ def prepare(scenario: Scenario) -> Setup:
         references = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
         cfg = scenario.flow
         expected = cfg.rate * cfg.duration / 3600.0
-        notes = (
+        notes = _plant_warnings(scenario) + (
             ()
             if flow.arrivals
             else (
@@ -98,7 +98,7 @@ def prepare(scenario: Scenario) -> Setup:
             )
         )
         return Setup(scenario, references, (flow.placeholder,) * flow.slots, layout, faults, notes, flow)
-    references, shapes, warnings = [], [], []
+    references, shapes, warnings = [], [], list(_plant_warnings(scenario))
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)
         ref = reference_for(parcel.reference, ctrl.ts, where)
@@ -117,6 +117,16 @@ def prepare(scenario: Scenario) -> Setup:
         shapes.append(shape)
     _check_apart(scenario, references, shapes)
     return Setup(scenario, tuple(references), tuple(shapes), layout, faults, tuple(warnings))
+
+
+def _plant_warnings(scenario: Scenario) -> tuple[str, ...]:
+    """Roller settings the chosen plant ignores: a warning, not a refusal, since `twin compare` runs both plants."""
+    if scenario.plant.kind == "kinematic" and scenario.conveyor.allocation == "qp":
+        return (
+            "conveyor.allocation = 'qp': the kinematic plant has no rollers, so it moves the parcel as commanded "
+            "and the allocation has no effect (plant.kind = 'contact' uses it)",
+        )
+    return ()
 
 
 def _model_warnings(scenario: Scenario, where: str, ref: Reference, shape: ParcelShape) -> list[str]:

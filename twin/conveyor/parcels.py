@@ -115,15 +115,43 @@ def box_shape(cfg: ParcelConfig) -> ParcelShape:
 MIN_EXTENT, MAX_EXTENT = 1e-3, 100.0  # a parcel's smallest and largest allowed extent [m]
 
 
+def _format_problem(path: Path) -> str | None:
+    """Why `path` cannot be an STL or OBJ file, found before trimesh reads it, else None.
+
+    trimesh reads a file that is not a binary STL as ASCII, and for bytes that are not UTF-8 it
+    imports an optional encoding detector: the error then named a missing module, not the file.
+    """
+    suffix = path.suffix.lower()
+    if suffix not in (".stl", ".obj"):
+        return f"its suffix is {suffix or 'missing'!r}; allowed: .stl or .obj"
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        return f"it cannot be read ({exc.strerror})"
+    if suffix == ".stl" and len(data) >= 84 and len(data) == 84 + 50 * int.from_bytes(data[80:84], "little"):
+        return None  # a binary STL: header, triangle count, 50 bytes per triangle
+    try:
+        data.decode("utf-8")
+    except UnicodeDecodeError:
+        if suffix == ".stl":
+            return "neither a binary STL (its size does not match its triangle count) nor ASCII text"
+        return "not UTF-8 text (OBJ is a text format)"
+    return None
+
+
 @functools.lru_cache(maxsize=32)
 def _load_mesh(path: str, modified_ns: int, scale: float, label: str):
     """The scaled mesh of `path` (cached per file version and scale: sweeps reuse it)."""
     import trimesh
 
+    problem = _format_problem(Path(path))
+    if problem:
+        raise ScenarioError(f"{label}: not a readable STL/OBJ mesh: {problem}")
     try:
         mesh = trimesh.load_mesh(path, force="mesh")
     except Exception as exc:  # trimesh raises many types for unreadable files
-        raise ScenarioError(f"{label}: not a readable STL/OBJ mesh ({type(exc).__name__})") from None
+        detail = str(exc).splitlines()[0] if str(exc) else ""
+        raise ScenarioError(f"{label}: not a readable STL/OBJ mesh ({type(exc).__name__}: {detail})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) < 4:
         raise ScenarioError(f"{label}: holds no triangle mesh")
     mesh.apply_scale(scale)

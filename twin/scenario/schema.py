@@ -271,6 +271,11 @@ class ConveyorConfig(Checked):
                 f"{key(where, 'roller_speed_max')} = {self.roller_speed_max:g}: has no effect with "
                 f"{key(where, 'allocation')} = 'rigid'; allowed: with allocation = 'qp'"
             )
+        if self.pool_size > 0 and self.rollers == "all":
+            raise ScenarioError(
+                f"{key(where, 'pool_size')} = {self.pool_size}: has no effect with {key(where, 'rollers')} = 'all' "
+                "(a body per cell); allowed: with rollers = 'pool', or 0"
+            )
         if self.roller_length > self.pitch:
             raise ScenarioError(
                 f"{key(where, 'roller_length')} = {self.roller_length}: longer than the pitch; "
