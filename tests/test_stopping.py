@@ -25,6 +25,20 @@ def _signal_after(seconds: float, signum: int) -> threading.Timer:
     return timer
 
 
+def _signal_when(ready, signum: int, timeout: float = 120.0) -> threading.Thread:
+    """Send `signum` to this process as soon as `ready()` is true (polled), or after `timeout` seconds."""
+
+    def wait_then_signal() -> None:
+        deadline = time.monotonic() + timeout
+        while not ready() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        os.kill(os.getpid(), signum)
+
+    thread = threading.Thread(target=wait_then_signal)
+    thread.start()
+    return thread
+
+
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, signum):
     """CasADi polls for interrupts inside its solves; the first signal must not become its error."""
@@ -53,7 +67,8 @@ def test_a_signal_stops_a_sweep_and_a_rerun_finishes_it(tmp_path):
     sweep = tmp_path / "s.toml"
     sweep.write_text('base = "paper"\nset = { "reference.points" = 8000 }\n[axes]\nseed = [1, 2, 3, 4, 5, 6]\n')
     out = tmp_path / "out"
-    timer = _signal_after(2.5, signal.SIGTERM)
+    # once a variant has finished (a stop now stops the one under way too, so a timer alone may find none)
+    timer = _signal_when(lambda: any((out / "runs").glob("*/metrics.json")), signal.SIGTERM)
     assert main(["sweep", str(sweep), "--out", str(out), "--workers", "1"]) == 1
     timer.join()
     first = (out / "results.csv").read_text().splitlines()
@@ -80,7 +95,7 @@ def test_sigterm_to_a_sweep_stops_its_running_variants_and_exits_1(tmp_path, cap
     sweep = tmp_path / "s.toml"
     sweep.write_text(LONG_SWEEP)
     out = tmp_path / "out"
-    timer = _signal_after(3.0, signal.SIGTERM)
+    timer = _signal_when(_under_way(os.getpid()), signal.SIGTERM)
     code = main(["sweep", str(sweep), "--out", str(out), "--workers", "1"])
     timer.join()
     assert code == 1
@@ -90,6 +105,18 @@ def test_sigterm_to_a_sweep_stops_its_running_variants_and_exits_1(tmp_path, cap
     metrics = json.loads(next((out / "runs").iterdir()).joinpath("metrics.json").read_text())
     assert 0 < metrics["steps"] < 1_000_000
     assert "error" not in (out / "results.csv").read_text()
+
+
+def _under_way(pid: int, settle: float = 2.0):
+    """A predicate: true `settle` seconds after process `pid` first has a child (a pool worker, its variant started)."""
+    seen: list[float] = []
+
+    def ready() -> bool:
+        if not seen and _children(pid):
+            seen.append(time.monotonic())
+        return bool(seen) and time.monotonic() - seen[0] > settle
+
+    return ready
 
 
 def _sweep_process(tmp_path, sweep_text: str) -> subprocess.Popen:
@@ -105,7 +132,7 @@ def _sweep_process(tmp_path, sweep_text: str) -> subprocess.Popen:
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and len(_children(proc.pid)) < 2:
         time.sleep(0.2)
-    time.sleep(1.0)  # the variants past their start
+    time.sleep(2.0)  # the variants past their start
     return proc
 
 

@@ -50,7 +50,7 @@ def row(sweep: Sweep, variant: Variant, metrics: dict[str, Any]) -> dict[str, An
 
 def write_results(out: Path, sweep: Sweep, rows: list[dict[str, Any]], *, ran: int, seconds: float) -> dict[str, Any]:
     """results.csv (and results.parquet with pyarrow), summary.json and one PNG per axis; returns the summary."""
-    columns: list[str] = []
+    columns: list[str] = [*sweep.axes, "variant", "status"]  # the header even when no variant finished
     for r in rows:
         columns += [c for c in r if c not in columns]
 
