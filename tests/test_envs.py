@@ -256,3 +256,12 @@ def test_a_failing_episode_recording_is_a_warning_never_a_crash_or_a_hang(tmp_pa
 def test_env_arguments_of_the_wrong_type_are_refused_in_one_line(kwargs, message):
     with pytest.raises(twin.TwinError, match=message.replace("(", r"\(")):
         gymnasium.make("twin/Tracking-v0", **{"overrides": SHORT, **kwargs})
+
+
+@pytest.mark.parametrize("env_id", ["twin/Tracking-v0", "twin/Flow-v0"])
+def test_a_non_numeric_action_is_refused_in_one_line(env_id):
+    scenario = "conveyor" if env_id == "twin/Tracking-v0" else "singulate"
+    env = gymnasium.make(env_id, scenario=scenario, plant="kinematic")
+    env.reset(seed=0)
+    with pytest.raises(twin.TwinError, match="action 'fast': allowed"):
+        env.step("fast")

@@ -35,6 +35,14 @@ def weight(name: str, value: Any) -> float:
     return float(value)
 
 
+def numeric_action(action: Any, shape: tuple[int, ...] | None) -> np.ndarray:
+    """The action as floats, or a one-line refusal naming what an action must be (a string, a ragged list)."""
+    try:
+        return np.asarray(action, dtype=float)
+    except (TypeError, ValueError):
+        raise TwinError(f"action {action!r}: allowed: {shape[0] if shape else '?'} finite numbers") from None
+
+
 def positive(name: str, value: Any) -> float:
     """A keyword argument that must be a finite number > 0, refused in one line otherwise."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):

@@ -28,7 +28,7 @@ import gymnasium as gym
 import numpy as np
 
 from twin.conveyor.layout import GridLayout
-from twin.envs.base import TwinEnv, env_scenario, weight
+from twin.envs.base import TwinEnv, env_scenario, numeric_action, weight
 from twin.episode import Command
 from twin.errors import TwinError
 from twin.flow.section import Section
@@ -95,7 +95,7 @@ class FlowEnv(TwinEnv):
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
         self._check_steppable()
-        action = np.asarray(action, dtype=float)
+        action = numeric_action(action, self.action_space.shape)
         if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
             raise TwinError(f"action: allowed: {self.action_space.shape[0]} finite numbers (slots × 3)")
         u = np.clip(action.reshape(self.slots, 3), -self._bounds, self._bounds)

@@ -31,7 +31,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.envs.base import TwinEnv, env_scenario, positive, weight
+from twin.envs.base import TwinEnv, env_scenario, numeric_action, positive, weight
 from twin.episode import Command
 from twin.errors import TwinError
 from twin.planar import wrap_scalar
@@ -140,7 +140,7 @@ class TrackingEnv(TwinEnv):
 
         In plain floats: a handful of numbers, for which numpy's per-call cost is most of the work.
         """
-        action = np.asarray(action, dtype=float)
+        action = numeric_action(action, self.action_space.shape)
         values = action.tolist() if action.shape == self.action_space.shape else None
         if values is None or not all(math.isfinite(v) for v in values):
             raise TwinError(
