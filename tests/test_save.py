@@ -151,3 +151,8 @@ def test_a_signal_during_twin_save_is_delivered_once_the_files_are_whole(tmp_pat
     with pytest.raises(KeyboardInterrupt):
         twin.save(track, tmp_path, rrd=False)
     assert _whole(tmp_path) == ("conveyor", track.trace.steps)
+
+
+def test_an_over_long_folder_name_is_refused_in_one_line_by_the_api(runs):
+    with pytest.raises(twin.TwinError, match="at most 255 bytes per name"):
+        twin.save(runs[0], "x" * 300)

@@ -31,10 +31,9 @@ from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
 from twin.cli.viewing import cmd_inspect, cmd_plot, cmd_view
 from twin.errors import TwinError, TwinWarning, WriteError
 from twin.interrupt import Interrupted
+from twin.outputs.files import overlong_name
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
-
-NAME_MAX = 255  # bytes in one file or folder name (Linux, macOS, Windows filesystems)
 
 
 def _path(text: str) -> Path:
@@ -45,11 +44,9 @@ def _path(text: str) -> Path:
     if not text.strip():
         raise argparse.ArgumentTypeError("'': allowed: a path")
     path = Path(text)
-    for part in path.parts:
-        if len(os.fsencode(part)) > NAME_MAX:
-            raise argparse.ArgumentTypeError(
-                f"{part[:20]!r}…: a name of {len(os.fsencode(part))} bytes; allowed: at most {NAME_MAX} bytes per name"
-            )
+    too_long = overlong_name(path)
+    if too_long:
+        raise argparse.ArgumentTypeError(too_long)
     return path
 
 

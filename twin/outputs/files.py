@@ -76,8 +76,23 @@ def _nearest_existing(path: Path) -> Path:
     return path
 
 
+NAME_MAX = 255  # bytes in one file or folder name (Linux, macOS, Windows filesystems)
+
+
+def overlong_name(path: Path) -> str | None:
+    """Why `path` cannot exist on a file system (a name over NAME_MAX bytes), or None: the OS would say so late."""
+    for part in path.parts:
+        size = len(os.fsencode(part))
+        if size > NAME_MAX:
+            return f"{part[:20]!r}…: a name of {size} bytes; allowed: at most {NAME_MAX} bytes per name"
+    return None
+
+
 def check_output_dir(path: Path, option: str) -> None:
     """Refuse (OutputError naming `option`) a folder that cannot be created or written, before any work."""
+    too_long = overlong_name(path)
+    if too_long:
+        raise OutputError(f"{option} {too_long}")
     if path.exists() and not path.is_dir():
         raise OutputError(f"{option} {path}: is a file; allowed: a folder (it is created if missing)")
     base = _nearest_existing(path)
@@ -92,6 +107,9 @@ def check_output_dir(path: Path, option: str) -> None:
 
 def check_output_file(path: Path, option: str) -> None:
     """Refuse a file path that is a folder, a device, or lies where it cannot be written, before any work."""
+    too_long = overlong_name(path)
+    if too_long:
+        raise OutputError(f"{option} {too_long}")
     if path.is_dir():
         raise OutputError(f"{option} {path}: is a folder; allowed: a file name")
     _refuse_special(path, option)

@@ -16,7 +16,7 @@ import numpy as np
 from twin import palette
 from twin.errors import TwinError
 from twin.flow.geometry import footprints_at
-from twin.flow.record import FLOW_COLUMNS
+from twin.outputs.flow_log import FLOW_COLUMNS
 from twin.setup import Setup
 
 
