@@ -26,7 +26,8 @@ from twin.outputs.playback import read_recording
 from twin.outputs.recorder import RerunRecorder
 from twin.plant.contact import ContactPlant
 from twin.registry import CELLS, Entry, Registry
-from twin.scenario.schema import ConveyorConfig, _ConveyorShared, with_tables
+from twin.scenario.conveyor_config import ConveyorConfig, _ConveyorShared
+from twin.scenario.tables import with_tables
 
 
 class FixedRoller:

@@ -24,7 +24,8 @@ from twin.errors import ScenarioError
 from twin.inputs import read_text
 from twin.planar import to_body
 from twin.registry import REFERENCES
-from twin.scenario.schema import SPAN, ReferenceConfig
+from twin.scenario.limits import SPAN
+from twin.scenario.schema import ReferenceConfig
 
 MIN_CSV_ROWS = 2
 _STILL_SPEED = 1e-9  # below this speed [m/s] the tangent is undefined and the heading is held
@@ -207,7 +208,7 @@ def from_csv(
     The heading is the file's theta column (heading = csv, or auto when the column is there), the
     path's tangent, or the constant `theta` (heading = fixed).
     """
-    from twin.scenario.schema import MAX_STEPS
+    from twin.scenario.limits import MAX_STEPS
 
     label = f"{where} = {str(path)!r}"
     header, data = _csv_table(path, where)

@@ -17,7 +17,8 @@ from twin.conveyor.parcels import ParcelShape, box_shape
 from twin.errors import ScenarioError
 from twin.flow.arrivals import Arrival, arrivals
 from twin.flow.section import Section
-from twin.scenario.schema import MAX_STEPS, ParcelConfig, Scenario
+from twin.scenario.limits import MAX_STEPS
+from twin.scenario.schema import ParcelConfig, Scenario
 
 PARK_SPACING = 0.5  # free space between parked parcels [m]
 MAX_ARRIVALS = 10_000  # expected arrivals of one run (rate × duration): 100 minutes at 6000/h

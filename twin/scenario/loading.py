@@ -18,7 +18,8 @@ from twin.errors import ScenarioError
 from twin.fields import build
 from twin.inputs import read_text
 from twin.registry import CONTROLLERS
-from twin.scenario.schema import REFERENCE_KEYS, Scenario
+from twin.scenario.reference_config import REFERENCE_KEYS
+from twin.scenario.schema import Scenario
 
 PATH_KEYS = ("path", "mesh")  # string values that name files
 DEFAULT_SCENARIO = "conveyor"
