@@ -14,8 +14,8 @@ import math
 import numbers
 import types
 import typing
-from dataclasses import MISSING, field, fields, is_dataclass
-from typing import Any, ClassVar
+from dataclasses import MISSING, Field, field, fields, is_dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from twin.errors import ScenarioError
 
@@ -149,7 +149,7 @@ def check_value(where: str, value: Any, tp: Any, meta: dict) -> Any:
         inner = {k: v for k, v in meta.items() if k not in ("length", "item_length", "min_length", "max_length")}
         inner["length"] = meta.get("item_length")
         return tuple(check_value(f"{where}[{i}]", v, item_tp, inner) for i, v in enumerate(value))
-    if is_dataclass(tp):
+    if isinstance(tp, type) and is_dataclass(tp):  # a nested table's class (is_dataclass is also true of instances)
         if isinstance(value, tp):
             return value  # checked when it was made
         if not isinstance(value, dict):
@@ -179,12 +179,15 @@ class Checked:
     """
 
     SECTION: ClassVar[str] = ""
+    if TYPE_CHECKING:  # every subclass is a dataclass, so `fields(self)` applies
+        __dataclass_fields__: ClassVar[dict[str, Field[Any]]]
 
     def __post_init__(self) -> None:
         where = _WHERE.get()
         where = self.SECTION if where is None else where
-        hints = _hints(type(self))
-        for f in fields(self):  # type: ignore[arg-type]
+        cls: type = type(self)  # as `type`: mypy checks a class object against Hashable by its instances
+        hints = _hints(cls)
+        for f in fields(self):
             if not f.init:
                 continue
             value = getattr(self, f.name)
@@ -223,11 +226,11 @@ def describe(cls: type, prefix: str = "") -> list[tuple[str, str, str, str]]:
         name = f"{prefix}{f.name}"
         meta = dict(f.metadata)
         tp = hints[f.name]
-        if is_dataclass(tp):
+        if isinstance(tp, type) and is_dataclass(tp):
             rows += describe(tp, f"{name}.")
             continue
         item = typing.get_args(tp)[0] if typing.get_origin(tp) is tuple else tp
-        if is_dataclass(item):
+        if isinstance(item, type) and is_dataclass(item):
             rows.append((f"{name}[]", "", "array of tables", meta.get("doc", "")))
             rows += describe(item, f"{name}[].")
             continue

@@ -17,6 +17,7 @@ import math
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -62,7 +63,7 @@ class Reference:
 def from_positions(xy: np.ndarray, ts: float, theta: np.ndarray | float | None = None) -> Reference:
     """Derive θ (the unwrapped tangent unless given: one per point, or one constant) and the twist."""
     xy = np.asarray(xy, dtype=float)
-    edge = 2 if len(xy) >= 3 else 1
+    edge: Literal[1, 2] = 2 if len(xy) >= 3 else 1
     vel = np.gradient(xy, ts, axis=0, edge_order=edge)
     speed = np.hypot(vel[:, 0], vel[:, 1])
     if theta is None:
@@ -247,6 +248,12 @@ def from_csv(
     return from_positions(xy, ts, np.interp(grid, t, np.unwrap(data[:, 3])) if use_column else None)
 
 
+def _pair(values: tuple[float, ...]) -> tuple[float, float]:
+    """A table's (x, y) or (width, height), checked to have two entries."""
+    a, b = values
+    return a, b
+
+
 def _heading(cfg: ReferenceConfig, auto: str = "tangent") -> float | None:
     """The constant heading of a shape (heading = fixed), or None for its tangent; `auto` is the kind's default."""
     mode = auto if cfg.heading == "auto" else cfg.heading
@@ -254,20 +261,20 @@ def _heading(cfg: ReferenceConfig, auto: str = "tangent") -> float | None:
 
 
 def figure8_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    return figure8(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps, theta=_heading(cfg))
+    return figure8(cfg.points, ts, center=_pair(cfg.center), size=_pair(cfg.size), laps=cfg.laps, theta=_heading(cfg))
 
 
 def circle_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    return circle(cfg.points, ts, center=cfg.center, size=cfg.size, laps=cfg.laps, theta=_heading(cfg))
+    return circle(cfg.points, ts, center=_pair(cfg.center), size=_pair(cfg.size), laps=cfg.laps, theta=_heading(cfg))
 
 
 def lane_change_reference(cfg: ReferenceConfig, ts: float) -> Reference:
     theta = _heading(cfg, auto="fixed")
-    return lane_change(cfg.points, ts, center=cfg.center, size=cfg.size, shifts=cfg.shifts, theta=theta)
+    return lane_change(cfg.points, ts, center=_pair(cfg.center), size=_pair(cfg.size), shifts=cfg.shifts, theta=theta)
 
 
 def route_reference(cfg: ReferenceConfig, ts: float) -> Reference:
-    waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(cfg.center, cfg.size)
+    waypoints = np.array(cfg.waypoints) if cfg.waypoints else default_route(_pair(cfg.center), _pair(cfg.size))
     return route(cfg.points, ts, waypoints=waypoints, turn_radius=cfg.turn_radius, theta=_heading(cfg))
 
 

@@ -89,7 +89,7 @@ def prepare(scenario: Scenario) -> Setup:
     if scenario.flow.on:
         flow = prepare_flow(scenario, layout.half_extent)
         parked = [flow.parked_pose(j) for j in range(flow.slots)]
-        references = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
+        parked_refs = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
         cfg = scenario.flow
         expected = cfg.rate * cfg.duration / 3600.0
         notes = (
@@ -100,8 +100,10 @@ def prepare(scenario: Scenario) -> Setup:
                 "raise flow.rate or flow.duration",
             )
         )
-        return Setup(scenario, references, (flow.placeholder,) * flow.slots, cell, layout, faults, notes, flow)
-    references, shapes, warnings = [], [], []
+        return Setup(scenario, parked_refs, (flow.placeholder,) * flow.slots, cell, layout, faults, notes, flow)
+    references: list[Reference] = []
+    shapes: list[ParcelShape] = []
+    warnings: list[str] = []
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)
         ref = reference_for(parcel.reference, ctrl.ts, where)

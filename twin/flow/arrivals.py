@@ -45,8 +45,9 @@ def arrivals(cfg: FlowConfig, seed: int) -> list[Arrival]:
         t += float(rng.exponential(period)) if cfg.arrival == "poisson" else period
     n = len(times)
     kinds = rng.choice(len(cfg.sizes), size=n, p=cfg.size_weights)
-    mass = rng.uniform(*cfg.mass, size=n)
-    friction = rng.uniform(*cfg.friction, size=n)
+    (mass_lo, mass_hi), (friction_lo, friction_hi) = cfg.mass, cfg.friction
+    mass = rng.uniform(mass_lo, mass_hi, size=n)
+    friction = rng.uniform(friction_lo, friction_hi, size=n)
     lateral = rng.uniform(-0.5, 0.5, size=n) * cfg.lateral_spread
     heading = rng.uniform(-0.5, 0.5, size=n) * math.radians(cfg.heading_spread)
     exits = _routes(cfg, kinds, rng)
@@ -54,7 +55,7 @@ def arrivals(cfg: FlowConfig, seed: int) -> list[Arrival]:
         Arrival(
             id=i,
             t=times[i],
-            size=tuple(float(v) for v in cfg.sizes[kinds[i]]),
+            size=_box(cfg.sizes[kinds[i]]),
             mass=float(mass[i]),
             friction=float(friction[i]),
             lateral=float(lateral[i]),
@@ -63,6 +64,12 @@ def arrivals(cfg: FlowConfig, seed: int) -> list[Arrival]:
         )
         for i in range(n)
     ]
+
+
+def _box(size: tuple[float, ...]) -> tuple[float, float, float]:
+    """A `[flow] sizes` row (checked to be three edges) as (l, w, h)."""
+    l_, w, h = size
+    return float(l_), float(w), float(h)
 
 
 def _routes(cfg: FlowConfig, kinds: np.ndarray, rng: np.random.Generator) -> np.ndarray:
