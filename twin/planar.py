@@ -8,10 +8,17 @@ all turn vectors by a heading θ, and each does it here. Poses are (x, y, θ); t
 from __future__ import annotations
 
 import math
+from typing import overload
 
 import numpy as np
 
 
+@overload
+def wrap_angle(angle: float) -> float: ...
+@overload
+def wrap_angle(angle: np.ndarray) -> np.ndarray: ...
+@overload
+def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float: ...
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
     """Wrap to (−π, π]: heading errors are always compared on this interval."""
     wrapped = np.pi - np.mod(np.pi - np.asarray(angle, dtype=float), 2.0 * np.pi)

@@ -62,8 +62,14 @@ class CellDrawing:
 class Layout(Protocol):
     """Where the cells are: centres (n, 2) [m] on a surface centred on the origin, and which lie near a box."""
 
-    centers: np.ndarray
-    pitch: float  # the cells' spacing [m]: each cell covers about pitch² of surface (pool sizing, guard bands)
+    # read-only members, so a frozen dataclass layout satisfies them
+    @property
+    def centers(self) -> np.ndarray:
+        """Cell centres (n, 2) [m]."""
+
+    @property
+    def pitch(self) -> float:
+        """The cells' spacing [m]: each cell covers about pitch² of surface (pool sizing, guard bands)."""
 
     @property
     def half_extent(self) -> np.ndarray:

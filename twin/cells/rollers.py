@@ -98,6 +98,7 @@ class RollerJoints:
         """Achieved drive directions [rad] of `bodies`."""
         if self.steers:
             return data.qpos[self.steer_qpos[bodies]]
+        assert self.direction is not None  # a roller that only spins has one
         return self.direction[bodies]
 
     def spins(self, data: mujoco.MjData, bodies: np.ndarray) -> np.ndarray:
@@ -172,6 +173,7 @@ class RollerJoints:
             data.act[self.steer_act[bodies]] = state[:, 3:]
             data.ctrl[self.steer_ctrl[bodies]] = angle  # an idle cell holds its angle
         else:
+            assert self.direction is not None  # a roller that only spins has one
             self.direction[bodies] = angle
             model.body_quat[self.body[bodies]] = np.column_stack(
                 [np.cos(0.5 * angle), np.zeros(len(angle)), np.zeros(len(angle)), np.sin(0.5 * angle)]
@@ -188,6 +190,8 @@ class RollerJoints:
         model.actuator_biasprm[self.spin_actuator[bodies]] = rows.spin_bias[dead]
         model.dof_damping[self.spin_dof[bodies]] = rows.spin_damping[seized.astype(int)]
         if self.steers:
+            # the kind compiled its steering rows (FaultRows.of(steers=True))
+            assert rows.steer_gain is not None and rows.steer_bias is not None and rows.steer_damping is not None
             model.actuator_gainprm[self.steer_actuator[bodies]] = rows.steer_gain[stuck]
             model.actuator_biasprm[self.steer_actuator[bodies]] = rows.steer_bias[stuck]
             model.dof_damping[self.steer_dof[bodies]] = rows.steer_damping[stuck]

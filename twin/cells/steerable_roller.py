@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from twin.cells.base import CellBuild, CellDrawing, Drives
+from twin.cells.base import CellBuild, CellDrawing, Drives, Layout
 from twin.conveyor.layout import GridLayout
 from twin.palette import ROLLER
 
@@ -90,7 +90,7 @@ def add_spin_actuator(spec: mujoco.MjSpec, cfg: ConveyorConfig, cell: CellBuild)
     spin_act.forcelimited, spin_act.forcerange = True, [-cfg.spin_torque, cfg.spin_torque]
 
 
-def roller_drawing(cfg: ConveyorConfig, layout: GridLayout, angles: np.ndarray) -> CellDrawing:
+def roller_drawing(cfg: ConveyorConfig, layout: Layout, angles: np.ndarray) -> CellDrawing:
     """Every cell's roller at its axis height, turned to `angles` (n,) [rad]."""
     size = roller_size(cfg)
     centers = np.column_stack([layout.centers, np.full(len(layout.centers), cfg.roller_radius)])
@@ -109,7 +109,7 @@ class SteerableRoller:
     def layout(self) -> GridLayout:
         return GridLayout.of(self.cfg)
 
-    def drives(self, layout: GridLayout) -> Drives:
+    def drives(self, layout: Layout) -> Drives:
         """Any direction at every cell."""
         return Drives(self.cfg.roller_radius, np.full(len(layout.centers), np.nan))
 
@@ -158,6 +158,6 @@ class SteerableRoller:
         inertia = 0.5 * cfg.roller_mass * cfg.roller_radius**2
         return RollerJoints(model, names, rows=self.fault_rows, spin_inertia=inertia, spin_kv=cfg.spin_kv)
 
-    def drawing(self, layout: GridLayout) -> CellDrawing:
+    def drawing(self, layout: Layout) -> CellDrawing:
         """Every roller across y at rest (steering angle 0)."""
         return roller_drawing(self.cfg, layout, np.zeros(len(layout.centers)))

@@ -16,6 +16,7 @@ or a stuck steering's) spins at s = d · v_Q / r. What each cell can do comes fr
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import overload
 
 import numpy as np
 
@@ -46,7 +47,15 @@ def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: fl
     return np.where(still, current_angle, angle), np.where(still, 0.0, spin)
 
 
-def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, *margins: float) -> np.ndarray:
+@overload
+def inside(points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: float, /) -> np.ndarray: ...
+@overload
+def inside(
+    points: np.ndarray, pose: np.ndarray, shape: ParcelShape, margin: float, other: float, /, *margins: float
+) -> tuple[np.ndarray, ...]: ...
+def inside(
+    points: np.ndarray, pose: np.ndarray, shape: ParcelShape, *margins: float
+) -> np.ndarray | tuple[np.ndarray, ...]:
     """Which of `points` (n, 2) lie under the footprint at `pose` (3,) or at any of poses (k, 3), grown by `margin`.
 
     Given several margins, one mask (n,) per margin comes back, in a tuple (one projection serves them all).

@@ -37,6 +37,6 @@ def roller_faults(scenario: Scenario, layout: Layout) -> RollerFaults:
         rng = np.random.default_rng([scenario.seed, 2])
         dead[rng.choice(n, size=round(faults.dead_rollers * n), replace=False)] = True
     stuck = np.full(n, np.nan)
-    for i, (row, col, angle) in enumerate(faults.stuck_steering):
-        stuck[layout.index(row, col, f"faults.stuck_steering[{i}]")] = angle
+    for i, (stuck_row, stuck_col, angle) in enumerate(faults.stuck_steering):
+        stuck[layout.index(stuck_row, stuck_col, f"faults.stuck_steering[{i}]")] = angle
     return RollerFaults(dead=dead, stuck_angle=stuck, dead_mode=faults.dead_mode, known=faults.known)

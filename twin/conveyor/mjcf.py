@@ -125,8 +125,10 @@ def _add_parcel(
         "friction": [shape.friction, 0.005, 0.0001],
     }
     if shape.vertices is None:
+        assert shape.half_size is not None  # a box: no mesh, its half-edges
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=list(shape.half_size), **common)
     else:
+        assert shape.faces is not None  # a mesh: its vertices and triangles
         spec.add_mesh(
             name=f"{name}_mesh",
             uservert=shape.vertices.ravel().tolist(),

@@ -183,6 +183,7 @@ class QpAllocator:
         m = len(points)
         jt = _jacobians(points - center)
         if slides is not None and slides.any():
+            assert stuck_angle is not None, "rollers that slide hold the parcel along their stuck_angle"
             fit = _sliding_fit(jt, weights, stuck_angle, slides)
         else:
             fit = _fit_matrix(jt, weights)

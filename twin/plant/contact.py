@@ -61,9 +61,12 @@ class ContactPlant:
         self.parcels = ParcelBodies(self.model, len(self.shapes))
         self.slots = ParcelSlots(self.model, self.data, self.parcels, self.shapes, cfg.friction, setup.cell.top)
         if slots:
-            self.bank: FullGrid | PooledGrid = PooledGrid(self.model, setup, slots)
+            pooled = PooledGrid(self.model, setup, slots)
+            self.bank: FullGrid | PooledGrid = pooled
+            reach = pooled.reach + pooled.guard
         else:
             self.bank = FullGrid(self.model, self.data, setup)
+            reach = 0.0
         self.rollers = self.bank.joints
         self.cell = setup.cell  # the cells' hardware: their tops, drives and drawing
         drives = self.cell.drives(self.layout)
@@ -75,7 +78,7 @@ class ContactPlant:
             drives,
             margin=cfg.drive_margin,
             lookahead=cfg.lookahead,
-            reach=self.bank.reach + self.bank.guard if slots else 0.0,
+            reach=reach,
             method=cfg.allocation,
             speed_max=cfg.roller_speed_max,
         )
@@ -213,7 +216,7 @@ class ContactPlant:
             half = self.layout.half_extent
             for j in np.flatnonzero(self.active):
                 pose = poses[j]
-                fault = None if self.open_edges else left_surface(j, pose, half)
+                fault = None if self.open_edges else left_surface(int(j), pose, half)
                 if fault is None and tilt[j] > MAX_TILT_DEG:
                     fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
                 if fault:

@@ -106,28 +106,28 @@ class KinematicPlant:
             self._x = twist_step(self._x, u, self._ts)
             self._twist = u.copy()
         else:
-            self._drag(u)
+            self._drag(u, self._limits)
         if self._sigma > 0.0:
             self._x += self._sigma * self._rng.standard_normal((len(self._x), 1)) * E
         self.log.body_pose.append(pose)  # logged once the step is complete
         if self._surface_half is not None:
-            self._check_surface()
+            self._check_surface(self._surface_half)
 
-    def _check_surface(self) -> None:
+    def _check_surface(self, half: np.ndarray) -> None:
         """A parcel past the surface's edge is a plant fault, as on the contact plant."""
-        off = np.flatnonzero(np.any(np.abs(self._x[:, :2]) > self._surface_half, axis=1))
+        off = np.flatnonzero(np.any(np.abs(self._x[:, :2]) > half, axis=1))
         if off.size and self.outcome.ok:
-            fault = left_surface(int(off[0]), self._x[off[0]], self._surface_half)
+            fault = left_surface(int(off[0]), self._x[off[0]], half)
             self.outcome = Outcome(RunStatus.PLANT_FAULT, fault or "")
 
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """Nothing to prepare (`lookahead` is false)."""
 
-    def _drag(self, u: np.ndarray) -> None:
+    def _drag(self, u: np.ndarray, limits: np.ndarray) -> None:
         """Friction dynamics: velocities move toward the surface's at ≤ (a_max, α_max); slip is what is left."""
         target = twist_to_world(u, self._x[:, 2])
         dt = self._ts / FRICTION_SUBSTEPS
-        reach_lin, reach_ang = self._limits[:, 0] * dt, self._limits[:, 1] * dt
+        reach_lin, reach_ang = limits[:, 0] * dt, limits[:, 1] * dt
         for _ in range(FRICTION_SUBSTEPS):
             before = self._velocity.copy()
             self._velocity[:, :2] += scale_into(target[:, :2] - self._velocity[:, :2], reach_lin)

@@ -7,8 +7,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from twin.cells.base import Layout
 from twin.conveyor.allocation import inside
-from twin.conveyor.layout import GridLayout
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance
 from twin.plant.base import StepLog
@@ -17,7 +17,7 @@ from twin.plant.base import StepLog
 class FlowWatch:
     """Collisions counted once per new touch (not per step of contact), and the rollers a step used."""
 
-    def __init__(self, layout: GridLayout) -> None:
+    def __init__(self, layout: Layout) -> None:
         self.layout = layout
         self._touching: set[tuple[int, int]] = set()
 
@@ -44,7 +44,7 @@ def least_clearance(outlines: Sequence[np.ndarray]) -> float:
     return float(np.min(distance(stack[a], stack[b])))
 
 
-def cells_under(layout: GridLayout, shapes: list[ParcelShape], poses: np.ndarray) -> np.ndarray:
+def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray) -> np.ndarray:
     """The grid cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3)."""
     cells = []
     for shape, pose in zip(shapes, poses, strict=True):
