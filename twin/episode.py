@@ -36,7 +36,10 @@ class Task(Protocol):
     """What the parcels should do, when an episode ends, and what it scores (tracking, a flow)."""
 
     slots: int  # parcel slots of the plant (a flow's pool; the parcels of a tracking scenario)
-    log: FlowLog | None  # a flow's own outputs (None for tracking)
+
+    @property
+    def log(self) -> FlowLog | None:
+        """A flow's own outputs (None for tracking); read-only, so a task may hold just one of the two."""
 
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
         """Before step k is measured: parcels placed on the plant (and `sensor` told); an outcome if it cannot go on."""

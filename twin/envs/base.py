@@ -12,7 +12,7 @@ import os
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import gymnasium as gym
 import numpy as np
@@ -26,6 +26,11 @@ from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
 from twin.setup import Setup
 from twin.tasks import make_task
+
+if TYPE_CHECKING:
+    import mujoco
+
+    from twin.plant.camera import Camera
 
 
 def weight(name: str, value: Any) -> float:
@@ -66,10 +71,22 @@ def env_scenario(
     return load_scenario(scenario, {**(overrides or {}), **extra})
 
 
+@runtime_checkable
+class _Simulated(Protocol):
+    """A plant with a MuJoCo model and data (the contact plant): what camera frames are rendered from."""
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+
+
 class TwinEnv(gym.Env):
     """A twin scenario as an environment whose episodes are the episode core's (`core`), one per reset."""
 
-    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 20}
+    # not a ClassVar: gym.Env declares an instance attribute, and `_options` gives each env its own modes and
+    # rate (replacing this default, never mutating it)
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 20}  # noqa: RUF012
+    action_space: gym.spaces.Box  # both envs act with a box of twists
+    _camera: Camera | None  # made on the first render (`_options` starts it at None)
     core: Episode | None = None
     episode = 0  # episodes started: a policy with memory resets when it changes
 
@@ -111,11 +128,13 @@ class TwinEnv(gym.Env):
             return self._proposed[1]
         return None
 
-    def _check_steppable(self) -> None:
+    def _check_steppable(self) -> Episode:
+        """The episode core, refusing a step before reset() or after the episode ended."""
         if self.core is None:
             raise TwinError("step() before reset()")
         if self._done:
             raise TwinError("step(): the episode has ended; call reset()")
+        return self.core
 
     def _advanced(self) -> tuple[bool, bool]:
         """After the core's step: the next observation (or the closing one), and (terminated, truncated)."""
@@ -177,11 +196,14 @@ class TwinEnv(gym.Env):
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array" or self.core is None:
             return None
+        plant = self.plant
+        if not isinstance(plant, _Simulated):
+            raise TwinError("render(): camera frames need a plant with a MuJoCo model and data (the contact plant)")
         if self._camera is None:
             from twin.plant.camera import Camera
 
-            self._camera = Camera(self.plant.model, extent=float(np.max(self.setup.layout.half_extent)))
-        return self._camera.render(self.plant.data)
+            self._camera = Camera(plant.model, extent=float(np.max(self.setup.layout.half_extent)))
+        return self._camera.render(plant.data)
 
     def close(self) -> None:
         if self._camera is not None:

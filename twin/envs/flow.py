@@ -94,17 +94,16 @@ class FlowEnv(TwinEnv):
         return self._observation(), {"k": 0, "seed": episode_seed, "arrivals": len(self.setup.flow.arrivals)}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        self._check_steppable()
+        core = self._check_steppable()
         action = np.asarray(action, dtype=float)
         if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
             raise TwinError(f"action: allowed: {self.action_space.shape[0]} finite numbers (slots × 3)")
         u = np.clip(action.reshape(self.slots, 3), -self._bounds, self._bounds)
         u[:, :2] = scale_into(u[:, :2], self._bounds[0])  # the speed bound is a disc
-        assert self.core is not None
-        self.core.advance(Command(u, self._proposal()))
+        core.advance(Command(u, self._proposal()))
         terminated, truncated = self._advanced()
         terms = self._reward_terms()
-        outcome = self.core.outcome
+        outcome = core.outcome
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(outcome.status)}
         if terminated or truncated:
             info["flow_metrics"] = self._finish()
@@ -160,6 +159,7 @@ class FlowEnv(TwinEnv):
             states, _ = now.windows[i]
             obs[j, 0] = 1.0
             obs[j, 1:4] = now.measured[j, :3]
+            assert shape.half_size is not None  # a flow's parcels are boxes
             obs[j, 4:6] = 2.0 * shape.half_size[:2]
             obs[j, 6:9] = now.measured[j, 3:6]
             obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)

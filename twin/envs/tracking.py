@@ -109,9 +109,9 @@ class TrackingEnv(TwinEnv):
         return self._observation(), {"k": 0, "seed": episode_seed}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
-        self._check_steppable()
+        core = self._check_steppable()
         u = self._command(action)
-        self.core.advance(Command(u[None], self._proposal()))
+        core.advance(Command(u[None], self._proposal()))
         terminated, truncated = self._advanced()
         # |e_xy|² is the same in any frame: no rotation into the parcel's for the reward
         obs = self._now
@@ -127,7 +127,7 @@ class TrackingEnv(TwinEnv):
             "effort": -self.effort * self._effort,
             "terminal": -self.cost_cap * (self.reference.steps - self.k) if terminated else 0.0,
         }
-        outcome = self.core.outcome
+        outcome = core.outcome
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(outcome.status)}
         if terminated:
             info["status_detail"] = outcome.detail

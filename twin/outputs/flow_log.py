@@ -134,7 +134,7 @@ def flow_metrics(
     duration: float,
     target_gap: float | None,
     sorting: bool,
-    min_clearance: float,
+    min_clearance: float | None,  # None: never two parcels on the surface at once
     rollers_active: list[int],
     on_surface: list[int],
 ) -> dict[str, Any]:

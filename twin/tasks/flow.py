@@ -125,7 +125,7 @@ class FlowTask:
 
     def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:
         """Slot j's plan from step k: poses (H+1, 3) and twists (H, 3), as a controller receives them."""
-        return self.planner.plans[self.parcel_in[j]].window(k, self.horizon)
+        return self.planner.plans[self.parcel_id(j)].window(k, self.horizon)
 
     # -- after the plant's step ------------------------------------------------------------------
     def stepped(self, k: int) -> None:
