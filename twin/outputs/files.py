@@ -16,8 +16,11 @@ from typing import Any
 from twin.errors import OutputError, WriteError
 
 
-def write_atomic(path: Path, write: Callable[[Path], None]) -> None:
-    """Call `write(tmp)` on a temporary file beside `path`, then rename it: readers never see half a file."""
+def write_atomic(path: Path, write: Callable[[Path], object]) -> None:
+    """Call `write(tmp)` on a temporary file beside `path`, then rename it: readers never see half a file.
+
+    What `write` returns (`Path.write_text`'s count, say) is ignored.
+    """
     _refuse_special(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     with temporary_beside(path) as tmp:

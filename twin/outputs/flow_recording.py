@@ -37,6 +37,10 @@ from twin.tasks.watch import cells_under
 
 if TYPE_CHECKING:
     from twin.episode import Result
+    from twin.flow.setup import FlowSetup
+    from twin.outputs.flow_log import FlowLog
+    from twin.outputs.trace import Trace
+    from twin.setup import Setup
 
 PLAN_EVERY = 4  # plan points drawn every this many control steps
 THROUGHPUT_WINDOW = 60.0  # trailing window of the throughput series [s]
@@ -44,6 +48,24 @@ THROUGHPUT_WINDOW = 60.0  # trailing window of the throughput series [s]
 
 def exit_color(exit_: int) -> tuple[int, ...]:
     return palette.rgb8(palette.parcel_color(exit_))
+
+
+# what this module records is a flow run: its setup has the flow's section and parcels, its result the
+# flow's log, its trace which slot held which parcel
+def _flow_setup(setup: Setup) -> FlowSetup:
+    assert setup.flow is not None, "not a flow run"
+    return setup.flow
+
+
+def _flow_log(result: Result) -> FlowLog:
+    assert result.flow is not None, "not a flow run"
+    return result.flow
+
+
+def _slots(trace: Trace) -> tuple[np.ndarray, np.ndarray]:
+    """A flow trace's (steps, slots) masks of the slots holding a parcel and the parcel each held."""
+    assert trace.active is not None and trace.ids is not None, "not a flow run's trace"
+    return trace.active, trace.ids
 
 
 def write_flow_recording(result: Result, path: Path, *, recording_id: str) -> None:
@@ -59,7 +81,7 @@ def write_flow_recording(result: Result, path: Path, *, recording_id: str) -> No
 
 
 def _blueprint(result: Result) -> rrb.Blueprint:
-    half = result.setup.flow.section.world_half
+    half = _flow_setup(result.setup).section.world_half
     extent = float(np.max(half))
     eye = rrb.EyeControls3D(
         position=(0.0, -0.45 * extent, 1.05 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
@@ -83,11 +105,13 @@ def _blueprint(result: Result) -> rrb.Blueprint:
 
 
 def _log(rec: rr.RecordingStream, result: Result) -> None:
-    setup, trace, flow = result.setup, result.trace, result.flow
-    shapes = setup.flow.shapes
+    setup, trace, flow = result.setup, result.trace, _flow_log(result)
+    flow_setup = _flow_setup(setup)
+    shapes = flow_setup.shapes
+    active_slots, ids = _slots(trace)
     rec.log("meta/scenario", rr.TextDocument(json.dumps(setup.scenario.to_dict(), indent=2)), static=True)
     rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(result.metrics), indent=2)), static=True)
-    z = log_surface(rec, result.scene, setup.flow.section.world_half)
+    z = log_surface(rec, result.scene, flow_setup.section.world_half)
     _log_exits(rec, setup, z)
     _log_paths(rec, result, z)
     steps = trace.steps
@@ -96,10 +120,10 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
     roller_counts, roller_points = [], []
     cells_driven = result.log.driven
     for k in range(steps):
-        slots = np.flatnonzero(trace.active[k])
+        slots = np.flatnonzero(active_slots[k])
         counts.append(len(slots))
         for j in slots:
-            pid = int(trace.ids[k, j])
+            pid = int(ids[k, j])
             shape = shapes[pid]
             pose = result.log.body_pose[k][j]
             centers.append(pose[:3])
@@ -116,7 +140,7 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
         if len(cells_driven) > k:
             cells = cells_driven[k]
         else:  # the kinematic plant drives no rollers: the cells under the footprints
-            cells = cells_under(setup.layout, [shapes[int(trace.ids[k, j])] for j in slots], trace.x[k, slots])
+            cells = cells_under(setup.layout, [shapes[int(ids[k, j])] for j in slots], trace.x[k, slots])
         roller_counts.append(len(cells))
         roller_points.append(setup.layout.centers[cells])
     boxes = rr.Boxes3D.columns(
@@ -142,10 +166,11 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
 
 def _log_paths(rec: rr.RecordingStream, result: Result, z: float) -> None:
     """Every parcel's whole path, static and faint, coloured by its exit: the flow at a glance at any time."""
-    trace, records = result.trace, result.flow.records
+    trace, records = result.trace, _flow_log(result).records
+    active, ids = _slots(trace)
     strips, colors = [], []
     for rec_ in records:
-        rows = trace.active & (trace.ids == rec_.id)
+        rows = active & (ids == rec_.id)
         if rows.any():
             strips.append(np.column_stack([trace.x[rows][:, :2], np.full(int(rows.sum()), z + 1e-3)]))
             colors.append((*exit_color(rec_.target_exit), 110))
@@ -153,8 +178,8 @@ def _log_paths(rec: rr.RecordingStream, result: Result, z: float) -> None:
         rec.log("world/paths", rr.LineStrips3D(strips, colors=colors, radii=[-0.75] * len(strips)), static=True)
 
 
-def _log_exits(rec: rr.RecordingStream, setup, z: float) -> None:
-    section = setup.flow.section
+def _log_exits(rec: rr.RecordingStream, setup: Setup, z: float) -> None:
+    section = _flow_setup(setup).section
     for i, ex in enumerate(section.exits):
         point = section.to_world(ex.point)
         along = section.to_world(np.array([-ex.normal[1], ex.normal[0]]))
@@ -180,7 +205,7 @@ def throughput_series(delivered: np.ndarray, ts: float, window: float = THROUGHP
 
 
 def _log_series(rec: rr.RecordingStream, index: list, result: Result) -> None:
-    flow, ts = result.flow, result.setup.scenario.controller.ts
+    flow, ts = _flow_log(result), result.setup.scenario.controller.ts
     n = result.trace.steps
     delivered = np.array(flow.delivered[:n], dtype=float)
     series = {
@@ -195,7 +220,7 @@ def _log_series(rec: rr.RecordingStream, index: list, result: Result) -> None:
 
 
 def _log_events(rec: rr.RecordingStream, result: Result) -> None:
-    flow = result.flow
+    flow = _flow_log(result)
     entries = []
     for r in flow.records:
         if r.status == "delivered":

@@ -74,7 +74,6 @@ class RerunRecorder:
         self._sent = 0
         self._z = 0.0
         self._cells: CellDrawing | None = None
-        self._centers: np.ndarray | None = None
         self._bounds = (0.0, 0.0)
         self._lateral = False
         self._saturated: np.ndarray | None = None
@@ -98,7 +97,6 @@ class RerunRecorder:
         self._lateral = scenario.controller.model == "holonomic"
         self._z = log_static(rec, setup, scene, camera=camera)
         self._cells = scene.cells
-        self._centers = None if scene.cells is None else scene.cells.centers
         self._saturated = np.zeros((n, 2), dtype=bool)
 
     def update(self, trace: Trace, log: StepLog, done: int) -> None:
@@ -178,19 +176,19 @@ class RerunRecorder:
         for name, bound in zip(("v", "omega"), self._bounds, strict=True):
             rec.send_columns(f"plots/{name}/bound_hi", index, rr.Scalars.columns(scalars=np.full(b - a, bound)))
             rec.send_columns(f"plots/{name}/bound_lo", index, rr.Scalars.columns(scalars=np.full(b - a, -bound)))
-        if self._centers is not None and len(log.driven) >= b:
-            self._send_field(index, log, a, b)
+        if self._cells is not None and len(log.driven) >= b:
+            self._send_field(index, log, a, b, self._cells)
         self._send_events(trace, a, b)
         for k, frame in log.frames:
             if a <= k < b:
                 self._at(trace, k)
                 rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
 
-    def _send_field(self, index: list, log: StepLog, a: int, b: int) -> None:
+    def _send_field(self, index: list, log: StepLog, a: int, b: int, drawing: CellDrawing) -> None:
         """Fig. 5 at every step: commanded and achieved surface velocity arrows at the driven rollers."""
         counts = [len(cells) for cells in log.driven[a:b]]
         cells = np.concatenate(log.driven[a:b]) if sum(counts) else np.zeros(0, dtype=int)
-        origins = np.column_stack([self._centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
+        origins = np.column_stack([drawing.centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
         for name, values, color in (
             ("commanded", log.commanded, palette.rgb8(palette.COMMANDED)),
             ("achieved", log.achieved, palette.rgb8(palette.ACHIEVED)),
@@ -201,14 +199,15 @@ class RerunRecorder:
             self._rec.send_columns(f"world/field/{name}", index, cols)
         self._rec.send_columns("plots/slip/roller_error", index, rr.Scalars.columns(scalars=log.roller_error[a:b]))
         if len(log.roller_angle) >= b:
-            self._send_rollers(index, log, a, b, cells, counts)
+            self._send_rollers(index, log, a, b, cells, counts, drawing)
 
-    def _send_rollers(self, index: list, log: StepLog, a: int, b: int, cells: np.ndarray, counts: list[int]) -> None:
+    def _send_rollers(
+        self, index: list, log: StepLog, a: int, b: int, cells: np.ndarray, counts: list[int], drawing: CellDrawing
+    ) -> None:
         """The driven cells as they are: turned to their achieved direction, coloured by their spin."""
-        drawing = self._cells
         angle = np.concatenate(log.roller_angle[a:b]) if sum(counts) else np.zeros(0)
         spin = np.concatenate(log.roller_spin[a:b]) if sum(counts) else np.zeros(0)
-        where, quats = cell_pose(drawing, self._centers[cells], angle)
+        where, quats = cell_pose(drawing, drawing.centers[cells], angle)
         speed = np.abs(spin) * drawing.radius
         level = np.sqrt(np.clip(speed / max(self._bounds[0], 1e-9), 0.0, 1.0))[:, None]
         colors = (1 - level) * np.array(palette.rgb8(palette.ROLLER)) + level * np.array(
@@ -234,7 +233,8 @@ class RerunRecorder:
         self._rec.set_time("sim_time", duration=float(trace.t[k]) if trace.steps else 0.0)
 
     def _send_events(self, trace: Trace, a: int, b: int) -> None:
-        rec = self._rec
+        rec, saturated = self._rec, self._saturated
+        assert saturated is not None  # begin() sized it
         bounds = np.array(self._bounds)
         for k in range(a, b):
             for j in range(trace.n_parcels):
@@ -244,9 +244,9 @@ class RerunRecorder:
                 u = trace.u[k, j]
                 at = at_bound(np.array([np.hypot(u[0], u[1]), u[2]]), bounds)
                 for i, label in enumerate(("v", "ω")):
-                    if at[i] and not self._saturated[j, i]:
+                    if at[i] and not saturated[j, i]:
                         msgs.append((f"parcel {j}: {label} saturated at its bound", rr.TextLogLevel.INFO))
-                self._saturated[j] = at
+                saturated[j] = at
                 if msgs:
                     self._at(trace, k)
                     for text, level in msgs:

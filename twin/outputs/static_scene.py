@@ -40,6 +40,7 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
         if geom.half_size is not None:
             shape: Any = rr.Boxes3D(half_sizes=[geom.half_size], colors=[(*color, 150)], fill_mode="solid")
         else:
+            assert geom.vertices is not None  # not a box: a mesh
             shape = rr.Mesh3D(vertex_positions=geom.vertices, triangle_indices=geom.faces, albedo_factor=(*color, 150))
         rec.log(f"world/parcels/p{j}/shape", shape, static=True)
         for name, label in (("x", "x"), ("y", "y"), ("theta", "θ")):
@@ -121,7 +122,7 @@ def _log_rollers(rec: rr.RecordingStream, cells: CellDrawing) -> None:
     n = len(cells.centers)
     where, quats = cell_pose(cells, cells.centers, cells.angles)
     # every instance needs its own length and radius: a single value is not broadcast
-    common = {
+    common: dict[str, Any] = {  # keywords of either archetype
         "lengths": np.full(n, 2 * cells.half_length),
         "radii": np.full(n, cells.radius),
         "quaternions": quats,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -75,12 +76,11 @@ class Trace:
 
     def truncated(self, steps: int) -> Trace:
         """The first `steps` rows (a run that stopped early keeps what it did)."""
-        return Trace(
-            **{
-                name: None if getattr(self, name) is None else getattr(self, name)[:steps]
-                for name in self.__dataclass_fields__
-            }
-        )
+        rows: dict[str, Any] = {
+            name: None if getattr(self, name) is None else getattr(self, name)[:steps]
+            for name in self.__dataclass_fields__
+        }
+        return Trace(**rows)
 
     def flow_slots(self, steps: int, slots: int) -> None:
         """Make this a flow's trace: which slot holds which parcel is recorded per step."""
@@ -94,6 +94,7 @@ class Trace:
         """
         if self.active is None:
             return self
+        assert self.ids is not None  # set with `active` (flow_slots)
         step, slot = np.nonzero(self.active)
         order = np.lexsort((step, self.ids[step, slot]))
         return self._entries(step[order], slot[order])
@@ -121,6 +122,7 @@ class Trace:
         if self.active is not None:  # a flow: the rows of parcels on the surface, named by parcel id
             step, slot = np.nonzero(self.active)  # step by step, as the file of a run without a flow
             flat = self._entries(step, slot).to_dict()
+            assert self.ids is not None  # set with `active` (flow_slots)
             flat["parcel"] = self.ids[step, slot]
             return flat
         steps, n = self.steps, self.n_parcels
