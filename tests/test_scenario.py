@@ -135,3 +135,24 @@ def test_readme_lists_every_scenario_key():
     root = Path(__file__).parent.parent
     table = runpy.run_path(str(root / "scripts" / "scenario_keys.py"))["keys_table"]()
     assert table in (root / "README.md").read_text(), "README is stale: run python scripts/scenario_keys.py"
+
+
+@pytest.mark.parametrize(
+    ("module", "name", "registry"),
+    [("controller_config", "ControllerConfig", "CONTROLLERS"), ("conveyor_config", "ConveyorConfig", "CELLS")],
+)
+def test_the_type_checkers_view_of_a_registry_grown_table_lists_every_registered_table(module, name, registry):
+    """The class mypy reads (under TYPE_CHECKING) names exactly the tables the registry adds at run time."""
+    import ast
+    import importlib
+    from pathlib import Path
+
+    import twin.registry
+
+    path = Path(importlib.import_module(f"twin.scenario.{module}").__file__)
+    stub = next(
+        node for node in ast.walk(ast.parse(path.read_text())) if isinstance(node, ast.ClassDef) and node.name == name
+    )
+    declared = {(n.target.id, ast.unparse(n.annotation)) for n in stub.body if isinstance(n, ast.AnnAssign)}
+    tables = getattr(twin.registry, registry)
+    assert declared == {(k, e.table.__name__) for k, e in tables.items() if e.table}

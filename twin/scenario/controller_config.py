@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.models import DYNAMICS, KINDS
 from twin.registry import CONTROLLERS
 from twin.scenario.tables import with_tables
+
+if TYPE_CHECKING:
+    from twin.control.tables import FeedforwardConfig, LmpcConfig, NmpcConfig
 
 
 @dataclass(frozen=True)
@@ -95,9 +98,20 @@ class _ControllerShared(Checked):
         return getattr(self, self.kind)
 
 
-ControllerConfig = with_tables(
-    "ControllerConfig",
-    _ControllerShared,
-    CONTROLLERS,
-    "The shared controller settings plus one table per registered controller kind.",
-)
+if TYPE_CHECKING:  # the type checker's view of what with_tables builds (tests/test_scenario.py keeps them equal)
+
+    @dataclass(frozen=True)
+    class ControllerConfig(_ControllerShared):
+        """The shared controller settings plus one table per registered controller kind."""
+
+        lmpc: LmpcConfig
+        nmpc: NmpcConfig
+        feedforward: FeedforwardConfig
+
+else:
+    ControllerConfig = with_tables(
+        "ControllerConfig",
+        _ControllerShared,
+        CONTROLLERS,
+        "The shared controller settings plus one table per registered controller kind.",
+    )

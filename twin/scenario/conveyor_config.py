@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
@@ -95,9 +96,16 @@ class _ConveyorShared(Checked):
             )
 
 
-ConveyorConfig = with_tables(
-    "ConveyorConfig",
-    _ConveyorShared,
-    CELLS,
-    "The surface and its cells; defaults are a 2 m × 2 m grid of 50 mm steerable rollers at 0.1 m pitch.",
-)
+if TYPE_CHECKING:  # the type checker's view of what with_tables builds (tests/test_scenario.py keeps them equal)
+
+    @dataclass(frozen=True)
+    class ConveyorConfig(_ConveyorShared):
+        """The surface and its cells (the steerable roller, today's only kind, has no table of its own)."""
+
+else:
+    ConveyorConfig = with_tables(
+        "ConveyorConfig",
+        _ConveyorShared,
+        CELLS,
+        "The surface and its cells; defaults are a 2 m × 2 m grid of 50 mm steerable rollers at 0.1 m pitch.",
+    )
