@@ -14,6 +14,7 @@ import math
 import numbers
 import types
 import typing
+from collections.abc import Collection
 from dataclasses import MISSING, Field, field, fields, is_dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -29,7 +30,7 @@ def spec(
     lo: float | None = None,
     hi: float | None = None,
     lo_open: bool = False,
-    choices: tuple[str, ...] | None = None,
+    choices: Collection[str] | None = None,
     length: int | None = None,
     item_length: int | None = None,
     min_length: int = 0,

@@ -6,6 +6,7 @@ import argparse
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 from rich.table import Table
 
@@ -26,8 +27,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         raise TwinError("--scheduler: only with --engine dask")
     check_output_dir(args.out, "--out")
     engine = local_engine(args.workers) if args.engine == "local" else dask_engine(args.workers, args.scheduler)
-    with progress_bar("validating variants") as progress:
-        sweep = load_sweep(args.sweep_file, progress=progress)
+    with progress_bar("validating variants") as checking:
+        sweep = load_sweep(args.sweep_file, progress=checking)
     info(
         f"sweep {sweep.name!r}: {len(sweep.variants)} variants of {sweep.base!r} "
         f"on {args.engine} ({args.workers} workers)"
@@ -65,7 +66,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 def _print_summary(out: Path) -> None:
     summary = json.loads((out / "summary.json").read_text())
     for axis, groups in summary["axes"].items():
-        present = next(iter(groups.values()), {})
+        present: dict[str, Any] = next(iter(groups.values()), {})
         shown = (
             ("throughput_pph", "collisions", "gap_error_rms")
             if "throughput_pph" in present

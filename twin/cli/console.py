@@ -6,8 +6,9 @@ import math
 import os
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Protocol
 
 from rich.console import Console
 from rich.markup import escape
@@ -60,8 +61,8 @@ class _Plain:
         """Figures shown with the next progress line."""
         self.figures = f", {text}"
 
-    def live(self, **figures: float) -> None:
-        self.note(live_figures(**figures))
+    def live(self, *, rms_pos: float, rtf: float, failures: int) -> None:
+        self.note(live_figures(rms_pos, rtf, failures))
 
     def __call__(self, done: int, total: int) -> None:
         elapsed = time.perf_counter() - self.start
@@ -85,11 +86,23 @@ class _Bar:
         """Figures shown beside the label."""
         self.figures = f" · {text}"
 
-    def live(self, **figures: float) -> None:
-        self.note(live_figures(**figures))
+    def live(self, *, rms_pos: float, rtf: float, failures: int) -> None:
+        self.note(live_figures(rms_pos, rtf, failures))
 
     def __call__(self, done: int, total: int) -> None:
         self.bar.update(self.task, completed=done, total=total, description=escape(self.label + self.figures))
+
+
+class ProgressLine(Protocol):
+    """What `progress_bar` yields: a (done, total) callback that also shows the stage and running figures."""
+
+    def __call__(self, done: int, total: int) -> None: ...
+
+    def stage(self, what: str) -> None: ...
+
+    def note(self, text: str) -> None: ...
+
+    def live(self, *, rms_pos: float, rtf: float, failures: int) -> None: ...
 
 
 class _Quiet:
@@ -99,7 +112,7 @@ class _Quiet:
     def note(self, text: str) -> None:
         pass
 
-    def live(self, **figures: float) -> None:
+    def live(self, *, rms_pos: float, rtf: float, failures: int) -> None:
         pass
 
     def __call__(self, done: int, total: int) -> None:
@@ -107,7 +120,7 @@ class _Quiet:
 
 
 @contextmanager
-def progress_bar(label: str, *, quiet: bool = False) -> Iterator[Callable[[int, int], None]]:
+def progress_bar(label: str, *, quiet: bool = False) -> Iterator[ProgressLine]:
     """A progress callback (done, total) with `.stage(label)`: a bar on a terminal, plain lines elsewhere.
 
     Without a terminal, step lines are printed only for work that takes over a second.

@@ -39,6 +39,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     from twin.envs import evaluate, load_policy
+    from twin.envs.policies import twin_env
 
     if args.episodes < 1:
         raise TwinError(f"--episodes {args.episodes}: allowed: 1 or more")
@@ -62,7 +63,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                     break
     finally:
         env.close()
-    table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {env.unwrapped.scenario.plant.kind} plant)")
+    plant = twin_env(env, "twin evaluate").scenario.plant.kind
+    table = Table(title=f"{args.policy} on {args.env} ({args.scenario}, {plant} plant)")
     shown = SHOWN | (FLOW_SHOWN if all("delivered" in ep for ep in episodes) else {})
     for name in ("episode", "seed", *(label for label, _ in shown.values()), "status"):
         table.add_column(name, justify="right", overflow="fold")

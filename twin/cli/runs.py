@@ -219,9 +219,7 @@ def cmd_model(args: argparse.Namespace) -> int:
     except OSError as exc:
         raise WriteError(f"{args.output}: writing the model failed ({exc.strerror or exc})") from None
     bodies = f"a pool of {pool} roller bodies" if pool else "a roller body per cell"
-    info(
-        f"wrote {args.output}: {setup.layout.rows} x {setup.layout.cols} cells, {bodies}, {len(setup.shapes)} parcel(s)"
-    )
+    info(f"wrote {args.output}: {len(setup.layout.centers)} cells, {bodies}, {len(setup.shapes)} parcel(s)")
     return 0
 
 

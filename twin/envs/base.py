@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 import gymnasium as gym
 import numpy as np
 
-from twin.episode import Episode, Observation
+from twin.episode import Episode, Observation, Task
 from twin.errors import TwinError, TwinWarning
 from twin.outputs import recording_bytes, write_recording
 from twin.outputs.files import check_free_space, check_output_dir
@@ -97,6 +97,8 @@ class TwinEnv(gym.Env):
     _camera: Camera | None  # made on the first render (`_options` starts it at None)
     core: Episode | None = None
     episode = 0  # episodes started: a policy with memory resets when it changes
+    scenario: Scenario  # what every episode runs (its seed drawn per episode)
+    task: Task  # this episode's task (tracking, or a flow)
 
     # --- the episode core, which every step goes through ---
 
@@ -113,6 +115,11 @@ class TwinEnv(gym.Env):
         if self._camera is not None:
             self._camera.close()
             self._camera = None
+
+    @property
+    def now(self) -> Observation:
+        """The episode core's latest observation: what the next action answers (MpcPolicy reads it)."""
+        return self._now
 
     @property
     def k(self) -> int:

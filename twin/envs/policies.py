@@ -10,6 +10,8 @@ import gymnasium as gym
 import numpy as np
 
 from twin.control.policy import ControllerPolicy
+from twin.envs.base import TwinEnv
+from twin.envs.tracking import TrackingEnv
 from twin.errors import TwinError
 
 Policy = Callable[[np.ndarray], np.ndarray]
@@ -26,10 +28,8 @@ class MpcPolicy:
     """
 
     def __init__(self, env: gym.Env) -> None:
-        self.env = env.unwrapped
-        if not hasattr(self.env, "propose"):
-            raise TwinError(f"MpcPolicy: {type(self.env).__name__} is not a twin/Tracking-v0 or twin/Flow-v0 env")
-        self.flow = hasattr(self.env, "slot_inputs")
+        self.env = twin_env(env, "MpcPolicy")
+        self.flow = not isinstance(self.env, TrackingEnv)
         self._policy: ControllerPolicy | None = None
         self._episode = -1
 
@@ -43,16 +43,27 @@ class MpcPolicy:
             else:
                 self._policy.reset(env.task)
             self._episode = env.episode
-        command = self._policy(env._now)
-        env.propose(command.predicted)
-        if self.flow:
-            return command.u.ravel().astype(np.float32)
-        return env.parcel_model.inputs(command.u[0]).astype(np.float32)
+        assert self._policy is not None  # built above for the first episode
+        command = self._policy(env.now)
+        if command.predicted is not None:
+            env.propose(command.predicted)
+        if isinstance(env, TrackingEnv):
+            return env.parcel_model.inputs(command.u[0]).astype(np.float32)
+        return command.u.ravel().astype(np.float32)
+
+
+def twin_env(env: gym.Env, who: str) -> TwinEnv:
+    """The twin environment under any wrappers, or a one-line refusal naming `who` asked."""
+    inner = env.unwrapped
+    if not isinstance(inner, TwinEnv):
+        raise TwinError(f"{who}: {type(inner).__name__} is not a twin/Tracking-v0 or twin/Flow-v0 env")
+    return inner
 
 
 def zero_policy(env: gym.Env) -> Policy:
     """Command nothing: the parcel stays where it is (the floor any learned policy must beat)."""
     shape = env.action_space.shape
+    assert shape is not None, "a twin env's actions are a Box"
 
     def act(observation: np.ndarray) -> np.ndarray:
         return np.zeros(shape, dtype=np.float32)
@@ -96,17 +107,18 @@ def load_policy(name: str, env: gym.Env) -> Policy:
 def evaluate(env: gym.Env, policy: Policy, episodes: int, seed: int = 0) -> list[dict[str, Any]]:
     """Run `episodes` seeded episodes (seed, seed + 1, …): per episode the return and the tracking metrics."""
     out = []
+    inner = twin_env(env, "evaluate")
     for i in range(episodes):
         obs, _ = env.reset(seed=seed + i)
-        total, done, info = 0.0, False, {}
+        total, done, info = 0.0, False, dict[str, Any]()
         while not done:
             try:
                 action = policy(obs)
             except Exception as exc:  # a user's policy: its failure is named, not a crash of the tool
-                raise TwinError(f"policy: failed at step {env.unwrapped.k} ({type(exc).__name__}: {exc})") from None
+                raise TwinError(f"policy: failed at step {inner.k} ({type(exc).__name__}: {exc})") from None
             obs, reward, terminated, truncated, info = env.step(action)
             total += float(reward)
             done = terminated or truncated
-        metrics = env.unwrapped.episode_metrics()  # also when a wrapper (TimeLimit) ended the episode
+        metrics = inner.episode_metrics()  # also when a wrapper (TimeLimit) ended the episode
         out.append({"seed": seed + i, "return": total, "status": info.get("status"), **metrics})
     return out

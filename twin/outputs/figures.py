@@ -6,6 +6,7 @@ run can be plotted again.
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -294,10 +295,14 @@ def _save_figures(figures: dict[str, plt.Figure], run_dir: Path, fmt: str, dpi: 
     for name, fig in figures.items():
         path = run_dir / f"{name}.{fmt}"
         try:
-            write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=dpi, format=fmt))
+            write_atomic(path, functools.partial(_save_figure, fig, dpi=dpi, fmt=fmt))
         except OSError as exc:
             raise WriteError(f"{path}: writing the figure failed ({exc.strerror or exc})") from None
         finally:
             plt.close(fig)
         written.append(path)
     return written
+
+
+def _save_figure(fig: plt.Figure, path: Path, *, dpi: int, fmt: str) -> None:
+    fig.savefig(path, dpi=dpi, format=fmt)

@@ -16,6 +16,7 @@ import numpy as np
 from twin import palette
 from twin.errors import TwinError
 from twin.flow.geometry import footprints_at
+from twin.flow.setup import FlowSetup
 from twin.outputs.flow_log import FLOW_COLUMNS
 from twin.setup import Setup
 
@@ -66,9 +67,15 @@ def _float(text: str) -> float:
     return float(text) if text else math.nan
 
 
+def _flow(setup: Setup) -> FlowSetup:
+    """The flow of a flow run's setup (these figures are drawn for flow runs only)."""
+    assert setup.flow is not None, "a flow figure of a run without [flow]"
+    return setup.flow
+
+
 def space_time_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], setup: Setup, title: str):
     """Along-flow extent of every footprint against time (top) and its lateral position (bottom)."""
-    flow = setup.flow
+    flow = _flow(setup)
     section = flow.section
     fig, (ax, lat) = plt.subplots(2, 1, figsize=(10, 7), sharex=True, height_ratios=[3, 2])
     ids = trace["parcel"].astype(int)
@@ -106,13 +113,13 @@ def space_time_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]
 def paths_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], setup: Setup, title: str):
     """Every parcel's path over the section, coloured by its exit, with the exits marked."""
     fig, ax = plt.subplots(figsize=(10, 4.5))
-    hx, hy = setup.flow.section.world_half
+    section = _flow(setup).section
+    hx, hy = section.world_half
     ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
     ids = trace["parcel"].astype(int)
     for rec in records:
         rows = ids == int(rec["id"])
         ax.plot(trace["x"][rows], trace["y"][rows], color=_exit_color(int(rec["target_exit"])), lw=0.9, alpha=0.8)
-    section = setup.flow.section
     for i, ex in enumerate(section.exits):
         point = section.to_world(ex.point)
         ax.plot(*point, "o", color=_exit_color(i), ms=9, mec="0.2", zorder=5, label=f"exit {i}")
@@ -159,7 +166,7 @@ def gaps_figure(records: list[dict[str, str]], setup: Setup, title: str):
 
 def flow_figures(run_dir: Path, trace: dict[str, np.ndarray], setup: Setup, title: str) -> dict[str, plt.Figure]:
     """The figures of a flow run folder."""
-    records = read_flow_csv(run_dir / "flow.csv", len(setup.flow.shapes))
+    records = read_flow_csv(run_dir / "flow.csv", len(_flow(setup).shapes))
     return {
         "space_time": space_time_figure(trace, records, setup, title),
         "paths": paths_figure(trace, records, setup, title),

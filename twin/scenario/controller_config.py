@@ -78,7 +78,7 @@ class _ControllerShared(Checked):
             )
         for name, entry in CONTROLLERS.items():
             table = getattr(self, name, None)
-            if table is not None and hasattr(table, "q") and table.q != entry.table().q:
+            if table is not None and entry.table is not None and hasattr(table, "q") and table.q != entry.table().q:
                 raise ScenarioError(
                     f"{key(where, 'tolerance')} and {key(where, name + '.q')} are both set; "
                     "allowed: one of them (tolerance = [] to weigh with q)"
@@ -104,9 +104,9 @@ if TYPE_CHECKING:  # the type checker's view of what with_tables builds (tests/t
     class ControllerConfig(_ControllerShared):
         """The shared controller settings plus one table per registered controller kind."""
 
-        lmpc: LmpcConfig
-        nmpc: NmpcConfig
-        feedforward: FeedforwardConfig
+        lmpc: LmpcConfig = spec(LmpcConfig())
+        nmpc: NmpcConfig = spec(NmpcConfig())
+        feedforward: FeedforwardConfig = spec(FeedforwardConfig())
 
 else:
     ControllerConfig = with_tables(

@@ -12,7 +12,7 @@ import os
 import signal
 import threading
 import warnings
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,7 +32,7 @@ class Job:
     out_dir: str
 
 
-Engine = Callable[[list[Job], bool], Iterator[tuple[Variant, dict[str, Any]]]]
+Engine = Callable[[list[Job], bool], Generator[tuple[Variant, dict[str, Any]], None, None]]
 
 
 def run_variant(base: str, overrides: list[str], out_dir: str, keep_rrd: bool) -> dict[str, Any] | None:
@@ -88,7 +88,7 @@ def local_engine(workers: int) -> Engine:
     """A process pool on this machine (`--engine local`)."""
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    def engine(jobs: list[Job], keep_rrd: bool) -> Iterator[tuple[Variant, dict]]:
+    def engine(jobs: list[Job], keep_rrd: bool) -> Generator[tuple[Variant, dict[str, Any]], None, None]:
         context = multiprocessing.get_context()
         stop, now = context.Event(), context.Event()
         pool = ProcessPoolExecutor(
@@ -133,7 +133,7 @@ def dask_engine(workers: int, scheduler: str | None) -> Engine:
         except (OSError, TimeoutError, ValueError) as exc:
             raise TwinError(f"--scheduler {scheduler}: cannot connect ({type(exc).__name__})") from None
 
-    def engine(jobs: list[Job], keep_rrd: bool) -> Iterator[tuple[Variant, dict]]:
+    def engine(jobs: list[Job], keep_rrd: bool) -> Generator[tuple[Variant, dict[str, Any]], None, None]:
         cluster = None
         if remote is None:
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)

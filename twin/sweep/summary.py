@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import csv
+import functools
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from twin.outputs.files import write_atomic, write_json
 from twin.outputs.metrics import summary
 from twin.scenario.toml import toml_literal
 from twin.sweep.spec import Sweep, Variant
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 SUMMARY_METRICS = ("rms_pos", "max_pos", "rms_theta", "slip_rms", "slip_max")
 # a flow's figures (parcel flows), summarised and plotted when the runs have them
@@ -132,7 +136,11 @@ def plot_axes(out: Path, sweep: Sweep, rows: list[dict[str, Any]]) -> list[Path]
         fig.suptitle(f"{sweep.name}: {', '.join(shown)} vs {axis}")
         fig.tight_layout()
         path = out / "plots" / f"{axis.replace('/', '_')}.png"
-        write_atomic(path, lambda tmp, fig=fig: fig.savefig(tmp, dpi=100, format="png"))
+        write_atomic(path, functools.partial(_save_png, fig))
         plt.close(fig)
         written.append(path)
     return written
+
+
+def _save_png(fig: Figure, path: Path) -> None:
+    fig.savefig(path, dpi=100, format="png")
