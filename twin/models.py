@@ -31,6 +31,7 @@ NU = 2  # the unicycle's input (v, ω)
 GRAVITY = 9.81  # [m/s²]
 KINDS = ("unicycle", "holonomic")
 DYNAMICS = ("kinematic", "friction")
+_TWIST_SLICES = {"unicycle": slice(0, 3, 2), "holonomic": slice(0, 3)}  # ParcelModel.twist_slice
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray | float:
@@ -152,14 +153,19 @@ class ParcelModel:
         """Which twist components (v_x, v_y, ω) the inputs are."""
         return [0, 2] if self.kind == "unicycle" else [0, 1, 2]
 
+    @property
+    def twist_slice(self) -> slice:
+        """`twist_index` as a slice: a view where the list gathers, several times cheaper on a controller step."""
+        return _TWIST_SLICES[self.kind]
+
     def inputs(self, twist: np.ndarray) -> np.ndarray:
-        """The model's inputs (..., nu) of parcel-frame twists (..., 3) (a unicycle drops v_y)."""
-        return np.asarray(twist)[..., self.twist_index]
+        """The model's inputs (..., nu) of parcel-frame twists (..., 3) (a unicycle drops v_y), a new array."""
+        return np.asarray(twist)[..., self.twist_slice].copy()
 
     def twist(self, u: np.ndarray) -> np.ndarray:
         """The parcel-frame twist (3,) of an input (nu,): what every plant takes."""
         out = np.zeros(3)
-        out[self.twist_index] = u
+        out[self.twist_slice] = u
         return out
 
     def rate_limits(self, ts: float) -> np.ndarray:
