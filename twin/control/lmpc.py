@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from twin.control.base import ControlResult, align_heading, model_state, outcome
+from twin.control.base import ControlResult, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
 from twin.models import NX, ParcelModel, wrap_scalar
 from twin.scenario.schema import ControllerConfig
@@ -181,7 +181,12 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
 
 
 class LinearMPC:
-    """Paper Eq. 5 with a selectable formulation and parcel model; the QP expression is generated once."""
+    """Paper Eq. 5 with a selectable formulation and parcel model; the QP expression is generated once.
+
+    A step writes into persistent buffers and reads the QP straight from them. Its QP has 10
+    variables: each numpy call, gather or temporary costs a visible share of the step (piqp's
+    update and solve are ~60 % of it), so the step makes as few as it can.
+    """
 
     def __init__(
         self, cfg: ControllerConfig, model: ParcelModel | None = None, *, backend: QPBackend | None = None
@@ -193,6 +198,7 @@ class LinearMPC:
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
         self._backend = backend or make_backend(self.solver)
+        self._warm_starts = getattr(self._backend, "warm_starts", True)
         self._fn = condensing_function(cfg, model)
         nx, nu = model.nx, model.nu
         # persistent buffers the CasADi buffer interface reads and writes in place; CasADi is
@@ -202,8 +208,12 @@ class LinearMPC:
         shapes = [self._fn.size_out(i) for i in range(self._fn.n_out())]
         self._out = [np.zeros((cols, rows) if cols > 1 else rows) for rows, cols in shapes]
         self._out[5] = np.zeros((h + 1, nx))  # the free prediction, one row per stage
-        self._uses_previous_pose = cfg.lmpc.formulation == "paper" and model.dynamics == "kinematic"
-        self._input_index = np.array(model.twist_index)
+        self._gamma = self._out[6].T  # Γ, a view of the Γᵀ buffer
+        self._rows = (self._out[7], self._out[8]) if len(self._out) > 7 else (None, None)  # (G, h)
+        self._kinematic = model.dynamics == "kinematic"  # the model state is the pose itself
+        self._uses_previous_pose = cfg.lmpc.formulation == "paper" and self._kinematic
+        self._inputs = model.twist_slice
+        self._nu = nu
         self._buffer, self._eval = self._fn.buffer()
         for i, arr in enumerate((self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref)):
             self._buffer.set_arg(i, memoryview(arr))
@@ -232,45 +242,73 @@ class LinearMPC:
         what this controller saw and applied last). With `copy=False` the QP's arrays are the
         controller's buffers, valid until the next build.
         """
-        model = self.model
         x_prev, u_prev = previous if previous is not None else (self._x_prev, self._u_prev)
-        theta_ref = float(ref_states[0, 2])
-        self._x0[:] = model_state(model, x, self._u_prev)
-        self._x0[2] = theta_ref + wrap_scalar(float(self._x0[2]) - theta_ref)  # the heading next to θ_ref
-        if self._uses_previous_pose and x_prev is not None:
-            self._x_lin[:] = align_heading(np.asarray(x_prev, dtype=float)[:3], theta_ref)
-        else:  # the first step, or a formulation that linearises along the reference (x_lin unused)
-            self._x_lin[:] = self._x0
-        self._u_prev_buf[:] = u_prev
-        self._u_ref[:] = ref_twist[:, self._input_index]
-        self._x_ref[:, :3] = ref_states
-        if model.dynamics == "friction":  # the twist the parcel has at each reference state: ν(i) = u_ref(i − 1)
-            self._x_ref[1:, 3:] = self._u_ref
-            self._x_ref[0, 3:] = self._u_ref[0]
-        self._eval()
+        self._condense(x, ref_states, ref_twist, x_prev, u_prev)
         out = [arr.copy() for arr in self._out] if copy else self._out
         p, q, lb, ub, u_nom, free, gamma_t = out[:7]
         g, h = (out[7], out[8]) if len(out) > 7 else (None, None)
         return CondensedQP(P=p, q=q, lb=lb, ub=ub, u_nominal=u_nom, free=free, gamma=gamma_t.T, G=g, h=h)
+
+    def _condense(
+        self,
+        x: np.ndarray,
+        ref_states: np.ndarray,
+        ref_twist: np.ndarray,
+        x_prev: np.ndarray | None,
+        u_prev: np.ndarray,
+    ) -> None:
+        """Write the measurement, the linearisation point and the window into the argument buffers; evaluate.
+
+        The QP lands in `self._out`. Headings are moved next to θ_ref in place, with the arithmetic
+        of `align_heading`, so that no new array is made.
+        """
+        theta_ref = float(ref_states[0, 2])
+        x0 = self._x0
+        x0[:] = x[:NX] if self._kinematic else model_state(self.model, x, self._u_prev)
+        x0[2] = theta_ref + wrap_scalar(float(x0[2]) - theta_ref)
+        x_lin = self._x_lin
+        if self._uses_previous_pose and x_prev is not None:
+            x_lin[:] = x_prev[:NX]
+            x_lin[2] = theta_ref + wrap_scalar(float(x_lin[2]) - theta_ref)
+        else:  # the first step, or a formulation that linearises along the reference (x_lin unused)
+            x_lin[:] = x0
+        self._u_prev_buf[:] = u_prev
+        self._u_ref[:] = ref_twist[:, self._inputs]
+        self._x_ref[:, :NX] = ref_states
+        if not self._kinematic:  # the twist the parcel has at each reference state: ν(i) = u_ref(i − 1)
+            self._x_ref[1:, NX:] = self._u_ref
+            self._x_ref[0, NX:] = self._u_ref[0]
+        self._eval()
 
     def solve_qp(self, qp: CondensedQP, initvals: np.ndarray | None = None) -> tuple[np.ndarray | None, float]:
         """ũ* (nu·H,) or None when the backend finds no solution, and the solve time [ms]."""
         return self._backend.solve(qp.P, qp.q, qp.lb, qp.ub, initvals, qp.G, qp.h)
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_twist: np.ndarray) -> ControlResult:
-        nu = self.model.nu
-        qp = self.build_qp(x, ref_states, ref_twist, copy=False)  # used up within this step
-        u_nom = qp.u_nominal
-        warm = None if self._plan is None else np.concatenate([self._plan[nu:], self._plan[-nu:]]) - u_nom
-        u_tilde, solver_ms = self.solve_qp(qp, warm)
-        ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=warm is not None)
+        """`build_qp` and `solve_qp` on the buffers themselves (no CondensedQP), then the plan and its prediction."""
+        nu, has_plan = self._nu, self._plan is not None
+        self._condense(x, ref_states, ref_twist, self._x_prev, self._u_prev)
+        p, q, lb, ub, u_nom, free = self._out[:6]
+        warm = self._shifted_plan(u_nom) if has_plan and self._warm_starts else None
+        u_tilde, solver_ms = self._backend.solve(p, q, lb, ub, warm, *self._rows)
+        ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=has_plan)
         if not ok:
-            u_tilde = np.clip(-u_nom if warm is None else warm, qp.lb, qp.ub)
+            u_tilde = np.clip(self._shifted_plan(u_nom) if has_plan else -u_nom, lb, ub)
         plan = u_tilde + u_nom
         self._plan = plan
         self._x_prev = np.array(x, dtype=float)
         self._u_prev = plan[:nu].copy()
-        predicted = qp.predict(u_tilde)[:, :NX]
+        # CondensedQP.predict without its temporaries; .dot is the BLAS product `@` makes, at half its call cost
+        predicted = self._gamma.dot(u_tilde).reshape(free.shape)
+        predicted += free
         return ControlResult(
-            u=self.model.twist(plan[:nu]), predicted=predicted, ok=ok, solver_ms=solver_ms, status=status
+            u=self.model.twist(plan[:nu]), predicted=predicted[:, :NX], ok=ok, solver_ms=solver_ms, status=status
         )
+
+    def _shifted_plan(self, u_nom: np.ndarray) -> np.ndarray:
+        """The previous plan one step on (its last input held), as ũ about the nominal inputs `u_nom`.
+
+        The warm start of a backend that takes one, and the fallback of a failed solve.
+        """
+        nu, plan = self._nu, self._plan
+        return np.concatenate([plan[nu:], plan[-nu:]]) - u_nom

@@ -13,18 +13,26 @@ allocation's speed limits), where piqp's interior point pays for every row in ev
 
 from __future__ import annotations
 
+import math
 import time
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 import qpsolvers
+
+if TYPE_CHECKING:
+    import piqp
 
 
 class QPBackend(Protocol):
     """min ½ xᵀPx + qᵀx s.t. lb ≤ x ≤ ub and G x ≤ h (when given).
 
-    Returns x (None when no solution was found) and the solve time [ms].
+    Returns x (None when no solution was found) and the solve time [ms]. `warm_starts` says
+    whether `solve` reads `initvals`: the LMPC builds its shifted plan only for a backend that does
+    (a backend without the attribute is taken to read them).
     """
+
+    warm_starts: bool
 
     def solve(
         self,
@@ -39,13 +47,16 @@ class QPBackend(Protocol):
 
 
 def _accepted(x: np.ndarray | None, lb: np.ndarray, ub: np.ndarray) -> np.ndarray | None:
-    if x is None or not np.isfinite(x).all():
+    # a few dozen numbers at most: checked as Python floats, at under half of numpy's isfinite().all()
+    if x is None or not all(map(math.isfinite, x.tolist())):
         return None
     return np.minimum(np.maximum(x, lb), ub)  # interior-point solutions sit a hair inside or outside the box
 
 
 class QpsolversBackend:
     """Any installed qpsolvers backend, called through `qpsolvers.solve_problem`."""
+
+    warm_starts = True
 
     def __init__(self, name: str) -> None:
         self.name = name
@@ -71,12 +82,18 @@ class QpsolversBackend:
 
 
 class PersistentPiqp:
-    """One piqp dense solver, set up on the first call and updated in place while the sizes stay the same."""
+    """One piqp dense solver, set up on the first call and updated in place while the sizes stay the same.
+
+    An interior-point method: it takes no initial values.
+    """
+
+    warm_starts = False
 
     def __init__(self) -> None:
         import piqp
 
         self._piqp = piqp
+        self._solved = piqp.PIQP_SOLVED
         self._solver: piqp.DenseSolver | None = None
         self._shape: tuple[int, int] = (0, 0)  # (variables, inequality rows) the solver was set up for
 
@@ -92,24 +109,43 @@ class PersistentPiqp:
     ) -> tuple[np.ndarray | None, float]:
         start = time.perf_counter()
         p_fortran = P.T if P.flags.c_contiguous else np.asfortranarray(P)  # P is symmetric: its transpose is P
-        rows = {} if G is None else {"G": np.asfortranarray(G), "h_u": h}
         shape = (len(q), 0 if G is None else len(G))
-        if self._solver is None or shape != self._shape:
-            self._solver = self._piqp.DenseSolver()
-            self._solver.settings.verbose = False
-            self._solver.setup(p_fortran, q, x_l=lb, x_u=ub, **rows)
-            self._shape = shape
+        solver = self._solver
+        if solver is None or shape != self._shape:
+            solver = self._setup(shape, p_fortran, q, lb, ub, G, h)
+        elif G is None:  # the box-only QP (the paper's): no row arguments to build
+            solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub)
         else:
-            self._solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub, **rows)
-        status = self._solver.solve()
+            solver.update(P=p_fortran, c=q, x_l=lb, x_u=ub, G=np.asfortranarray(G), h_u=h)
+        status = solver.solve()
         elapsed = 1e3 * (time.perf_counter() - start)
-        if status != self._piqp.PIQP_SOLVED:
+        if status != self._solved:
             return None, elapsed
-        return _accepted(self._solver.result.x, lb, ub), elapsed
+        return _accepted(solver.result.x, lb, ub), elapsed
+
+    def _setup(
+        self,
+        shape: tuple[int, int],
+        p_fortran: np.ndarray,
+        q: np.ndarray,
+        lb: np.ndarray,
+        ub: np.ndarray,
+        G: np.ndarray | None,
+        h: np.ndarray | None,
+    ) -> piqp.DenseSolver:
+        """A new solver for these sizes (the first call, or rows added or gone)."""
+        rows = {} if G is None else {"G": np.asfortranarray(G), "h_u": h}
+        self._solver = solver = self._piqp.DenseSolver()
+        solver.settings.verbose = False
+        solver.setup(p_fortran, q, x_l=lb, x_u=ub, **rows)
+        self._shape = shape
+        return solver
 
 
 class DirectDaqp:
-    """daqp through its own binding: G x ≤ h rows after the simple bounds, no setup to keep."""
+    """daqp through its own binding: G x ≤ h rows after the simple bounds, no setup to keep (nor initial values)."""
+
+    warm_starts = False
 
     def __init__(self) -> None:
         import daqp
@@ -145,6 +181,8 @@ class DirectDaqp:
 
 class AutoBackend:
     """piqp for a box-only QP, daqp once there are general rows (see the module docstring)."""
+
+    warm_starts = False
 
     def __init__(self) -> None:
         self._box, self._rows = PersistentPiqp(), DirectDaqp()
