@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 import numpy as np
 
@@ -14,9 +13,11 @@ if TYPE_CHECKING:
     from twin.scenario.schema import ControllerConfig
 
 
-@dataclass(frozen=True)
-class ControlResult:
-    """One solve: the surface twist to apply (v_x, v_y, ω) (3,), the predicted poses (H+1, 3), how it went."""
+class ControlResult(NamedTuple):
+    """One solve: the surface twist to apply (v_x, v_y, ω) (3,), the predicted poses (H+1, 3), how it went.
+
+    Immutable like a frozen dataclass, and built every control step at half a frozen dataclass's cost.
+    """
 
     u: np.ndarray
     predicted: np.ndarray
