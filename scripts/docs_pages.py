@@ -60,7 +60,7 @@ def _rows(cls: type, prefix: str) -> list[str]:
 
 
 def _choices(title: str, registry) -> list[str]:
-    lines = [f"| `{title}` | implemented by | what it is |", "|---|---|---|"]
+    lines = [f"| value of `{title}` | implemented by | what it is |", "|---|---|---|"]
     for entry in registry.values():
         lines.append(f"| `{entry.name}` | `{entry.target}` | {_cell(entry.doc)} |")
     return lines

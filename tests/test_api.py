@@ -1,4 +1,4 @@
-"""The Python API: the README's example runs as written, the API list, overrides, warnings."""
+"""The Python API: the API page's first example runs as written, the API list, overrides, warnings."""
 
 import re
 import warnings
@@ -8,13 +8,13 @@ import pytest
 
 import twin
 
-README = (Path(__file__).parent.parent / "README.md").read_text()
+API_PAGE = (Path(__file__).parent.parent / "docs" / "reference" / "api.md").read_text()
 
 
-def test_the_readme_example_runs_as_written(tmp_path, monkeypatch, capsys):
-    block = re.search(r"## Python API.*?```python\n(.*?)```", README, re.S).group(1)
+def test_the_api_page_example_runs_as_written(tmp_path, monkeypatch, capsys):
+    block = re.search(r"# Python API.*?```python\n(.*?)```", API_PAGE, re.S).group(1)
     monkeypatch.chdir(tmp_path)
-    exec(compile(block, "README.md", "exec"), {})
+    exec(compile(block, "docs/reference/api.md", "exec"), {})
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("ok ") and float(out[0].split()[1]) < 0.05
     assert out[1].startswith("controller.horizon = -3: out of range; allowed: integer with 1 ≤ value ≤ ")

@@ -126,12 +126,3 @@ def test_override_indexes_arrays_of_tables():
     assert s.parcels[0].reference.points == 50
     with pytest.raises(ScenarioError, match=r"allowed: an index 0\.\.1"):
         load_scenario("two_parcels", ["parcels.2.mass=1"])
-
-
-def test_readme_lists_every_scenario_key():
-    import runpy
-    from pathlib import Path
-
-    root = Path(__file__).parent.parent
-    table = runpy.run_path(str(root / "scripts" / "scenario_keys.py"))["keys_table"]()
-    assert table in (root / "README.md").read_text(), "README is stale: run python scripts/scenario_keys.py"
