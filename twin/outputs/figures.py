@@ -16,8 +16,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from twin import palette
+from twin.cells.base import Layout
 from twin.conveyor.allocation import inside, rigid_field
-from twin.conveyor.layout import GridLayout
 from twin.errors import TwinError
 from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
@@ -157,7 +157,7 @@ def slip_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
     return _finish_time_plots(fig, np.array([ax]), f"{title}: slip (start-up peak off scale)")
 
 
-def _draw_surface(ax: plt.Axes, layout: GridLayout, contact: bool) -> GridLayout | None:
+def _draw_surface(ax: plt.Axes, layout: Layout, contact: bool) -> Layout | None:
     if not contact:
         return None
     hx, hy = layout.half_extent
@@ -254,7 +254,7 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
     if setup.flow is not None:
         if field_step is not None:
             raise TwinError("--step: a flow run has no roller-field figure (it has space_time, paths, gaps)")
-        from twin.flow.figures import flow_figures
+        from twin.outputs.flow_figures import flow_figures
 
         return _save_figures(flow_figures(run_dir, trace, setup, title), run_dir, fmt, dpi)
     if field_step is not None and not contact:

@@ -12,53 +12,24 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from twin.conveyor.allocation import inside
-from twin.conveyor.layout import GridLayout
-from twin.conveyor.parcels import ParcelShape
-from twin.flow.geometry import distance, footprints_at
-from twin.flow.paths import Motion
-from twin.flow.planner import Limits, Plan, Planner, planning_accel
-from twin.flow.record import CollisionEvent, ParcelRecord, flow_metrics
-from twin.flow.section import EDGE_NORMALS
+from twin.flow.geometry import footprints_at
+from twin.flow.planner import Planner, planning_accel
+from twin.flow.reservations import Limits
 from twin.models import ParcelModel
+from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_metrics
 from twin.status import Outcome, RunStatus
+from twin.tasks.crossings import EdgeCrossings, Exit
+from twin.tasks.replanning import Replanning
+from twin.tasks.watch import FlowWatch, least_clearance
 
 if TYPE_CHECKING:
     from twin.plant import Plant
     from twin.sensor import PoseSensor
     from twin.setup import Setup
-
-REPLAN_EVERY = 5  # control steps at least between two replans of a parcel
-REPLAN_BACKOFF = 80  # the longest wait [control steps] after replans that found no clear plan
-
-
-@dataclass
-class FlowLog:
-    """A flow run's own outputs: the parcels' records, collision events and per-step series."""
-
-    records: list[ParcelRecord]
-    events: list[CollisionEvent] = field(default_factory=list)
-    plans: dict[int, Plan] = field(default_factory=dict)  # every parcel's last plan
-    on_surface: list[int] = field(default_factory=list)  # per step
-    clearance: list[float] = field(default_factory=list)  # per step: least distance between two footprints [m]
-    delivered: list[int] = field(default_factory=list)  # per step: parcels delivered so far
-    deliveries: list[ParcelRecord] = field(default_factory=list)  # the delivered parcels, in the order they left
-    rollers_active: list[int] = field(default_factory=list)  # per step
-
-
-class _Crossing:
-    """Signed distances of a parcel's front, centre and rear past each edge, kept from the previous step."""
-
-    def __init__(self) -> None:
-        self.prev: np.ndarray | None = None  # (4 edges, 3) front, centre, rear
-        self.prev_pose: np.ndarray | None = None
-        self.front_t: dict[str, float] = {}
-        self.centre: dict[str, tuple[np.ndarray, float]] = {}
 
 
 class FlowTask:
@@ -87,16 +58,12 @@ class FlowTask:
         slots = self.flow.slots
         self.slots = slots
         self.parcel_in: list[int | None] = [None] * slots
-        self.crossing: dict[int, _Crossing] = {}
-        self.touching: set[tuple[int, int]] = set()
+        self.crossings = EdgeCrossings(self.flow.section.world_half, self.ts)
+        self.replanning = Replanning(self.planner, self.flow.section, s.flow.replan)
+        self.watch = FlowWatch(setup.layout)
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
-        self._replanned: dict[int, int] = {}  # parcel id -> the step it was last replanned
-        self._wait: dict[int, int] = {}  # parcel id -> steps before it may be replanned again
         self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
-        half = self.flow.section.world_half
-        self._edge_normals = np.array(list(EDGE_NORMALS.values()))
-        self._edge_lines = np.array([half[0], half[0], half[1], half[1]])
 
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
@@ -131,7 +98,7 @@ class FlowTask:
         self.plant.place(slot, shape, pose, twist, np.array([model.accel_max, model.alpha_max]))
         sensor.restart(slot, np.concatenate([pose, twist]))
         self.parcel_in[slot] = pid
-        self.crossing[pid] = _Crossing()
+        self.crossings.start(pid)
         rec = self.log.records[pid]
         rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
         rec.entry_t, rec.status = k * self.ts, "on_surface"
@@ -151,42 +118,9 @@ class FlowTask:
 
     def measured(self, k: int, measured: np.ndarray) -> None:
         """Plan again every parcel further than flow.replan from where its plan has it now."""
-        strayed = []
-        for j in self.active():
-            pid = self.parcel_in[j]
-            if k < self._replanned.get(pid, -1) + self._wait.get(pid, REPLAN_EVERY):
-                continue  # just replanned: give the controller time to take the new plan up
-            if np.hypot(*(measured[j, :2] - self.planner.plans[pid].state(k)[:2])) > self.cfg.replan:
-                strayed.append(pid)
-        if not strayed:
-            return
-        motions = {self.parcel_in[j]: self._motion(j, measured[j], k) for j in self.active()}
-        for pid in sorted(strayed):
-            failures = self.planner.failures
-            for changed in self.planner.replan(pid, k, motions):
-                self.log.records[changed].replans += 1
-                self._replanned[changed] = k
-            # a parcel that cannot be planned clear (blocked, or not following) is tried again ever later
-            failed = self.planner.failures > failures
-            self._wait[pid] = min(2 * self._wait.get(pid, REPLAN_EVERY), REPLAN_BACKOFF) if failed else REPLAN_EVERY
-
-    def _motion(self, j: int, measured: np.ndarray, k: int) -> Motion:
-        """Where a parcel is (flow frame), moving along its plan's direction at its speed along it.
-
-        The plan's direction rather than the measured velocity's: a controller correcting an error
-        moves sideways for a moment, and a path leaving that way would swing out of the section.
-        """
-        section = self.flow.section
-        plan = self.planner.plans[self.parcel_in[j]]
-        pose = section.poses_to_flow(measured[:3])
-        ahead = section.vector_to_flow(plan.state(k + 1)[:2] - plan.state(k)[:2])
-        if np.linalg.norm(ahead) < 1e-9:
-            ahead = section.exits[plan.exit].normal
-        ahead = ahead / np.linalg.norm(ahead)
-        c, s = math.cos(measured[2]), math.sin(measured[2])
-        world = np.array([c * measured[3] - s * measured[4], s * measured[3] + c * measured[4]])
-        speed = max(float(section.vector_to_flow(world) @ ahead), 0.0)
-        return Motion(pose, speed, ahead)
+        on_surface = [(int(j), self.parcel_id(int(j))) for j in self.active()]
+        for pid in self.replanning(k, on_surface, measured):
+            self.log.records[pid].replans += 1
 
     def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:
         """Slot j's plan from step k: poses (H+1, 3) and twists (H, 3), as a controller receives them."""
@@ -199,71 +133,29 @@ class FlowTask:
         t = (k + 1) * self.ts
         active = self.active()
         outlines = {j: footprints_at(self.flow.shapes[self.parcel_in[j]].footprint, poses[j])[0] for j in active}
-        self._collisions(active, t)
-        self._clearance(active, outlines)
-        self._rollers(active, poses)
-        for j in active:
-            self._cross(j, poses[j], outlines[j], t)
-        self.log.on_surface.append(len(active))  # during the step, as the trace has them
-        self.log.delivered.append(len(self.log.deliveries))
-
-    def _collisions(self, active: np.ndarray, t: float) -> None:
-        touching = {(self.parcel_in[a], self.parcel_in[b]) for a, b in self.plant.parcel_contacts(active)}
-        touching = {(min(p), max(p)) for p in touching}
-        for a, b in sorted(touching - self.touching):
+        ids = {int(j): self.parcel_id(int(j)) for j in active}
+        for a, b in self.watch.new_collisions(self.plant.parcel_contacts(active), ids):
             self.log.events.append(CollisionEvent(t, a, b))
             self.log.records[a].collisions += 1
             self.log.records[b].collisions += 1
-        self.touching = touching
+        self.log.clearance.append(least_clearance([outlines[j] for j in active]))
+        shapes = [self.flow.shapes[ids[int(j)]] for j in active]
+        self.log.rollers_active.append(self.watch.rollers_at_work(self.plant.log, shapes, poses[active]))
+        for j in active.tolist():
+            pid = self.parcel_id(j)
+            out = self.crossings.update(pid, poses[j], outlines[j], t)
+            if out is not None:
+                self._leave(j, pid, out)
+        self.log.on_surface.append(len(active))  # during the step, as the trace has them
+        self.log.delivered.append(len(self.log.deliveries))
 
-    def _clearance(self, active: np.ndarray, outlines: dict[int, np.ndarray]) -> None:
-        if len(active) < 2:
-            self.log.clearance.append(math.nan)
-            return
-        a, b = np.triu_indices(len(active), 1)
-        stack = np.array([outlines[j] for j in active])
-        self.log.clearance.append(float(np.min(distance(stack[a], stack[b]))))
-
-    def _rollers(self, active: np.ndarray, poses: np.ndarray) -> None:
-        """Rollers at work this step: those the contact plant drove, else the cells under the footprints."""
-        driven = getattr(self.plant.log, "driven", None)
-        if driven:
-            self.log.rollers_active.append(len(driven[-1]))
-            return
-        shapes = [self.flow.shapes[self.parcel_in[j]] for j in active]
-        self.log.rollers_active.append(len(cells_under(self.setup.layout, shapes, poses[active])))
-
-    def _cross(self, j: int, pose: np.ndarray, outline: np.ndarray, t: float) -> None:
-        pid = self.parcel_in[j]
-        cross = self.crossing[pid]
-        along = outline @ self._edge_normals.T - self._edge_lines  # (corners, 4 edges)
-        centre = self._edge_normals @ pose[:2] - self._edge_lines
-        now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
-        if cross.prev is not None:
-            for e, edge in enumerate(EDGE_NORMALS):
-                before, after = cross.prev[e], now[e]
-                # the fraction of the step at which the front, centre and rear crossed this edge's line
-                share = -before / np.where(after != before, after - before, 1.0)
-                crossed = (before <= 0.0) & (after > 0.0)
-                if crossed[0]:
-                    cross.front_t[edge] = t - self.ts + share[0] * self.ts
-                if crossed[1]:
-                    step = pose - cross.prev_pose
-                    step[2] = math.remainder(step[2], 2.0 * math.pi)  # a heading read in (−π, π] may wrap
-                    where = cross.prev_pose + share[1] * step
-                    cross.centre[edge] = (where, t - self.ts + share[1] * self.ts)
-                if crossed[2]:
-                    self._leave(j, pid, edge, t - self.ts + share[2] * self.ts)
-                    return
-        cross.prev, cross.prev_pose = now, pose.copy()
-
-    def _leave(self, j: int, pid: int, edge: str, t_exit: float) -> None:
-        cross, rec = self.crossing.pop(pid), self.log.records[pid]
-        section = self.flow.section
-        where, _ = cross.centre.get(edge, (cross.prev_pose, t_exit))
-        rec.exit = section.nearest_exit(edge, where[:2])
+    def _leave(self, j: int, pid: int, out: Exit) -> None:
+        """Parcel `pid` left across an edge: delivered at the exit there (or lost), its slot parked."""
+        rec, section = self.log.records[pid], self.flow.section
+        where = out.centre_pose
+        rec.exit = section.nearest_exit(out.edge, where[:2])
         rec.status = "delivered" if rec.exit >= 0 else "lost"
-        rec.exit_t, rec.front_t = t_exit, cross.front_t.get(edge, math.nan)
+        rec.exit_t, rec.front_t = out.t, out.front_t
         rec.exit_x, rec.exit_y = float(where[0]), float(where[1])
         plan = self.planner.plans[pid]  # a parcel on the surface always has one
         rec.paced = plan.paced
@@ -321,12 +213,3 @@ class FlowTask:
                 f"upstream when the drain time ended (flow.drain = {self.cfg.drain:g} s): the section did not keep up"
             )
         return out
-
-
-def cells_under(layout: GridLayout, shapes: list[ParcelShape], poses: np.ndarray) -> np.ndarray:
-    """The grid cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3)."""
-    cells = []
-    for shape, pose in zip(shapes, poses, strict=True):
-        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
-        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
-    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
