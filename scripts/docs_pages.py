@@ -18,7 +18,7 @@ import sys
 import typing
 
 from twin.fields import describe
-from twin.registry import CONTROLLERS, PLANTS, REFERENCES
+from twin.registry import CELLS, CONTROLLERS, PLANTS, REFERENCES
 from twin.scenario import Scenario
 
 # the words a unit in a key's doc is made of: "[m/s]", "[N m s/rad]", "[parcels/hour]", "[control steps]"
@@ -129,6 +129,8 @@ def scenario_page() -> str:
             out += ["", "Reference kinds (`reference.kind`):", "", *_choices("reference.kind", REFERENCES)]
         if name == "plant":
             out += ["", "Plants (`plant.kind`):", "", *_choices("plant.kind", PLANTS)]
+        if name == "conveyor":
+            out += ["", "Cell kinds (`conveyor.cell`):", "", *_choices("conveyor.cell", CELLS)]
     return "\n".join(out) + "\n"
 
 
