@@ -213,3 +213,11 @@ def test_the_readme_python_example_runs(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     for body in re.findall(r"^```python\n(.*?)^```", readme, re.M | re.S):
         exec(compile(body, "README.md", "exec"), {"__name__": "__docs__"})
+
+
+def test_every_file_the_docs_name_exists():
+    named = set()
+    for path in [ROOT / "README.md", *DOCS.rglob("*.md")]:
+        named |= set(re.findall(r"`((?:twin|tests|scripts|examples)/[\w/]+(?:\.\w+)?)`", path.read_text()))
+    missing = sorted(name for name in named if not (ROOT / name).exists())
+    assert len(named) > 20 and not missing, f"the docs name files that are gone: {missing}"
