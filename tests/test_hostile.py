@@ -171,6 +171,20 @@ CASES = [
     # 5. sweeps
     *(case(f"sweep-{id}", sweep(), key, {"s.toml": f"{SWEEP}[sample]\nn = 2\n{body}\n"}) for id, key, body in SAMPLES),
     case("sweep-axis-repeat", sweep(), "plant.noise_variance", {"s.toml": SWEEP + AXIS_REPEAT}),
+    case("sweep-axis-is-a-table", sweep(), "axes.parcel.mass", {"s.toml": SWEEP + '[axes]\n"parcel.mass" = {a = 1}\n'}),
+    case(
+        "sweep-axis-value-table",
+        sweep(),
+        "axes.parcel.mass[1]",
+        {"s.toml": SWEEP + '[axes]\n"parcel.mass" = [1, {a = 1}]\n'},
+    ),
+    case("sweep-set-value-table", sweep(), "set.parcel.mass", {"s.toml": 'set = { "parcel.mass" = {a = 1} }\n'}),
+    case(
+        "sweep-choice-table",
+        sweep(),
+        "choice[0]",
+        {"s.toml": f'{SWEEP}[sample]\n"parcel.mass" = {{choice = [{{a = 1}}]}}\n'},
+    ),
     # found by a hostile review after the redesign
     case("model-o-is-a-fifo", ["model", "conveyor", "-o", "{tmp}/pipe"], "not a regular file", {"pipe": os.mkfifo}),
     case("rrd-is-a-fifo", run(args=("--rrd", "{tmp}/pipe"), rrd=True), "not a regular file", {"pipe": os.mkfifo}),
@@ -213,6 +227,31 @@ CASES = [
     case("evaluate-zero-episodes", ["evaluate", "mpc", "--episodes", "0"], "--episodes"),
     case("evaluate-bad-set", ["evaluate", "mpc", "--set", "controller.horizon=-1"], "controller.horizon"),
     case("evaluate-two-parcels", ["evaluate", "mpc", "two_parcels"], "one parcel per episode"),
+    # issue 20: bad input that reached the user as an internal error
+    case("out-name-over-255-bytes", run(out="{tmp}/" + "a" * 300), "--out"),
+    case("name-over-255-bytes", run(scenario="{tmp}/s.toml", out=None), "name", {"s.toml": f'name = "{"€" * 100}"\n'}),
+    case(
+        "flow-weights-overflow",
+        run("flow.weights=[1e308, 1e308, 1e308]", scenario="singulate", tiny=()),
+        "flow.weights",
+    ),
+    case(
+        "mesh-random-bytes",
+        run("parcel.mesh={tmp}/r.stl"),
+        "neither a binary STL",
+        {"r.stl": bytes(range(256)) * 2},  # not UTF-8, and no binary STL's size: trimesh's loader failed inside
+    ),
+    case("mesh-not-stl-or-obj", run("parcel.mesh={tmp}/m.glb"), "allowed: .stl or .obj", {"m.glb": b"glTF"}),
+    case("pool-size-with-all-rollers", run("conveyor.rollers=all", "conveyor.pool_size=50"), "conveyor.pool_size"),
+    # allowed values whose work would exhaust the machine (each refused before the arrivals are drawn)
+    case("flow-speed-crawl", run("flow.speed=1e-6", scenario="singulate", tiny=()), "flow.speed = 1e-06"),
+    case("flow-arrivals", run("flow.rate=1e5", "flow.duration=1e5", scenario="singulate", tiny=()), "arrivals"),
+    case("flow-steps", run("flow.rate=100", "flow.duration=1e5", scenario="singulate", tiny=()), "flow.drain"),
+    case(
+        "flow-planned",
+        run("flow.rate=6000", "flow.duration=600", "flow.speed=0.002", scenario="singulate", tiny=()),
+        "planned steps",
+    ),
     # 7. argparse errors are one line too
     case("argparse-unknown-option", run(args=("--bogus",)), "--bogus"),
     case("argparse-bad-choice", run(args=("--controller", "xyz")), "--controller"),
@@ -223,6 +262,32 @@ CASES = [
 def test_bad_input_is_one_error_line_and_nothing_runs(files, argv, fragment, tmp_path, capsys):
     make(tmp_path, files)
     refused(capsys, tmp_path, argv, fragment)
+
+
+@pytest.mark.parametrize(
+    ("source", "fragment"),
+    [
+        pytest.param("def make(env)\n", "cannot import (SyntaxError", id="syntax-error"),
+        pytest.param("raise RuntimeError('boom')\n", "cannot import (RuntimeError: boom)", id="raises-at-import"),
+        pytest.param("def make(env):\n    return 'abc'\n", "returned str", id="factory-returns-a-string"),
+        pytest.param("def make(env):\n    return lambda obs: 'abc'\n", "acted with 'abc'", id="acts-with-a-string"),
+    ],
+)
+def test_evaluate_refuses_a_broken_policy_module(source, fragment, request, tmp_path, monkeypatch, capsys):
+    module = f"hostile_policy_{request.node.callspec.id.replace('-', '_')}"
+    (tmp_path / f"{module}.py").write_text(source)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.setattr(sys, "dont_write_bytecode", True)  # no __pycache__: nothing may be written
+    argv = ["evaluate", f"{module}:make", "--plant", "kinematic", "--set", "reference.points=12"]
+    refused(capsys, tmp_path, argv, fragment)
+
+
+def test_qp_allocation_on_the_kinematic_plant_warns_that_it_does_nothing():
+    """A warning, not a refusal: `twin compare` runs a qp scenario on both plants."""
+    setup = twin.prepare(twin.load_scenario("paper", {"conveyor.allocation": "qp", "plant.kind": "kinematic"}))
+    assert any("conveyor.allocation = 'qp'" in w and "no effect" in w for w in setup.warnings)
+    contact = twin.prepare(twin.load_scenario("conveyor", {"conveyor.allocation": "qp"}))
+    assert not any("conveyor.allocation" in w for w in contact.warnings)
 
 
 def test_unreachable_dask_scheduler_is_one_line(tmp_path, capsys):
@@ -255,6 +320,77 @@ def test_plot_refuses_a_damaged_run_folder(damage, args, fragment, run_dir, tmp_
     elif damage == "metrics.json":
         (folder / damage).write_text('{"status": ')
     refused(capsys, tmp_path, ["plot", folder, *args], fragment)
+
+
+@pytest.fixture(scope="module")
+def flow_dir(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("plot") / "flow"
+    assert cli(run("flow.duration=3", "flow.drain=5", scenario="singulate", tiny=(), out=str(out))) == 0
+    return out
+
+
+def _edit_line(path: Path, line: int, edit) -> None:
+    lines = path.read_text().splitlines()
+    lines[line] = edit(lines[line])
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _set_cell(path: Path, column: str, value: str) -> None:
+    """Set one cell of the first data row of a CSV file."""
+    names = path.read_text().splitlines()[0].split(",")
+    _edit_line(
+        path, 1, lambda row: ",".join(value if n == column else c for n, c in zip(names, row.split(","), strict=True))
+    )
+
+
+FLOW_DAMAGE = [
+    pytest.param(lambda p: p.write_text("garbage\nxx\n"), "not a flow.csv", id="garbage"),
+    pytest.param(lambda p: p.write_bytes(b"\xff\xfe\x00garbage"), "unreadable", id="binary"),
+    pytest.param(lambda p: _edit_line(p, 1, lambda row: row[:20]), "line 2 is ragged", id="ragged-short"),
+    pytest.param(lambda p: _edit_line(p, 1, lambda row: row + ",1,2"), "line 2 is ragged", id="ragged-long"),
+    pytest.param(lambda p: _set_cell(p, "target_exit", "abc"), "line 2", id="not-a-number"),
+    pytest.param(lambda p: _set_cell(p, "id", "999"), "id 999", id="unknown-parcel"),
+]
+
+
+@pytest.mark.parametrize(("damage", "fragment"), FLOW_DAMAGE)
+def test_plot_refuses_a_damaged_flow_csv(damage, fragment, flow_dir, tmp_path, capsys):
+    folder = tmp_path / "flow"
+    shutil.copytree(flow_dir, folder)
+    damage(folder / "flow.csv")
+    assert fragment in refused(capsys, tmp_path, ["plot", folder], "flow.csv")
+
+
+@pytest.mark.parametrize("value", ["nan", "7", "-1", "0.5"])
+def test_plot_refuses_a_trace_with_a_parcel_the_run_does_not_have(value, run_dir, tmp_path, capsys):
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    _set_cell(folder / "trace.csv", "parcel", value)
+    assert "parcel" in refused(capsys, tmp_path, ["plot", folder], "trace.csv")
+
+
+def test_a_full_disk_during_plots_is_a_failed_write(run_dir, tmp_path):
+    """Under a file-size limit (a full disk for the writer) the figures cannot be written: exit 1, one line."""
+    import resource
+    import signal
+
+    def limit() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes fail with EFBIG instead of killing the process
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4000, 4000))  # below any figure
+
+    folder = tmp_path / "run"
+    shutil.copytree(run_dir, folder)
+    proc = subprocess.run(
+        [sys.executable, "-m", "twin", "plot", str(folder)],
+        capture_output=True,
+        text=True,
+        preexec_fn=limit,
+        timeout=300,
+    )
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert len(lines) == 1 and "writing the figure failed" in lines[0], proc.stderr
+    assert not list(folder.glob("*.png"))  # no half figure under its name
 
 
 def test_plot_refuses_an_empty_trace_and_a_step_on_a_kinematic_run(run_dir, tmp_path, capsys):

@@ -41,7 +41,7 @@ class Setup:
     warnings: tuple[str, ...]
     flow: FlowSetup | None = None  # a flow's arrivals and slots ([flow]); the references then hold parked slots
 
-    def model(self, j: int) -> ParcelModel:
+    def parcel_model(self, j: int) -> ParcelModel:
         """What parcel j's controller predicts with: the scenario's model and dynamics, its friction limits."""
         ctrl = self.scenario.controller
         return ParcelModel(ctrl.model, ctrl.dynamics, *self.friction_limits(j))
@@ -92,7 +92,7 @@ def prepare(scenario: Scenario) -> Setup:
         references = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
         cfg = scenario.flow
         expected = cfg.rate * cfg.duration / 3600.0
-        notes = (
+        notes = _plant_warnings(scenario) + (
             ()
             if flow.arrivals
             else (
@@ -101,7 +101,7 @@ def prepare(scenario: Scenario) -> Setup:
             )
         )
         return Setup(scenario, references, (flow.placeholder,) * flow.slots, cell, layout, faults, notes, flow)
-    references, shapes, warnings = [], [], []
+    references, shapes, warnings = [], [], list(_plant_warnings(scenario))
     for j, parcel in enumerate(scenario.parcel_list):
         where = scenario.reference_label(j)
         ref = reference_for(parcel.reference, ctrl.ts, where)
@@ -120,6 +120,16 @@ def prepare(scenario: Scenario) -> Setup:
         shapes.append(shape)
     _check_apart(scenario, references, shapes)
     return Setup(scenario, tuple(references), tuple(shapes), cell, layout, faults, tuple(warnings))
+
+
+def _plant_warnings(scenario: Scenario) -> tuple[str, ...]:
+    """Roller settings the chosen plant ignores: a warning, not a refusal, since `twin compare` runs both plants."""
+    if scenario.plant.kind == "kinematic" and scenario.conveyor.allocation == "qp":
+        return (
+            "conveyor.allocation = 'qp': the kinematic plant has no rollers, so it moves the parcel as commanded "
+            "and the allocation has no effect (plant.kind = 'contact' uses it)",
+        )
+    return ()
 
 
 def _model_warnings(scenario: Scenario, where: str, ref: Reference, shape: ParcelShape) -> list[str]:
@@ -164,15 +174,12 @@ def _check_on_surface(scenario: Scenario, j: int, layout: Layout, shape: ParcelS
             f"{label}: footprint {extent[0]:.3g} x {extent[1]:.3g} m is larger than the "
             f"{2 * half[0]:.3g} x {2 * half[1]:.3g} m surface (conveyor.rows, conveyor.cols, conveyor.pitch)"
         )
-    states = ref.states
-    c, s = np.cos(states[:, 2]), np.sin(states[:, 2])
-    fx, fy = shape.footprint[:, 0], shape.footprint[:, 1]
-    corners_x = states[:, :1] + c[:, None] * fx - s[:, None] * fy
-    corners_y = states[:, 1:2] + s[:, None] * fx + c[:, None] * fy
-    out = (np.abs(corners_x) > half[0]).any(axis=1) | (np.abs(corners_y) > half[1]).any(axis=1)
+    corners = footprints_at(shape.footprint, ref.states)  # (steps, corners, 2)
+    out = (np.abs(corners) > half).any(axis=(1, 2))
     if out.any():
         k = int(np.argmax(out))
         raise ScenarioError(
             f"{scenario.reference_label(j)}: the parcel leaves the surface at t = {k * scenario.controller.ts:.2f} s "
-            f"(x = {states[k, 0]:.3f}, y = {states[k, 1]:.3f} m); the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
+            f"(x = {ref.states[k, 0]:.3f}, y = {ref.states[k, 1]:.3f} m); "
+            f"the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
         )

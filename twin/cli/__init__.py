@@ -31,15 +31,23 @@ from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
 from twin.cli.viewing import cmd_inspect, cmd_plot, cmd_view
 from twin.errors import TwinError, TwinWarning, WriteError
 from twin.interrupt import Interrupted
+from twin.outputs.files import overlong_name
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
 
 
 def _path(text: str) -> Path:
-    """argparse type of every path option: a non-empty path (argparse would read "" as the current folder)."""
+    """argparse type of every path option: a non-empty path whose every name fits a filesystem.
+
+    argparse would read "" as the current folder; a name over 255 bytes fails only when written.
+    """
     if not text.strip():
         raise argparse.ArgumentTypeError("'': allowed: a path")
-    return Path(text)
+    path = Path(text)
+    too_long = overlong_name(path)
+    if too_long:
+        raise argparse.ArgumentTypeError(too_long)
+    return path
 
 
 class _Parser(argparse.ArgumentParser):

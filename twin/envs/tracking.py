@@ -31,9 +31,10 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.envs.base import TwinEnv, env_scenario, positive, weight
+from twin.envs.base import TwinEnv, env_scenario, numeric_action, positive, weight
 from twin.episode import Command
 from twin.errors import TwinError
+from twin.planar import wrap_scalar
 from twin.plant import Plant
 from twin.scenario.schema import Scenario
 from twin.setup import Setup, prepare
@@ -76,14 +77,14 @@ class TrackingEnv(TwinEnv):
         self._options(base, render_mode, record, plant_factory)
         self.scenario, self.effort, self.cost_cap = base, effort, cost_cap
         ctrl = base.controller
-        self.model = prepare(base).model(0)  # the parcel's friction limits are the same for every seed
+        self.parcel_model = prepare(base).parcel_model(0)  # the parcel's friction limits are the same for every seed
         bounds = np.array(
-            [ctrl.v_max, ctrl.omega_max] if self.model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
+            [ctrl.v_max, ctrl.omega_max] if self.parcel_model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
         )
         self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
         self._bounds = bounds
         self._bound_list = bounds.tolist()
-        self._twist_index = list(self.model.twist_index)
+        self._twist_index = list(self.parcel_model.twist_index)
         self.horizon = ctrl.horizon
         size = 6 + 6 * self.horizon
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
@@ -116,7 +117,7 @@ class TrackingEnv(TwinEnv):
         obs = self._now
         ref, true = obs.windows[0][0][0], obs.true[0]
         dx, dy = float(ref[0]) - float(true[0]), float(ref[1]) - float(true[1])
-        dtheta = math.remainder(float(ref[2]) - float(true[2]), 2.0 * math.pi)
+        dtheta = wrap_scalar(float(ref[2]) - float(true[2]))
         pos, head = self._tolerance
         position, heading = (dx * dx + dy * dy) / pos**2, dtheta * dtheta / head**2
         scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
@@ -139,7 +140,7 @@ class TrackingEnv(TwinEnv):
 
         In plain floats: a handful of numbers, for which numpy's per-call cost is most of the work.
         """
-        action = np.asarray(action, dtype=float)
+        action = numeric_action(action, self.action_space.shape)
         values = action.tolist() if action.shape == self.action_space.shape else None
         if values is None or not all(math.isfinite(v) for v in values):
             raise TwinError(
@@ -179,8 +180,8 @@ class TrackingEnv(TwinEnv):
     def _observation(self) -> np.ndarray:
         """Pose error, twist, the window's poses seen from the parcel and its twists (see the module's doc).
 
-        Each reference pose is (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped); in plain floats, as a few dozen
-        numbers cost less that way than through numpy's per-call overhead.
+        Each reference pose is (R(θ)ᵀ(p_ref − p), θ_ref − θ wrapped): `twin.planar.to_body` written out in
+        plain floats, as a few dozen numbers cost less that way than through numpy's per-call overhead.
         """
         obs = self._now
         states, ref_twist = obs.windows[0]
@@ -189,7 +190,7 @@ class TrackingEnv(TwinEnv):
         seen = []
         for rx, ry, rtheta in states.tolist():
             dx, dy = rx - x, ry - y
-            seen.append((c * dx + s * dy, c * dy - s * dx, math.remainder(rtheta - theta, 2.0 * math.pi)))
+            seen.append((c * dx + s * dy, c * dy - s * dx, wrap_scalar(rtheta - theta)))
         flat = [*seen[0], *twist[:3]]
         for row in seen[1:]:
             flat.extend(row)
