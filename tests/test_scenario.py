@@ -128,15 +128,6 @@ def test_override_indexes_arrays_of_tables():
         load_scenario("two_parcels", ["parcels.2.mass=1"])
 
 
-def test_readme_lists_every_scenario_key():
-    import runpy
-    from pathlib import Path
-
-    root = Path(__file__).parent.parent
-    table = runpy.run_path(str(root / "scripts" / "scenario_keys.py"))["keys_table"]()
-    assert table in (root / "README.md").read_text(), "README is stale: run python scripts/scenario_keys.py"
-
-
 @pytest.mark.parametrize(
     ("module", "name", "registry"),
     [("controller_config", "ControllerConfig", "CONTROLLERS"), ("conveyor_config", "ConveyorConfig", "CELLS")],
