@@ -21,12 +21,14 @@ class Entry:
     """One choice: its name, what implements it, a one-line description, and its own table (if any)."""
 
     name: str
-    target: str
+    target: str | type  # "module:attribute", imported on first use; or the class itself (a plug-in)
     doc: str
     table: type | None = None
 
     def load(self) -> Any:
         """The implementing object, imported now."""
+        if not isinstance(self.target, str):
+            return self.target
         module, attribute = self.target.split(":")
         return getattr(importlib.import_module(module), attribute)
 
@@ -53,6 +55,18 @@ class Registry(Mapping[str, Entry]):
 
     def load(self, name: str) -> Any:
         return self._entries[name].load()
+
+    def add(self, entry: Entry) -> None:
+        """Register a choice from outside the package (a plug-in): it is accepted and listed from now on.
+
+        A plug-in's entry has no scenario table of its own (tables are part of the schema, built
+        once); a name already taken is refused rather than replaced.
+        """
+        if entry.name in self._entries:
+            raise ValueError(f"{self.what} {entry.name!r} is registered already")
+        if entry.table is not None:
+            raise ValueError(f"{self.what} {entry.name!r}: a plug-in has no table; keep its settings on its class")
+        self._entries[entry.name] = entry
 
 
 CONTROLLERS = Registry(
