@@ -80,10 +80,15 @@ def reference_for(cfg: ReferenceConfig, ts: float, where: str = "reference") -> 
     return _cached_reference(cfg, ts, where, _file_version(cfg.path) if cfg.kind == "csv" else 0)
 
 
+def cell_kind(scenario: Scenario) -> CellKind:
+    """The scenario's cell kind (`conveyor.cell`), built from its `[conveyor]` table: where its cells are."""
+    return CELLS.load(scenario.conveyor.cell)(scenario.conveyor)
+
+
 def prepare(scenario: Scenario) -> Setup:
     """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
     ctrl = scenario.controller
-    cell = CELLS.load(scenario.conveyor.cell)(scenario.conveyor)
+    cell = cell_kind(scenario)
     layout = cell.layout()
     faults = roller_faults(scenario, layout)
     if scenario.flow.on:

@@ -27,7 +27,6 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.conveyor.layout import GridLayout
 from twin.envs.base import TwinEnv, env_scenario, numeric_action, weight
 from twin.episode import Command
 from twin.errors import TwinError
@@ -37,7 +36,7 @@ from twin.models import ParcelModel, scale_into
 from twin.outputs.flow_log import gap_error as gap_error_of
 from twin.plant import Plant
 from twin.scenario.schema import Scenario
-from twin.setup import Setup, prepare
+from twin.setup import Setup, cell_kind, prepare
 from twin.tasks.flow import FlowTask
 
 SLOT_FEATURES = 12  # mask, pose (3), size (2), twist (3), exit (3)
@@ -67,7 +66,7 @@ class FlowEnv(TwinEnv):
         self._options(base, render_mode, record, plant_factory)
         if slots is not None and not (isinstance(slots, int) and not isinstance(slots, bool) and 1 <= slots <= 1000):
             raise TwinError(f"slots = {slots!r}: allowed: an integer from 1 to 1000")
-        half = GridLayout.of(base.conveyor).half_extent
+        half = cell_kind(base).layout().half_extent  # the slots are sized for the surface the kind lays out
         count = slots or slot_estimate(base, Section.of(base.flow, half))
         # every episode has the same slots, whatever its seed draws
         self.scenario = dataclasses.replace(base, flow=dataclasses.replace(base.flow, pool=count))
