@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
@@ -201,7 +202,8 @@ class AutoBackend:
         return backend.solve(P, q, lb, ub, initvals, G, h)
 
 
-DIRECT = {"auto": AutoBackend, "piqp": PersistentPiqp, "daqp": DirectDaqp}  # called without qpsolvers
+# the backends called without qpsolvers
+DIRECT: dict[str, Callable[[], QPBackend]] = {"auto": AutoBackend, "piqp": PersistentPiqp, "daqp": DirectDaqp}
 
 
 def qp_backends() -> tuple[str, ...]:
