@@ -31,6 +31,7 @@ same build took ~50 µs, more than the solve (tests check it against the textboo
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import casadi as ca
@@ -106,6 +107,24 @@ def input_bounds(model: ParcelModel, cfg: ControllerConfig) -> list[float]:
     return [cfg.v_max, cfg.omega_max] if model.nu == 2 else [cfg.v_max, cfg.v_max, cfg.omega_max]
 
 
+def bind_buffers(
+    fn: ca.Function, inputs: Sequence[np.ndarray], outputs: Sequence[np.ndarray]
+) -> tuple[ca.FunctionBuffer, Callable[[], None]]:
+    """fn's buffer interface reading `inputs` and writing `outputs` in place: (buffer, evaluator).
+
+    The buffer must outlive the evaluator, and the arrays the buffer (the caller keeps all three).
+    `arr.data` is `memoryview(arr)`, the view CasADi's binding takes.
+    """
+    buffer, evaluate = fn.buffer()
+    # casadi's stub lists the byte size as a third argument; the binding takes it from the memoryview
+    # and rejects a third argument, so the stub is wrong here
+    for i, arr in enumerate(inputs):
+        buffer.set_arg(i, arr.data)  # type: ignore[call-arg]
+    for i, arr in enumerate(outputs):
+        buffer.set_res(i, arr.data)  # type: ignore[call-arg]
+    return buffer, evaluate
+
+
 def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None) -> ca.Function:
     """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ[, G, h]) for `cfg.lmpc.formulation`.
 
@@ -136,7 +155,7 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
             stages.append((a_i, b_i, f_i - x_ref[:, i + 1]))
     delta = x0 - x_nom[:, 0]
     predicted = [x0]
-    cost = 0
+    cost = ca.SX(0)
     q = ca.diag(ca.DM(cfg.q))
     u_abs = ca.vec(u_nom) + u_tilde
     rows = []
@@ -215,11 +234,9 @@ class LinearMPC:
         self._uses_previous_pose = cfg.lmpc.formulation == "paper" and self._kinematic
         self._inputs = model.twist_slice
         self._nu = nu
-        self._buffer, self._eval = self._fn.buffer()
-        for i, arr in enumerate((self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref)):
-            self._buffer.set_arg(i, memoryview(arr))
-        for i, arr in enumerate(self._out):
-            self._buffer.set_res(i, memoryview(arr))
+        self._buffer, self._eval = bind_buffers(
+            self._fn, (self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref), self._out
+        )
         self.reset()
 
     def reset(self) -> None:
@@ -295,6 +312,7 @@ class LinearMPC:
         ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=has_plan)
         if not ok:
             u_tilde = np.clip(self._shifted_plan(u_nom) if has_plan else -u_nom, lb, ub)
+        assert u_tilde is not None  # outcome() counts a solve only when it returned a solution
         plan = u_tilde + u_nom
         self._plan = plan
         self._x_prev = np.array(x, dtype=float)
@@ -312,4 +330,5 @@ class LinearMPC:
         The warm start of a backend that takes one, and the fallback of a failed solve.
         """
         nu, plan = self._nu, self._plan
+        assert plan is not None  # called only once a step has made a plan
         return np.concatenate([plan[nu:], plan[-nu:]]) - u_nom
