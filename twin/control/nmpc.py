@@ -19,16 +19,18 @@ twist, |u − ν| ≤ (a_max, α_max) Ts (the translation as a disc for the holo
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
 from twin.control.base import ControlResult, align_heading, model_state, outcome
-from twin.control.lmpc import input_bounds, input_rows, input_weights
+from twin.control.lmpc import bind_buffers, input_bounds, input_rows, input_weights
 from twin.models import NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
-_SQP_OPTIONS = {
+_SQP_OPTIONS: dict[str, Any] = {
     "qpsol": "qrqp",
     # qrqp's own iteration cap: with the friction models' rows a failing QP otherwise ran 1000 iterations,
     # and a failing solve (30 SQP iterations) cost seconds; 200 keeps it near 0.1 s
@@ -48,7 +50,7 @@ _SQP_OPTIONS = {
     "min_step_size": 1e-14,
     "error_on_fail": False,
 }
-_IPOPT_OPTIONS = {
+_IPOPT_OPTIONS: dict[str, Any] = {
     "ipopt.print_level": 0,
     "ipopt.sb": "yes",
     "ipopt.tol": 1e-10,
@@ -56,7 +58,7 @@ _IPOPT_OPTIONS = {
     "print_time": False,
     "error_on_fail": False,
 }
-_FATROP_OPTIONS = {
+_FATROP_OPTIONS: dict[str, Any] = {
     "structure_detection": "auto",
     "fatrop.print_level": 0,
     "fatrop.tol": 1e-10,
@@ -78,19 +80,14 @@ def _sqp_tolerance(model: ParcelModel) -> dict[str, float]:
     return {"tol_pr": 1e-8, "tol_du": 1e-8} if model.dynamics == "friction" else {}
 
 
-def _buffered(fn: ca.Function, inputs: dict[str, np.ndarray], outputs: dict[str, np.ndarray]):
-    """fn's buffer-interface evaluator reading `inputs` and writing `outputs` (arrays kept alive by the caller)."""
-    buffer, evaluate = fn.buffer()
-    for i, name in enumerate(fn.name_in()):
-        buffer.set_arg(i, memoryview(inputs[name]))
-    for i, name in enumerate(fn.name_out()):
-        buffer.set_res(i, memoryview(outputs[name]))
+def _buffered(
+    fn: ca.Function, inputs: dict[str, np.ndarray], outputs: dict[str, np.ndarray]
+) -> tuple[ca.FunctionBuffer, Callable[[], None]]:
+    """fn's buffer interface reading `inputs` and writing `outputs` by name: (buffer, evaluator).
 
-    def run() -> None:
-        evaluate()
-
-    run.buffer = buffer  # the buffer must outlive the evaluator
-    return run
+    The caller keeps the buffer (it must outlive the evaluator) and the arrays alive.
+    """
+    return bind_buffers(fn, [inputs[name] for name in fn.name_in()], [outputs[name] for name in fn.name_out()])
 
 
 def unicycle_rk4(ts: float, steps: int) -> ca.Function:
@@ -115,7 +112,7 @@ class NonlinearMPC:
         us = [ca.SX.sym(f"u{i}", nu) for i in range(h)]
         x_init = ca.SX.sym("x_init", nx)
         x_ref = ca.SX.sym("x_ref", NX, h + 1)
-        cost = 0
+        cost = ca.SX(0)
         for i in range(h + 1):
             e = x_ref[:, i] - xs[i][:NX]
             weight = 0.5 if i in (0, h) else 1.0
@@ -139,7 +136,7 @@ class NonlinearMPC:
             w += [xs[i], us[i]]
         w.append(xs[h])
         nlp = {"x": ca.vertcat(*w), "p": ca.vertcat(x_init, ca.vec(x_ref)), "f": cost, "g": ca.vertcat(*g)}
-        opts = {
+        opts: dict[str, Any] = {
             "sqpmethod": {**_SQP_OPTIONS, "max_iter": cfg.nmpc.max_iter, **_sqp_tolerance(model)},
             "ipopt": {**_IPOPT_OPTIONS, "ipopt.max_iter": cfg.nmpc.max_iter},
             "fatrop": {**_FATROP_OPTIONS, "fatrop.max_iter": cfg.nmpc.max_iter, "equality": equality},
@@ -161,7 +158,7 @@ class NonlinearMPC:
         is_eq = np.array(equality)
         self._in["ubg"][:] = upper
         self._in["lbg"][:] = np.where(is_eq, 0.0, -np.inf)
-        self._eval = _buffered(self._solver, self._in, self._out)
+        self._buffer, self._eval = _buffered(self._solver, self._in, self._out)
         # buffered calls report no solver stats, so convergence is checked on the KKT conditions
         w_sym, p_sym = nlp["x"], nlp["p"]
         lam_g, lam_x = ca.SX.sym("lam_g", nlp["g"].numel()), ca.SX.sym("lam_x", w_sym.numel())
@@ -170,7 +167,7 @@ class NonlinearMPC:
         violation = ca.if_else(ca.DM(is_eq), ca.fabs(excess), ca.fmax(excess, 0))
         kkt = ca.Function("nmpc_kkt", [w_sym, p_sym, lam_g, lam_x], [ca.mmax(violation), ca.mmax(ca.fabs(grad_l))])
         self._kkt_out = {"o0": np.zeros(1), "o1": np.zeros(1)}
-        self._kkt = _buffered(
+        self._kkt_buffer, self._kkt = _buffered(
             kkt,
             {"i0": self._out["x"], "i1": self._in["p"], "i2": self._out["lam_g"], "i3": self._out["lam_x"]},
             self._kkt_out,
