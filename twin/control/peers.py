@@ -9,6 +9,7 @@ paper's model only (the unicycle with kinematic dynamics).
 from __future__ import annotations
 
 import time
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -18,7 +19,7 @@ from twin.control.nmpc import unicycle_rk4
 from twin.models import NU, NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
 
-_IPOPT = {"print_level": 0, "sb": "yes", "tol": 1e-10}
+_IPOPT: dict[str, Any] = {"print_level": 0, "sb": "yes", "tol": 1e-10}
 PAPER_MODEL = ParcelModel()
 
 
@@ -38,7 +39,7 @@ class OptiNMPC:
         opti = ca.Opti()
         self._x, self._u = opti.variable(NX, h + 1), opti.variable(NU, h)
         self._x0, self._ref = opti.parameter(NX), opti.parameter(NX, h + 1)
-        cost = 0
+        cost = ca.MX(0)
         for i in range(h + 1):
             e = self._ref[:, i] - self._x[:, i]
             cost += cfg.ts * (0.5 if i in (0, h) else 1.0) * ca.bilin(q, e, e)
@@ -95,16 +96,16 @@ class DoMpcNMPC:
         _paper_model_only(model)
         self.horizon = h = cfg.horizon
         step = unicycle_rk4(cfg.ts, cfg.nmpc.rk4_steps)
-        model = do_mpc.model.Model("discrete")
-        xs = model.set_variable("_x", "x", (NX, 1))
-        us = model.set_variable("_u", "u", (NU, 1))
-        ref = model.set_variable("_tvp", "ref", (NX, 1))
-        model.set_rhs("x", step(xs, us))
+        ocp = do_mpc.model.Model("discrete")  # do-mpc's model, not the ParcelModel argument
+        xs = ocp.set_variable("_x", "x", (NX, 1))
+        us = ocp.set_variable("_u", "u", (NU, 1))
+        ref = ocp.set_variable("_tvp", "ref", (NX, 1))
+        ocp.set_rhs("x", step(xs, us))
         q, r = ca.diag(ca.DM(cfg.nmpc.q)), ca.diag(ca.DM(cfg.nmpc.r))
-        model.setup()
-        xs, us, ref = model.x["x"], model.u["u"], model.tvp["ref"]  # do-mpc wants its own symbols here
+        ocp.setup()
+        xs, us, ref = ocp.x["x"], ocp.u["u"], ocp.tvp["ref"]  # do-mpc wants its own symbols here
         e = ref - xs
-        mpc = do_mpc.controller.MPC(model)
+        mpc = do_mpc.controller.MPC(ocp)
         mpc.settings.n_horizon = h
         mpc.settings.t_step = cfg.ts
         mpc.settings.store_full_solution = False
