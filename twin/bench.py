@@ -13,6 +13,7 @@ Speed is measured here and never asserted in tests. Each section states what it 
 from __future__ import annotations
 
 import contextlib
+import importlib.metadata
 import json
 import logging
 import platform
@@ -21,7 +22,7 @@ import time
 import warnings
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from rich.console import Console
@@ -32,6 +33,11 @@ from twin.outputs.files import write_json
 from twin.outputs.metrics import summary
 from twin.scenario import load_scenario
 from twin.setup import prepare
+
+if TYPE_CHECKING:
+    from twin.control.policy import ControllerFactory
+    from twin.plant.base import Plant
+    from twin.setup import Setup
 
 
 def _percentiles(samples: np.ndarray) -> dict[str, float | None]:
@@ -55,7 +61,7 @@ def bench_controllers() -> dict[str, Any]:
             "indices": _indices(result.metrics),
             "failures": result.metrics["solver_failures"],
         }
-    peers = {"casadi Opti + ipopt": OptiNMPC}
+    peers: dict[str, ControllerFactory] = {"casadi Opti + ipopt": OptiNMPC}
     try:
         import do_mpc  # noqa: F401
 
@@ -181,6 +187,7 @@ def bench_step_profile() -> dict[str, Any]:
     """
     from twin.outputs.recorder import RerunRecorder
     from twin.plant import make_plant
+    from twin.plant.contact import ContactPlant
 
     spent: dict[str, float] = {}
 
@@ -194,19 +201,26 @@ def bench_step_profile() -> dict[str, Any]:
 
         return wrapper
 
-    def instrumented(setup: Any) -> Any:
+    def time_calls(owner: object, name: str, stage: str) -> None:
+        # an instance attribute shadowing the method (or callable attribute) `name`: monkey-patching,
+        # which mypy cannot type (a method assigned on an instance), hence setattr
+        setattr(owner, name, timed(stage, getattr(owner, name)))
+
+    def instrumented(setup: Setup) -> Plant:
         plant = make_plant(setup)
-        plant.allocation = timed("allocation (IK)", plant.allocation)
-        plant.bank.place = timed("pool placement", plant.bank.place)
-        plant._measure = timed("measurement and checks", plant._measure)
+        # the conveyor scenario runs the contact plant, whose stages are timed here
+        assert isinstance(plant, ContactPlant), f"the step profile times a contact plant, not {type(plant).__name__}"
+        time_calls(plant, "allocation", "allocation (IK)")
+        time_calls(plant.bank, "place", "pool placement")
+        time_calls(plant, "_measure", "measurement and checks")
         return plant
 
     setup = prepare(load_scenario("conveyor"))
     run(setup)  # warm: the model is compiled and cached
     with tempfile.TemporaryDirectory() as tmp:
         recorder = RerunRecorder(path=Path(tmp) / "run.rrd")
-        recorder.update = timed("recording (streamed)", recorder.update)
-        recorder.end = timed("recording (streamed)", recorder.end)
+        time_calls(recorder, "update", "recording (streamed)")
+        time_calls(recorder, "end", "recording (streamed)")
         result = run(setup, recorder=recorder, plant_factory=instrumented)
     steps = result.trace.steps
     physics_s = result.metrics["physics_us_per_step"] * result.metrics["physics_steps"] * 1e-6
@@ -266,7 +280,6 @@ def bench_accuracy() -> dict[str, Any]:
 def machine() -> dict[str, str]:
     import os
 
-    import casadi
     import mujoco
     import piqp
 
@@ -287,7 +300,7 @@ def machine() -> dict[str, str]:
         "cores": str(os.cpu_count()),
         "python": platform.python_version(),
         "mujoco": mujoco.__version__,
-        "casadi": casadi.__version__,
+        "casadi": importlib.metadata.version("casadi"),  # casadi's stubs leave out its __version__
         "piqp": piqp.__version__,
     }
 
