@@ -178,3 +178,15 @@ def test_warm_start_and_shift_fallback():
     second = failing.step(states[1], *_window(38))
     assert not second.ok and second.status == "no solution; fallback: shifted previous plan"
     assert np.all(np.abs(second.u) <= [10.0, 0.0, 4.0])
+
+
+def test_the_plain_qpsolvers_peer_reaches_the_same_closed_loop():
+    """The benchmark's LMPC peer (condensed in numpy, qpsolvers + piqp each step) solves the same Eq. 5."""
+    import twin
+    from twin.control.peers import PlainLMPC
+
+    scenario = twin.load_scenario("paper", ["controller.kind=lmpc", "plant.noise_variance=0", "reference.points=150"])
+    ours, peer = twin.run(scenario).metrics, twin.run(scenario, controller_factory=PlainLMPC).metrics
+    for key in ("norm_v", "norm_omega", "norm_ex", "norm_ey", "norm_etheta", "rms_pos"):
+        assert peer[key] == pytest.approx(ours[key], rel=1e-7), key
+    assert peer["solver_failures"] == ours["solver_failures"] == 0

@@ -50,7 +50,7 @@ def _indices(metrics: dict[str, Any]) -> list[float]:
 
 def bench_controllers() -> dict[str, Any]:
     """Closed-loop step times on `paper` (noise off, so every tool faces the same states)."""
-    from twin.control.peers import DoMpcNMPC, OptiNMPC
+    from twin.control.peers import DoMpcNMPC, OptiNMPC, PlainLMPC
 
     out: dict[str, Any] = {}
     for kind in ("lmpc", "nmpc"):
@@ -83,7 +83,23 @@ def bench_controllers() -> dict[str, Any]:
             "ratio_ours_over_peer": out["nmpc"]["step_ms"]["median"] / step["median"],
             "same_optimum": bool(np.allclose(indices, out["nmpc"]["indices"], rtol=1e-6, atol=1e-9)),
         }
+    out["plain LMPC (numpy + qpsolvers piqp)"] = _lmpc_peer(out["lmpc"], PlainLMPC)
     return out
+
+
+def _lmpc_peer(ours: dict[str, Any], factory: ControllerFactory) -> dict[str, Any]:
+    """The paper's LMPC written plainly, against ours on the same closed loop (issue 20's target: ≤ 0.4×)."""
+    scenario = load_scenario("paper", ["controller.kind=lmpc", "plant.noise_variance=0"])
+    result = run(scenario, controller_factory=factory)
+    indices, step = _indices(result.metrics), _percentiles(result.trace.step_ms.ravel())
+    return {
+        "step_ms": step,
+        "solver_ms": _percentiles(result.trace.solver_ms.ravel()),
+        "indices": indices,
+        "failures": result.metrics["solver_failures"],
+        "ratio_ours_over_peer": ours["step_ms"]["median"] / step["median"],
+        "same_optimum": bool(np.allclose(indices, ours["indices"], rtol=1e-6, atol=1e-9)),
+    }
 
 
 SCALE_GRIDS = ((20, 20, ("all", "pool")), (80, 80, ("all", "pool")), (100, 400, ("pool",)))  # rows, cols, modes

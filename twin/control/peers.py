@@ -1,9 +1,11 @@
-"""Reference NMPC implementations of the same OCP in other tools, for the benchmark's comparisons.
+"""Reference implementations of the same OCPs written as a plain user would, for the benchmark's comparisons.
 
-Both solve exactly the problem of `NonlinearMPC` (RK4 multiple shooting, trapezoidal state cost,
-R on u, box bounds) — one with CasADi's `Opti` + ipopt as a plain user would write it, one with
-do-mpc (optional: `pip install conveyor-twin[bench]`). They answer the Controller protocol, for the
-paper's model only (the unicycle with kinematic dynamics).
+The NMPC peers solve exactly the problem of `NonlinearMPC` (RK4 multiple shooting, trapezoidal
+state cost, R on u, box bounds) — one with CasADi's `Opti` + ipopt, one with do-mpc (optional:
+`pip install conveyor-twin[bench]`). The LMPC peer solves the paper's Eq. 5 as `LinearMPC` does
+(linearised at the previous point, condensed, box bounds), the QP built in numpy every step and
+handed to `qpsolvers.solve_qp` with piqp. They answer the Controller protocol, for the paper's
+model only (the unicycle with kinematic dynamics).
 """
 
 from __future__ import annotations
@@ -13,10 +15,12 @@ from typing import Any
 
 import casadi as ca
 import numpy as np
+import qpsolvers
 
 from twin.control.base import ControlResult, align_heading
 from twin.control.nmpc import unicycle_rk4
 from twin.models import NU, NX, ParcelModel
+from twin.planar import wrap_angle
 from twin.scenario.schema import ControllerConfig
 
 _IPOPT: dict[str, Any] = {"print_level": 0, "sb": "yes", "tol": 1e-10}
@@ -25,7 +29,7 @@ PAPER_MODEL = ParcelModel()
 
 def _paper_model_only(model: ParcelModel | None) -> None:
     if model is not None and (model.kind, model.dynamics) != (PAPER_MODEL.kind, PAPER_MODEL.dynamics):
-        raise ValueError(f"the peer NMPCs implement the paper's unicycle only, not {model}")
+        raise ValueError(f"the peer MPCs implement the paper's unicycle only, not {model}")
 
 
 class OptiNMPC:
@@ -154,3 +158,58 @@ class DoMpcNMPC:
             solver_ms=elapsed,
             status="solved" if ok else "failed",
         )
+
+
+class PlainLMPC:
+    """Paper Eq. 5 the straightforward way: linearise, condense in numpy and call `qpsolvers.solve_qp` each step.
+
+    Linearised at the previous measurement and input (the paper's formulation, as `LinearMPC`'s
+    default), so both reach the same optimum; nothing is kept between steps but those two.
+    """
+
+    def __init__(self, cfg: ControllerConfig, model: ParcelModel | None = None) -> None:
+        _paper_model_only(model)
+        self.horizon, self.ts = cfg.horizon, cfg.ts
+        self._qbar = np.kron(np.eye(self.horizon), np.diag(cfg.lmpc.q))
+        self._rbar = np.kron(np.eye(self.horizon), np.diag(cfg.lmpc.r))
+        self._umax = np.tile([cfg.v_max, cfg.omega_max], self.horizon)
+        self.reset()
+
+    def reset(self) -> None:
+        self._x_prev: np.ndarray | None = None
+        self._u_prev = np.zeros(NU)
+
+    def step(self, x: np.ndarray, ref_states: np.ndarray, ref_inputs: np.ndarray) -> ControlResult:
+        h, ts = self.horizon, self.ts
+        theta_ref = float(ref_states[0, 2])
+        x0 = align_heading(np.asarray(x[:3], dtype=float), theta_ref)
+        at = x0 if self._x_prev is None else align_heading(self._x_prev[:3], theta_ref)
+        v, w = self._u_prev
+        c, s = np.cos(at[2]), np.sin(at[2])
+        a = np.array([[1.0, 0.0, -ts * v * s], [0.0, 1.0, ts * v * c], [0.0, 0.0, 1.0]])
+        b = ts * np.array([[c, 0.0], [s, 0.0], [0.0, 1.0]])
+        drift = ts * np.array([v * c, v * s, w])
+        free = np.zeros((h, NX))  # the poses under the previous input held
+        gamma = np.zeros((NX * h, NU * h))  # how each input change moves each predicted pose
+        d = x0 - at
+        for i in range(h):
+            d = a @ d + drift
+            free[i] = at + d
+            for j in range(i + 1):
+                gamma[NX * i : NX * i + NX, NU * j : NU * j + NU] = np.linalg.matrix_power(a, i - j) @ b
+        error = (free - ref_states[1:]).reshape(-1)
+        hessian = 2.0 * (gamma.T @ self._qbar @ gamma + self._rbar)
+        gradient = 2.0 * gamma.T @ self._qbar @ error
+        nominal = np.tile(self._u_prev, h)
+        started = time.perf_counter()
+        solution = qpsolvers.solve_qp(
+            hessian, gradient, lb=-self._umax - nominal, ub=self._umax - nominal, solver="piqp"
+        )
+        solver_ms = 1e3 * (time.perf_counter() - started)
+        ok = solution is not None and bool(np.all(np.isfinite(solution)))
+        du = solution if solution is not None and ok else -nominal  # no solution: stop
+        u = du[:NU] + self._u_prev
+        predicted = np.vstack([x0, free + (gamma @ du).reshape(h, NX)])
+        predicted[:, 2] = theta_ref + wrap_angle(predicted[:, 2] - theta_ref)
+        self._x_prev, self._u_prev = np.array(x, dtype=float), u
+        return ControlResult(np.array([u[0], 0.0, u[1]]), predicted, ok, solver_ms, "solved" if ok else "no solution")
