@@ -15,7 +15,7 @@ from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
 from twin.models import DYNAMICS
-from twin.registry import PLANTS
+from twin.registry import CELLS, PLANTS
 from twin.scenario.controller_config import ControllerConfig
 from twin.scenario.conveyor_config import ConveyorConfig
 from twin.scenario.limits import NAME_BYTES, NAME_PATTERN
@@ -110,9 +110,9 @@ class Scenario(Checked):
 
     def check(self, where: str) -> None:
         if self.flow.on:
-            conveyor = self.conveyor
-            half = (0.5 * conveyor.pitch * conveyor.cols, 0.5 * conveyor.pitch * conveyor.rows)
-            self.flow.check_on_section(half, conveyor.pitch)
+            layout = CELLS.load(self.conveyor.cell)(self.conveyor).layout()  # the surface its cell kind lays out
+            hx, hy = (float(v) for v in layout.half_extent)
+            self.flow.check_on_section((hx, hy), layout.pitch)
             if self.flow.speed > self.controller.v_max:
                 raise ScenarioError(
                     f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "
