@@ -31,11 +31,12 @@ import rerun as rr
 from twin import palette
 from twin.models import tracking_error
 from twin.outputs.blueprint import blueprint
+from twin.outputs.cell_layers import send_cells_at_work
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
 from twin.outputs.playback import check_recording
 from twin.outputs.report import metrics_markdown
-from twin.outputs.static_scene import cell_pose, log_static
+from twin.outputs.static_scene import log_static
 from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
 
@@ -45,7 +46,6 @@ if TYPE_CHECKING:
 
 APP_ID = "conveyor_twin"
 FLUSH_TIMEOUT_S = 60.0  # a sink that takes longer (a viewer gone, a stalled disk) is given up
-ARROW_SCALE = 0.5  # drawn length of a roller velocity arrow per m/s [s]
 
 
 class RerunRecorder:
@@ -177,55 +177,12 @@ class RerunRecorder:
             rec.send_columns(f"plots/{name}/bound_hi", index, rr.Scalars.columns(scalars=np.full(b - a, bound)))
             rec.send_columns(f"plots/{name}/bound_lo", index, rr.Scalars.columns(scalars=np.full(b - a, -bound)))
         if self._cells is not None and len(log.driven) >= b:
-            self._send_field(index, log, a, b, self._cells)
+            send_cells_at_work(self._rec, index, log, (a, b), self._cells, z=self._z, speed_bound=self._bounds[0])
         self._send_events(trace, a, b)
         for k, frame in log.frames:
             if a <= k < b:
                 self._at(trace, k)
                 rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
-
-    def _send_field(self, index: list, log: StepLog, a: int, b: int, drawing: CellDrawing) -> None:
-        """Fig. 5 at every step: commanded and achieved surface velocity arrows at the driven rollers."""
-        counts = [len(cells) for cells in log.driven[a:b]]
-        cells = np.concatenate(log.driven[a:b]) if sum(counts) else np.zeros(0, dtype=int)
-        origins = np.column_stack([drawing.centers[cells, :2], np.full(len(cells), self._z + 6e-3)])
-        for name, values, color in (
-            ("commanded", log.commanded, palette.rgb8(palette.COMMANDED)),
-            ("achieved", log.achieved, palette.rgb8(palette.ACHIEVED)),
-        ):
-            vec = np.concatenate(values[a:b]) if sum(counts) else np.zeros((0, 2))
-            vectors = np.column_stack([vec * ARROW_SCALE, np.zeros(len(vec))])
-            cols = rr.Arrows3D.columns(vectors=vectors, origins=origins, colors=[color] * len(vec)).partition(counts)
-            self._rec.send_columns(f"world/field/{name}", index, cols)
-        self._rec.send_columns("plots/slip/roller_error", index, rr.Scalars.columns(scalars=log.roller_error[a:b]))
-        if len(log.roller_angle) >= b:
-            self._send_rollers(index, log, a, b, cells, counts, drawing)
-
-    def _send_rollers(
-        self, index: list, log: StepLog, a: int, b: int, cells: np.ndarray, counts: list[int], drawing: CellDrawing
-    ) -> None:
-        """The driven cells as they are: turned to their achieved direction, coloured by their spin."""
-        angle = np.concatenate(log.roller_angle[a:b]) if sum(counts) else np.zeros(0)
-        spin = np.concatenate(log.roller_spin[a:b]) if sum(counts) else np.zeros(0)
-        where, quats = cell_pose(drawing, drawing.centers[cells], angle)
-        speed = np.abs(spin) * drawing.radius
-        level = np.sqrt(np.clip(speed / max(self._bounds[0], 1e-9), 0.0, 1.0))[:, None]
-        colors = (1 - level) * np.array(palette.rgb8(palette.ROLLER)) + level * np.array(
-            palette.rgb8(palette.COMMANDED)
-        )
-        n = len(cells)
-        common = {
-            "quaternions": quats,
-            "lengths": np.full(n, 2 * drawing.half_length),
-            "radii": np.full(n, 1.08 * drawing.radius),  # just over the idle cell drawn beneath
-            "colors": colors.astype(np.uint8),
-            "fill_mode": ["solid"] * n,
-        }
-        if drawing.primitive == "capsule":
-            columns = rr.Capsules3D.columns(translations=where, **common)
-        else:
-            columns = rr.Cylinders3D.columns(centers=where, **common)
-        self._rec.send_columns("world/rollers/driven", index, columns.partition(counts))
 
     def _at(self, trace: Trace, k: int) -> None:
         """Log what follows at control step k (both timelines)."""
