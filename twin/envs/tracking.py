@@ -136,27 +136,11 @@ class TrackingEnv(TwinEnv):
         return self._observation(), sum(terms.values()), terminated, truncated, info
 
     def _command(self, action: np.ndarray) -> np.ndarray:
-        """The action checked, clipped into its bounds and turned into the plant's twist (3,); its effort kept.
-
-        In plain floats: a handful of numbers, for which numpy's per-call cost is most of the work.
-        """
-        action = numeric_action(action, self.action_space.shape)
-        values = action.tolist() if action.shape == self.action_space.shape else None
-        if values is None or not all(math.isfinite(v) for v in values):
-            raise TwinError(
-                f"action {action.tolist()}: allowed: {self.action_space.shape[0]} finite numbers within "
-                f"±{self._bounds.tolist()}"
-            )
-        bounds = self._bound_list
-        values = [min(max(v, -b), b) for v, b in zip(values, bounds, strict=True)]
-        twist = [0.0, 0.0, 0.0]
-        for i, v in zip(self._twist_index, values, strict=True):
-            twist[i] = v
-        speed = math.hypot(twist[0], twist[1])
-        if speed > bounds[0]:  # the holonomic speed bound is a disc
-            twist[0], twist[1] = twist[0] * bounds[0] / speed, twist[1] * bounds[0] / speed
-        inputs = [twist[i] for i in self._twist_index]
-        self._effort = sum((v / b) ** 2 for v, b in zip(inputs, bounds, strict=True))
+        """The action checked and turned into the plant's twist (3,); its effort kept for the reward."""
+        raw = numeric_action(action, self.action_space.shape)
+        if raw.shape != self.action_space.shape:
+            raise TwinError(f"action {raw.tolist()}: allowed: {len(self._bound_list)} finite numbers")
+        twist, self._effort = bounded_twist(raw.tolist(), self._bound_list, self._twist_index)
         return np.array(twist)
 
     # --- what the MPC policy reads ---
@@ -196,3 +180,21 @@ class TrackingEnv(TwinEnv):
             flat.extend(row)
         flat.extend(ref_twist.ravel().tolist())
         return np.array(flat, dtype=np.float32)
+
+
+def bounded_twist(values: list[float], bounds: list[float], twist_index: list[int]) -> tuple[list[float], float]:
+    """The action `values` clipped into ±`bounds`, as a twist (3,) (the speed bound a disc), and its effort Σ (u/ū)².
+
+    In plain floats: a handful of numbers, for which numpy's per-call cost is most of the work.
+    """
+    if not all(math.isfinite(v) for v in values):
+        raise TwinError(f"action {values}: allowed: {len(bounds)} finite numbers within ±{bounds}")
+    values = [min(max(v, -b), b) for v, b in zip(values, bounds, strict=True)]
+    twist = [0.0, 0.0, 0.0]
+    for i, v in zip(twist_index, values, strict=True):
+        twist[i] = v
+    speed = math.hypot(twist[0], twist[1])
+    if speed > bounds[0]:  # the holonomic speed bound is a disc
+        twist[0], twist[1] = twist[0] * bounds[0] / speed, twist[1] * bounds[0] / speed
+    inputs = [twist[i] for i in twist_index]
+    return twist, sum((v / b) ** 2 for v, b in zip(inputs, bounds, strict=True))

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
+    from twin.flow.config import FlowConfig
     from twin.flow.reservations import Plan
 
 FLOW_COLUMNS = (
@@ -176,4 +177,36 @@ def flow_metrics(
         errors = [gap_error(r, target_gap) for r in delivered if not math.isnan(r.gap_to_previous)]
         out["gap_error_rms"] = float(np.sqrt(np.mean(np.square(errors)))) if errors else 0.0
         out["double_feeds"] = int(np.sum(gaps < 0.5 * target_gap)) if gaps.size else 0
+    return out
+
+
+def flow_summary(log: FlowLog, cfg: FlowConfig) -> dict[str, Any]:
+    """metrics.json's flow figures of a flow's log under its `[flow]` table."""
+    clearance = [c for c in log.clearance if not math.isnan(c)]
+    return flow_metrics(
+        log.records,
+        log.events,
+        rate=cfg.rate,
+        duration=cfg.duration,
+        target_gap=cfg.gap if cfg.task == "singulate" else None,
+        sorting=cfg.task == "sort",
+        min_clearance=min(clearance) if clearance else None,
+        rollers_active=log.rollers_active,
+        on_surface=log.on_surface,
+    )
+
+
+def flow_warnings(records: list[ParcelRecord], cfg: FlowConfig, *, keeping_up: bool) -> list[str]:
+    """A flow that lost parcels, or (`keeping_up`: the run was not stopped) ended with parcels left behind."""
+    out = []
+    lost = sum(r.status == "lost" for r in records)
+    if lost:
+        out.append(f"flow: {lost} of {len(records)} parcel(s) left the section across an edge with no exit (lost)")
+    on_surface = sum(r.status == "on_surface" for r in records)
+    waiting = sum(r.status == "waiting" for r in records)
+    if keeping_up and (on_surface or waiting):
+        out.append(
+            f"flow: {on_surface} parcel(s) still on the surface and {waiting} waiting "
+            f"upstream when the drain time ended (flow.drain = {cfg.drain:g} s): the section did not keep up"
+        )
     return out

@@ -20,7 +20,7 @@ from twin.flow.geometry import footprints_at
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits
 from twin.models import ParcelModel
-from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_metrics
+from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_summary, flow_warnings
 from twin.planar import wrap_scalar
 from twin.status import Outcome, RunStatus
 from twin.tasks.crossings import EdgeCrossings, Exit
@@ -185,32 +185,7 @@ class FlowTask:
         """The flow metrics of the log so far (the plans of parcels still on the surface join the log)."""
         for pid, plan in self.planner.plans.items():
             self.log.plans.setdefault(pid, plan)
-        cfg = self.cfg
-        clearance = [c for c in self.log.clearance if not math.isnan(c)]
-        return flow_metrics(
-            self.log.records,
-            self.log.events,
-            rate=cfg.rate,
-            duration=cfg.duration,
-            target_gap=cfg.gap if cfg.task == "singulate" else None,
-            sorting=cfg.task == "sort",
-            min_clearance=min(clearance) if clearance else None,
-            rollers_active=self.log.rollers_active,
-            on_surface=self.log.on_surface,
-        )
+        return flow_summary(self.log, self.cfg)
 
     def warnings(self, outcome: Outcome) -> list[str]:
-        """A flow that lost parcels, or that ended with parcels still on the surface or waiting upstream."""
-        records = self.log.records
-        out = []
-        lost = sum(r.status == "lost" for r in records)
-        if lost:
-            out.append(f"flow: {lost} of {len(records)} parcel(s) left the section across an edge with no exit (lost)")
-        on_surface = sum(r.status == "on_surface" for r in records)
-        waiting = sum(r.status == "waiting" for r in records)
-        if outcome.ok and (on_surface or waiting):
-            out.append(
-                f"flow: {on_surface} parcel(s) still on the surface and {waiting} waiting "
-                f"upstream when the drain time ended (flow.drain = {self.cfg.drain:g} s): the section did not keep up"
-            )
-        return out
+        return flow_warnings(self.log.records, self.cfg, keeping_up=outcome.ok)
