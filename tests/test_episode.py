@@ -44,7 +44,7 @@ def _plant_steps(tree: ast.AST) -> list[str]:
 def test_a_plant_advances_in_exactly_one_function_of_the_package():
     calls = {}
     for path in PACKAGE.rglob("*.py"):
-        if path.name == "bench.py":
+        if path.relative_to(PACKAGE).parts[0] == "bench":
             continue  # the benchmark times plants on their own
         for where in _plant_steps(ast.parse(path.read_text())):
             calls.setdefault(f"{path.relative_to(PACKAGE)}:{where}", 0)
