@@ -37,7 +37,7 @@ def spec(
     max_length: int | None = None,
     doc: str = "",
 ) -> Any:
-    """A dataclass field with validation metadata; `doc` is the key's one-line description for the README.
+    """A dataclass field with validation metadata; `doc` is the key's one-line description for the scenario reference.
 
     `length` fixes an array's size, `min_length`/`max_length` bound it, `item_length` fixes the size
     of each row of an array of arrays (e.g. waypoints [[x, y], ...]).
@@ -160,7 +160,7 @@ def check_value(where: str, value: Any, tp: Any, meta: dict) -> Any:
 
 
 def type_name(tp: Any) -> str:
-    """How a type is named in messages and in the README (plural)."""
+    """How a type is named in messages and in the scenario reference (plural)."""
     if typing.get_origin(tp) is tuple:
         return "arrays"
     return {float: "numbers", int: "integers", str: "strings", bool: "booleans"}.get(tp, "tables")

@@ -1,6 +1,6 @@
 """The tables of what a scenario can choose: controllers, plants, reference kinds, cell kinds.
 
-Scenario `choices`, the CLI's `choices`, `twin compare`, the controller shorthands and the README
+Scenario `choices`, the CLI's `choices`, `twin compare`, the controller shorthands and the docs'
 key table are all derived from these, so adding a controller (or plant, reference or cell kind) is one
 entry here plus its module. Entries name their implementation as "module:attribute" and import it
 on first use, so reading a scenario never loads MuJoCo or a solver.

@@ -1,4 +1,4 @@
-"""The `twin` command's exit codes, in one place (the README's table says the same)."""
+"""The `twin` command's exit codes, in one place (docs/getting-started.md's table says the same)."""
 
 OK = 0
 STOPPED = 1  # a run stopped early (outputs kept), or an output write failed

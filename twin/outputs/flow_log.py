@@ -139,7 +139,7 @@ def flow_metrics(
     rollers_active: list[int],
     on_surface: list[int],
 ) -> dict[str, Any]:
-    """The figures a singulator or sorter is sized by (see the README's flow section for each definition)."""
+    """The figures a singulator or sorter is sized by (docs/flows.md defines each)."""
     delivered = [r for r in records if r.status == "delivered"]
     transit = [r.exit_t - r.arrival_t for r in delivered]
     window = (float(np.median(transit)), duration + float(np.median(transit))) if transit else (0.0, duration)

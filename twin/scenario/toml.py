@@ -1,4 +1,4 @@
-"""Values written back as TOML source: README defaults, sweep overrides, exported scenarios."""
+"""Values written back as TOML source: the scenario reference's defaults, sweep overrides, exported scenarios."""
 
 from __future__ import annotations
 
