@@ -100,6 +100,8 @@ def _blueprint(result: Result) -> rrb.Blueprint:
             rrb.Horizontal(*series, rrb.TextLogView(origin="/events", name="events")),
             row_shares=[3, 2],
         ),
+        # open at the end of the run, as a tracking run's recording does: every path drawn, the series whole
+        rrb.TimePanel(timeline="sim_time", play_state="following", state="collapsed"),
         collapse_panels=True,
     )
 
