@@ -265,3 +265,13 @@ def test_a_non_numeric_action_is_refused_in_one_line(env_id):
     env.reset(seed=0)
     with pytest.raises(twin.TwinError, match="action 'fast': allowed"):
         env.step("fast")
+
+
+def test_proposed_horizons_are_checked_in_one_line():
+    env = _env(plant="kinematic")
+    env.reset(seed=0)
+    horizon = env.unwrapped.core.horizon
+    env.unwrapped.propose([np.zeros((horizon + 1, 3))])  # one slot, (H+1, 3): taken
+    for bad in ([np.zeros((horizon, 3))], [], [np.full((horizon + 1, 3), np.nan)], "horizons"):
+        with pytest.raises(twin.TwinError, match="propose"):
+            env.unwrapped.propose(bad)

@@ -97,7 +97,7 @@ def test_a_failing_recording_costs_the_recording_only(tmp_path, runs, monkeypatc
     assert not (tmp_path / "run.rrd").exists() and tmp_path / "run.rrd" not in written
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert any("sink closed" in w for w in metrics["warnings"])
-    track.metrics["warnings"].remove(next(w for w in track.metrics["warnings"] if "sink closed" in w))
+    assert not any("sink closed" in w for w in track.metrics["warnings"])  # the caller's Result is unchanged
 
 
 @pytest.mark.parametrize(
@@ -156,3 +156,39 @@ def test_a_signal_during_twin_save_is_delivered_once_the_files_are_whole(tmp_pat
 def test_an_over_long_folder_name_is_refused_in_one_line_by_the_api(runs):
     with pytest.raises(twin.TwinError, match="at most 255 bytes per name"):
         twin.save(runs[0], "x" * 300)
+
+
+def test_a_save_leaves_the_callers_result_as_it_was_and_clears_what_a_killed_save_left(tmp_path, runs, monkeypatch):
+    track, _ = runs
+    before = list(track.metrics["warnings"])
+    (tmp_path / ".saving-killed").mkdir()  # what a save killed with SIGKILL leaves
+    (tmp_path / ".saving-killed" / "trace.csv").write_text("t\n")
+
+    def broken(result, path, *, recording_id=None):
+        raise RuntimeError("sink closed")
+
+    monkeypatch.setattr(twin.outputs, "write_recording", broken)
+    with pytest.warns(TwinWarning):
+        twin.save(track, tmp_path)
+    assert track.metrics["warnings"] == before  # the warning went into the saved metrics.json only
+    assert any("sink closed" in w for w in json.loads((tmp_path / "metrics.json").read_text())["warnings"])
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_a_recording_asked_for_at_the_folders_own_path_is_kept(tmp_path, runs):
+    track, _ = runs
+    written = twin.save(track, tmp_path, rrd_path=tmp_path / "run.rrd")
+    assert (tmp_path / "run.rrd").is_file() and tmp_path / "run.rrd" in written
+
+
+def test_a_failing_save_from_python_raises_its_own_error_even_when_a_signal_came(tmp_path, runs, monkeypatch):
+    """A stop during a save that then fails is not re-sent over the failure: the caller sees what went wrong."""
+    track, _ = runs
+
+    def full_disk(self, path):
+        os.kill(os.getpid(), signal.SIGINT)
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(type(track.trace), "write_csv", full_disk)
+    with pytest.raises(WriteError, match="No space left on device"):
+        twin.save(track, tmp_path, rrd=False)

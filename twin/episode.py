@@ -168,7 +168,7 @@ class Episode:
         The only place in the package (outside `twin bench`) where a plant advances.
         """
         obs = self._observation
-        if obs is None or obs.k != self.k:
+        if obs is None:
             raise RuntimeError("advance() without observe() for this step, or after the episode ended")
         k, trace, plant = self.k, self.trace, self.plant
         u = np.array(command.u, dtype=float)
@@ -217,8 +217,8 @@ class Episode:
 
     @property
     def steps_done(self) -> int:
-        """Control steps the plant completed (a plant logs a step only once it is whole)."""
-        return len(self.plant.log.body_pose)
+        """Control steps the plant completed (`advance` counts a step once the plant's step returned)."""
+        return self.k
 
     def metrics(self, *, wall: float, controller: str | None = None) -> dict[str, Any]:
         """metrics.json of the steps done (`controller` names who commanded them when not the scenario's)."""

@@ -44,10 +44,11 @@ _depth = 0
 def catching_stops(*, redeliver: bool = False) -> Iterator[StopFlag]:
     """Turn SIGINT/SIGTERM into `STOP.requested` for the duration (main thread only; nests).
 
-    With `redeliver`, a stop that arrived inside the outermost block is raised again once it ends,
-    under the handlers from before: work that must finish whole (a save) finishes, then the signal
-    does what it would have done (KeyboardInterrupt for SIGINT, the caller's SIGTERM handler).
-    Nested inside another block, the outer one's owner handles the stop instead.
+    With `redeliver`, a stop that arrived inside the outermost block is raised again once the block
+    ends without an error (one that failed raises its own), under the handlers from before: work that
+    must finish whole (a save) finishes, then the signal does what it would have done
+    (KeyboardInterrupt for SIGINT, the caller's SIGTERM handler). Nested inside another block, the
+    outer one's owner handles the stop instead.
     """
     global _depth
     if threading.current_thread() is not threading.main_thread():
@@ -58,14 +59,17 @@ def catching_stops(*, redeliver: bool = False) -> Iterator[StopFlag]:
         STOP.clear()
         previous = {s: signal.signal(s, STOP._handle) for s in (signal.SIGINT, signal.SIGTERM)}
     _depth += 1
+    ended_whole = False
     try:
         yield STOP
+        ended_whole = True
     finally:
         _depth -= 1
         if outermost:
             for s, handler in previous.items():
                 signal.signal(s, handler)
-            if redeliver and STOP.signal is not None:
+            # a block that failed keeps its own error; only finished work hands the signal on
+            if redeliver and ended_whole and STOP.signal is not None:
                 signal.raise_signal(signal.Signals[STOP.signal])
 
 

@@ -136,7 +136,20 @@ class TwinEnv(gym.Env):
         The contact plant pre-steers its rollers along them, as in `twin run`; without them it steers
         along the action held over the horizon. They apply to the next step only.
         """
-        self._proposed = (self.k, [np.asarray(h, dtype=float) for h in horizons])
+        core = self.core
+        if core is None:
+            raise TwinError("propose() before reset()")
+        shape = (core.horizon + 1, 3)
+        try:
+            given = [np.asarray(h, dtype=float) for h in horizons]
+        except (TypeError, ValueError):
+            raise TwinError(f"propose: allowed: {core.task.slots} horizons of shape {shape}, numbers") from None
+        if len(given) != core.task.slots or any(h.shape != shape or not np.all(np.isfinite(h)) for h in given):
+            raise TwinError(
+                f"propose: {len(given)} horizon(s); allowed: one per slot ({core.task.slots}), "
+                f"each {shape} finite poses (x, y, θ)"
+            )
+        self._proposed = (self.k, given)
 
     def _proposal(self) -> list[np.ndarray] | None:
         if self._proposed is not None and self._proposed[0] == self.k:

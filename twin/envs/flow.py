@@ -110,14 +110,6 @@ class FlowEnv(TwinEnv):
 
     # --- what the MPC policy reads ---
 
-    def slot_inputs(self) -> dict[int, tuple[int, np.ndarray, np.ndarray, np.ndarray]]:
-        """Per slot on the surface: (parcel id, measurement (6,), plan poses (H+1, 3), plan twists (H, 3))."""
-        obs = self._now
-        return {
-            j: (pid, obs.measured[j].copy(), *obs.windows[i])
-            for i, (j, pid) in enumerate(zip(obs.active.tolist(), obs.ids, strict=True))
-        }
-
     def parcel_model(self, pid: int) -> ParcelModel:
         """What parcel `pid`'s controller predicts with (the flow's own rule, as `twin run` builds it)."""
         return self.task.parcel_model(pid)
@@ -126,8 +118,7 @@ class FlowEnv(TwinEnv):
 
     def _task_done(self) -> bool:
         """Every parcel handled before the drain time: the episode reached its end (terminated)."""
-        task = self.task
-        return bool(self.core and self.core.finished) and not (task.pending or task.waiting or len(task.active()))
+        return bool(self.core and self.core.finished) and self.task.all_handled()
 
     def _reward_terms(self) -> dict[str, float]:
         log, cfg = self.task.log, self.setup.scenario.flow

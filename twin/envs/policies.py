@@ -24,7 +24,8 @@ class MpcPolicy:
     the environment's episode core observed — the measured pose and twist and each parcel's
     reference or plan window, the information the observation carries. Their horizons are handed
     to the environment (`propose`) with the action, so the contact plant looks ahead along them as
-    in `twin run`: on the same scenario and seed the episode reproduces the run.
+    in `twin run`: on the same scenario and seed the episode reproduces the run (to the float32
+    rounding of the actions, ~1e-8 relative).
     """
 
     def __init__(self, env: gym.Env) -> None:

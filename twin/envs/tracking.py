@@ -82,7 +82,6 @@ class TrackingEnv(TwinEnv):
             [ctrl.v_max, ctrl.omega_max] if self.parcel_model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
         )
         self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
-        self._bounds = bounds
         self._bound_list = bounds.tolist()
         self._twist_index = list(self.parcel_model.twist_index)
         self.horizon = ctrl.horizon
@@ -142,14 +141,6 @@ class TrackingEnv(TwinEnv):
             raise TwinError(f"action {raw.tolist()}: allowed: {len(self._bound_list)} finite numbers")
         twist, self._effort = bounded_twist(raw.tolist(), self._bound_list, self._twist_index)
         return np.array(twist)
-
-    # --- what the MPC policy reads ---
-
-    def controller_inputs(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """What `twin run`'s loop hands a controller now: the measurement (6,), reference poses and twists."""
-        obs = self._now
-        states, twist = obs.windows[0]
-        return obs.measured[0].copy(), states.copy(), twist.copy()
 
     # --- internals ---
 

@@ -45,10 +45,14 @@ def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Pat
         raise TwinError(f"save: out_dir {out_dir!r}: expected a folder path")
     out = Path(out_dir)
     check_output_dir(out, "out_dir")
+    if rrd_path is not None and Path(rrd_path).absolute() == (out / "run.rrd").absolute():
+        rrd_path = None  # the folder's own recording: part of the transaction
+    metrics = {**result.metrics, "warnings": list(result.metrics.get("warnings", []))}  # the caller's stays as it is
     with catching_stops(redeliver=True), locked_folder(out), staging_folder(out) as staged:
         recording = None if not rrd else rrd_path or staged / "run.rrd"
+        shown = rrd_path or out / "run.rrd"
         try:
-            files = _stage(result, staged, recording, shown=rrd_path or out / "run.rrd", name=out.absolute().name)
+            files = _stage(result, metrics, staged, recording, shown=shown, name=out.absolute().name)
         except OSError as exc:
             raise WriteError(f"{out}: writing the run's files failed ({exc.strerror or exc})") from None
         except KeyboardInterrupt:
@@ -59,16 +63,17 @@ def save(result: Result, out_dir: Path | str, *, rrd: bool = True, rrd_path: Pat
             raise WriteError(f"{out}: replacing the run's files failed ({exc.strerror or exc})") from None
         except KeyboardInterrupt:
             raise WriteError(f"{out}: saving stopped by a second signal; the folder holds no metrics.json") from None
-    if rrd and rrd_path is not None and rrd_path.is_file() and "run.rrd" not in files:
-        written.append(rrd_path)
+    if "--rrd" in files:  # the recording written at the path asked for, outside the folder
+        written.append(shown)
     return written
 
 
-def _stage(result: Result, staged: Path, recording: Path | None, *, shown: Path, name: str) -> list[str]:
+def _stage(result: Result, metrics: dict, staged: Path, recording: Path | None, *, shown: Path, name: str) -> list[str]:
     """Write the run's files into the staging folder (metrics.json last); the names staged there.
 
     `recording`: where the recording goes (the staging folder's run.rrd, or a --rrd path elsewhere,
-    written in place atomically), None for none; `shown` names it in a warning.
+    written in place atomically: then "--rrd" is among the names), None for none; `shown` names it
+    in a warning. A failed recording's warning goes into `metrics` (a copy of the run's).
     """
     files = ["trace.csv"]
     result.trace.write_csv(staged / "trace.csv")
@@ -84,10 +89,10 @@ def _stage(result: Result, staged: Path, recording: Path | None, *, shown: Path,
         failure = _write_checked_recording(result, recording, shown, name)
         if failure is not None:
             warnings.warn(failure, TwinWarning, stacklevel=4)
-            result.metrics["warnings"].append(failure)
-        elif recording.parent == staged:
-            files.append("run.rrd")
-    write_json(staged / "metrics.json", result.metrics)
+            metrics["warnings"].append(failure)
+        else:
+            files.append("run.rrd" if recording.parent == staged else "--rrd")
+    write_json(staged / "metrics.json", metrics)
     files.append("metrics.json")
     return files
 
@@ -108,6 +113,8 @@ def _commit(out: Path, staged: Path, files: list[str]) -> list[Path]:
     (out / "metrics.json").unlink(missing_ok=True)  # from here on the folder claims no whole run
     written = []
     for name in files[:-1]:  # metrics.json is staged last
+        if name == "--rrd":  # written where it was asked for already
+            continue
         os.replace(staged / name, out / name)
         written.append(out / name)
     for name in RUN_FILES:  # an earlier run's files that this run does not have

@@ -133,7 +133,13 @@ def locked_folder(folder: Path) -> Iterator[None]:
 
 @contextlib.contextmanager
 def staging_folder(folder: Path) -> Iterator[Path]:
-    """A hidden temporary folder inside `folder` (same file system, so its files rename into place), removed after."""
+    """A hidden temporary folder inside `folder` (same file system, so its files rename into place), removed after.
+
+    Call it holding the folder's lock (`locked_folder`): a staging folder left by a save that was
+    killed is then nobody's, and is removed first.
+    """
+    for left in folder.glob(".saving-*"):
+        shutil.rmtree(left, ignore_errors=True)
     staged = Path(tempfile.mkdtemp(prefix=".saving-", dir=folder))
     try:
         yield staged

@@ -44,11 +44,12 @@ class KinematicPlant:
         heights: np.ndarray | None = None,
         friction_limits: np.ndarray | None = None,
         surface_half: np.ndarray | None = None,
+        bounded: np.ndarray | None = None,
     ) -> None:
         """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics.
 
         `surface_half` (2,): a parcel whose centre leaves this surface ends the run as on the contact
-        plant (a plant fault); None: the plane is unbounded.
+        plant (a plant fault) — every parcel, or those `bounded` (N,) marks; None: the plane is unbounded.
         """
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
         n = len(self._x)
@@ -64,20 +65,22 @@ class KinematicPlant:
         self._rng = np.random.default_rng(seed)
         self.outcome: Outcome = OK
         self._surface_half = None if surface_half is None else np.asarray(surface_half, dtype=float)
+        self._bounded = np.ones(n, dtype=bool) if bounded is None else np.asarray(bounded, dtype=bool)
 
     @classmethod
     def from_setup(cls, setup: Setup) -> KinematicPlant:
         """The scenario's parcels at their start poses, with its noise, seed and dynamics.
 
-        The grid's surface bounds the parcels where every reference stays on it (the paper's 20 × 10
-        unit path does not, and a flow's parcels leave across the edges by design).
+        The grid's surface bounds each parcel whose reference stays on it (the paper's 20 × 10 unit
+        path does not, and a flow's parcels leave across the edges by design).
         """
         s = setup.scenario
         limits = None
         if s.plant.dynamics == "friction":
             limits = np.array([setup.friction_limits(j) for j in range(len(setup.shapes))])
         half = setup.layout.half_extent
-        on_grid = setup.flow is None and all(np.all(np.abs(ref.states[:, :2]) <= half) for ref in setup.references)
+        # the parcels whose references stay on the grid; a flow's leave across the edges by design
+        bounded = [setup.flow is None and bool(np.all(np.abs(ref.states[:, :2]) <= half)) for ref in setup.references]
         return cls(
             setup.start_poses,
             ts=s.controller.ts,
@@ -86,7 +89,8 @@ class KinematicPlant:
             geometry=[ParcelGeometry(shape.half_size, shape.vertices, shape.faces) for shape in setup.shapes],
             heights=np.array([shape.bottom for shape in setup.shapes]),
             friction_limits=limits,
-            surface_half=half if on_grid else None,
+            surface_half=half if any(bounded) else None,
+            bounded=np.array(bounded),
         )
 
     def observe(self) -> np.ndarray:
@@ -114,11 +118,14 @@ class KinematicPlant:
             self._check_surface(self._surface_half)
 
     def _check_surface(self, half: np.ndarray) -> None:
-        """A parcel past the surface's edge is a plant fault, as on the contact plant."""
-        off = np.flatnonzero(np.any(np.abs(self._x[:, :2]) > half, axis=1))
-        if off.size and self.outcome.ok:
-            fault = left_surface(int(off[0]), self._x[off[0]], half)
-            self.outcome = Outcome(RunStatus.PLANT_FAULT, fault or "")
+        """A bounded parcel past the surface's edge is a plant fault, as on the contact plant."""
+        if not self.outcome.ok:
+            return
+        for j in np.flatnonzero(self._bounded).tolist():
+            fault = left_surface(j, self._x[j], half)
+            if fault is not None:
+                self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
+                return
 
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """Nothing to prepare (`lookahead` is false)."""

@@ -176,10 +176,11 @@ class FlowTask:
 
     def finished(self, k: int) -> bool:
         """Whether the run is over after step k: every parcel handled, or the drain time has passed."""
-        t = (k + 1) * self.ts
-        if not self.pending and not self.waiting and not len(self.active()):
-            return True
-        return t >= self.last_arrival + self.cfg.drain
+        return self.all_handled() or (k + 1) * self.ts >= self.last_arrival + self.cfg.drain
+
+    def all_handled(self) -> bool:
+        """Every parcel has arrived, entered and left (delivered, lost or rejected)."""
+        return not self.pending and not self.waiting and not len(self.active())
 
     def metrics(self) -> dict[str, Any]:
         """The flow metrics of the log so far (the plans of parcels still on the surface join the log)."""
