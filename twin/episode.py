@@ -217,8 +217,8 @@ class Episode:
 
     @property
     def steps_done(self) -> int:
-        """Control steps the plant completed (`advance` counts a step once the plant's step returned)."""
-        return self.k
+        """Control steps the plant completed: it logs a pose once a step is whole (one that faults midway is not)."""
+        return len(self.plant.log.body_pose)
 
     def metrics(self, *, wall: float, controller: str | None = None) -> dict[str, Any]:
         """metrics.json of the steps done (`controller` names who commanded them when not the scenario's)."""

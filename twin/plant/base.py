@@ -82,7 +82,7 @@ class Plant(Protocol):
     """
 
     outcome: Outcome  # ok, or why the run must stop (a plant fault)
-    log: StepLog
+    log: StepLog  # one `body_pose` entry per completed step: the steps a run counts (and slip, residual alike)
     lookahead: bool  # whether `expect` is used: the plant prepares for the controllers' horizons
 
     def observe(self) -> np.ndarray:
