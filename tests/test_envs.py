@@ -221,14 +221,14 @@ def test_the_ppo_example_imports_and_steps():
 def test_a_failing_episode_recording_is_a_warning_never_a_crash_or_a_hang(tmp_path, monkeypatch, failure):
     import shutil
 
-    import twin.envs.base as env_base
+    import twin.outputs
 
     if failure == "rerun":
 
         def broken(result, path, *, recording_id=None):
             raise RuntimeError("File-writer thread shut down prematurely")
 
-        monkeypatch.setattr(env_base, "write_recording", broken)
+        monkeypatch.setattr(twin.outputs, "write_recording", broken)
     else:
         usage = shutil.disk_usage(tmp_path)
         monkeypatch.setattr(shutil, "disk_usage", lambda _path: usage._replace(free=1000))

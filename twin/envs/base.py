@@ -19,8 +19,8 @@ import numpy as np
 
 from twin.episode import Episode, Observation, Task
 from twin.errors import TwinError, TwinWarning
-from twin.outputs import recording_bytes, write_recording
-from twin.outputs.files import check_free_space, check_output_dir
+from twin.outputs import recording_failure
+from twin.outputs.files import check_output_dir
 from twin.plant import Plant, make_plant
 from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
@@ -245,10 +245,6 @@ class TwinEnv(gym.Env):
         # the seed and the process name the file, so envs of one vector never write over each other
         path = self._record / f"episode-{self.setup.scenario.seed}-{os.getpid()}-{self._episodes:04d}.rrd"
         self._episodes += 1
-        try:
-            self._record.mkdir(parents=True, exist_ok=True)
-            check_free_space(self._record, recording_bytes(result), str(path))  # a full disk stalls the writer
-            write_recording(result, path)
-        except Exception as exc:  # a full disk or a recording error costs the recording, never the episode
-            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else f"{type(exc).__name__}: {exc}"
+        reason = recording_failure(result, path)  # a failure costs the recording, never the episode
+        if reason is not None:
             warnings.warn(f"record: {path}: {reason}", TwinWarning, stacklevel=3)

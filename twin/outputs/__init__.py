@@ -86,8 +86,9 @@ def _stage(result: Result, metrics: dict, staged: Path, recording: Path | None, 
         (staged / "traceback.txt").write_text(result.error)
         files.append("traceback.txt")
     if recording is not None:
-        failure = _write_checked_recording(result, recording, shown, name)
-        if failure is not None:
+        reason = recording_failure(result, recording, shown=shown, name=name)
+        if reason is not None:
+            failure = f"recording: {shown} not written ({reason})"
             warnings.warn(failure, TwinWarning, stacklevel=4)
             metrics["warnings"].append(failure)
         else:
@@ -97,14 +98,18 @@ def _stage(result: Result, metrics: dict, staged: Path, recording: Path | None, 
     return files
 
 
-def _write_checked_recording(result: Result, path: Path, shown: Path, name: str) -> str | None:
-    """Write the recording at `path` (checked by reading it back); why it failed, or None."""
+def recording_failure(result: Result, path: Path, *, shown: Path | None = None, name: str | None = None) -> str | None:
+    """Write the recording at `path` (room checked first, read back after); why it failed, or None.
+
+    A full disk, a size limit or rerun's own errors cost the recording only: the caller warns.
+    `shown` is where the user expects the file (`path` may be a staging name), `name` its recording id.
+    """
+    shown = shown or path
     try:
-        check_free_space(shown.parent, recording_bytes(result), str(shown))
+        check_free_space(shown.parent, recording_bytes(result), str(shown))  # a full disk stalls the writer
         write_recording(result, path, recording_id=name)
-    except Exception as exc:  # a full disk, a size limit, rerun's own errors: the recording only
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else f"{type(exc).__name__}: {exc}"
-        return f"recording: {shown} not written ({reason})"
+    except Exception as exc:
+        return exc.strerror if isinstance(exc, OSError) and exc.strerror else f"{type(exc).__name__}: {exc}"
     return None
 
 
