@@ -44,6 +44,21 @@ def roller_size(cfg: ConveyorConfig) -> list[float]:
     return [r, max(half_len - r, 1e-4), 0.0] if cfg.roller_shape == "capsule" else [r, half_len, 0.0]
 
 
+def add_hinge(
+    body: mujoco.MjsBody, name: str, axis: tuple[int, int, int], cfg: ConveyorConfig, *, braked: bool
+) -> None:
+    """A motor's hinge on `body`: the reflected motor inertia and the bearing's damping (`braked`: a fault holds it)."""
+    import mujoco
+
+    body.add_joint(
+        name=name,
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=list(axis),
+        armature=cfg.armature,
+        damping=BRAKE if braked else cfg.damping,
+    )
+
+
 def add_roller(cfg: ConveyorConfig, body: mujoco.MjsBody, cell: CellBuild) -> mujoco.MjsBody:
     """The spinning roller under `body`: its body (returned), spin joint and contact geom."""
     import mujoco
@@ -58,13 +73,7 @@ def add_roller(cfg: ConveyorConfig, body: mujoco.MjsBody, cell: CellBuild) -> mu
         0.5 * m * r**2,
         m * (3 * r**2 + cfg.roller_length**2) / 12,
     ]
-    roll.add_joint(
-        name=f"{name}_spin",
-        type=mujoco.mjtJoint.mjJNT_HINGE,
-        axis=[0, 1, 0],
-        armature=cfg.armature,
-        damping=BRAKE if cell.seized else cfg.damping,
-    )
+    add_hinge(roll, f"{name}_spin", (0, 1, 0), cfg, braked=cell.seized)
     roll.add_geom(
         name=name,
         type=geom_type,
@@ -123,13 +132,7 @@ class SteerableRoller:
             steer.sleep = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
         steer.explicitinertial = True
         steer.mass, steer.ipos, steer.inertia = 0.05 * cfg.roller_mass, [0, 0, 0], [1e-5, 1e-5, 1e-5]
-        steer.add_joint(
-            name=f"{name}_steer",
-            type=mujoco.mjtJoint.mjJNT_HINGE,
-            axis=[0, 0, 1],
-            armature=cfg.armature,
-            damping=BRAKE if cell.stuck else cfg.damping,
-        )
+        add_hinge(steer, f"{name}_steer", (0, 0, 1), cfg, braked=cell.stuck)
         add_roller(cfg, steer, cell)
         stuck = cell.stuck
         steer_act = spec.add_actuator(name=f"{name}_steer", target=f"{name}_steer", trntype=mujoco.mjtTrn.mjTRN_JOINT)
