@@ -222,9 +222,12 @@ class Episode:
 
     def metrics(self, *, wall: float, controller: str | None = None) -> dict[str, Any]:
         """metrics.json of the steps done (`controller` names who commanded them when not the scenario's)."""
+        return self._metrics(self.trace.truncated(self.steps_done), wall, controller)
+
+    def _metrics(self, trace: Trace, wall: float, controller: str | None) -> dict[str, Any]:
         return episode_metrics(
             self.setup,
-            self.trace.truncated(self.steps_done),
+            trace,
             self.plant.log,
             self.plant.metrics(),
             self.outcome,
@@ -236,6 +239,6 @@ class Episode:
 
     def result(self, *, wall: float, controller: str | None = None, error: str | None = None) -> Result:
         """The episode so far as a Result: the trace of the steps done, metrics.json, the flow log."""
-        metrics = self.metrics(wall=wall, controller=controller)
         trace, plant = self.trace.truncated(self.steps_done), self.plant
+        metrics = self._metrics(trace, wall, controller)
         return Result(self.setup, trace, metrics, plant.log, plant.scene(), self.outcome, error, self.task.log)
