@@ -15,6 +15,7 @@ or a stuck steering's) spins at s = d · v_Q / r. What each cell can do comes fr
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import overload
 
@@ -70,6 +71,16 @@ def inside(
         np.any(np.all(projected <= (offsets + margin + along)[:, None, :], axis=2), axis=0) for margin in margins
     )  # n·(p − P) ≤ d + margin
     return masks if len(masks) > 1 else masks[0]
+
+
+def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray, margin: float = 0.0) -> np.ndarray:
+    """The cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3), grown by `margin` [m]."""
+    cells = []
+    for shape, pose in zip(shapes, poses, strict=True):
+        grow = shape.radius + margin
+        near = layout.cells_near(pose[:2] - grow, pose[:2] + grow)
+        cells.append(near[inside(layout.centers[near], pose, shape, margin)])
+    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
 
 
 @dataclass(frozen=True)

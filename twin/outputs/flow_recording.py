@@ -29,11 +29,11 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from twin import palette
+from twin.conveyor.allocation import cells_under
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.playback import check_recording
 from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
 from twin.outputs.static_scene import log_surface
-from twin.tasks.watch import cells_under
 
 if TYPE_CHECKING:
     from twin.episode import Result

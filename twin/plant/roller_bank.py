@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.conveyor.allocation import inside
+from twin.conveyor.allocation import cells_under
 from twin.conveyor.mjcf import cell_names, parked_position, slot_name
 from twin.conveyor.pool import PoolExhausted, RollerPool, pool_size
 from twin.planar import wrap_angle
@@ -161,12 +161,7 @@ class PooledGrid:
 
     def reachable(self, poses: np.ndarray, reach: float) -> np.ndarray:
         """The cells whose roller could touch a parcel at `poses` (N, 3) grown by `reach` [m]."""
-        cells = []
-        for shape, pose in zip(self.shapes, poses, strict=True):
-            grow = shape.radius + reach
-            near = self.layout.cells_near(pose[:2] - grow, pose[:2] + grow)
-            cells.append(near[inside(self.layout.centers[near], pose, shape, reach)])
-        return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
+        return cells_under(self.layout, self.shapes, poses, reach)
 
     def bare_cells(self, poses: np.ndarray) -> str | None:
         """Whether a parcel at `poses` can touch a cell without a roller: only if it moved past the guard band."""

@@ -8,7 +8,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from twin.cells.base import Layout
-from twin.conveyor.allocation import inside
+from twin.conveyor.allocation import cells_under
 from twin.conveyor.parcels import ParcelShape
 from twin.flow.geometry import distance
 from twin.plant.base import StepLog
@@ -42,12 +42,3 @@ def least_clearance(outlines: Sequence[np.ndarray]) -> float:
     a, b = np.triu_indices(len(outlines), 1)
     stack = np.array(outlines)
     return float(np.min(distance(stack[a], stack[b])))
-
-
-def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray) -> np.ndarray:
-    """The grid cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3)."""
-    cells = []
-    for shape, pose in zip(shapes, poses, strict=True):
-        near = layout.cells_near(pose[:2] - shape.radius, pose[:2] + shape.radius)
-        cells.append(near[inside(layout.centers[near], pose, shape, 0.0)])
-    return np.concatenate(cells) if cells else np.zeros(0, dtype=int)
