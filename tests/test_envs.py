@@ -226,7 +226,7 @@ def test_a_failing_episode_recording_is_a_warning_never_a_crash_or_a_hang(tmp_pa
     if failure == "rerun":
 
         def broken(result, path, *, recording_id=None):
-            raise RuntimeError("File-writer thread shut down prematurely")
+            raise RuntimeError("rerun could not encode the recording")
 
         monkeypatch.setattr(twin.outputs, "write_recording", broken)
     else:

@@ -105,7 +105,11 @@ def test_a_failing_recording_costs_the_recording_only(tmp_path, runs, monkeypatc
     [("singulate", ["flow.duration=4"], 120_000), ("conveyor", [], 400_000)],  # trace.csv fits, run.rrd does not
 )
 def test_a_recording_cut_short_by_a_file_size_limit_is_refused_not_renamed(tmp_path, scenario, overrides, limit):
-    """Rerun's writer only logs the failed write: the file is read back, and a truncated one never takes its name."""
+    """The failed write is reported, a truncated file never takes its name, and the save does not hang.
+
+    Rerun's own file sink hung here in about 1 run of 15 (a flush waiting on its dead writer thread);
+    the recording is now written by twin.outputs.rrd_file, so the write itself raises.
+    """
 
     def limit_file_size():
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))

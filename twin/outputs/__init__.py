@@ -106,7 +106,7 @@ def recording_failure(result: Result, path: Path, *, shown: Path | None = None, 
     """
     shown = shown or path
     try:
-        check_free_space(shown.parent, recording_bytes(result), str(shown))  # a full disk stalls the writer
+        check_free_space(shown.parent, recording_bytes(result), str(shown))  # refused before any work, not half-written
         write_recording(result, path, recording_id=name)
     except Exception as exc:
         return exc.strerror if isinstance(exc, OSError) and exc.strerror else f"{type(exc).__name__}: {exc}"
@@ -137,8 +137,8 @@ def recording_bytes(result: Result) -> int:
 def write_recording(result: Result, path: Path, *, recording_id: str | None = None) -> None:
     """The run as a Rerun recording at `path` (written to a temporary name, read back, then renamed).
 
-    Rerun's writer reports a failed write (a full disk, a file-size limit) only in its log, so the
-    file is read back before it takes its name: a damaged recording raises WriteError and is gone.
+    A failed write (a full disk, a file-size limit) raises OSError (see rrd_file), and the file is read
+    back before it takes its name: a recording that does not decode raises WriteError and is gone.
     `recording_id` names the recording in the viewer (default: the folder's name).
     """
     from twin.outputs.recorder import RerunRecorder

@@ -33,6 +33,7 @@ from twin.conveyor.allocation import cells_under
 from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.playback import check_recording
 from twin.outputs.recorder import APP_ID, FLUSH_TIMEOUT_S
+from twin.outputs.rrd_file import RrdFile
 from twin.outputs.static_scene import log_surface
 
 if TYPE_CHECKING:
@@ -71,10 +72,9 @@ def _slots(trace: Trace) -> tuple[np.ndarray, np.ndarray]:
 def write_flow_recording(result: Result, path: Path, *, recording_id: str) -> None:
     """The flow run as an .rrd at `path` (written under a temporary name, read back, then renamed)."""
     rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
-    with temporary_beside(path) as tmp:
-        rec.save(tmp, default_blueprint=_blueprint(result))
+    with temporary_beside(path) as tmp, RrdFile(rec, tmp, _blueprint(result), timeout_s=FLUSH_TIMEOUT_S) as out:
         _log(rec, result)
-        rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
+        out.finish()
         rec.disconnect()
         check_recording(tmp, path)
         os.replace(tmp, path)

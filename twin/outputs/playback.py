@@ -72,7 +72,7 @@ def _static_text(chunks: list[Any], entity: str) -> str | None:
 def check_recording(path: Path, shown: Path) -> None:
     """Raise WriteError unless `path` reads back whole: a writer that hit a full disk or a size limit left it short.
 
-    Rerun's file sink logs its write errors instead of raising them; reading the file back is the check.
+    Every recording is read back before it takes its name: the proof that what was written decodes.
     """
     import rerun.chunk as rc
 

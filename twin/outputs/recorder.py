@@ -36,6 +36,7 @@ from twin.outputs.files import finite_json, temporary_beside
 from twin.outputs.metrics import at_bound
 from twin.outputs.playback import check_recording
 from twin.outputs.report import metrics_markdown
+from twin.outputs.rrd_file import RrdFile
 from twin.outputs.static_scene import log_static
 from twin.outputs.trace import Trace
 from twin.plant.base import Scene, StepLog
@@ -71,6 +72,7 @@ class RerunRecorder:
         self._targets = (path, connect, spawn)
         self._temporary: contextlib.ExitStack | None = None
         self._tmp_path: Path | None = None
+        self._file: RrdFile | None = None
         self._sent = 0
         self._z = 0.0
         self._cells: CellDrawing | None = None
@@ -88,7 +90,7 @@ class RerunRecorder:
         if path is not None:
             self._temporary = contextlib.ExitStack()
             self._tmp_path = self._temporary.enter_context(temporary_beside(path))
-            rec.save(self._tmp_path, default_blueprint=bp)
+            self._file = self._temporary.enter_context(RrdFile(rec, self._tmp_path, bp, timeout_s=FLUSH_TIMEOUT_S))
         if connect is not None:
             rec.connect_grpc(connect, default_blueprint=bp)
         if spawn:
@@ -119,14 +121,15 @@ class RerunRecorder:
             "meta/report", rr.TextDocument(metrics_markdown(metrics), media_type="text/markdown"), static=True
         )
         self._rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
-        self._rec.disconnect()
-        if self._temporary is not None:
+        with self._temporary or contextlib.nullcontext():  # the temporary name is removed whatever happens
+            if self._file is not None:
+                self._file.finish()
+            self._rec.disconnect()
             path = self._targets[0]
-            assert path is not None and self._tmp_path is not None
-            with self._temporary:  # the temporary name is removed whatever happens
+            if path is not None and self._tmp_path is not None:
                 check_recording(self._tmp_path, path)
                 os.replace(self._tmp_path, path)
-            self._temporary = None
+        self._temporary = self._file = None
 
     def _send(self, trace: Trace, log: StepLog, a: int, b: int) -> None:
         rec = self._rec
