@@ -128,6 +128,7 @@ def test_a_second_cell_kind_runs_through_the_seam(fixed_kinds, rollers, allocati
     assert not any("steer" in m.joint(i).name for i in range(m.njnt))
     result = run(setup, plant_factory=lambda _: plant)
     assert result.metrics["status"] == "ok", result.metrics["status"]
+    assert result.metrics["cell"] == "fixed_roller"  # metrics.json names the kind
     assert result.metrics["rms_pos"] < 2e-3  # tracked by rollers that can only drive along x
     commanded = np.concatenate(plant.log.commanded)
     assert np.abs(commanded[:, 1]).max() < 1e-12  # the allocation asked only for what the cells can do

@@ -117,6 +117,7 @@ def episode_metrics(
         "dynamics": s.controller.dynamics,
         "plant": s.plant.kind,
         "plant_dynamics": s.plant.dynamics,
+        "cell": s.conveyor.cell,
         "status": str(outcome.status),
         "status_detail": outcome.detail,
         "complete": outcome.ok,
