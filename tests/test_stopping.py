@@ -40,11 +40,20 @@ def _signal_when(ready, signum: int, timeout: float = 120.0) -> threading.Thread
 
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, signum):
+def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, monkeypatch, signum):
     """CasADi polls for interrupts inside its solves; the first signal must not become its error."""
-    timer = _signal_after(1.5, signum)
+    from twin.episode import Episode
+
+    advance, stepped = Episode.advance, []
+
+    def counted(self, command):  # the signal waits for the run's steps, not a clock (a loaded machine builds slowly)
+        stepped.append(1)
+        return advance(self, command)
+
+    monkeypatch.setattr(Episode, "advance", counted)
+    thread = _signal_when(lambda: len(stepped) >= 20, signum)
     code = main(["run", "paper", "--controller", "nmpc", "--quiet", "--no-rrd", "--out", str(tmp_path), *LONG])
-    timer.join()
+    thread.join()
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert code == 1 and metrics["status"] == "interrupted", metrics["status_detail"]
     assert metrics["status_detail"] == f"stopped by {signal.Signals(signum).name}"
