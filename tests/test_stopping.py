@@ -39,19 +39,24 @@ def _signal_when(ready, signum: int, timeout: float = 120.0) -> threading.Thread
     return thread
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, monkeypatch, signum):
-    """CasADi polls for interrupts inside its solves; the first signal must not become its error."""
+def _signal_after_steps(monkeypatch, steps: int, signum: int) -> threading.Thread:
+    """Send `signum` once the run has advanced `steps` steps: a loaded machine builds the controllers slowly."""
     from twin.episode import Episode
 
     advance, stepped = Episode.advance, []
 
-    def counted(self, command):  # the signal waits for the run's steps, not a clock (a loaded machine builds slowly)
+    def counted(self, command):
         stepped.append(1)
         return advance(self, command)
 
     monkeypatch.setattr(Episode, "advance", counted)
-    thread = _signal_when(lambda: len(stepped) >= 20, signum)
+    return _signal_when(lambda: len(stepped) >= steps, signum)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, monkeypatch, signum):
+    """CasADi polls for interrupts inside its solves; the first signal must not become its error."""
+    thread = _signal_after_steps(monkeypatch, 20, signum)
     code = main(["run", "paper", "--controller", "nmpc", "--quiet", "--no-rrd", "--out", str(tmp_path), *LONG])
     thread.join()
     metrics = json.loads((tmp_path / "metrics.json").read_text())
@@ -61,10 +66,10 @@ def test_a_signal_during_nmpc_solves_keeps_the_run(tmp_path, monkeypatch, signum
     assert 0 < metrics["steps"] == len(rows) - 1 < 200_000
 
 
-def test_a_signal_stops_compare_after_the_run_under_way(tmp_path, capsys):
-    timer = _signal_after(1.5, signal.SIGINT)
+def test_a_signal_stops_compare_after_the_run_under_way(tmp_path, monkeypatch, capsys):
+    thread = _signal_after_steps(monkeypatch, 20, signal.SIGINT)
     code = main(["compare", "paper", "--plant", "kinematic", "--no-rrd", "--out", str(tmp_path), *LONG])
-    timer.join()
+    thread.join()
     assert code == 1
     runs = json.loads((tmp_path / "compare.json").read_text())
     assert list(runs) == ["LMPC kinematic"] and runs["LMPC kinematic"]["status"] == "interrupted"
