@@ -116,6 +116,7 @@ def episode_metrics(
         "model": s.controller.model,
         "dynamics": s.controller.dynamics,
         "plant": s.plant.kind,
+        "cell": s.conveyor.cell,
         "plant_dynamics": s.plant.dynamics,
         "status": str(outcome.status),
         "status_detail": outcome.detail,
@@ -149,6 +150,11 @@ def step_log_metrics(log: StepLog) -> dict[str, float]:
         out["roller_speed_error_rms"] = _rms(np.array(log.roller_error) if log.roller_error else np.zeros(1))
         out["steer_error_rms"] = _rms(steer[~np.isnan(steer)])
         out["tilt_max_deg"] = max(log.tilt_max_deg, default=0.0)
+        # the fastest any driven cell's top moved (a wheel's or roller's surface speed), to hold against
+        # conveyor.roller_speed_max: commanded by the allocation, and achieved by the cell
+        for name, values in (("roller_speed_peak", log.achieved), ("roller_speed_peak_commanded", log.commanded)):
+            speeds = [np.hypot(v[:, 0], v[:, 1]).max() for v in values if len(v)]
+            out[name] = float(max(speeds, default=0.0))
     return out
 
 
