@@ -108,7 +108,9 @@ def test_naming_the_default_cell_kind_gives_the_same_run(plant):
 
 
 def test_an_unknown_cell_kind_is_refused_in_one_line_listing_the_kinds(capsys, fixed_kinds):
-    with pytest.raises(ScenarioError, match=r"conveyor\.cell = 'hex': allowed: one of steerable_roller\|fixed_roller"):
+    with pytest.raises(
+        ScenarioError, match=r"conveyor\.cell = 'hex': allowed: one of steerable_roller\|omniwheel_hex\|fixed_roller"
+    ):
         load_scenario("conveyor", ["conveyor.cell=hex"])
     assert main(["run", "--quiet", "--set", "conveyor.cell=hex"]) == 2
     err = capsys.readouterr().err.strip()
@@ -185,4 +187,4 @@ def test_a_cell_kind_brings_its_own_table_with_its_registry_row():
     with pytest.raises(ScenarioError, match=r"^conveyor\.hex\.side = -1\.0: out of range"):
         build(conveyor, {"hex": {"side": -1.0}}, "conveyor")
     assert ("hex.side", "0.1", "number with 0 < value ≤ 10", "module side [m]") in describe(conveyor)
-    assert [f for f in describe(ConveyorConfig) if f[0].startswith("hex")] == []  # the real schema: no such kind
+    assert [f for f in describe(ConveyorConfig) if f[0].startswith("hex.")] == []  # the real schema: no such kind

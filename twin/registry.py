@@ -13,6 +13,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from twin.cells.tables import OmniwheelHexConfig
 from twin.control.tables import FeedforwardConfig, LmpcConfig, NmpcConfig
 
 
@@ -102,5 +103,11 @@ CELLS = Registry(
         "steerable_roller",
         "twin.cells.steerable_roller:SteerableRoller",
         "the paper's steerable rollers (steering and spin) on a rows x cols grid at pitch",
+    ),
+    Entry(
+        "omniwheel_hex",
+        "twin.cells.omniwheel_hex:OmniwheelHex",
+        "Celluveyor-style hexagonal modules of side hex_side, three omni-wheels each at 120° (rows x cols modules)",
+        OmniwheelHexConfig,
     ),
 )

@@ -90,7 +90,7 @@ def prepare(scenario: Scenario) -> Setup:
     ctrl = scenario.controller
     cell = cell_kind(scenario)
     layout = cell.layout()
-    faults = roller_faults(scenario, layout)
+    faults = roller_faults(scenario, layout, cell.drives(layout).direction)
     if scenario.flow.on:
         flow = prepare_flow(scenario, layout.half_extent)
         parked = [flow.parked_pose(j) for j in range(flow.slots)]

@@ -137,6 +137,9 @@ class CellJoints(Protocol):
     ) -> None:
         """Give `bodies` the faults (b,) of the cells they now stand at, as a full model has them built in."""
 
+    def advance(self, model: mujoco.MjModel, data: mujoco.MjData, nstep: int) -> None:
+        """Run `nstep` physics steps (`mj_step`), with whatever upkeep the cells' joints need between them."""
+
 
 class CellKind(Protocol):
     """One kind of conveyor cell, made from the conveyor table (`twin.registry.CELLS` names the kinds)."""

@@ -2,8 +2,10 @@
 
 A roller cell named `c` has a root body (`c_steer` when it steers, else the roller `c_roll`), a spin joint and
 actuator `c_spin` and, when it steers, a steering joint and actuator `c_steer`, whose PID state
-lives in `data.act`. `RollerJoints` reads and drives them by index; the roller pool saves a cell's
-state when its body leaves and restores it (and the cell's faults) when a body arrives. A roller
+lives in `data.act`; an omni-wheel's root carries a free hinge `c_free` about its drive direction
+(its passive rollers), whose angle is put back to 0 after every physics step (see `advance`).
+`RollerJoints` reads and drives them by index; the roller pool saves a cell's state when its body
+leaves and restores it (and the cell's faults) when a body arrives. A roller
 that only spins holds the direction it was placed at: its body is turned, not a joint.
 """
 
@@ -67,9 +69,15 @@ class RollerJoints:
         spin_inertia: float,
         spin_kv: float,
         steers: bool = True,
+        passive_decay: float | None = None,
     ) -> None:
-        """`rows` the kind's fault rows, `spin_inertia` a roller's about its axle [kg m²], `spin_kv` its speed loop."""
+        """`rows` the kind's fault rows, `spin_inertia` a roller's about its axle [kg m²], `spin_kv` its speed loop.
+
+        `passive_decay` [s]: the cells have a free hinge `<name>_free` whose spin comes to rest with this time
+        constant while pooled (an omni-wheel's passive rollers); None: they have none.
+        """
         self.names, self.rows, self.steers = names, rows, steers
+        self.passive_decay = passive_decay
         spin = np.array([model.joint(f"{nm}_spin").id for nm in names], dtype=int)
         self.spin_qpos, self.spin_dof = model.jnt_qposadr[spin], model.jnt_dofadr[spin]
         self.spin_actuator = np.array([model.actuator(f"{nm}_spin").id for nm in names], dtype=int)
@@ -92,7 +100,26 @@ class RollerJoints:
             # the steering PID's own state (integrator, slew-limited setpoint) lives in data.act
             self.steer_actnum = int(model.actuator_actnum[self.steer_actuator[0]]) if len(names) else 0
             self.steer_act = model.actuator_actadr[self.steer_actuator][:, None] + np.arange(self.steer_actnum)
-        self.state_size = 3 + self.steer_actnum  # held direction, spin angle, spin rate, steering PID state
+        self.passive_dof = self.passive_qpos = np.zeros(0, dtype=int)
+        if passive_decay is not None:
+            free = np.array([model.joint(f"{nm}_free").id for nm in names], dtype=int)
+            self.passive_qpos, self.passive_dof = model.jnt_qposadr[free], model.jnt_dofadr[free]
+        # held direction, spin angle, spin rate, steering PID state, passive rollers' rate
+        self.state_size = 3 + self.steer_actnum + (passive_decay is not None)
+
+    def advance(self, model: mujoco.MjModel, data: mujoco.MjData, nstep: int) -> None:
+        """`nstep` physics steps; the free hinges' angles go back to 0 after each.
+
+        The driven hinge is the free hinge's child, so a free angle α tilts the axle and scales the
+        drive by cos α; a smooth sphere looks the same at any α, so zeroing it changes no contact and
+        keeps the axle level (within one step's roll, v·dt/r).
+        """
+        if not len(self.passive_qpos):
+            mujoco.mj_step(model, data, nstep=nstep)
+            return
+        for _ in range(nstep):
+            mujoco.mj_step(model, data)
+            data.qpos[self.passive_qpos] = 0.0
 
     def angles(self, data: mujoco.MjData, bodies: np.ndarray | slice = slice(None)) -> np.ndarray:
         """Achieved drive directions [rad] of `bodies`."""
@@ -145,9 +172,12 @@ class RollerJoints:
         state[:, 1] = data.qpos[self.spin_qpos[bodies]]
         state[:, 2] = data.qvel[self.spin_dof[bodies]]
         if self.steers:
-            state[:, 3:] = data.act[self.steer_act[bodies]]
+            state[:, 3 : 3 + self.steer_actnum] = data.act[self.steer_act[bodies]]
             data.qvel[self.steer_dof[bodies]] = 0.0
             data.ctrl[self.steer_ctrl[bodies]] = 0.0
+        if len(self.passive_dof):
+            state[:, -1] = data.qvel[self.passive_dof[bodies]]
+            data.qvel[self.passive_dof[bodies]] = 0.0
         data.qvel[self.spin_dof[bodies]] = 0.0
         data.ctrl[self.spin_ctrl[bodies]] = 0.0
         return state
@@ -167,10 +197,14 @@ class RollerJoints:
         data.qpos[self.spin_qpos[bodies]] = state[:, 1] + spin * decay * (1.0 - fade)
         data.qvel[self.spin_dof[bodies]] = spin * fade
         data.ctrl[self.spin_ctrl[bodies]] = 0.0
+        if len(self.passive_dof):
+            assert self.passive_decay is not None  # the cells have free hinges
+            data.qpos[self.passive_qpos[bodies]] = 0.0
+            data.qvel[self.passive_dof[bodies]] = state[:, -1] * np.exp(-idle / self.passive_decay)
         if self.steers:
             data.qpos[self.steer_qpos[bodies]] = angle
             data.qvel[self.steer_dof[bodies]] = -0.0  # -0.0 wakes a parked roller that fell asleep
-            data.act[self.steer_act[bodies]] = state[:, 3:]
+            data.act[self.steer_act[bodies]] = state[:, 3 : 3 + self.steer_actnum]
             data.ctrl[self.steer_ctrl[bodies]] = angle  # an idle cell holds its angle
         else:
             assert self.direction is not None  # a roller that only spins has one

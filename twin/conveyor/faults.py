@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from twin.errors import ScenarioError
+
 if TYPE_CHECKING:
     from twin.cells.base import Layout
     from twin.scenario.schema import Scenario
@@ -25,8 +27,12 @@ class RollerFaults:
     known: bool
 
 
-def roller_faults(scenario: Scenario, layout: Layout) -> RollerFaults:
-    """Draw the dead cells with the scenario seed (its own stream) or take the listed cells."""
+def roller_faults(scenario: Scenario, layout: Layout, direction: np.ndarray | None = None) -> RollerFaults:
+    """Draw the dead cells with the scenario seed (its own stream) or take the listed cells.
+
+    `direction` (n,) the cells' fixed drive directions (NaN where a cell steers, the kind's `Drives`):
+    a stuck steering is refused at a cell that has no steering.
+    """
     faults = scenario.faults
     n = len(layout.centers)
     dead = np.zeros(n, dtype=bool)
@@ -38,5 +44,12 @@ def roller_faults(scenario: Scenario, layout: Layout) -> RollerFaults:
         dead[rng.choice(n, size=round(faults.dead_rollers * n), replace=False)] = True
     stuck = np.full(n, np.nan)
     for i, (stuck_row, stuck_col, angle) in enumerate(faults.stuck_steering):
-        stuck[layout.index(stuck_row, stuck_col, f"faults.stuck_steering[{i}]")] = angle
+        where = f"faults.stuck_steering[{i}]"
+        cell = layout.index(stuck_row, stuck_col, where)
+        if direction is not None and not np.isnan(direction[cell]):
+            raise ScenarioError(
+                f"{where} = [{stuck_row:g}, {stuck_col:g}, {angle:g}]: conveyor.cell = {scenario.conveyor.cell!r} "
+                "has no steering to be stuck; allowed: [] (faults.dead_rollers and dead_mode apply)"
+            )
+        stuck[cell] = angle
     return RollerFaults(dead=dead, stuck_angle=stuck, dead_mode=faults.dead_mode, known=faults.known)

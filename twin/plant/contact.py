@@ -134,7 +134,7 @@ class ContactPlant:
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
         self.driven = drive.cells
         start = time.perf_counter()
-        mujoco.mj_step(self.model, d, nstep=self.substeps)
+        self.rollers.advance(self.model, d, self.substeps)
         self._physics_s += time.perf_counter() - start
         self._physics_steps += self.substeps
         self._measure(u, drive, start_pose)

@@ -6,10 +6,15 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from twin.errors import ScenarioError
+
+if TYPE_CHECKING:
+    from twin.cells.tables import OmniwheelHexConfig
 from twin.fields import Checked, key, spec
 from twin.registry import CELLS
 from twin.scenario.limits import MAX_CELLS_ALL
 from twin.scenario.tables import with_tables
+
+HEX_SIDE = 0.1  # [m] the default hexagonal module side (conveyor.hex_side)
 
 
 @dataclass(frozen=True)
@@ -24,9 +29,16 @@ class _ConveyorShared(Checked):
         doc="cell kind, the hardware of every cell (twin.registry.CELLS); steerable_roller reads the roller, "
         "spin and steer keys, a kind with keys of its own reads [conveyor.<kind>]",
     )
-    rows: int = spec(20, lo=1, hi=400, doc="roller rows (along y)")
-    cols: int = spec(20, lo=1, hi=400, doc="roller columns (along x)")
+    rows: int = spec(20, lo=1, hi=400, doc="roller rows (along y); omniwheel_hex: rows of modules")
+    cols: int = spec(20, lo=1, hi=400, doc="roller columns (along x); omniwheel_hex: modules per row")
     pitch: float = spec(0.1, lo=0.0, lo_open=True, hi=10.0, doc="distance between roller centres [m]")
+    hex_side: float = spec(
+        HEX_SIDE,
+        lo=0.0,
+        lo_open=True,
+        hi=10.0,
+        doc="omniwheel_hex only: side a of a hexagonal module [m] (centre pitch √3·a, rows in offset rows)",
+    )
     roller_radius: float = spec(0.025, lo=0.0, lo_open=True, hi=1.0, doc="roller radius [m] (diameter ≤ pitch)")
     roller_length: float = spec(0.06, lo=0.0, lo_open=True, hi=10.0, doc="roller length along its axis [m] (≤ pitch)")
     roller_shape: str = spec("capsule", choices=("capsule", "cylinder"), doc="roller collision shape")
@@ -69,6 +81,11 @@ class _ConveyorShared(Checked):
     )
 
     def check(self, where: str) -> None:
+        if self.hex_side != HEX_SIDE and self.cell != "omniwheel_hex":
+            raise ScenarioError(
+                f"{key(where, 'hex_side')} = {self.hex_side:g}: has no effect with {key(where, 'cell')} = "
+                f"{self.cell!r}; allowed: with cell = 'omniwheel_hex' (or its default {HEX_SIDE:g})"
+            )
         if self.roller_speed_max > 0.0 and self.allocation == "rigid":
             raise ScenarioError(
                 f"{key(where, 'roller_speed_max')} = {self.roller_speed_max:g}: has no effect with "
@@ -100,7 +117,9 @@ if TYPE_CHECKING:  # the type checker's view of what with_tables builds (tests/t
 
     @dataclass(frozen=True)
     class ConveyorConfig(_ConveyorShared):
-        """The surface and its cells (the steerable roller, today's only kind, has no table of its own)."""
+        """The surface and its cells (the steerable roller has no table of its own)."""
+
+        omniwheel_hex: OmniwheelHexConfig = spec(OmniwheelHexConfig())
 
 else:
     ConveyorConfig = with_tables(
