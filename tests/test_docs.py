@@ -155,7 +155,7 @@ def _keys(data: dict, prefix: str = "") -> set[str]:
     return keys
 
 
-@pytest.mark.parametrize("source", ["conveyor", "two_parcels", "singulate", "sort"])
+@pytest.mark.parametrize("source", ["conveyor", "two_parcels", "singulate", "sort", "conveyor_hex"])
 def test_the_scenario_reference_holds_every_key(source):
     page = _PAGES["scenario_page"]()
     rows = {line.split("`")[1]: line for line in page.splitlines() if line.startswith("| `")}

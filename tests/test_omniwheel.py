@@ -242,3 +242,75 @@ def test_the_recording_draws_the_wheels_as_discs_across_their_drive_directions(t
     assert len(colors[-1]) == len(axis)
     directions = {round(math.degrees(math.atan2(-ax, ay))) % 360 for ax, ay, _ in axis}  # axle ⟂ drive direction
     assert directions <= {90, 210, 330} and len(directions) == 3
+
+
+# --- the issue's hexagonal targets (contact plant) ---
+
+
+def test_conveyor_hex_tracks_the_figure_eight_within_2_mm_and_1_degree_below_the_wheel_speed_limit():
+    metrics = run(load_scenario("conveyor_hex")).metrics
+    assert metrics["status"] == "ok" and metrics["cell"] == "omniwheel_hex"
+    assert metrics["rms_pos"] <= 2e-3 and metrics["rms_theta"] <= math.radians(1.0)
+    assert metrics["roller_speed_peak_commanded"] <= 1.1 and metrics["roller_speed_peak"] <= 1.1
+
+
+def test_the_qp_holds_every_wheel_at_the_speed_limit_where_the_rigid_field_would_exceed_it():
+    fast = ["reference.points=150", "controller.v_max=2.0", "controller.omega_max=5.0"]
+    rigid = run(load_scenario("conveyor_hex", [*fast, "conveyor.allocation=rigid", "conveyor.roller_speed_max=0"]))
+    qp = run(load_scenario("conveyor_hex", fast)).metrics
+    assert rigid.metrics["roller_speed_peak_commanded"] > 1.5  # the path asks for more than 1.1 m/s somewhere
+    assert qp["status"] == "ok" and qp["roller_speed_peak_commanded"] <= 1.1 + 1e-9
+    assert qp["roller_speed_peak"] <= 1.1 * 1.005  # the speed loops overshoot their setpoints by < 0.5 %
+    assert qp["allocation_residual_max"] > 0.1  # and the shortfall is reported
+
+
+def _turn_then_move(path) -> list[str]:
+    """The 0.6 × 0.4 m test parcel turned 90° in place over 1.5 s, moved 0.5 m in 1 s, then held for 1 s."""
+    ts = 0.05
+    t = np.arange(0.0, 3.5 + 1e-9, ts)
+    ramp = lambda s: np.clip(s, 0, 1) ** 3 * (10 - 15 * np.clip(s, 0, 1) + 6 * np.clip(s, 0, 1) ** 2)  # noqa: E731
+    theta = 0.5 * math.pi * ramp(t / 1.5)
+    x = -0.25 + 0.5 * ramp(t - 1.5)
+    np.savetxt(
+        path, np.column_stack([t, x, np.full_like(t, 0.037), theta]), delimiter=",", header="t,x,y,theta", comments=""
+    )
+    corner = np.abs(np.gradient(x, ts)) + np.abs(np.gradient(theta, ts)) * math.hypot(0.3, 0.2)
+    assert 0.8 < corner.max() <= 1.1  # the reference keeps every corner within 1.1 m/s
+    return ["reference.kind=csv", f"reference.path={path}", "parcel.size=[0.6,0.4,0.3]", "parcel.mass=10.0"]
+
+
+def test_the_test_parcel_turned_in_place_and_moved_ends_within_2_mm_and_half_a_degree(tmp_path):
+    result = run(load_scenario("conveyor_hex", _turn_then_move(tmp_path / "turn.csv")))
+    assert result.metrics["status"] == "ok"
+    error = result.trace.x_ref[-1, 0] - result.trace.x[-1, 0]
+    assert math.hypot(error[0], error[1]) <= 2e-3 and abs(error[2]) <= math.radians(0.5)
+    assert result.trace.x[-1, 0, 2] == pytest.approx(0.5 * math.pi, abs=math.radians(0.5))  # it did turn
+    assert result.metrics["roller_speed_peak"] <= 1.1
+
+
+def test_a_lane_change_at_fixed_heading_on_omni_wheels_within_1_mm():
+    over = ["conveyor.cell=omniwheel_hex", "conveyor.rows=13", "conveyor.cols=11", "conveyor.allocation=qp"]
+    metrics = run(load_scenario("lane_change", [*over, "conveyor.roller_speed_max=1.1"])).metrics
+    assert metrics["status"] == "ok" and metrics["rms_pos"] <= 1e-3 and metrics["max_abs_v_y"] > 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_ten_percent_dead_wheels_with_qp_stay_within_one_and_a_half_times_the_healthy_run(seed):
+    healthy = run(load_scenario("conveyor_hex", [f"seed={seed}"])).metrics
+    dead = run(load_scenario("conveyor_hex", [f"seed={seed}", "faults.dead_rollers=0.1"])).metrics
+    assert dead["status"] == "ok" and dead["rms_pos"] <= 1.5 * healthy["rms_pos"]
+
+
+@pytest.mark.parametrize("plant", ["kinematic", pytest.param("contact", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("name", ["singulate_hex", "sort_hex"])
+def test_the_hexagonal_flows_deliver_every_parcel_at_2400_per_hour_without_collisions(name, plant):
+    scenario = load_scenario(name, [f"plant.kind={plant}"])
+    assert scenario.flow.rate == 2400.0 and scenario.conveyor.cell == "omniwheel_hex"
+    metrics = run(scenario).metrics
+    assert metrics["status"] == "ok" and metrics["arrived"] > 30
+    assert metrics["delivered"] == metrics["arrived"] and metrics["collisions"] == 0
+    if name == "singulate_hex":
+        assert metrics["gap_error_rms"] <= 0.15 * scenario.flow.gap
+    else:
+        assert metrics["sort_accuracy"] == 1.0
