@@ -148,7 +148,8 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
     start_poses = setup.start_poses if start_poses is None else start_poses
     sleep = cfg.sleep  # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken
     spec = mujoco.MjSpec()
-    spec.modelname = f"conveyor_{cfg.rows}x{cfg.cols}" + (f"_pool{pool}" if pool else "_all")
+    kind_name = "" if cfg.cell == "steerable_roller" else f"{cfg.cell}_"  # the paper's rollers keep their names
+    spec.modelname = f"conveyor_{kind_name}{cfg.rows}x{cfg.cols}" + (f"_pool{pool}" if pool else "_all")
     opt = spec.option
     opt.timestep = cfg.timestep
     opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
