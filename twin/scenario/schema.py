@@ -57,13 +57,21 @@ class FaultsConfig(Checked):
 
     SECTION = "faults"
     dead_rollers: float | tuple[tuple[int, ...], ...] = spec(
-        0.0, lo=0.0, hi=1.0, item_length=2, doc="fraction of rollers dead (drawn with the seed), or [[row, col], ...]"
+        0.0,
+        lo=0.0,
+        hi=1.0,
+        item_length=2,
+        doc="fraction of rollers dead (drawn with the seed), or [[row, col], ...]; omniwheel_hex: "
+        "[[row, 3·col + wheel], ...] (module row and column, wheel 0, 1, 2 at 0°, 120°, 240° from its centre)",
     )
     dead_mode: str = spec(
         "free", choices=("free", "stuck"), doc="a dead spin motor free-wheels, or its roller is seized (brakes)"
     )
     stuck_steering: tuple[tuple[float, ...], ...] = spec(
-        (), item_length=3, doc="[[row, col, angle_rad], ...] rollers whose steering is stuck at an angle (|angle| ≤ π)"
+        (),
+        item_length=3,
+        doc="[[row, col, angle_rad], ...] rollers whose steering is stuck at an angle (|angle| ≤ π); "
+        "only cells that steer",
     )
     known: bool = spec(True, doc="the IK knows the faults: skips dead rollers, spins stuck ones along their angle")
     pose_noise: tuple[float, ...] = spec(
