@@ -204,6 +204,27 @@ def test_a_pooled_wheel_keeps_its_passive_rollers_spin_while_it_has_no_body():
     np.testing.assert_allclose(joints.angles(data, slots), state[:, 0])
 
 
+@pytest.mark.parametrize("faults", [[], ["faults.dead_rollers=0.1"]])
+def test_pooled_wheels_carry_the_parcel_as_a_wheel_body_per_cell_does(faults):
+    over = ["reference.points=120", *faults]
+    full = run(load_scenario("conveyor_hex", [*over, "conveyor.rollers=all"]))
+    pool = run(load_scenario("conveyor_hex", over))
+    assert full.metrics["status"] == pool.metrics["status"] == "ok"
+    assert pool.metrics["roller_bodies"] < full.metrics["roller_bodies"] == 429
+    # the same motion to 0.01 mm and 0.01 mrad: a wheel without a body lets its spins decay in closed form, where
+    # a body of its own decays them by the integrator (and sleeps once slow enough)
+    assert np.abs(full.trace.x - pool.trace.x).max() < 1e-5
+
+
+def test_the_pool_is_sized_by_the_parcel_not_by_the_surface():
+    small, large = (
+        run(load_scenario("conveyor_hex", ["reference.points=20", f"conveyor.rows={n}", f"conveyor.cols={n}"])).metrics
+        for n in (20, 200)
+    )
+    assert large["rollers"] == 100 * small["rollers"] == 120_000
+    assert large["roller_bodies"] == small["roller_bodies"] and large["status"] == "ok"
+
+
 def test_a_seized_wheel_brakes_its_axle_only_and_a_dead_one_gives_no_torque():
     over = [*HEX, "conveyor.rollers=all", "faults.dead_rollers=[[6,16],[6,17]]", "faults.dead_mode=stuck"]
     setup = prepare(load_scenario("conveyor", over))
