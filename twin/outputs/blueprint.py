@@ -22,7 +22,7 @@ def legend(camera: bool) -> str:
         "- orange arrows: **commanded** roller surface velocity (0.5 s of travel per arrow)",
         "- blue arrows: **achieved** roller surface velocity",
         "- yellow line: the MPC's **predicted horizon**",
-        "- rollers under and around a parcel turn to their steering angle; their colour is the spin "
+        "- cells (rollers or wheels) under and around a parcel turn to their drive direction; their colour is the spin "
         "(grey idle → orange at the speed bound)",
         "- grey line: the reference; dots: the parcel's trail up to the time cursor",
     ]
