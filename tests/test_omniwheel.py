@@ -335,3 +335,35 @@ def test_the_hexagonal_flows_deliver_every_parcel_at_2400_per_hour_without_colli
         assert metrics["gap_error_rms"] <= 0.15 * scenario.flow.gap
     else:
         assert metrics["sort_accuracy"] == 1.0
+
+
+@pytest.mark.parametrize("controller", ["nmpc", "feedforward"])
+def test_the_other_controllers_track_on_omni_wheels_with_the_holonomic_model(controller):
+    metrics = run(load_scenario("conveyor", _straight(f"controller.kind={controller}", axis="y"))).metrics
+    assert metrics["status"] == "ok" and metrics["rms_pos"] < 2e-3 and metrics["cell"] == "omniwheel_hex"
+
+
+def test_the_mpc_through_tracking_v0_on_omni_wheels_reproduces_twin_run():
+    import gymnasium
+
+    import twin.envs  # noqa: F401  (registers the environments)
+    from twin.envs import MpcPolicy, evaluate
+
+    scenario = load_scenario("conveyor_hex", ["reference.points=60", "reference.laps=0.15"])
+    env = gymnasium.make("twin/Tracking-v0", scenario=scenario)
+    episode = evaluate(env, MpcPolicy(env), 1, seed=scenario.seed)[0]
+    ref = run(scenario).metrics
+    assert episode["steps"] == ref["steps"] == 60
+    for key in ("rms_pos", "rms_theta", "slip_rms"):
+        assert episode[key] == pytest.approx(ref[key], rel=1e-6, abs=1e-12), key
+
+
+def test_flow_v0_runs_the_hexagonal_singulator_on_the_contact_plant():
+    import gymnasium
+
+    import twin.envs  # noqa: F401  (registers the environments)
+    from twin.envs import MpcPolicy, evaluate
+
+    env = gymnasium.make("twin/Flow-v0", scenario="singulate_hex", overrides={"flow.duration": 4.0})
+    episode = evaluate(env, MpcPolicy(env), 1, seed=0)[0]
+    assert episode["status"] == "ok" and episode["delivered"] == episode["arrived"] > 0
