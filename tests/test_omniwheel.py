@@ -96,6 +96,10 @@ def test_faults_name_a_wheel_by_row_and_three_times_its_module_column_plus_the_w
         ([*HEX, "conveyor.omniwheel_hex.wheel_diameter=0.09"], r"^conveyor\.omniwheel_hex\.wheel_diameter = 0\.09: "),
         ([*HEX, "faults.stuck_steering=[[1,2,0.3]]"], r"^faults\.stuck_steering\[0\] = \[1, 2, 0\.3\]: conveyor\.cell"),
         ([*HEX, "conveyor.hex_side=0"], r"^conveyor\.hex_side = 0(\.0)?: out of range"),
+        (
+            [*HEX, "conveyor.rows=60", "conveyor.cols=60", "conveyor.rollers=all"],
+            r"^conveyor\.rows × conveyor\.cols = 3600 modules, 10800 cells with conveyor\.rollers = 'all'",
+        ),
     ],
 )
 def test_bad_hexagonal_settings_are_refused_in_one_line(capsys, over, match):

@@ -68,12 +68,16 @@ class OmniwheelHex:
         self.top = diameter
         self.reach = self.radius  # a parcel touches a sphere only near its top, within its radius
 
-    def layout(self) -> HexLayout:
+    @functools.cached_property
+    def _modules(self) -> HexLayout:
         return HexLayout.of(self.cfg.rows, self.cfg.cols, self.cfg.hex_side)
+
+    def layout(self) -> HexLayout:
+        return self._modules
 
     def drives(self, layout: Layout) -> Drives:
         """Each wheel along its tangential direction only, sliding along its axle."""
-        directions = self.layout().drive_directions(layout.centers)
+        directions = self._modules.drive_directions(layout.centers)
         return Drives(self.radius, directions, np.ones(len(directions), dtype=bool))
 
     def add_cell(self, spec: mujoco.MjSpec, cell: CellBuild, *, sleep: bool) -> None:
@@ -141,5 +145,5 @@ class OmniwheelHex:
     def drawing(self, layout: Layout) -> CellDrawing:
         """Each wheel a disc across its drive direction (its axis the axle)."""
         centers = np.column_stack([layout.centers, np.full(len(layout.centers), self.radius)])
-        angles = self.layout().drive_directions(layout.centers)
+        angles = self._modules.drive_directions(layout.centers)
         return CellDrawing(centers, angles, "cylinder", self.radius, WIDTH_RATIO * self.radius, self.top)

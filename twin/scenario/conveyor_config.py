@@ -106,9 +106,12 @@ class _ConveyorShared(Checked):
                 f"{key(where, 'roller_radius')} = {self.roller_radius}: the diameter exceeds the pitch; "
                 f"allowed: ≤ pitch / 2 ({self.pitch / 2:g})"
             )
-        if self.rollers == "all" and self.rows * self.cols > MAX_CELLS_ALL:
+        per_module = 3 if self.cell == "omniwheel_hex" else 1  # its modules carry three wheels
+        cells = self.rows * self.cols * per_module
+        if self.rollers == "all" and cells > MAX_CELLS_ALL:
+            modules = f" modules, {cells}" if per_module > 1 else ""
             raise ScenarioError(
-                f"{key(where, 'rows')} × {key(where, 'cols')} = {self.rows * self.cols} cells with "
+                f"{key(where, 'rows')} × {key(where, 'cols')} = {self.rows * self.cols}{modules} cells with "
                 f"{key(where, 'rollers')} = 'all': allowed: at most {MAX_CELLS_ALL} (the pool has no such limit)"
             )
 
