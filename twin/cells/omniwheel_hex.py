@@ -13,8 +13,9 @@ with a free hinge about it (the barrel rollers: inertia `roller_inertia`, dampin
 `drive_inertia`), a velocity loop in MuJoCo's native pid actuator (kp = 0, kv = `speed_kv`,
 force-limited to `torque`). The chain's free angle tilts the axle, scaling the drive by its
 cosine, so the joints put it back to 0 after every physics step (`RollerJoints.advance`): the
-sphere looks the same at any angle. Anisotropic contact friction instead was not used, since
-MuJoCo orients a box–sphere contact's tangents by the world axes, not by the wheel.
+sphere looks the same at any angle. Anisotropic contact friction instead was not used: MuJoCo
+orients a box–sphere contact's tangents by the world axes, not by the wheel (measured: every
+wheel's contact with a parcel has its tangents along world y and −x, at 90°, 210° and 330° alike).
 
 Measured (tests/test_omniwheel.py, a 5 kg box on a field of wheels that all drive along x):
 pushed along the stopped wheels' axles at 0.3 m/s it slows with an effective resistance
