@@ -2,8 +2,9 @@
 
 Loading a scenario only validates values; this stage reads the files it names (CSV references,
 meshes), builds the references, parcel shapes, cell kind and its layout, faults, and runs the checks that
-need them: a reference that takes a parcel off the surface, a parcel larger than the surface and
-fault cells outside the grid are refused (ScenarioError naming where), a reference faster than the
+need them: a reference that takes a parcel off the surface (on an outline, `conveyor.outline`: one
+whose footprint leaves the polygon, on every plant), a parcel larger than the surface and fault cells
+outside the grid or the outline are refused (ScenarioError naming where), a reference faster than the
 input bounds is a warning with the peak speed it needs (the MPC saturates but still runs).
 The loop, the plants, the MJCF builder, `twin plot` and the sweep validation all take a Setup.
 """
@@ -18,6 +19,8 @@ import numpy as np
 
 from twin.cells.base import CellKind, Layout
 from twin.conveyor.faults import RollerFaults, roller_faults
+from twin.conveyor.outline import footprint_clearance
+from twin.conveyor.outlined import outline_of, surface_layout
 from twin.conveyor.parcels import ParcelShape, parcel_shape
 from twin.errors import ScenarioError
 from twin.flow.geometry import footprints_at, overlapping
@@ -49,6 +52,11 @@ class Setup:
     def friction_limits(self, j: int) -> tuple[float, float]:
         """(a_max [m/s²], α_max [rad/s²]) of parcel j on these rollers."""
         return self.shapes[j].friction_limits(self.scenario.conveyor.friction)
+
+    @property
+    def outline(self) -> np.ndarray | None:
+        """The surface's outline (v, 2) [m], counter-clockwise (conveyor.outline); None: the layout's rectangle."""
+        return outline_of(self.layout)
 
     @property
     def start_poses(self) -> np.ndarray:
@@ -89,7 +97,7 @@ def prepare(scenario: Scenario) -> Setup:
     """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
     ctrl = scenario.controller
     cell = cell_kind(scenario)
-    layout = cell.layout()
+    layout = surface_layout(cell, scenario.conveyor)
     faults = roller_faults(scenario, layout)
     if scenario.flow.on:
         flow = prepare_flow(scenario, layout.half_extent)
@@ -121,7 +129,10 @@ def prepare(scenario: Scenario) -> Setup:
                 f"{where}: the reference needs {w_peak:.3g} rad/s, above controller.omega_max = {ctrl.omega_max}"
             )
         warnings += _model_warnings(scenario, where, ref, shape)
-        if scenario.plant.kind == "contact":
+        outline = outline_of(layout)
+        if outline is not None:  # an outline is the surface on every plant
+            _check_in_outline(scenario, j, outline, shape, ref)
+        elif scenario.plant.kind == "contact":
             _check_on_surface(scenario, j, layout, shape, ref)
         references.append(ref)
         shapes.append(shape)
@@ -189,4 +200,17 @@ def _check_on_surface(scenario: Scenario, j: int, layout: Layout, shape: ParcelS
             f"{scenario.reference_label(j)}: the parcel leaves the surface at t = {k * scenario.controller.ts:.2f} s "
             f"(x = {ref.states[k, 0]:.3f}, y = {ref.states[k, 1]:.3f} m); "
             f"the surface spans ±{half[0]:.3g} x ±{half[1]:.3g} m"
+        )
+
+
+def _check_in_outline(scenario: Scenario, j: int, outline: np.ndarray, shape: ParcelShape, ref: Reference) -> None:
+    """The parcel's footprint along its reference must stay inside conveyor.outline (touching it is allowed)."""
+    clearance = footprint_clearance(outline, footprints_at(shape.footprint, ref.states))
+    out = clearance < -1e-9
+    if out.any():
+        k = int(np.argmax(out))
+        raise ScenarioError(
+            f"{scenario.reference_label(j)}: the parcel's footprint leaves conveyor.outline at "
+            f"t = {k * scenario.controller.ts:.2f} s (x = {ref.states[k, 0]:.3f}, y = {ref.states[k, 1]:.3f} m, "
+            f"by {-clearance[k] * 1e3:.1f} mm); allowed: a reference whose footprint stays inside the outline"
         )

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from twin.conveyor.outline import footprint_clearance
+from twin.flow.geometry import footprints_at
 from twin.outputs.trace import Trace
 
 if TYPE_CHECKING:
@@ -128,10 +130,39 @@ def episode_metrics(
         **plant_facts,
         **allocation_metrics(log),
     }
+    if setup.outline is not None:
+        out["outline_clearance_min"] = outline_clearance_min(setup, trace)
     if task_metrics:
         out["steps"] = trace.steps  # a flow's trace rows are slots: the steps are the run's
         out.update(task_metrics)
     return out
+
+
+_CHUNK = 4096  # footprints measured at once (bounds the temporary arrays)
+
+
+def outline_clearance_min(setup: Setup, trace: Trace) -> float | None:
+    """Least signed clearance [m] of any parcel footprint to conveyor.outline over the run (< 0: one left it).
+
+    Every parcel at every step of `trace` (a flow's: the slots' steps on the surface), at its true pose;
+    None when no parcel was on the surface.
+    """
+    assert setup.outline is not None  # called for runs on an outline
+    least = np.inf
+    for j in range(trace.n_parcels):
+        steps = np.arange(trace.steps) if trace.active is None else np.flatnonzero(trace.active[:, j])
+        for start in range(0, len(steps), _CHUNK):
+            rows = steps[start : start + _CHUNK]
+            if trace.ids is None:
+                outlines = footprints_at(setup.shapes[j].footprint, trace.x[rows, j])
+            else:
+                assert setup.flow is not None  # a flow's trace names the parcel each slot held
+                ids, poses = trace.ids[rows, j], trace.x[rows, j]
+                outlines = np.stack(
+                    [footprints_at(setup.flow.shapes[int(i)].footprint, x)[0] for i, x in zip(ids, poses, strict=True)]
+                )
+            least = min(least, float(np.min(footprint_clearance(setup.outline, outlines))))
+    return float(least) if np.isfinite(least) else None
 
 
 def _rms(values: np.ndarray) -> float:

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 
 from twin.cells.base import CellDrawing
+from twin.conveyor.outline import contains
 from twin.status import Outcome
 
 if TYPE_CHECKING:
@@ -68,9 +69,13 @@ def planar_body_pose(poses: np.ndarray) -> np.ndarray:
     return np.column_stack([poses[:, 0], poses[:, 1], zeros, zeros, zeros, np.sin(half), np.cos(half)])
 
 
-def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray) -> str | None:
-    """Why parcel j ends a run when its centre is past the surface's edge (a plant fault), else None."""
-    if np.any(np.abs(pose[:2]) > half_extent):
+def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray, outline: np.ndarray | None = None) -> str | None:
+    """Why parcel j ends a run when its centre is past the surface's edge (a plant fault), else None.
+
+    On an `outline` (v, 2) the surface is the polygon: a parcel whose centre of mass is off it falls.
+    """
+    off = not contains(outline, pose[:2]) if outline is not None else np.any(np.abs(pose[:2]) > half_extent)
+    if off:
         return f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
     return None
 

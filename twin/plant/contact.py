@@ -49,6 +49,7 @@ class ContactPlant:
         self._ts = setup.scenario.controller.ts
         self.substeps = setup.scenario.substeps
         self.layout, self.shapes = setup.layout, list(setup.shapes)
+        self.outline = setup.outline  # the surface's polygon (conveyor.outline), None: the rectangle
         self.open_edges = setup.flow is not None  # a flow's parcels leave across the edges by design
         # the parcels on the surface: a flow's slots start parked
         self.active = np.full(len(self.shapes), not self.open_edges)
@@ -216,7 +217,7 @@ class ContactPlant:
             half = self.layout.half_extent
             for j in np.flatnonzero(self.active):
                 pose = poses[j]
-                fault = None if self.open_edges else left_surface(int(j), pose, half)
+                fault = None if self.open_edges else left_surface(int(j), pose, half, self.outline)
                 if fault is None and tilt[j] > MAX_TILT_DEG:
                     fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
                 if fault:

@@ -45,11 +45,13 @@ class KinematicPlant:
         friction_limits: np.ndarray | None = None,
         surface_half: np.ndarray | None = None,
         bounded: np.ndarray | None = None,
+        outline: np.ndarray | None = None,
     ) -> None:
         """`friction_limits` (N, 2) = (a_max, α_max) per parcel switches on the friction dynamics.
 
         `surface_half` (2,): a parcel whose centre leaves this surface ends the run as on the contact
         plant (a plant fault) — every parcel, or those `bounded` (N,) marks; None: the plane is unbounded.
+        `outline` (v, 2): the surface is this polygon instead of the `surface_half` rectangle.
         """
         self._x = np.array(initial_poses, dtype=float).reshape(-1, 3)
         n = len(self._x)
@@ -66,13 +68,15 @@ class KinematicPlant:
         self.outcome: Outcome = OK
         self._surface_half = None if surface_half is None else np.asarray(surface_half, dtype=float)
         self._bounded = np.ones(n, dtype=bool) if bounded is None else np.asarray(bounded, dtype=bool)
+        self._outline = outline
 
     @classmethod
     def from_setup(cls, setup: Setup) -> KinematicPlant:
         """The scenario's parcels at their start poses, with its noise, seed and dynamics.
 
         The grid's surface bounds each parcel whose reference stays on it (the paper's 20 × 10 unit
-        path does not, and a flow's parcels leave across the edges by design).
+        path does not, and a flow's parcels leave across the edges by design); an outline bounds every
+        parcel of a tracking run (`prepare` refused references that leave it).
         """
         s = setup.scenario
         limits = None
@@ -80,7 +84,11 @@ class KinematicPlant:
             limits = np.array([setup.friction_limits(j) for j in range(len(setup.shapes))])
         half = setup.layout.half_extent
         # the parcels whose references stay on the grid; a flow's leave across the edges by design
-        bounded = [setup.flow is None and bool(np.all(np.abs(ref.states[:, :2]) <= half)) for ref in setup.references]
+        outline = setup.outline
+        bounded = [
+            setup.flow is None and (outline is not None or bool(np.all(np.abs(ref.states[:, :2]) <= half)))
+            for ref in setup.references
+        ]
         return cls(
             setup.start_poses,
             ts=s.controller.ts,
@@ -91,6 +99,7 @@ class KinematicPlant:
             friction_limits=limits,
             surface_half=half if any(bounded) else None,
             bounded=np.array(bounded),
+            outline=outline,
         )
 
     def observe(self) -> np.ndarray:
@@ -122,7 +131,7 @@ class KinematicPlant:
         if not self.outcome.ok:
             return
         for j in np.flatnonzero(self._bounded).tolist():
-            fault = left_surface(j, self._x[j], half)
+            fault = left_surface(j, self._x[j], half, self._outline)
             if fault is not None:
                 self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
                 return

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from twin.conveyor.outline import outline_vertices
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.registry import CELLS
@@ -67,8 +68,19 @@ class _ConveyorShared(Checked):
     roller_speed_max: float = spec(
         0.0, lo=0.0, hi=1e3, doc="largest roller surface speed [m/s] (allocation = qp); 0: no limit"
     )
+    outline: tuple[tuple[float, ...], ...] = spec(
+        (),
+        item_length=2,
+        lo=-1e4,
+        hi=1e4,
+        max_length=256,
+        doc="the surface's outline [[x, y], ...] [m], a simple polygon in either winding, within the rows × cols "
+        "rectangle (centred on the origin): only cells wholly inside it are built; empty: the rectangle",
+    )
 
     def check(self, where: str) -> None:
+        if self.outline:
+            outline_vertices(self.outline, key(where, "outline"))
         if self.roller_speed_max > 0.0 and self.allocation == "rigid":
             raise ScenarioError(
                 f"{key(where, 'roller_speed_max')} = {self.roller_speed_max:g}: has no effect with "

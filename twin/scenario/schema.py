@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from twin.conveyor.outlined import surface_layout
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
@@ -109,8 +110,14 @@ class Scenario(Checked):
     flow: FlowConfig = spec(FlowConfig(), doc="a stream of parcels instead of [parcel]/[[parcels]] and [reference]")
 
     def check(self, where: str) -> None:
+        if self.flow.on and self.conveyor.outline:
+            raise ScenarioError(
+                "conveyor.outline: a flow's infeed and exits are laid out on the rows × cols rectangle; "
+                "allowed: [] with [flow]"
+            )
         if self.flow.on:
-            layout = CELLS.load(self.conveyor.cell)(self.conveyor).layout()  # the surface its cell kind lays out
+            # the surface its cell kind lays out
+            layout = surface_layout(CELLS.load(self.conveyor.cell)(self.conveyor), self.conveyor)
             hx, hy = (float(v) for v in layout.half_extent)
             self.flow.check_on_section((hx, hy), layout.pitch)
             if self.flow.speed > self.controller.v_max:
