@@ -241,3 +241,50 @@ def test_contact_plant_builds_only_the_cells_inside_and_carries_the_parcel_round
     assert m["rollers"] == round(L_AREA / 0.01)
     assert m["rms_pos"] < 2e-3
     assert 0.045 < m["outline_clearance_min"] <= 0.05 + 2e-3
+
+
+def test_the_recording_and_the_figures_draw_the_outline(tmp_path):
+    import matplotlib.pyplot as plt
+
+    from twin import save
+    from twin.outputs.figures import load_run, path_figure
+    from twin.outputs.playback import read_recording
+
+    result = run(l_scenario(points=120))
+    save(result, tmp_path)
+    rec = read_recording(tmp_path / "run.rrd")
+    strip = np.array(rec.static("/world/outline", "LineStrips3D:strips")[0])
+    ccw = outline_vertices(L_OUTLINE)
+    np.testing.assert_allclose(strip[:-1, :2], ccw, atol=1e-6)  # float32 in the file
+    np.testing.assert_allclose(strip[-1], strip[0])  # a closed ring
+    plate = np.array(rec.static("/world/surface", "Mesh3D:vertex_positions"))[:, :2]
+    triangles = np.array(rec.static("/world/surface", "Mesh3D:triangle_indices"))
+    assert sum(abs(signed_area(plate[t])) for t in triangles) == pytest.approx(L_AREA, rel=1e-6)
+    assert rec.metrics["outline_clearance_min"] == pytest.approx(result.metrics["outline_clearance_min"])
+    assert "outline" in (rec.text("/legend") or "")
+    # twin plot's path figure, on the kinematic plant too: a polygon patch along the outline
+    trace, _, setup = load_run(tmp_path)
+    parcels = [{k: v[trace["parcel"] == 0] for k, v in trace.items()}]
+    fig = path_figure(parcels, setup, "l", contact=False)
+    patches = [p for p in fig.axes[0].patches if isinstance(p, plt.Polygon)]
+    assert len(patches) == 1
+    np.testing.assert_allclose(patches[0].get_xy()[: len(ccw)], ccw)
+    plt.close(fig)
+
+
+def test_the_full_model_builds_a_body_for_each_cell_inside_with_its_faults():
+    from twin.conveyor.mjcf import cell_names, compiled_model
+
+    scenario = l_scenario("conveyor.rollers=all", "faults.dead_rollers=[[0, 0]]", plant="contact", points=60)
+    setup = prepare(scenario)
+    model = compiled_model(setup, None, pool=0)
+    names = cell_names(setup.layout)
+    assert len(names) == round(L_AREA / 0.01)
+    for name, (x, y) in zip(names, setup.layout.centers, strict=True):
+        np.testing.assert_allclose(model.body(f"{name}_steer").pos[:2], [x, y])
+    assert "r19c0" not in names  # the L's missing quarter has no body
+    dead = setup.layout.index(0, 0, "w")
+    assert setup.faults.dead[dead] and setup.faults.dead.sum() == 1
+    m = run(scenario).metrics
+    assert m["complete"], m["status_detail"]
+    assert m["roller_bodies"] == len(names)

@@ -11,6 +11,7 @@ BOUND = (0.86, 0.31, 0.31)
 COMMANDED = (1.0, 0.47, 0.12)  # commanded roller velocity (orange)
 ACHIEVED = (0.16, 0.78, 1.0)  # achieved roller velocity (blue)
 HORIZON = (1.0, 0.78, 0.16)  # the MPC's predicted horizon
+OUTLINE = (0.3, 0.85, 0.55)  # the edge of a surface of any outline (conveyor.outline)
 
 
 def parcel_color(j: int) -> tuple[float, float, float]:

@@ -159,3 +159,29 @@ def footprint_clearance(vertices: np.ndarray, footprints: np.ndarray) -> np.ndar
     inside = np.minimum(sd[:, ::EDGE_SAMPLES].min(axis=1), to_footprint.min(axis=1))
     depth = np.maximum(np.maximum(-sd, 0.0).max(axis=1), np.where(poking, to_footprint, 0.0).max(axis=1))
     return np.where(out, -depth, inside)
+
+
+def triangulate(vertices: np.ndarray) -> np.ndarray:
+    """Triangles (v − 2, 3) of vertex indices covering the counter-clockwise simple polygon (v, 2): ear clipping.
+
+    For drawing the surface as one filled mesh; O(v³) at worst, and outlines have few vertices.
+    """
+    left = list(range(len(vertices)))
+    triangles: list[tuple[int, int, int]] = []
+    while len(left) > 3:
+        for k in range(len(left)):
+            i, j, m = left[k - 1], left[k], left[(k + 1) % len(left)]
+            a, b, c = vertices[i], vertices[j], vertices[m]
+            if float(_cross(a, b, c)) <= _EPS:  # a reflex (or straight) corner is no ear
+                continue
+            others = vertices[[p for p in left if p not in (i, j, m)]]
+            inside = (_cross(a, b, others) >= 0) & (_cross(b, c, others) >= 0) & (_cross(c, a, others) >= 0)
+            if not inside.any():
+                triangles.append((i, j, m))
+                del left[k]
+                break
+        else:  # only straight corners left (collinear vertices): the rest has no area
+            break
+    if len(left) == 3:
+        triangles.append((left[0], left[1], left[2]))
+    return np.array(triangles, dtype=np.int64).reshape(-1, 3)

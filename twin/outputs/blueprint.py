@@ -15,7 +15,7 @@ from twin import palette
 TIMELINE = "sim_time"
 
 
-def legend(camera: bool) -> str:
+def legend(camera: bool, *, outline: bool = False) -> str:
     """What the 3-D view shows, in the words a user needs (a Markdown text panel)."""
     lines = [
         "**Conveyor view**",
@@ -26,6 +26,8 @@ def legend(camera: bool) -> str:
         "(grey idle → orange at the speed bound)",
         "- grey line: the reference; dots: the parcel's trail up to the time cursor",
     ]
+    if outline:
+        lines.append("- green line: the surface's **outline** (conveyor.outline): only cells wholly inside are built")
     if camera:
         lines.append("- below: the MuJoCo camera")
     return "\n".join(lines)

@@ -169,11 +169,16 @@ def slip_figure(parcels: list[dict[str, np.ndarray]], title: str) -> plt.Figure:
     return _finish_time_plots(fig, np.array([ax]), f"{title}: slip (start-up peak off scale)")
 
 
-def _draw_surface(ax: plt.Axes, layout: Layout, contact: bool) -> Layout | None:
+def _draw_surface(ax: plt.Axes, layout: Layout, contact: bool, outline: np.ndarray | None = None) -> Layout | None:
+    """The surface under the paths: its outline on every plant (it bounds the parcels), cells on the contact plant."""
+    if outline is not None:
+        edge = palette.hex_color(palette.OUTLINE)
+        ax.add_patch(plt.Polygon(outline, closed=True, fc="#eef0f3", ec=edge, lw=1.8, zorder=0, label="outline"))
     if not contact:
         return None
-    hx, hy = layout.half_extent
-    ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
+    if outline is None:
+        hx, hy = layout.half_extent
+        ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
     ax.plot(layout.centers[:, 0], layout.centers[:, 1], ".", color="0.72", ms=2, zorder=1)
     return layout
 
@@ -181,7 +186,7 @@ def _draw_surface(ax: plt.Axes, layout: Layout, contact: bool) -> Layout | None:
 def path_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str, contact: bool) -> plt.Figure:
     """The path over the surface with heading arrows (Fig. 3c/4c)."""
     fig, ax = plt.subplots(figsize=(7, 6))
-    _draw_surface(ax, setup.layout, contact)
+    _draw_surface(ax, setup.layout, contact, setup.outline)
     for j, p in enumerate(parcels):
         ax.plot(p["x_ref"], p["y_ref"], "--", color="0.45", lw=1.0, label="reference" if j == 0 else None)
         ax.plot(p["x"], p["y"], color=_color(j), lw=1.6, label=series_name(j, len(parcels), "path"))
@@ -209,7 +214,7 @@ def field_figure(parcels: list[dict[str, np.ndarray]], setup: Setup, title: str,
     """Commanded roller velocities at one instant, from the inverse kinematics (Fig. 5)."""
     fig, ax = plt.subplots(figsize=(7, 6))
     layout = setup.layout
-    _draw_surface(ax, layout, True)
+    _draw_surface(ax, layout, True, setup.outline)
     for j, (p, shape) in enumerate(zip(parcels, setup.shapes, strict=True)):
         k = min(step, len(p["t"]) - 1)
         pose = np.array([p["x"][k], p["y"][k], p["theta"][k]])

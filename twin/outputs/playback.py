@@ -50,6 +50,15 @@ class Recording:
         order = np.argsort(steps, kind="stable")
         return np.asarray(steps)[order], [values[i] for i in order]
 
+    def static(self, entity: str, component: str) -> list[Any]:
+        """The values of one component logged statically on `entity` (e.g. the outline's strip), last write first."""
+        for chunk in reversed(self._chunks):
+            if chunk.entity_path == entity and chunk.is_static:
+                batch = chunk.to_record_batch()
+                if component in batch.schema.names:
+                    return batch.column(component).to_pylist()[-1]
+        return []
+
     def text(self, entity: str) -> str | None:
         """The static text document logged on `entity` (the legend, the metrics report, …), if any."""
         return _static_text(self._chunks, entity)

@@ -10,6 +10,7 @@ import rerun as rr
 
 from twin import palette
 from twin.cells.base import CellDrawing
+from twin.conveyor.outline import triangulate
 from twin.outputs.base import series_name
 from twin.outputs.blueprint import SERIES_COLORS, legend
 from twin.plant.base import Scene
@@ -22,13 +23,17 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
     """Log the static entities of a run; returns the height of the roller tops [m] (where paths are drawn)."""
     scenario, references = setup.scenario, setup.references
     n = len(references)
-    rec.log("legend", rr.TextDocument(legend(camera), media_type="text/markdown"), static=True)
+    rec.log(
+        "legend",
+        rr.TextDocument(legend(camera, outline=setup.outline is not None), media_type="text/markdown"),
+        static=True,
+    )
     rec.log(
         "meta/scenario",
         rr.TextDocument(json.dumps(scenario.to_dict(), indent=2), media_type="text/plain"),
         static=True,
     )
-    z = log_surface(rec, scene)
+    z = log_surface(rec, scene, outline=setup.outline)
     for j, (ref, geom) in enumerate(zip(references, scene.parcels, strict=True)):
         color = palette.rgb8(palette.parcel_color(j))
         strip = np.column_stack([ref.states[:, :2], np.full(ref.steps, z + 1e-3)])
@@ -82,11 +87,32 @@ def log_static(rec: rr.RecordingStream, setup: Setup, scene: Scene, *, camera: b
     return z
 
 
-def log_surface(rec: rr.RecordingStream, scene: Scene, half: np.ndarray | None = None) -> float:
-    """The world frame, the surface (the scene's, else `half` (2,) [m]) and its rollers; returns their tops' height."""
+def log_surface(
+    rec: rr.RecordingStream, scene: Scene, half: np.ndarray | None = None, *, outline: np.ndarray | None = None
+) -> float:
+    """The world frame, the surface (the scene's, else `half` (2,) [m]) and its rollers; returns their tops' height.
+
+    On an `outline` (v, 2) [m] the surface is that polygon, filled, and its edge is drawn over the cells' tops.
+    """
     rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     half = scene.surface_half if scene.surface_half is not None else half
-    if half is not None:
+    top = scene.cells.top if scene.cells is not None else 0.0
+    if outline is not None:
+        plate = np.column_stack([outline, np.full(len(outline), -0.002)])
+        rec.log(
+            "world/surface",
+            rr.Mesh3D(
+                vertex_positions=plate,
+                triangle_indices=triangulate(outline),
+                albedo_factor=palette.rgb8(palette.SURFACE),
+            ),
+            static=True,
+        )
+        ring = np.column_stack([np.vstack([outline, outline[:1]]), np.full(len(outline) + 1, top + 2e-3)])
+        rec.log(
+            "world/outline", rr.LineStrips3D([ring], colors=[palette.rgb8(palette.OUTLINE)], radii=[-2.0]), static=True
+        )
+    elif half is not None:
         rec.log(
             "world/surface",
             rr.Boxes3D(
