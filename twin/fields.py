@@ -130,11 +130,15 @@ def check_value(where: str, value: Any, tp: Any, meta: dict) -> Any:
     """`value` checked against type `tp` and `meta`, normalised (arrays → tuples, integers → floats)."""
     origin = typing.get_origin(tp)
     if isinstance(tp, types.UnionType):
-        # e.g. `float | tuple[...]`: a number or an array; the value's shape picks the member
+        # `float | tuple[...]` or `str | tuple[...]`: a scalar or an array; the value's shape picks the member
         for member in typing.get_args(tp):
             if (typing.get_origin(member) is tuple) == isinstance(value, (list, tuple)):
-                # lo/hi bound the number; array entries are indices, checked ≥ 0 here and in context later
-                inner = meta if typing.get_origin(member) is not tuple else {**meta, "lo": 0, "hi": None}
+                inner = meta
+                if typing.get_origin(member) is tuple and _innermost(member) is int:
+                    # lo/hi bound the number; integer entries are indices, checked ≥ 0 here and in context later
+                    inner = {**meta, "lo": 0, "hi": None}
+                elif typing.get_origin(member) is tuple:
+                    inner = {**meta, "choices": None}  # the choices name the string member's values
                 return check_value(where, value, member, inner)
         fail(where, value, meta, " or ".join(type_name(m) for m in typing.get_args(tp)), "wrong type")
     if origin is tuple:
@@ -157,6 +161,13 @@ def check_value(where: str, value: Any, tp: Any, meta: dict) -> Any:
             fail(where, value, meta, "a table", "wrong type")
         return build(tp, value, where)
     return _scalar(where, value, tp, meta)
+
+
+def _innermost(tp: Any) -> Any:
+    """The element type of a (nested) tuple type: int for tuple[tuple[int, ...], ...]."""
+    while typing.get_origin(tp) is tuple:
+        tp = typing.get_args(tp)[0]
+    return tp
 
 
 def type_name(tp: Any) -> str:
@@ -234,6 +245,11 @@ def describe(cls: type, prefix: str = "") -> list[tuple[str, str, str, str]]:
         if isinstance(item, type) and is_dataclass(item):
             rows.append((f"{name}[]", "", "array of tables", meta.get("doc", "")))
             rows += describe(item, f"{name}[].")
+            continue
+        if isinstance(tp, types.UnionType) and str in typing.get_args(tp):
+            points = f"array of {meta.get('length')} numbers"
+            kind = f"one of {'|'.join(meta['choices'])}, or an {points}"
+            rows.append((name, toml_literal(f.default), kind, meta.get("doc", "")))
             continue
         if isinstance(tp, types.UnionType):
             kind = f"number, or array of [{meta.get('item_length')} integers]"

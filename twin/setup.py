@@ -100,7 +100,7 @@ def prepare(scenario: Scenario) -> Setup:
     layout = surface_layout(cell, scenario.conveyor)
     faults = roller_faults(scenario, layout)
     if scenario.flow.on:
-        flow = prepare_flow(scenario, layout.half_extent)
+        flow = prepare_flow(scenario, layout.half_extent, outline_of(layout))
         parked = [flow.parked_pose(j) for j in range(flow.slots)]
         parked_refs = tuple(Reference(ctrl.ts, pose[None], np.zeros((1, 3))) for pose in parked)
         cfg = scenario.flow

@@ -179,7 +179,12 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
     for j, shape in enumerate(shapes):
         _add_parcel(spec, j, shape, start_poses[j], kind.top, parked=flow)
     if flow:
-        _add_outfeed(spec, half, kind.top, len(shapes))
+        assert setup.flow is not None  # a flow's section says where parcels leave
+        openings = setup.flow.section.openings
+        if openings is None:
+            _add_outfeed(spec, half, kind.top, len(shapes))
+        else:
+            _add_chutes(spec, openings, kind.top, len(shapes))
     for j in range(len(shapes)):
         for name in roller_names:
             spec.add_pair(
@@ -228,6 +233,29 @@ def _add_outfeed(spec: mujoco.MjSpec, half: np.ndarray, top: float, parcels: int
             )
 
 
+def _add_chutes(spec: mujoco.MjSpec, openings: np.ndarray, top: float, parcels: int) -> None:
+    """A frictionless slide beyond each open edge (k, 2, 2) of an outline (its infeed and exits), as `_add_outfeed`."""
+    w = 0.5 * OUTFEED_WIDTH
+    for i, (a, b) in enumerate(openings):
+        d = b - a
+        length = float(np.hypot(*d))
+        normal = np.array([d[1], -d[0]]) / length  # outward: the outline is counter-clockwise
+        centre = 0.5 * (a + b) + w * normal
+        phi = float(np.arctan2(d[1], d[0]))
+        spec.worldbody.add_geom(
+            name=f"outfeed_{i}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[0.5 * length, w, 0.01],
+            pos=[float(centre[0]), float(centre[1]), top - 0.01],
+            quat=[np.cos(0.5 * phi), 0.0, 0.0, np.sin(0.5 * phi)],
+            contype=0,
+            conaffinity=0,
+            rgba=[*SURFACE, 0.5],
+        )
+        for j in range(parcels):
+            spec.add_pair(geomname1=f"parcel{j}", geomname2=f"outfeed_{i}", condim=1)
+
+
 _COMPILED: dict[str, mujoco.MjModel] = {}
 _CACHE_SIZE = 16
 
@@ -235,11 +263,13 @@ _CACHE_SIZE = 16
 def model_key(setup: Setup, start_poses: np.ndarray, pool: int) -> str:
     """A digest of everything that changes the compiled model.
 
-    That is the conveyor table, the parcels' shapes and start poses, the pool size, and (full grid
-    only: the pool applies them at run time) the faults.
+    That is the conveyor table, the parcels' shapes and start poses, the pool size, a flow's open
+    edges on an outline, and (full grid only: the pool applies them at run time) the faults.
     """
     digest = hashlib.sha256()
     digest.update(repr((setup.scenario.conveyor, pool, setup.flow is not None)).encode())
+    if setup.flow is not None and setup.flow.section.openings is not None:  # an outline's chutes, where parcels go
+        digest.update(np.ascontiguousarray(setup.flow.section.openings).tobytes())
     for shape in setup.shapes:
         for part in (shape.footprint, shape.inertia, shape.half_size, shape.vertices, shape.faces):
             digest.update(b"-" if part is None else np.ascontiguousarray(part).tobytes())

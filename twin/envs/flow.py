@@ -27,7 +27,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.conveyor.outlined import surface_layout
+from twin.conveyor.outlined import outline_of, surface_layout
 from twin.envs.base import TwinEnv, env_scenario, numeric_action, weight
 from twin.episode import Command
 from twin.errors import TwinError
@@ -68,8 +68,8 @@ class FlowEnv(TwinEnv):
         if slots is not None and not (isinstance(slots, int) and not isinstance(slots, bool) and 1 <= slots <= 1000):
             raise TwinError(f"slots = {slots!r}: allowed: an integer from 1 to 1000")
         # the slots are sized for the surface the kind lays out
-        half = surface_layout(cell_kind(base), base.conveyor).half_extent
-        count = slots or slot_estimate(base, Section.of(base.flow, half))
+        layout = surface_layout(cell_kind(base), base.conveyor)
+        count = slots or slot_estimate(base, Section.of(base.flow, layout.half_extent, outline_of(layout)))
         # every episode has the same slots, whatever its seed draws
         self.scenario = dataclasses.replace(base, flow=dataclasses.replace(base.flow, pool=count))
         self.slots = count

@@ -33,7 +33,15 @@ class FlowConfig(Checked):
     drain: float = spec(
         20.0, lo=0.0, hi=1e5, doc="the run ends when the surface is empty, or this long after the last arrival [s]"
     )
-    infeed: str = spec("west", choices=EDGES, doc="the edge parcels enter across (they move away from it)")
+    infeed: str | tuple[float, ...] = spec(
+        "west",
+        choices=EDGES,
+        length=2,
+        lo=-1e4,
+        hi=1e4,
+        doc="the edge parcels enter across (they move away from it), or on conveyor.outline a point [x, y] on one "
+        "of its edges [m]: they enter across that edge, their lateral offsets about that point",
+    )
     lateral_spread: float = spec(
         0.4, lo=0.0, hi=1e3, doc="entry offsets along the infeed edge, uniform over this width about its middle [m]"
     )
@@ -87,6 +95,17 @@ class FlowConfig(Checked):
         return self.task != "none"
 
     @property
+    def infeed_edge(self) -> str:
+        """The named edge of the rectangle parcels enter across (the infeed is not a point)."""
+        assert isinstance(self.infeed, str), "an infeed point lies on conveyor.outline, not on a named edge"
+        return self.infeed
+
+    @property
+    def largest_radius(self) -> float:
+        """Half the largest footprint diagonal of the mix [m]: what turns within a lane, how far a corner reaches."""
+        return max(0.5 * math.hypot(l_, w) for l_, w, _ in self.sizes)
+
+    @property
     def size_weights(self) -> tuple[float, ...]:
         """Probabilities of each size (equal when `weights` is empty)."""
         w = self.weights or (1.0,) * len(self.sizes)
@@ -132,6 +151,11 @@ class FlowConfig(Checked):
 
     def check_on_section(self, half: tuple[float, float], pitch: float, where: str = "flow") -> None:
         """Sizes that fit the section (half extents `half` [m]) and its rollers, exits on its edges."""
+        if not isinstance(self.infeed, str):
+            raise ScenarioError(
+                f"{key(where, 'infeed')} = {list(self.infeed)}: a point needs conveyor.outline (the edges it may lie "
+                f"on); allowed: one of {'|'.join(EDGES)} on the rows × cols rectangle, or a point with an outline"
+            )
         frame = infeed_frame(self.infeed)
         length, width = (2 * half[0], 2 * half[1]) if frame.along_x else (2 * half[1], 2 * half[0])
         if self.lateral_spread > width:
@@ -139,12 +163,8 @@ class FlowConfig(Checked):
                 f"{key(where, 'lateral_spread')} = {self.lateral_spread:g}: wider than the {width:g} m infeed edge; "
                 f"allowed: ≤ {width:g} m (offsets are then kept so each footprint starts on the surface)"
             )
+        self.check_sizes(pitch, where)
         for i, (l_, w, _) in enumerate(self.sizes):
-            if min(l_, w) < pitch:
-                raise ScenarioError(
-                    f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: narrower than the {pitch:g} m roller "
-                    f"pitch, it would fall between the rollers; allowed: l, w ≥ conveyor.pitch"
-                )
             if max(l_, w) > 0.5 * length or math.hypot(l_, w) > width:
                 raise ScenarioError(
                     f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: does not fit the {length:g} m × "
@@ -171,10 +191,8 @@ class FlowConfig(Checked):
                     "allowed: distinct exits"
                 )
         # a lane at an edge's end would carry footprints over the side edge: keep half the widest parcel clear
-        margin = max(0.5 * math.hypot(l_, w) for l_, w, _ in self.sizes)
-        named = [("outlet", self.outlet)] if self.task == "singulate" and self.outlet else []
-        named += [(f"exits[{i}]", p) for i, p in enumerate(self.exits)]
-        for label, point in named:
+        margin = self.largest_radius
+        for label, point in self.named_points():
             along = abs(point[1]) if edge_of(point, half) in ("east", "west") else abs(point[0])
             end = half[1] if edge_of(point, half) in ("east", "west") else half[0]
             if along > end - margin + EDGE_TOLERANCE:
@@ -182,6 +200,20 @@ class FlowConfig(Checked):
                     f"{where}.{label} = {list(point)}: within {margin:.3g} m (half the largest parcel's diagonal) "
                     f"of a corner; allowed: at least that far from the edge's ends"
                 )
+
+    def check_sizes(self, pitch: float, where: str = "flow") -> None:
+        """Every size at least the cell pitch across, or it would fall between the cells."""
+        for i, (l_, w, _) in enumerate(self.sizes):
+            if min(l_, w) < pitch:
+                raise ScenarioError(
+                    f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: narrower than the {pitch:g} m roller "
+                    f"pitch, it would fall between the rollers; allowed: l, w ≥ conveyor.pitch"
+                )
+
+    def named_points(self) -> list[tuple[str, tuple[float, ...]]]:
+        """The exits (or the outlet) the table gives, with the key that names each."""
+        named = [("outlet", self.outlet)] if self.task == "singulate" and self.outlet else []
+        return named + [(f"exits[{i}]", p) for i, p in enumerate(self.exits)]
 
 
 @dataclass(frozen=True)

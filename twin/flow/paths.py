@@ -15,7 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.conveyor.outline import footprint_clearance
 from twin.conveyor.parcels import ParcelShape
+from twin.flow.geometry import footprints_at
 from twin.flow.section import Exit, Section
 from twin.planar import wrap_scalar
 
@@ -64,9 +66,32 @@ def smoothstep(x: np.ndarray) -> np.ndarray:
     return x**3 * (10 - 15 * x + 6 * x * x)
 
 
-def path(start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, exit_zone: float) -> tuple:
+def _corner(start: np.ndarray, d0: np.ndarray, lane: np.ndarray, normal: np.ndarray, bend: float) -> np.ndarray | None:
+    """Straight on from `start` along d0, turning where that line meets the lane's, then along `normal` to `lane`.
+
+    The turn's arms are `bend` (a share) of the shorter straight; None when the lines do not meet ahead of both ends.
+    """
+    m = np.column_stack([d0, normal])
+    if abs(float(np.linalg.det(m))) < 1e-6:
+        return None
+    t, u = np.linalg.solve(m, lane - start)  # the corner: start + t d0 = lane − u normal, both ahead when t, u > 0
+    if t <= MIN_ARM or u <= MIN_ARM:
+        return None
+    corner = start + t * d0
+    arm = max(bend * min(t, u), MIN_ARM)
+    enter, leave = corner - arm * d0, corner + arm * normal
+    turn = _bezier(enter, enter + (2.0 / 3.0) * arm * d0, leave - (2.0 / 3.0) * arm * normal, leave)
+    return np.vstack([start, turn, lane])
+
+
+def path(
+    start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, exit_zone: float, bend: float | None = None
+) -> tuple:
     """Flow-frame path from `start` (x, y) leaving along `direction` (2,) to `ex`, then `reach` past its edge.
 
+    `bend` None: one cubic from the start to the exit lane; a share in (0, 1]: straight lines that
+    meet at a corner, turned on arms of that share of the shorter line (`_corner`), so the path turns
+    where the surface does (an L) — when the lines meet ahead, else the cubic with arms that long.
     Returns (points (n, 2), arc lengths (n,), arc length at the start of the exit run, at the edge).
     """
     normal = ex.normal
@@ -77,10 +102,15 @@ def path(start: np.ndarray, direction: np.ndarray, ex: Exit, reach: float, *, ex
         run_from = start
     else:
         d0 = direction / max(np.linalg.norm(direction), 1e-12)
-        # arms of half the way along each end's direction: the curve stays within the box of its ends
-        leave = max(0.5 * abs(float((lane - start) @ d0)), MIN_ARM)
-        arrive = max(0.5 * abs(float((lane - start) @ normal)), MIN_ARM)
-        curve = _bezier(start, start + leave * d0, lane - arrive * normal, lane)
+        cornered = None if bend is None else _corner(start, d0, lane, normal, bend)
+        if cornered is not None:
+            curve = cornered
+        else:
+            # arms of half the way along each end's direction: the curve stays within the box of its ends
+            share = 0.5 if bend is None else bend
+            leave = max(share * abs(float((lane - start) @ d0)), MIN_ARM)
+            arrive = max(share * abs(float((lane - start) @ normal)), MIN_ARM)
+            curve = _bezier(start, start + leave * d0, lane - arrive * normal, lane)
         run_from = lane
     beyond = float(normal @ (ex.point - run_from)) + reach + OUT_RUN
     run = run_from + np.linspace(0.0, beyond, max(int(beyond / DS), 2))[:, None] * normal
@@ -140,16 +170,49 @@ class Route:
     buffer_from: float  # arc length before which no delay is taken: the entry run, and room to brake
 
 
-def route(motion: Motion, ex: Exit, shape: ParcelShape, *, speed: float, accel: float, entering: bool) -> Route:
+BENDS = (1.0, 0.7, 0.5, 0.35, 0.25, 0.15)  # turns tried on an outline, from the widest to the tightest
+_CHECK_EVERY = 4  # path samples between two footprints checked against the walls
+
+
+def route(
+    motion: Motion,
+    ex: Exit,
+    shape: ParcelShape,
+    *,
+    speed: float,
+    accel: float,
+    entering: bool,
+    walls: np.ndarray | None = None,
+    clearance: float = 0.0,
+) -> Route:
     """The path from `motion` to `ex` and `shape.radius` past its edge, turning to the exit heading on the way.
 
     An entering parcel first runs onto the surface at speed (a delay is taken after that entry run).
+    With `walls` (w, 2) (an outline's, in the flow frame) the first of the one-cubic path and the
+    cornered paths of `BENDS` whose footprint keeps `clearance` [m] from them is taken (the clearest
+    one if none does): a path that turns through the outline's interior where a wide curve would
+    cut a corner off it.
     """
-    points, s, s_lane, s_edge = path(
-        motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=min(EXIT_ZONE, 0.5 * _room(motion, ex))
-    )
-    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
+    exit_zone = min(EXIT_ZONE, 0.5 * _room(motion, ex))
     turn = wrap_scalar(ex.heading - motion.pose[2])
+    best: tuple[float, tuple] | None = None
+    for bend in (None, *BENDS) if walls is not None else (None,):
+        shaped = path(motion.pose[:2], motion.direction, ex, shape.radius, exit_zone=exit_zone, bend=bend)
+        if walls is None:
+            best = (0.0, shaped)
+            break
+        points, s, s_lane, _ = shaped
+        theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
+        poses = np.column_stack([points, theta])[::_CHECK_EVERY]
+        least = float(np.min(footprint_clearance(walls, footprints_at(shape.footprint, poses))))
+        if best is None or least > best[0]:
+            best = (least, shaped)
+        if least >= clearance:
+            best = (least, shaped)
+            break
+    assert best is not None  # at least the one-cubic path was made
+    points, s, s_lane, s_edge = best[1]
+    limit = np.minimum(speed, np.sqrt(accel / np.maximum(_curvature(points), 1e-12)))
     theta = motion.pose[2] + turn * smoothstep(s / max(s_lane, 1e-9))
     # a delay is taken after the entry run, and never before the parcel could brake to a crawl
     brake = motion.speed**2 / (2.0 * accel)

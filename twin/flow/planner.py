@@ -57,10 +57,10 @@ class Planner(Reservations):
     def entry_motion(self, lateral: float, heading: float, shape: ParcelShape) -> Motion:
         """Where a parcel enters: just inside the infeed edge at its lateral offset, moving at speed."""
         outline = footprints_at(shape.footprint, np.array([0.0, 0.0, heading]))[0]
-        hx, hy = self.section.half
+        infeed = self.section.entry
         half_w = 0.5 * float(np.ptp(outline[:, 1]))
-        y = float(np.clip(lateral, -hy + half_w + 0.01, hy - half_w - 0.01))
-        x = -hx + 0.5 * float(np.ptp(outline[:, 0])) + 0.01
+        y = float(np.clip(infeed.y + lateral, infeed.lo + half_w + infeed.margin, infeed.hi - half_w - infeed.margin))
+        x = infeed.x + 0.5 * float(np.ptp(outline[:, 0])) + 0.01
         return Motion(np.array([x, y, heading]), self.limits.speed, np.array([1.0, 0.0]))
 
     def admit(self, pid: int, motion: Motion, shape: ParcelShape, exit_: int, earliest: int) -> Plan | None:

@@ -2,6 +2,12 @@
 
 The flow frame has x along the flow (away from the infeed edge) and y to its left, centred on the
 surface; planning happens there, so every infeed edge is the same problem turned.
+
+On a surface of its own outline (`conveyor.outline`) the infeed and the exits are points on the
+outline's edges: the flow frame's x is the infeed edge's inward normal, and every exit leaves along
+its edge's outward normal. The edges they lie on are open (parcels cross them from and onto the
+neighbouring conveyors): `walls` is the outline with a chute beyond each open edge, the polygon the
+coordinator keeps every footprint inside (with the clearance) and `outline_clearance_min` measures.
 """
 
 from __future__ import annotations
@@ -11,7 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.flow.config import FlowConfig, edge_of, far_edge, infeed_frame
+from twin.conveyor.outline import outline_vertices, signed_area
+from twin.errors import ScenarioError
+from twin.fields import key
+from twin.flow.config import EDGE_TOLERANCE, FlowConfig, edge_of, far_edge, infeed_frame
 
 EDGE_NORMALS = {"east": (1.0, 0.0), "west": (-1.0, 0.0), "north": (0.0, 1.0), "south": (0.0, -1.0)}  # outward
 
@@ -32,33 +41,85 @@ class Exit:
 
 
 @dataclass(frozen=True)
+class Infeed:
+    """Where parcels enter, in the flow frame: the infeed edge's line x [m], the middle of the entries, its span.
+
+    An entry's footprint starts just past the line, its lateral offset about `y` kept `margin` [m]
+    inside the span [lo, hi].
+    """
+
+    x: float
+    y: float
+    lo: float
+    hi: float
+    margin: float
+
+
+@dataclass(frozen=True)
+class Crossings:
+    """The edge lines a parcel leaves across (world frame): names, outward normals (e, 2), offsets (e,).
+
+    `segments` (e, 2, 2): on an outline an edge is crossed only where its centre passes between the
+    segment's ends (a line through the interior is no edge there); None: the rectangle's whole lines.
+    """
+
+    names: tuple[str, ...]
+    normals: np.ndarray
+    lines: np.ndarray
+    segments: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
 class Section:
     """The surface in the flow frame (half extents `half` [m]) and the world angle of the flow frame's x."""
 
     angle: float
-    half: np.ndarray  # (2,) half length along the flow, half width
+    half: np.ndarray  # (2,) half length along the flow, half width (an outline: of its box about the origin)
     world_half: np.ndarray  # (2,) the surface's half extents in the world
     exits: tuple[Exit, ...]
+    infeed: Infeed | None = None  # None only while the section is being made
+    area: float = 0.0  # [m²]
+    transit: float = 0.0  # the way from the infeed to the farthest exit, for slot and work estimates [m]
+    walls: np.ndarray | None = None  # (w, 2) world: an outline with chutes beyond its open edges; None: rectangle
+    crossings: Crossings | None = None
+    openings: np.ndarray | None = None  # (k, 2, 2) world: an outline's open edges (infeed, exits), counter-clockwise
+
+    @property
+    def flow_walls(self) -> np.ndarray | None:
+        """`walls` in the flow frame, where paths are planned (None on the rectangle)."""
+        return None if self.walls is None else self.to_flow(self.walls)
+
+    @property
+    def entry(self) -> Infeed:
+        assert self.infeed is not None, "a section made by Section.of has its infeed"
+        return self.infeed
 
     @classmethod
-    def of(cls, cfg: FlowConfig, world_half: np.ndarray) -> Section:
-        frame = infeed_frame(cfg.infeed)
+    def of(cls, cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray | None = None) -> Section:
+        """The section of `cfg` on the rectangle ±`world_half` [m], or on `outline` (v, 2) when one is given."""
+        if outline is not None:
+            return _on_outline(cfg, np.asarray(world_half, dtype=float), outline)
+        frame = infeed_frame(cfg.infeed_edge)
         half = np.array(world_half if frame.along_x else world_half[::-1], dtype=float)
         world_half = np.asarray(world_half, dtype=float)
         if cfg.task == "sort":
             points = [np.array(p, dtype=float) for p in cfg.exits]
         else:
-            far = np.array(EDGE_NORMALS[far_edge(cfg.infeed)]) * world_half
+            far = np.array(EDGE_NORMALS[far_edge(cfg.infeed_edge)]) * world_half
             points = [np.array(cfg.outlet, dtype=float) if cfg.outlet else far]
         section = cls(frame.angle, half, world_half, ())
         exits = []
         for p in points:
-            edge = edge_of(tuple(p), tuple(world_half)) or far_edge(cfg.infeed)
+            edge = edge_of(tuple(p), tuple(world_half)) or far_edge(cfg.infeed_edge)
             normal = section.vector_to_flow(np.array(EDGE_NORMALS[edge]))
             exits.append(
                 Exit(section.to_flow(p), normal, math.atan2(normal[1], normal[0]) + math.radians(cfg.heading), edge)
             )
-        return cls(frame.angle, half, world_half, tuple(exits))
+        infeed = Infeed(-half[0], 0.0, -half[1], half[1], 0.01)
+        lines = np.array([world_half[0], world_half[0], world_half[1], world_half[1]])
+        crossings = Crossings(tuple(EDGE_NORMALS), np.array(list(EDGE_NORMALS.values())), lines)
+        area, transit = 4.0 * half[0] * half[1], 2.0 * half[0]
+        return cls(frame.angle, half, world_half, tuple(exits), infeed, area, transit, None, crossings)
 
     def _rot(self, angle: float) -> np.ndarray:
         c, s = math.cos(angle), math.sin(angle)
@@ -96,3 +157,131 @@ class Section:
             if ex.edge == edge and (d := float(np.linalg.norm(ex.point - p))) < where:
                 best, where = i, d
         return best
+
+
+CHUTE_RUN = 0.4  # how far a chute reaches past the largest parcel's diagonal beyond an open edge [m]
+
+
+def edge_at(point: np.ndarray, outline: np.ndarray) -> int | None:
+    """The index of the outline's edge (v[i] → v[i+1]) that `point` (2,) lies on, within EDGE_TOLERANCE, or None."""
+    a = outline
+    d = np.roll(outline, -1, axis=0) - a
+    t = np.clip(np.sum((point - a) * d, axis=1) / np.sum(d * d, axis=1), 0.0, 1.0)
+    gap = np.hypot(*(point - a - t[:, None] * d).T)
+    i = int(np.argmin(gap))
+    return i if gap[i] <= EDGE_TOLERANCE else None
+
+
+def _outward(outline: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Edge i's ends and its outward unit normal (the outline is counter-clockwise: the normal is to its right)."""
+    a, b = outline[i], outline[(i + 1) % len(outline)]
+    d = b - a
+    return a, b, np.array([d[1], -d[0]]) / float(np.hypot(*d))
+
+
+def _on_outline(cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray) -> Section:
+    """The section on an outline: infeed and exits are points on its edges (see the module's doc)."""
+    where = "flow"
+    if isinstance(cfg.infeed, str):
+        raise ScenarioError(
+            f"{key(where, 'infeed')} = {cfg.infeed!r}: on conveyor.outline the infeed is a point; "
+            "allowed: [x, y] on one of the outline's edges"
+        )
+    p_in = np.array(cfg.infeed, dtype=float)
+    i_in = edge_at(p_in, outline)
+    if i_in is None:
+        raise ScenarioError(
+            f"{key(where, 'infeed')} = {list(cfg.infeed)}: not on an edge of conveyor.outline; "
+            "allowed: a point on one of its edges"
+        )
+    a, b, n_in = _outward(outline, i_in)
+    angle = math.atan2(-n_in[1], -n_in[0])  # the flow runs inward across the infeed edge
+    section = Section(angle, np.zeros(2), world_half, ())
+    if cfg.task == "singulate" and not cfg.outlet:
+        raise ScenarioError(
+            f"{key(where, 'outlet')}: missing; on conveyor.outline the outlet is a point [x, y] on one of its edges "
+            "(there is no far edge)"
+        )
+    margin = cfg.largest_radius
+    exits, open_edges = [], {i_in}
+    for label, point in cfg.named_points():
+        p = np.array(point, dtype=float)
+        i = edge_at(p, outline)
+        if i is None or i == i_in:
+            raise ScenarioError(
+                f"{where}.{label} = {list(point)}: not on an edge of conveyor.outline other than the infeed's (edge "
+                f"{i_in}, {a.tolist()} → {b.tolist()}); allowed: a point on another of its edges"
+            )
+        ea, eb, normal = _outward(outline, i)
+        ends = min(float(np.hypot(*(p - ea))), float(np.hypot(*(p - eb))))
+        if ends < margin - EDGE_TOLERANCE:
+            raise ScenarioError(
+                f"{where}.{label} = {list(point)}: within {margin:.3g} m (half the largest parcel's diagonal) of "
+                f"an end of its edge ({ea.tolist()} → {eb.tolist()}); allowed: at least that far from the edge's ends"
+            )
+        open_edges.add(i)
+        n_flow = section.vector_to_flow(normal)
+        heading = math.atan2(n_flow[1], n_flow[0]) + math.radians(cfg.heading)
+        exits.append(Exit(section.to_flow(p), n_flow, heading, f"edge{i}"))
+    if cfg.task == "sort":
+        for i, q in enumerate(cfg.exits):
+            if q in cfg.exits[:i]:
+                raise ScenarioError(
+                    f"{key(where, 'exits')}[{i}] = {list(q)}: the same point as exits[{cfg.exits.index(q)}]; "
+                    "allowed: distinct exits"
+                )
+    width = float(np.hypot(*(b - a)))
+    if cfg.lateral_spread > width:
+        raise ScenarioError(
+            f"{key(where, 'lateral_spread')} = {cfg.lateral_spread:g}: wider than the {width:g} m infeed edge; "
+            f"allowed: ≤ {width:g} m (offsets are then kept so each footprint starts on the surface)"
+        )
+    for i, (l_, w, _) in enumerate(cfg.sizes):
+        if math.hypot(l_, w) + 2.0 * cfg.clearance > width:
+            raise ScenarioError(
+                f"{key(where, 'sizes')}[{i}] = [{l_:g}, {w:g}, ...]: does not fit the {width:g} m infeed edge; "
+                f"allowed: a diagonal ≤ {width - 2.0 * cfg.clearance:g} m (the edge less flow.clearance each side)"
+            )
+    ends_in = section.to_flow(np.array([a, b]))
+    infeed_x = float(section.to_flow(p_in)[0])
+    infeed = Infeed(
+        infeed_x,
+        float(section.to_flow(p_in)[1]),
+        float(ends_in[:, 1].min()),
+        float(ends_in[:, 1].max()),
+        max(0.01, cfg.clearance),
+    )
+    walls = _with_chutes(outline, sorted(open_edges), 2.0 * margin + CHUTE_RUN)
+    flow_outline = section.to_flow(outline)
+    half = np.max(np.abs(flow_outline), axis=0)
+    transit = max(float(np.sum(np.abs(ex.point - section.to_flow(p_in)))) for ex in exits)
+    n = len(outline)
+    normals = np.array([_outward(outline, i)[2] for i in range(n)])
+    lines = np.einsum("ij,ij->i", normals, outline)
+    segments = np.stack([outline, np.roll(outline, -1, axis=0)], axis=1)
+    crossings = Crossings(tuple(f"edge{i}" for i in range(n)), normals, lines, segments)
+    openings = np.array([[outline[i], outline[(i + 1) % n]] for i in sorted(open_edges)])
+    return Section(
+        angle, half, world_half, tuple(exits), infeed, signed_area(outline), transit, walls, crossings, openings
+    )
+
+
+def _with_chutes(outline: np.ndarray, open_edges: list[int], run: float) -> np.ndarray:
+    """The outline with a chute `run` [m] long beyond each open edge: the edge's ends pushed out along its normal.
+
+    The chutes stand for the neighbouring conveyors a flow enters from and leaves onto; a chute that
+    would cross the outline is refused (one line, naming the key).
+    """
+    out = []
+    for i in range(len(outline)):
+        out.append(outline[i])
+        if i in open_edges:
+            a, b, normal = _outward(outline, i)
+            out += [a + run * normal, b + run * normal]
+    try:
+        return outline_vertices(np.array(out).tolist(), "flow")
+    except ScenarioError:
+        raise ScenarioError(
+            f"flow.infeed, flow.exits: the {run:.3g} m run beyond an open edge (the neighbouring conveyor) would cross "
+            "conveyor.outline; allowed: infeed and exits on edges with free space beyond them"
+        ) from None

@@ -59,16 +59,16 @@ def slot_estimate(scenario: Scenario, section: Section) -> int:
     if cfg.pool:
         return cfg.pool
     estimate = math.ceil(cfg.rate / 3600.0 * 2.0 * free_transit(scenario, section)) + SLOT_MARGIN
-    area = 4.0 * section.half[0] * section.half[1]
+    area = section.area
     smallest = min(l_ * w for l_, w, _ in cfg.sizes)
     return max(1, min(estimate, math.ceil(area / smallest)))
 
 
 def free_transit(scenario: Scenario, section: Section) -> float:
-    """Seconds a parcel takes across the section at flow.speed (its length plus the largest parcel's diagonal)."""
+    """Seconds a parcel takes across the section at flow.speed: its way to the farthest exit, its diagonal."""
     cfg = scenario.flow
     radius = max(0.5 * math.hypot(l_, w) for l_, w, _ in cfg.sizes)
-    return (2.0 * section.half[0] + 2.0 * radius) / cfg.speed
+    return (section.transit + 2.0 * radius) / cfg.speed
 
 
 def check_work(scenario: Scenario, section: Section) -> None:
@@ -106,9 +106,10 @@ def check_work(scenario: Scenario, section: Section) -> None:
         )
 
 
-def prepare_flow(scenario: Scenario, world_half: np.ndarray) -> FlowSetup:
+def prepare_flow(scenario: Scenario, world_half: np.ndarray, outline: np.ndarray | None = None) -> FlowSetup:
+    """The flow of `scenario` on the rectangle ±`world_half` [m], or on `outline` (v, 2) when one is given."""
     cfg = scenario.flow
-    section = Section.of(cfg, world_half)
+    section = Section.of(cfg, world_half, outline)
     check_work(scenario, section)
     stream = arrivals(cfg, scenario.seed)
     shapes = parcel_shapes(scenario, stream)

@@ -44,8 +44,11 @@ def search(
     accel, length = lim.accel, exit_length(shape, ex)
     higher = res.higher(pid)
     pace = res.pace_time(pid, exit_, shape)
+    walls = res.section.flow_walls  # an outline's (None: the rectangle's): paths keep inside it
     if entering:  # a new plan keeps some slack beyond the clearance, room for replans to rejoin it
-        way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=True)
+        way = route(
+            motion, ex, shape, speed=lim.speed, accel=accel, entering=True, walls=walls, clearance=lim.clearance
+        )
         need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
     else:  # a parcel on the surface stays on the path it was on, only later (if any of it is left)
         old = res.plans[pid]
@@ -53,7 +56,9 @@ def search(
             states = old.reference.states[earliest - old.start :]
             way = route_along(states, motion, res.section, ex, speed=lim.speed, accel=accel)
         else:
-            way = route(motion, ex, shape, speed=lim.speed, accel=accel, entering=False)
+            way = route(
+                motion, ex, shape, speed=lim.speed, accel=accel, entering=False, walls=walls, clearance=lim.clearance
+            )
         need = lim.clearance
     free = timed(way)
     wait, hold = 0, math.inf

@@ -92,7 +92,12 @@ def space_time_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]
         ax.text(t[0], poses[0, 0], rec["id"], fontsize=6, va="center", ha="right", color="0.25")
         lat.plot(t, poses[:, 1], color=color, lw=1.0)
     hx, hy = section.half
-    for y, label in ((-hx, "infeed edge"), (hx, "far edge")):
+    edges: list[tuple[float, str]] = [(-hx, "infeed edge"), (hx, "far edge")]
+    if setup.outline is not None:  # the infeed edge's line, and each exit's along the flow
+        edges = [(section.entry.x, "infeed edge")] + [
+            (float(e.point[0]), f"exit {i}") for i, e in enumerate(section.exits)
+        ]
+    for y, label in edges:
         ax.axhline(y, color="0.3", lw=0.8, ls="--")
         ax.text(ax.get_xlim()[0], y, f" {label}", fontsize=7, va="bottom", color="0.3")
     for bound in (-hy, hy):
@@ -115,7 +120,13 @@ def paths_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], se
     fig, ax = plt.subplots(figsize=(10, 4.5))
     section = _flow(setup).section
     hx, hy = section.world_half
-    ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
+    if setup.outline is None:
+        ax.add_patch(plt.Rectangle((-hx, -hy), 2 * hx, 2 * hy, fc="#eef0f3", ec="0.4", lw=1.0, zorder=0))
+    else:  # the outline, and dashed the chutes beyond its open edges
+        edge = palette.hex_color(palette.OUTLINE)
+        ax.add_patch(plt.Polygon(setup.outline, closed=True, fc="#eef0f3", ec=edge, lw=1.8, zorder=0, label="outline"))
+        assert section.walls is not None  # an outline's section has its walls
+        ax.add_patch(plt.Polygon(section.walls, closed=True, fill=False, ec="0.55", lw=0.8, ls="--", zorder=0))
     ids = trace["parcel"].astype(int)
     for rec in records:
         rows = ids == int(rec["id"])
@@ -124,8 +135,11 @@ def paths_figure(trace: dict[str, np.ndarray], records: list[dict[str, str]], se
         point = section.to_world(ex.point)
         ax.plot(*point, "o", color=_exit_color(i), ms=9, mec="0.2", zorder=5, label=f"exit {i}")
     ax.set_aspect("equal")
-    ax.set_xlim(-hx - 0.3, hx + 0.3)
-    ax.set_ylim(-hy - 0.3, hy + 0.3)
+    lo, hi = np.array([-hx, -hy]), np.array([hx, hy])
+    if section.walls is not None:  # the chutes reach beyond the surface
+        lo, hi = np.minimum(lo, section.walls.min(axis=0)), np.maximum(hi, section.walls.max(axis=0))
+    ax.set_xlim(lo[0] - 0.3, hi[0] + 0.3)
+    ax.set_ylim(lo[1] - 0.3, hi[1] + 0.3)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.legend(loc="upper left", fontsize=8)

@@ -113,7 +113,7 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
     active_slots, ids = _slots(trace)
     rec.log("meta/scenario", rr.TextDocument(json.dumps(setup.scenario.to_dict(), indent=2)), static=True)
     rec.log("meta/metrics", rr.TextDocument(json.dumps(finite_json(result.metrics), indent=2)), static=True)
-    z = log_surface(rec, result.scene, flow_setup.section.world_half)
+    z = log_surface(rec, result.scene, flow_setup.section.world_half, outline=setup.outline)
     _log_exits(rec, setup, z)
     _log_paths(rec, result, z)
     steps = trace.steps

@@ -145,9 +145,11 @@ def outline_clearance_min(setup: Setup, trace: Trace) -> float | None:
     """Least signed clearance [m] of any parcel footprint to conveyor.outline over the run (< 0: one left it).
 
     Every parcel at every step of `trace` (a flow's: the slots' steps on the surface), at its true pose;
-    None when no parcel was on the surface.
+    None when no parcel was on the surface. A flow's infeed and exit edges are open: there the outline
+    goes on along the chutes beyond them (`Section.walls`), which parcels enter from and leave onto.
     """
-    assert setup.outline is not None  # called for runs on an outline
+    walls = setup.outline if setup.flow is None else setup.flow.section.walls  # a flow's open edges have chutes
+    assert walls is not None  # called for runs on an outline
     least = np.inf
     for j in range(trace.n_parcels):
         steps = np.arange(trace.steps) if trace.active is None else np.flatnonzero(trace.active[:, j])
@@ -161,7 +163,7 @@ def outline_clearance_min(setup: Setup, trace: Trace) -> float | None:
                 outlines = np.stack(
                     [footprints_at(setup.flow.shapes[int(i)].footprint, x)[0] for i, x in zip(ids, poses, strict=True)]
                 )
-            least = min(least, float(np.min(footprint_clearance(setup.outline, outlines))))
+            least = min(least, float(np.min(footprint_clearance(walls, outlines))))
     return float(least) if np.isfinite(least) else None
 
 

@@ -11,10 +11,11 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from twin.conveyor.outlined import surface_layout
+from twin.conveyor.outlined import outline_of, surface_layout
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
+from twin.flow.section import Section
 from twin.models import DYNAMICS
 from twin.registry import CELLS, PLANTS
 from twin.scenario.controller_config import ControllerConfig
@@ -110,16 +111,16 @@ class Scenario(Checked):
     flow: FlowConfig = spec(FlowConfig(), doc="a stream of parcels instead of [parcel]/[[parcels]] and [reference]")
 
     def check(self, where: str) -> None:
-        if self.flow.on and self.conveyor.outline:
-            raise ScenarioError(
-                "conveyor.outline: a flow's infeed and exits are laid out on the rows × cols rectangle; "
-                "allowed: [] with [flow]"
-            )
         if self.flow.on:
             # the surface its cell kind lays out
             layout = surface_layout(CELLS.load(self.conveyor.cell)(self.conveyor), self.conveyor)
-            hx, hy = (float(v) for v in layout.half_extent)
-            self.flow.check_on_section((hx, hy), layout.pitch)
+            outline = outline_of(layout)
+            if outline is None:
+                hx, hy = (float(v) for v in layout.half_extent)
+                self.flow.check_on_section((hx, hy), layout.pitch)
+            else:  # infeed and exits on the outline's edges, checked as the section is laid out
+                self.flow.check_sizes(layout.pitch)
+                Section.of(self.flow, layout.half_extent, outline)
             if self.flow.speed > self.controller.v_max:
                 raise ScenarioError(
                     f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "

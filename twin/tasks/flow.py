@@ -59,7 +59,8 @@ class FlowTask:
         slots = self.flow.slots
         self.slots = slots
         self.parcel_in: list[int | None] = [None] * slots
-        self.crossings = EdgeCrossings(self.flow.section.world_half, self.ts)
+        assert self.flow.section.crossings is not None  # Section.of lays out the edges
+        self.crossings = EdgeCrossings(self.flow.section.crossings, self.ts)
         self.replanning = Replanning(self.planner, self.flow.section, s.flow.replan)
         self.watch = FlowWatch(setup.layout)
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
