@@ -83,6 +83,8 @@ def write_flow_recording(result: Result, path: Path, *, recording_id: str) -> No
 def _blueprint(result: Result) -> rrb.Blueprint:
     half = _flow_setup(result.setup).section.world_half
     extent = float(np.max(half))
+    if result.setup.outline is not None:  # an outline fills its square more than a long section does: see it whole
+        extent = 1.6 * float(np.hypot(*half))
     eye = rrb.EyeControls3D(
         position=(0.0, -0.45 * extent, 1.05 * extent), look_target=(0.0, 0.0, 0.0), eye_up=(0.0, 0.0, 1.0)
     )
