@@ -180,3 +180,29 @@ def test_transfer_l_on_the_contact_plant_delivers_every_parcel_inside_the_outlin
     assert m["collisions"] == 0 and m["lost"] == 0
     assert m["outline_clearance_min"] >= 0.0
     assert m["rollers"] == 40 * 12 + 12 * 28
+
+
+def test_a_t_shaped_sorter_sends_each_parcel_to_its_own_arm():
+    """Sorting on an outline: in at the foot of a T's stem, out at the ends of its bar, two exits in turn."""
+    scenario = load_scenario(
+        "sort",
+        [
+            "plant.kind=kinematic",
+            "conveyor.rows=40",
+            "conveyor.cols=40",
+            "conveyor.outline=[[-0.6, -2], [0.6, -2], [0.6, 0.8], [2, 0.8], [2, 2], [-2, 2], [-2, 0.8], [-0.6, 0.8]]",
+            "flow.infeed=[0.0, -2.0]",
+            "flow.exits=[[2.0, 1.4], [-2.0, 1.4]]",
+            "flow.rate=1800",
+            "flow.duration=30",
+        ],
+    )
+    section = prepare(scenario).flow.section
+    assert section.angle == pytest.approx(math.pi / 2)  # in across the south edge of the stem: northwards
+    np.testing.assert_allclose([ex.normal for ex in section.exits], [[0.0, -1.0], [0.0, 1.0]], atol=1e-12)
+    result = run(scenario)
+    m = result.metrics
+    assert m["complete"] and m["arrived"] > 5
+    assert m["delivered"] == m["arrived"] and m["sort_accuracy"] == 1.0
+    assert m["collisions"] == 0 and m["outline_clearance_min"] >= 0.0
+    assert {r.exit for r in result.flow.records} == {0, 1}
