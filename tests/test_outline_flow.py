@@ -9,7 +9,7 @@ import pytest
 
 from twin import load_scenario, run
 from twin.cli import main
-from twin.conveyor.outline import footprint_clearance, outline_vertices, signed_area
+from twin.conveyor.outline import footprint_clearance, outline_vertices, outward_normals, signed_area
 from twin.conveyor.parcels import box_shape
 from twin.errors import ScenarioError
 from twin.flow.geometry import footprints_at
@@ -107,8 +107,8 @@ def test_crossings_on_an_outline_count_only_between_an_edges_ends():
     # the L's inner wall x = 0.8 (outward −x) runs from y = 2 down to −0.8; its line goes on through the lower leg
     outline = outline_vertices(L_OUTLINE)
     n = len(outline)
-    normals = np.array([[d[1], -d[0]] for d in (np.roll(outline, -1, axis=0) - outline)])
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    normals = outward_normals(outline)
+    np.testing.assert_allclose(normals[3], [-1.0, 0.0])  # edge 3: (0.8, 2) → (0.8, −0.8), the inner wall
     edges = Crossings(
         tuple(f"edge{i}" for i in range(n)),
         normals,

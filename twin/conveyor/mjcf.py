@@ -20,6 +20,7 @@ import numpy as np
 
 from twin.cells.base import CellBuild, CellKind, Layout
 from twin.conveyor.faults import RollerFaults
+from twin.conveyor.outline import outward_normals
 from twin.conveyor.parcels import ParcelShape
 from twin.palette import SURFACE, parcel_rgba
 
@@ -239,7 +240,7 @@ def _add_chutes(spec: mujoco.MjSpec, openings: np.ndarray, top: float, parcels: 
     for i, (a, b) in enumerate(openings):
         d = b - a
         length = float(np.hypot(*d))
-        normal = np.array([d[1], -d[0]]) / length  # outward: the outline is counter-clockwise
+        normal = outward_normals(openings[i])[0]  # the edge a → b of the counter-clockwise outline: out to its right
         centre = 0.5 * (a + b) + w * normal
         phi = float(np.arctan2(d[1], d[0]))
         spec.worldbody.add_geom(

@@ -99,6 +99,21 @@ def outline_vertices(points: Sequence[Sequence[float]], where: str = "conveyor.o
     return v if area > 0 else v[::-1].copy()
 
 
+def outward_normals(vertices: np.ndarray) -> np.ndarray:
+    """Unit normals (v, 2) of the edges v[i] → v[i+1] of a counter-clockwise polygon, pointing out (to the right)."""
+    d = np.roll(vertices, -1, axis=0) - vertices
+    return np.column_stack([d[:, 1], -d[:, 0]]) / np.hypot(d[:, 0], d[:, 1])[:, None]
+
+
+def edge_at(vertices: np.ndarray, point: np.ndarray, tolerance: float) -> int | None:
+    """The index i of the edge v[i] → v[i+1] that `point` (2,) lies on, within `tolerance` [m], or None."""
+    d = np.roll(vertices, -1, axis=0) - vertices
+    t = np.clip(np.sum((point - vertices) * d, axis=1) / np.sum(d * d, axis=1), 0.0, 1.0)
+    gap = np.hypot(*(point - vertices - t[:, None] * d).T)
+    i = int(np.argmin(gap))
+    return i if gap[i] <= tolerance else None
+
+
 def contains(vertices: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Whether `points` (…, 2) lie inside the polygon (v, 2) (even–odd rule; the boundary is undecided)."""
     p = np.asarray(points, dtype=float)[..., None, :]

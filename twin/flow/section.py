@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.conveyor.outline import outline_vertices, signed_area
+from twin.conveyor.outline import edge_at, outline_vertices, outward_normals, signed_area
 from twin.errors import ScenarioError
 from twin.fields import key
 from twin.flow.config import EDGE_TOLERANCE, FlowConfig, edge_of, far_edge, infeed_frame
@@ -162,21 +162,9 @@ class Section:
 CHUTE_RUN = 0.4  # how far a chute reaches past the largest parcel's diagonal beyond an open edge [m]
 
 
-def edge_at(point: np.ndarray, outline: np.ndarray) -> int | None:
-    """The index of the outline's edge (v[i] → v[i+1]) that `point` (2,) lies on, within EDGE_TOLERANCE, or None."""
-    a = outline
-    d = np.roll(outline, -1, axis=0) - a
-    t = np.clip(np.sum((point - a) * d, axis=1) / np.sum(d * d, axis=1), 0.0, 1.0)
-    gap = np.hypot(*(point - a - t[:, None] * d).T)
-    i = int(np.argmin(gap))
-    return i if gap[i] <= EDGE_TOLERANCE else None
-
-
 def _outward(outline: np.ndarray, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Edge i's ends and its outward unit normal (the outline is counter-clockwise: the normal is to its right)."""
-    a, b = outline[i], outline[(i + 1) % len(outline)]
-    d = b - a
-    return a, b, np.array([d[1], -d[0]]) / float(np.hypot(*d))
+    """Edge i's ends and its outward unit normal."""
+    return outline[i], outline[(i + 1) % len(outline)], outward_normals(outline)[i]
 
 
 def _on_outline(cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray) -> Section:
@@ -188,7 +176,7 @@ def _on_outline(cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray) ->
             "allowed: [x, y] on one of the outline's edges"
         )
     p_in = np.array(cfg.infeed, dtype=float)
-    i_in = edge_at(p_in, outline)
+    i_in = edge_at(outline, p_in, EDGE_TOLERANCE)
     if i_in is None:
         raise ScenarioError(
             f"{key(where, 'infeed')} = {list(cfg.infeed)}: not on an edge of conveyor.outline; "
@@ -206,7 +194,7 @@ def _on_outline(cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray) ->
     exits, open_edges = [], {i_in}
     for label, point in cfg.named_points():
         p = np.array(point, dtype=float)
-        i = edge_at(p, outline)
+        i = edge_at(outline, p, EDGE_TOLERANCE)
         if i is None or i == i_in:
             raise ScenarioError(
                 f"{where}.{label} = {list(point)}: not on an edge of conveyor.outline other than the infeed's (edge "
@@ -256,7 +244,7 @@ def _on_outline(cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray) ->
     half = np.max(np.abs(flow_outline), axis=0)
     transit = max(float(np.sum(np.abs(ex.point - section.to_flow(p_in)))) for ex in exits)
     n = len(outline)
-    normals = np.array([_outward(outline, i)[2] for i in range(n)])
+    normals = outward_normals(outline)
     lines = np.einsum("ij,ij->i", normals, outline)
     segments = np.stack([outline, np.roll(outline, -1, axis=0)], axis=1)
     crossings = Crossings(tuple(f"edge{i}" for i in range(n)), normals, lines, segments)
