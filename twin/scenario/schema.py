@@ -11,9 +11,11 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from twin.conveyor.outlined import outline_of, surface_layout
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
+from twin.flow.section import Section
 from twin.models import DYNAMICS
 from twin.registry import CELLS, PLANTS
 from twin.scenario.controller_config import ControllerConfig
@@ -118,9 +120,15 @@ class Scenario(Checked):
 
     def check(self, where: str) -> None:
         if self.flow.on:
-            layout = CELLS.load(self.conveyor.cell)(self.conveyor).layout()  # the surface its cell kind lays out
-            hx, hy = (float(v) for v in layout.half_extent)
-            self.flow.check_on_section((hx, hy), layout.pitch)
+            # the surface its cell kind lays out
+            layout = surface_layout(CELLS.load(self.conveyor.cell)(self.conveyor), self.conveyor)
+            outline = outline_of(layout)
+            if outline is None:
+                hx, hy = (float(v) for v in layout.half_extent)
+                self.flow.check_on_section((hx, hy), layout.pitch)
+            else:  # infeed and exits on the outline's edges, checked as the section is laid out
+                self.flow.check_sizes(layout.pitch)
+                Section.of(self.flow, layout.half_extent, outline)
             if self.flow.speed > self.controller.v_max:
                 raise ScenarioError(
                     f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "
