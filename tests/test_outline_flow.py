@@ -9,7 +9,13 @@ import pytest
 
 from twin import load_scenario, run
 from twin.cli import main
-from twin.conveyor.outline import footprint_clearance, outline_vertices, outward_normals, signed_area
+from twin.conveyor.outline import (
+    footprint_clearance,
+    outline_vertices,
+    outward_normals,
+    signed_area,
+    signed_distance,
+)
 from twin.conveyor.parcels import box_shape
 from twin.errors import ScenarioError
 from twin.flow.geometry import footprints_at
@@ -75,7 +81,10 @@ def test_the_section_on_the_l_is_laid_out_from_the_outline():
     )
     # the manhattan way from the infeed point to the outlet sizes the slots and the work checks
     assert section.transit == pytest.approx(3.4 + 3.4)
-    assert len(setup.layout.centers) == 40 * 12 + 12 * 28
+    # the hexagonal kind's wheels, clipped: each wheel's reach lies inside the L, and a module row is cut away
+    centres, reach = setup.layout.centers, setup.cell.reach
+    assert signed_distance(outline_vertices(L_OUTLINE), centres).min() >= reach - 1e-12
+    assert 0 < len(centres) < 3 * 27 * 24
 
 
 def test_a_path_that_would_cut_the_inner_corner_turns_inside_the_l():
@@ -179,7 +188,10 @@ def test_transfer_l_on_the_contact_plant_delivers_every_parcel_inside_the_outlin
     assert m["delivered"] == m["arrived"] > 20
     assert m["collisions"] == 0 and m["lost"] == 0
     assert m["outline_clearance_min"] >= 0.0
-    assert m["rollers"] == 40 * 12 + 12 * 28
+    assert m["cell"] == "omniwheel_hex"
+    # the wheels of the modules wholly inside the L: a little under its area's worth (8.16 m², 3 per module)
+    module_area = 1.5 * math.sqrt(3.0) * 0.1**2
+    assert 0.9 * 3 * 8.16 / module_area < m["rollers"] < 3 * 8.16 / module_area
 
 
 def test_a_t_shaped_sorter_sends_each_parcel_to_its_own_arm():
