@@ -190,7 +190,8 @@ def _check_on_surface(scenario: Scenario, j: int, layout: Layout, shape: ParcelS
     if np.min(extent) > 2 * np.min(half) or np.max(extent) > 2 * np.max(half):
         raise ScenarioError(
             f"{label}: footprint {extent[0]:.3g} x {extent[1]:.3g} m is larger than the "
-            f"{2 * half[0]:.3g} x {2 * half[1]:.3g} m surface (conveyor.rows, conveyor.cols, conveyor.pitch)"
+            f"{2 * half[0]:.3g} x {2 * half[1]:.3g} m surface "
+            "(conveyor.rows, conveyor.cols and the cells' spacing: conveyor.pitch, or hex_side for hexagonal modules)"
         )
     corners = footprints_at(shape.footprint, ref.states)  # (steps, corners, 2)
     out = (np.abs(corners) > half).any(axis=(1, 2))
