@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 import numpy as np
 
 from twin.control.base import align_heading
+from twin.control.estimator import make_estimator
 from twin.models import held_rollout
 from twin.outputs.metrics import episode_metrics
 from twin.outputs.trace import Trace
@@ -82,6 +83,12 @@ class Observation:
     active: np.ndarray  # (m,) slots with a parcel on the surface
     ids: list[int]  # (m,) the parcel each active slot holds
     windows: list[tuple[np.ndarray, np.ndarray]]  # (m,) reference poses (H+1, 3) and twists (H, 3)
+    estimated: np.ndarray | None = None  # (slots, 6) the estimator's (controller.estimator), None without one
+
+    @property
+    def state(self) -> np.ndarray:
+        """(slots, 6) what a controller acts on: the estimate when there is an estimator, else the measurement."""
+        return self.measured if self.estimated is None else self.estimated
 
 
 @dataclass
@@ -125,10 +132,13 @@ class Episode:
         s = setup.scenario
         self.setup, self.plant, self.task = setup, plant, task
         self.sensor = PoseSensor(s.faults, s.seed)
+        self.estimator = make_estimator(s, task.parcel_model)
         self.horizon, self.ts = s.controller.horizon, s.controller.ts
         self.trace = Trace.allocate(setup.steps, task.slots, self.horizon, self.ts)
         if setup.flow is not None:
             self.trace.flow_slots(setup.steps, task.slots)
+        if self.estimator is not None:
+            self.trace.estimates(setup.steps, task.slots)
         self.k = 0
         self.outcome: Outcome = OK
         self.finished = False  # the task's natural end (as opposed to a stop)
@@ -140,7 +150,7 @@ class Episode:
         return self.finished or not self.outcome.ok or self.k >= self.trace.steps
 
     def observe(self) -> Observation:
-        """Begin step k: the task places arrivals, the sensor measures, strays replan.
+        """Begin step k: the task places arrivals, the sensor measures, the estimator filters, strays replan.
 
         Once the episode is done (or the task refuses to go on), the closing state instead: measured,
         with no step begun (what an environment returns after its last step).
@@ -153,12 +163,13 @@ class Episode:
         true = self.plant.observe()
         measured = self.sensor.measure(true, self.plant.twists())
         open_step = not self.done
-        if open_step:
-            task.measured(k, measured)
         active = task.active()
         ids = [task.parcel_id(j) for j in active.tolist()]
+        estimated = None if self.estimator is None else self.estimator.estimate(k, measured, active, ids)
+        if open_step:  # the task replans from what the controllers will act on
+            task.measured(k, measured if estimated is None else estimated)
         windows = [task.window(k, j) for j in active.tolist()]
-        obs = Observation(k, true, measured, active, ids, windows)
+        obs = Observation(k, true, measured, active, ids, windows, estimated)
         self._observation = obs if open_step else None
         return obs
 
@@ -176,6 +187,8 @@ class Episode:
             parked = np.ones(len(u), dtype=bool)
             parked[obs.active] = False
             u[parked] = 0.0
+        if self.estimator is not None:
+            self.estimator.commanded(u, obs.active)
         predicted = command.predicted
         if predicted is None and plant.lookahead:  # the commands held: the rollers pre-steered along them
             predicted = [held_rollout(obs.true[j], u[j], self.ts, self.horizon) for j in range(len(u))]
@@ -185,6 +198,8 @@ class Episode:
             trace.x_ref[k, j] = ref_states[0]
             trace.u[k, j] = u[j]
             trace.predicted[k, j] = obs.true[j] if predicted is None else predicted[j]
+            if trace.x_est is not None and obs.estimated is not None:
+                trace.x_est[k, j] = align_heading(obs.estimated[j, :3], ref_states[0, 2])
         if command.ok is not None:
             trace.ok[k] = command.ok
         if command.step_ms is not None:

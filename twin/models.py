@@ -166,18 +166,35 @@ class ParcelModel:
             nxt = ca.vertcat(nxt, u)
         return ca.Function("F", [x, u], [nxt])
 
-    def _ramp_mean(self, nu: Any, u: Any, ts: float, ca: Any) -> Any:
-        """The mean twist u − Δ|Δ|/(2 a Ts) over a step in which friction ramps the parcel from ν to u."""
+    def _ramp_mean(self, nu: Any, u: Any, ts: float, lib: Any) -> Any:
+        """The mean twist u − Δ|Δ|/(2 a Ts) over a step in which friction ramps the parcel from ν to u.
+
+        Written once over `lib` (CasADi for the controllers, numpy for the estimator's prediction).
+        """
         change = u - nu
         lin, ang = self.rate_limits(ts)[0], self.rate_limits(ts)[-1]
         tiny = 1e-12  # keeps |Δ| differentiable at Δ = 0
         if self.kind == "holonomic":
-            size = ca.sqrt(change[0] ** 2 + change[1] ** 2 + tiny)
+            size = lib.sqrt(change[0] ** 2 + change[1] ** 2 + tiny)
             lag = [change[0] * size / (2 * lin), change[1] * size / (2 * lin)]
         else:
-            lag = [change[0] * ca.sqrt(change[0] ** 2 + tiny) / (2 * lin)]
-        lag.append(change[-1] * ca.sqrt(change[-1] ** 2 + tiny) / (2 * ang))
-        return u - ca.vertcat(*lag)
+            lag = [change[0] * lib.sqrt(change[0] ** 2 + tiny) / (2 * lin)]
+        lag.append(change[-1] * lib.sqrt(change[-1] ** 2 + tiny) / (2 * ang))
+        stack = getattr(lib, "vertcat", None)
+        return u - (stack(*lag) if stack is not None else np.array(lag))
+
+    def pose_step(self, pose: np.ndarray, nu: np.ndarray, u: np.ndarray, ts: float) -> tuple[np.ndarray, np.ndarray]:
+        """One Euler step of the pose (3,) in numpy, and its Jacobian ∂pose⁺/∂pose (3, 3): the estimator's model.
+
+        `nu` and `u` are model inputs (nu,): the parcel's twist at the start of the step (friction
+        dynamics; unused by the kinematic model) and the command. The same step as
+        `step_function(ts, "euler")`, so the filter predicts what the LMPC does.
+        """
+        drive = self._ramp_mean(nu, u, ts, np) if self.dynamics == "friction" else u
+        rates = np.array(self.pose_rates(pose, drive, np), dtype=float)
+        jac = np.eye(NX)
+        jac[0, 2], jac[1, 2] = -ts * rates[1], ts * rates[0]  # ∂(ẋ, ẏ)/∂θ is the velocity turned by 90°
+        return np.asarray(pose, dtype=float)[:NX] + ts * rates, jac
 
     def state(self, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
         """The model state (nx,) from a pose (3,) and the parcel's measured twist (3,)."""

@@ -61,7 +61,7 @@ class ControllerPolicy:
             ctrl = self._controller(pid)
             ref_states, ref_inputs = obs.windows[i]
             started = time.perf_counter()
-            res = ctrl.step(obs.measured[j], ref_states, ref_inputs)
+            res = ctrl.step(obs.state[j], ref_states, ref_inputs)
             step_ms[j] = 1e3 * (time.perf_counter() - started)
             solver_ms[j], ok[j] = res.solver_ms, res.ok
             u[j], predicted[j] = res.u, res.predicted

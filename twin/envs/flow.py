@@ -7,8 +7,9 @@ the parcels' MPCs.
 - action (float32, slots × 3): each slot's parcel-frame twist (v_x, v_y, ω) within the scenario's
   bounds (a speed above v_max is scaled back to it); a parked slot's command is ignored;
 - observation (float32, slots × (12 + 3 (Hp + 1))): per slot its mask (1 on the surface), measured
-  pose (x, y, θ), size (l, w), measured twist, target exit (x, y, heading) and the coordinator's
-  plan for it over the next Hp steps (x, y, θ each); zeros for a parked slot;
+  pose (x, y, θ), size (l, w), measured twist (both estimated with controller.estimator = "kalman"),
+  target exit (x, y, heading) and the coordinator's plan for it over the next Hp steps (x, y, θ
+  each); zeros for a parked slot;
 - reward: `delivered` per parcel delivered, −`gap` per metre of gap error of a singulated
   parcel (|gap − target| when it was paced, the shortfall otherwise), −`collision` per new
   collision; terms in `info`;
@@ -150,10 +151,10 @@ class FlowEnv(TwinEnv):
             exit_xy = section.to_world(ex.point)
             states, _ = now.windows[i]
             obs[j, 0] = 1.0
-            obs[j, 1:4] = now.measured[j, :3]
+            obs[j, 1:4] = now.state[j, :3]
             assert shape.half_size is not None  # a flow's parcels are boxes
             obs[j, 4:6] = 2.0 * shape.half_size[:2]
-            obs[j, 6:9] = now.measured[j, 3:6]
+            obs[j, 6:9] = now.state[j, 3:6]
             obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)
             obs[j, 12:] = states.ravel()
         return obs.ravel().astype(np.float32)

@@ -9,7 +9,8 @@ surface or tips (terminated; on the kinematic plant where the reference stays on
 - action: the command within the scenario's bounds, (v, ω) for the unicycle model or
   (v_x, v_y, ω) for the holonomic one; a holonomic speed above v_max is scaled back to v_max;
 - observation (float32, 6 + 6·Hp): the pose error in the parcel frame (e_x, e_y, e_θ), the
-  parcel's measured twist (v_x, v_y, ω), the next Hp reference poses in the parcel frame
+  parcel's measured twist (v_x, v_y, ω) (pose and twist estimated with controller.estimator = "kalman"),
+  the next Hp reference poses in the parcel frame
   (dx, dy, dθ each) and the reference twists over those steps (Hp = controller.horizon);
 - reward: −(min(|e_xy|²/p² + e_θ²/h², cost_cap) + effort · Σ (u_i/ū_i)²) after the step, with
   (p, h) the scenario's `controller.tolerance` (3 mm and 0.03 rad when it has none); the tracking
@@ -160,7 +161,7 @@ class TrackingEnv(TwinEnv):
         """
         obs = self._now
         states, ref_twist = obs.windows[0]
-        x, y, theta, *twist = obs.measured[0].tolist()
+        x, y, theta, *twist = obs.state[0].tolist()  # the estimate with controller.estimator
         c, s = math.cos(theta), math.sin(theta)
         seen = []
         for rx, ry, rtheta in states.tolist():

@@ -131,6 +131,10 @@ def episode_metrics(
         **plant_facts,
         **allocation_metrics(log),
     }
+    if trace.x_est is not None:  # controller.estimator: how far the estimates were from the true poses
+        err = trace.estimate_errors()
+        out["estimate_error_rms"] = _rms(err)
+        out["estimate_error_max"] = float(np.max(err)) if err.size else 0.0
     if setup.outline is not None:
         out["outline_clearance_min"] = outline_clearance_min(setup, trace)
     if task_metrics:

@@ -33,6 +33,7 @@ CSV_COLUMNS = (
     "allocation_residual",
 )
 ADDED_COLUMNS = ("v_y", "allocation_residual")  # since issue 12; older traces lack them, and they were 0 there
+ESTIMATE_COLUMNS = ("x_est", "y_est", "theta_est")  # after CSV_COLUMNS, only with controller.estimator
 
 
 @dataclass
@@ -44,6 +45,8 @@ class Trace:
     `predicted` holds each MPC horizon (k, j, H+1, 3); `slip` (k, j) is |commanded − achieved parcel
     velocity| [m/s] at the end of the step (0 on the kinematic plant without friction dynamics);
     `allocation_residual` (k, j) the part of the twist the rollers could not deliver [m/s] (qp allocation).
+    `x_est` (k, j, 3) the estimated pose the controllers acted on (controller.estimator; None without),
+    its heading next to θ_ref like `x`.
     """
 
     t: np.ndarray
@@ -58,6 +61,7 @@ class Trace:
     allocation_residual: np.ndarray
     active: np.ndarray | None = None  # (k, j) a flow's slots holding a parcel on the surface; None: all
     ids: np.ndarray | None = None  # (k, j) which parcel a flow's slot held (−1: none)
+    x_est: np.ndarray | None = None  # (k, j, 3) the estimated poses (controller.estimator); None: no estimator
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -87,6 +91,17 @@ class Trace:
         self.active = np.zeros((steps, slots), dtype=bool)
         self.ids = np.full((steps, slots), -1, dtype=np.int64)
 
+    def estimates(self, steps: int, slots: int) -> None:
+        """Make room for the estimated poses (a run with controller.estimator)."""
+        self.x_est = np.zeros((steps, slots, 3))
+
+    def estimate_errors(self) -> np.ndarray:
+        """|estimated − true| position [m] of every traced (step, parcel) entry (flat); empty without estimates."""
+        occupied = self.occupied()
+        if occupied.x_est is None:
+            return np.zeros(0)
+        return np.hypot(*(occupied.x_est[..., :2] - occupied.x[..., :2]).reshape(-1, 2).T)
+
     def occupied(self) -> Trace:
         """A flow's (step, slot) entries that held a parcel as one column (rows, 1, …), by parcel then time.
 
@@ -101,7 +116,11 @@ class Trace:
 
     def _entries(self, step: np.ndarray, slot: np.ndarray) -> Trace:
         """The entries (step, slot) as a one-parcel trace, in the given order."""
-        per_slot = [name for name in self.__dataclass_fields__ if name not in ("t", "active", "ids")]
+        per_slot = [
+            name
+            for name in self.__dataclass_fields__
+            if name not in ("t", "active", "ids") and getattr(self, name) is not None
+        ]
         return Trace(t=self.t[step], **{name: getattr(self, name)[step, slot][:, None] for name in per_slot})
 
     @property
@@ -145,13 +164,16 @@ class Trace:
         columns["v_y"] = self.u[..., 1].reshape(-1)
         columns["allocation_residual"] = self.allocation_residual.reshape(-1)
         assert tuple(columns) == CSV_COLUMNS
+        if self.x_est is not None:
+            for i, name in enumerate(ESTIMATE_COLUMNS):
+                columns[name] = self.x_est[..., i].reshape(-1)
         return columns
 
     def write_csv(self, path: Path) -> None:
-        """One row per (step, parcel), columns `CSV_COLUMNS`, full float precision."""
+        """One row per (step, parcel), columns `CSV_COLUMNS` (then `ESTIMATE_COLUMNS`), full float precision."""
         columns = self.to_dict()
         cells = [[repr(float(v)) for v in col] if col.dtype.kind == "f" else col.tolist() for col in columns.values()]
         with path.open("w", newline="") as fh:
             writer = csv.writer(fh)
-            writer.writerow(CSV_COLUMNS)
+            writer.writerow(columns)
             writer.writerows(zip(*cells, strict=True))

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from twin.control.estimator import ESTIMATORS
 from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 from twin.models import DYNAMICS, KINDS
@@ -43,6 +44,12 @@ class _ControllerShared(Checked):
         hi=1e3,
         doc="[position m, heading rad] errors weighed alike (Bryson: Q = diag(1/p², 1/p², 1/h²)) by the MPCs; "
         "empty: each kind's q",
+    )
+    estimator: str = spec(
+        "none",
+        choices=ESTIMATORS,
+        doc="none: the controllers act on the measured pose; kalman: on a Kalman filter's estimate, predicted "
+        "through faults.pose_delay (covariances from faults.pose_noise and plant.noise_variance)",
     )
 
     def check(self, where: str) -> None:
