@@ -13,6 +13,7 @@ from twin.errors import ScenarioError
 from twin.fields import Checked, key, spec
 
 TASKS = ("none", "singulate", "sort")
+ENTRIES = ("queue", "footprint")  # flow.entry: how the coordinator admits parcels across the infeed
 EDGES = ("west", "east", "south", "north")
 EDGE_TOLERANCE = 1e-6  # how far [m] an exit or outlet may lie from its edge line
 MAX_WEIGHT = 1e6  # largest flow.weights entry: a hundred of them still sum (and normalise) to finite numbers
@@ -83,6 +84,12 @@ class FlowConfig(Checked):
         "round_robin", choices=("random", "size", "round_robin"), doc="sort: which exit each parcel goes to"
     )
     planner: str = spec("reservation", choices=("reservation",), doc="the coordinator's planner")
+    entry: str = spec(
+        "queue",
+        choices=ENTRIES,
+        doc="queue: a parcel enters a circumcircle spacing behind the one before; footprint: once its footprint "
+        "(with the clearance) is clear of every plan, side by side too, a sort's parcels in their exit's lane",
+    )
     clearance: float = spec(0.05, lo=0.0, hi=10.0, doc="least planned distance between two footprints [m]")
     replan: float = spec(
         0.05, lo=0.0, lo_open=True, hi=10.0, doc="a parcel this far from its plan is replanned from where it is [m]"

@@ -64,9 +64,14 @@ class Planner(Reservations):
         return Motion(np.array([x, y, heading]), self.limits.speed, np.array([1.0, 0.0]))
 
     def admit(self, pid: int, motion: Motion, shape: ParcelShape, exit_: int, earliest: int) -> Plan | None:
-        """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear."""
+        """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear.
+
+        With `limits.queue` it enters no sooner than a circumcircle spacing behind the parcel before it;
+        otherwise (flow.entry = "footprint") only the exact footprint distances of the search hold it
+        back, so parcels may enter side by side.
+        """
         self.shapes[pid], self.entries[pid] = shape, motion
-        prev = self.latest_before(pid)
+        prev = self.latest_before(pid) if self.limits.queue else None
         if prev is not None:  # one behind the other at the infeed: never side by side into a merge
             spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
             earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))

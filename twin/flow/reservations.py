@@ -62,6 +62,7 @@ class Limits:
     ts: float
     singulate: bool
     accel: float  # acceleration every plan keeps within [m/s²], the same for all (see `planning_accel`)
+    queue: bool = True  # flow.entry = "queue": parcels enter one behind the other, spaced by their circumcircles
 
 
 class Reservations:

@@ -94,6 +94,31 @@ class Section:
         assert self.infeed is not None, "a section made by Section.of has its infeed"
         return self.infeed
 
+    def lane_offset(self, exit_: int, lateral: float, spread: float) -> float:
+        """The entry offset [m] (about the infeed's middle) of a parcel for exit `exit_` in its exit's lane.
+
+        flow.entry = "footprint": the infeed's span is cut into one lane per exit, side by side in the
+        order the exits lie across the flow (an exit on a side edge that comes first further out), so
+        parcels for different exits run in parallel and do not cross; the arrival's own offset
+        `lateral` (within ±`spread`/2) is kept, shrunk to its lane's width.
+        """
+        infeed, n = self.entry, len(self.exits)
+        if n == 1:
+            return lateral
+        order = sorted(range(n), key=lambda i: self._lane_key(self.exits[i]))
+        lo, hi = infeed.lo + infeed.margin, infeed.hi - infeed.margin
+        width = (hi - lo) / n
+        centre = lo + (order.index(exit_) + 0.5) * width
+        shrink = width / spread if spread > 0 else 0.0
+        return centre - infeed.y + min(shrink, 1.0) * lateral
+
+    @staticmethod
+    def _lane_key(ex: Exit) -> tuple[float, float]:
+        """Where an exit's lane lies across the flow: by its lateral place; on one side, the first exit outermost."""
+        y, x = float(ex.point[1]), float(ex.point[0])
+        side = float(np.sign(round(ex.normal[1], 9)))
+        return (y, side * x)
+
     @classmethod
     def of(cls, cfg: FlowConfig, world_half: np.ndarray, outline: np.ndarray | None = None) -> Section:
         """The section of `cfg` on the rectangle ±`world_half` [m], or on `outline` (v, 2) when one is given."""

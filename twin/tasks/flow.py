@@ -52,6 +52,7 @@ class FlowTask:
                 ts=self.ts,
                 singulate=s.flow.task == "singulate",
                 accel=planning_accel(min(s.flow.friction[0], s.conveyor.friction)),
+                queue=s.flow.entry == "queue",
             ),
         )
         self.pending = deque(self.flow.arrivals)
@@ -74,7 +75,10 @@ class FlowTask:
         while self.pending and self.pending[0].t <= t + 1e-9:
             a = self.pending.popleft()
             shape = self.flow.shapes[a.id]
-            motion = self.planner.entry_motion(a.lateral, a.heading, shape)
+            lateral = a.lateral
+            if self.cfg.entry == "footprint":  # each parcel in its exit's lane across the infeed
+                lateral = self.flow.section.lane_offset(a.exit, a.lateral, self.cfg.lateral_spread)
+            motion = self.planner.entry_motion(lateral, a.heading, shape)
             plan = self.planner.admit(a.id, motion, shape, a.exit, max(k, math.ceil(a.t / self.ts - 1e-9)))
             if plan is None:
                 self.log.records[a.id].status = "rejected"
