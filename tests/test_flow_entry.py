@@ -50,3 +50,11 @@ def test_footprint_entry_lets_parcels_enter_side_by_side_and_keeps_them_apart():
 def test_an_unknown_entry_rule_is_refused_naming_the_key():
     with pytest.raises(ScenarioError, match=r"flow\.entry.*footprint"):
         load_scenario("sort", {"flow.entry": "side_by_side"})
+
+
+def test_one_lane_still_queues():
+    """singulate has one outlet, so one lane: footprint entry admits its parcels exactly as the queue does."""
+    flow = {"plant.kind": "kinematic", "flow.rate": 4000, "flow.duration": 10}
+    queue = twin.run(load_scenario("singulate", flow)).flow
+    lane = twin.run(load_scenario("singulate", {**flow, "flow.entry": "footprint"})).flow
+    assert [r.row() for r in lane.records] == [r.row() for r in queue.records]

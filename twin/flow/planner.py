@@ -67,12 +67,14 @@ class Planner(Reservations):
         """Plan a new parcel entering at step ≥ `earliest`; None if no entry within MAX_ATTEMPTS tries is clear.
 
         With `limits.queue` it enters no sooner than a circumcircle spacing behind the parcel before it;
-        otherwise (flow.entry = "footprint") only the exact footprint distances of the search hold it
-        back, so parcels may enter side by side.
+        otherwise (flow.entry = "footprint") only behind the one before it in its own lane (for the same
+        exit): beside parcels for other exits only the exact footprint distances of the search hold
+        it back, so lanes enter side by side, while a lane still queues (entering closer behind in
+        one lane was measured to make parcels crawl where they merge, and lowered the throughput).
         """
         self.shapes[pid], self.entries[pid] = shape, motion
-        prev = self.latest_before(pid) if self.limits.queue else None
-        if prev is not None:  # one behind the other at the infeed: never side by side into a merge
+        prev = self.latest_before(pid, None if self.limits.queue else exit_)
+        if prev is not None:  # one behind the other at the infeed (in its lane): never side by side into a merge
             spacing = self.shapes[prev.id].radius + shape.radius + self.limits.clearance
             earliest = max(earliest, prev.start + math.ceil(spacing / self.limits.speed / self.limits.ts))
         plan, _ = search(self, pid, motion, exit_, earliest, entering=True)
