@@ -118,7 +118,7 @@ def test_the_trace_carries_the_estimates(tmp_path):
     path = tmp_path / "trace.csv"
     result.trace.write_csv(path)
     table = np.genfromtxt(path, delimiter=",", names=True)
-    assert table.dtype.names[-3:] == ("x_est", "y_est", "theta_est")
+    assert table.dtype.names[-6:] == ("x_est", "y_est", "theta_est", "x_meas", "y_meas", "theta_meas")
     np.testing.assert_allclose(table["x_est"], result.trace.x_est[:, 0, 0])
     assert np.abs(table["x_est"] - table["x"]).max() > 0  # estimates, not copies of the pose
 
@@ -126,3 +126,30 @@ def test_the_trace_carries_the_estimates(tmp_path):
 def test_an_unknown_estimator_is_refused_naming_the_key():
     with pytest.raises(ScenarioError, match=r"controller\.estimator.*kalman"):
         load_scenario("conveyor", {"controller.estimator": "luenberger"})
+
+
+def test_the_recording_holds_estimates_beside_measurements_and_true_poses(tmp_path):
+    from twin.cli import main
+    from twin.outputs.playback import read_recording
+
+    sets = ["--set", "controller.estimator=kalman", "--set", "faults.pose_noise=[0.005, 0.005, 0.02]"]
+    sets += ["--set", "faults.pose_delay=2", "--set", "reference.points=60"]
+    assert main(["run", "--plant", "kinematic", "--out", str(tmp_path / "t"), "--quiet", *sets]) == 0
+    rec = read_recording(tmp_path / "t" / "run.rrd")
+    rows = np.genfromtxt(tmp_path / "t" / "trace.csv", delimiter=",", names=True)
+    for entity, column in (("/plots/x/p0", "x"), ("/plots/x/p0_est", "x_est"), ("/plots/y/p0_meas", "y_meas")):
+        steps, values = rec.scalars(entity)
+        np.testing.assert_array_equal(steps, np.arange(60))
+        np.testing.assert_array_equal(values, rows[column])
+    _, points = rec.column("/world/estimates/p0", "Points3D:positions")
+    np.testing.assert_allclose([p[0][1] for p in points], rows["y_est"], atol=1e-6)  # float32
+    assert np.abs(rows["x_meas"] - rows["x"]).max() > 0.005 > np.abs(rows["x_est"] - rows["x"]).mean()
+
+    flow = ["--set", "flow.duration=4", "--set", "flow.drain=6", *sets[:6]]
+    assert main(["run", "singulate", "--plant", "kinematic", "--out", str(tmp_path / "f"), "--quiet", *flow]) == 0
+    rec = read_recording(tmp_path / "f" / "run.rrd")
+    result_rows = np.genfromtxt(tmp_path / "f" / "trace.csv", delimiter=",", names=True)
+    for entity, column in (("/world/estimates", "x_est"), ("/world/measured", "x_meas")):
+        _, points = rec.column(entity, "Points3D:positions")
+        xs = sorted(float(p[0]) for step in points for p in step)
+        np.testing.assert_allclose(xs, sorted(result_rows[column]), atol=1e-5)

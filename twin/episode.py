@@ -198,8 +198,9 @@ class Episode:
             trace.x_ref[k, j] = ref_states[0]
             trace.u[k, j] = u[j]
             trace.predicted[k, j] = obs.true[j] if predicted is None else predicted[j]
-            if trace.x_est is not None and obs.estimated is not None:
+            if trace.x_est is not None and trace.x_meas is not None and obs.estimated is not None:
                 trace.x_est[k, j] = align_heading(obs.estimated[j, :3], ref_states[0, 2])
+                trace.x_meas[k, j] = align_heading(obs.measured[j, :3], ref_states[0, 2])
         if command.ok is not None:
             trace.ok[k] = command.ok
         if command.step_ms is not None:

@@ -164,8 +164,29 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
         positions=lifted, colors=[palette.rgb8(palette.COMMANDED)] * len(lifted), radii=[-3.0] * len(lifted)
     )
     rec.send_columns("world/rollers/active", index, active.partition(roller_counts))
+    _log_estimates(rec, index, trace, active_slots, counts, z)
     _log_series(rec, index, result)
     _log_events(rec, result)
+
+
+def _log_estimates(
+    rec: rr.RecordingStream, index: list, trace: Trace, active_slots: np.ndarray, counts: list[int], z: float
+) -> None:
+    """Every parcel's estimated and measured pose as points beside its box (controller.estimator), slot order."""
+    if trace.x_est is None or trace.x_meas is None:
+        return
+    step, slot = np.nonzero(active_slots[: trace.steps])  # step by step, slots in order: as the boxes
+    for entity, poses, color in (
+        ("world/estimates", trace.x_est, palette.ESTIMATE),
+        ("world/measured", trace.x_meas, palette.MEASURED),
+    ):
+        xy = poses[step, slot, :2]
+        points = rr.Points3D.columns(
+            positions=np.column_stack([xy, np.full(len(xy), z + 6e-3)]),
+            colors=[palette.rgb8(color)] * len(xy),
+            radii=[-4.0] * len(xy),
+        )
+        rec.send_columns(entity, index, points.partition(counts))
 
 
 def _log_paths(rec: rr.RecordingStream, result: Result, z: float) -> None:

@@ -164,6 +164,8 @@ class RerunRecorder:
                 rec.send_columns(f"plots/{name}/p{j}_ref", index, rr.Scalars.columns(scalars=trace.x_ref[a:b, j, k]))
             for k, name in enumerate(("e_x", "e_y", "e_theta")):
                 rec.send_columns(f"plots/error/{name}/p{j}", index, rr.Scalars.columns(scalars=err[:, j, k]))
+            if trace.x_est is not None and trace.x_meas is not None:
+                self._send_estimates(index, trace, j, a, b)
             position = np.hypot(err[:, j, 0], err[:, j, 1])
             rec.send_columns(f"plots/error/position/p{j}", index, rr.Scalars.columns(scalars=position))
             rec.send_columns(f"plots/v/p{j}", index, rr.Scalars.columns(scalars=trace.u[a:b, j, 0]))
@@ -186,6 +188,22 @@ class RerunRecorder:
             if a <= k < b:
                 self._at(trace, k)
                 rec.log("camera", rr.Image(frame).compress(jpeg_quality=85))
+
+    def _send_estimates(self, index: list, trace: Trace, j: int, a: int, b: int) -> None:
+        """Parcel j's estimate and measurement beside its true pose (controller.estimator): plots and points."""
+        assert trace.x_est is not None and trace.x_meas is not None
+        rec, z = self._rec, self._z + 6e-3
+        for kind, poses, color in (("est", trace.x_est, palette.ESTIMATE), ("meas", trace.x_meas, palette.MEASURED)):
+            for k, name in enumerate(("x", "y", "theta")):
+                rec.send_columns(f"plots/{name}/p{j}_{kind}", index, rr.Scalars.columns(scalars=poses[a:b, j, k]))
+            points = np.column_stack([poses[a:b, j, :2], np.full(b - a, z)])
+            rec.send_columns(
+                f"world/{'estimates' if kind == 'est' else 'measured'}/p{j}",
+                index,
+                rr.Points3D.columns(positions=points, colors=[palette.rgb8(color)] * (b - a), radii=[-4.0] * (b - a)),
+            )
+        miss = np.hypot(*(trace.x_est[a:b, j, :2] - trace.x[a:b, j, :2]).T)
+        rec.send_columns(f"plots/error/estimate/p{j}", index, rr.Scalars.columns(scalars=miss))
 
     def _at(self, trace: Trace, k: int) -> None:
         """Log what follows at control step k (both timelines)."""

@@ -33,7 +33,8 @@ CSV_COLUMNS = (
     "allocation_residual",
 )
 ADDED_COLUMNS = ("v_y", "allocation_residual")  # since issue 12; older traces lack them, and they were 0 there
-ESTIMATE_COLUMNS = ("x_est", "y_est", "theta_est")  # after CSV_COLUMNS, only with controller.estimator
+# after CSV_COLUMNS, only with controller.estimator: the estimate the controller acted on, and the measurement
+ESTIMATE_COLUMNS = ("x_est", "y_est", "theta_est", "x_meas", "y_meas", "theta_meas")
 
 
 @dataclass
@@ -45,8 +46,8 @@ class Trace:
     `predicted` holds each MPC horizon (k, j, H+1, 3); `slip` (k, j) is |commanded − achieved parcel
     velocity| [m/s] at the end of the step (0 on the kinematic plant without friction dynamics);
     `allocation_residual` (k, j) the part of the twist the rollers could not deliver [m/s] (qp allocation).
-    `x_est` (k, j, 3) the estimated pose the controllers acted on (controller.estimator; None without),
-    its heading next to θ_ref like `x`.
+    `x_est` (k, j, 3) the estimated pose the controllers acted on and `x_meas` (k, j, 3) the sensor's
+    measurement it was made from (controller.estimator; None without), headings next to θ_ref like `x`.
     """
 
     t: np.ndarray
@@ -62,6 +63,7 @@ class Trace:
     active: np.ndarray | None = None  # (k, j) a flow's slots holding a parcel on the surface; None: all
     ids: np.ndarray | None = None  # (k, j) which parcel a flow's slot held (−1: none)
     x_est: np.ndarray | None = None  # (k, j, 3) the estimated poses (controller.estimator); None: no estimator
+    x_meas: np.ndarray | None = None  # (k, j, 3) the measured poses beside them (controller.estimator)
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -92,8 +94,9 @@ class Trace:
         self.ids = np.full((steps, slots), -1, dtype=np.int64)
 
     def estimates(self, steps: int, slots: int) -> None:
-        """Make room for the estimated poses (a run with controller.estimator)."""
+        """Make room for the estimated and measured poses (a run with controller.estimator)."""
         self.x_est = np.zeros((steps, slots, 3))
+        self.x_meas = np.zeros((steps, slots, 3))
 
     def estimate_errors(self) -> np.ndarray:
         """|estimated − true| position [m] of every traced (step, parcel) entry (flat); empty without estimates."""
@@ -164,9 +167,9 @@ class Trace:
         columns["v_y"] = self.u[..., 1].reshape(-1)
         columns["allocation_residual"] = self.allocation_residual.reshape(-1)
         assert tuple(columns) == CSV_COLUMNS
-        if self.x_est is not None:
+        if self.x_est is not None and self.x_meas is not None:
             for i, name in enumerate(ESTIMATE_COLUMNS):
-                columns[name] = self.x_est[..., i].reshape(-1)
+                columns[name] = (self.x_est if i < 3 else self.x_meas)[..., i % 3].reshape(-1)
         return columns
 
     def write_csv(self, path: Path) -> None:
