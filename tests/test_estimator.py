@@ -153,3 +153,14 @@ def test_the_recording_holds_estimates_beside_measurements_and_true_poses(tmp_pa
         _, points = rec.column(entity, "Points3D:positions")
         xs = sorted(float(p[0]) for step in points for p in step)
         np.testing.assert_allclose(xs, sorted(result_rows[column]), atol=1e-5)
+
+
+@pytest.mark.slow
+def test_on_the_contact_plant_the_filter_halves_the_tracking_error_under_noise_and_delay():
+    """The issue's target, on a quarter of the figure-eight: RMS position error with kalman ≤ 0.5× without."""
+    late = {**NOISE, "faults.pose_delay": 3, "reference.points": 100, "reference.laps": 0.25}
+    raw = twin.run(load_scenario("conveyor", late)).metrics
+    kf = twin.run(load_scenario("conveyor", {**late, "controller.estimator": "kalman"})).metrics
+    assert raw["plant"] == kf["plant"] == "contact"
+    assert kf["rms_pos"] <= 0.5 * raw["rms_pos"]
+    assert kf["estimate_error_rms"] < 0.005
