@@ -105,6 +105,7 @@ class Command:
     ok: np.ndarray | None = None  # (slots,)
     step_ms: np.ndarray | None = None  # (slots,)
     solver_ms: np.ndarray | None = None  # (slots,)
+    coordination_ms: np.ndarray | None = None  # (slots,) building the separation rows (flow.coordination = "mpc")
 
 
 @dataclass
@@ -207,6 +208,10 @@ class Episode:
             trace.step_ms[k] = command.step_ms
         if command.solver_ms is not None:
             trace.solver_ms[k] = command.solver_ms
+        if command.coordination_ms is not None:
+            if trace.coordination_ms is None:
+                trace.coordination_ms = np.zeros_like(trace.step_ms)
+            trace.coordination_ms[k] = command.coordination_ms
         if trace.active is not None and trace.ids is not None:
             trace.active[k, obs.active] = True
             trace.ids[k, obs.active] = obs.ids

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from twin.control.base import Controller, make_controller
-from twin.control.policy import ControllerPolicy
+from twin.control.policy import ControllerPolicy, flow_separation
 from twin.episode import Episode, Result
 from twin.errors import TwinError, TwinWarning
 from twin.interrupt import STOP, Interrupted, catching_stops
@@ -91,7 +91,7 @@ def run(
         if render_fps:
             plant.enable_camera(render_fps)
         task = make_task(setup, plant)
-        policy = ControllerPolicy(cfg, task, controller_factory)
+        policy = ControllerPolicy(cfg, task, controller_factory, separation=flow_separation(setup))
         if setup.flow is None:
             stage(f"building {task.slots} {cfg.kind.upper()} controller(s)")
             policy.prepare(range(task.slots))

@@ -39,6 +39,7 @@ import numpy as np
 
 from twin.control.base import ControlResult, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
+from twin.control.separation import SeparationRows
 from twin.models import NX, ParcelModel
 from twin.planar import wrap_scalar
 from twin.scenario.schema import ControllerConfig
@@ -304,11 +305,52 @@ class LinearMPC:
 
     def step(self, x: np.ndarray, ref_states: np.ndarray, ref_twist: np.ndarray) -> ControlResult:
         """`build_qp` and `solve_qp` on the buffers themselves (no CondensedQP), then the plan and its prediction."""
-        nu, has_plan = self._nu, self._plan is not None
+        has_plan = self._plan is not None
         self._condense(x, ref_states, ref_twist, self._x_prev, self._u_prev)
-        p, q, lb, ub, u_nom, free = self._out[:6]
+        p, q, lb, ub, u_nom = self._out[:5]
         warm = self._shifted_plan(u_nom) if has_plan and self._warm_starts else None
         u_tilde, solver_ms = self._backend.solve(p, q, lb, ub, warm, *self._rows)
+        return self._finish(x, u_tilde, solver_ms, has_plan)
+
+    def step_separated(
+        self, x: np.ndarray, ref_states: np.ndarray, ref_twist: np.ndarray, rows: SeparationRows, weight: float
+    ) -> ControlResult:
+        """`step` with separation rows (flow.coordination = "mpc"): one slack per neighbour, weighed by `weight`.
+
+        The rows n_kᵀ p ≥ bound_k − s_g bound the predicted centres, affine in ũ through Γ; the slacks
+        s ≥ 0 join ũ as variables with cost ½ weight s², so the QP stays feasible.
+        """
+        if not len(rows.bounds):
+            return self.step(x, ref_states, ref_twist)
+        has_plan, nx = self._plan is not None, self.model.nx
+        self._condense(x, ref_states, ref_twist, self._x_prev, self._u_prev)
+        p, q, lb, ub, _, free = self._out[:6]
+        n, m = len(q), rows.n_groups
+        gamma = self._gamma
+        pos = np.stack([gamma[rows.stages * nx], gamma[rows.stages * nx + 1]], axis=1)  # (r, 2, n)
+        sep = -np.einsum("rd,rdn->rn", rows.normals, pos)
+        slack = np.zeros((len(rows.bounds), m))
+        slack[np.arange(len(rows.bounds)), rows.groups] = -1.0
+        h_sep = -(rows.bounds - np.einsum("rd,rd->r", rows.normals, free[rows.stages, :2]))
+        g_rows, h_rows = self._rows
+        blocks = [np.hstack([sep, slack])]
+        bounds = [h_sep]
+        if g_rows is not None and h_rows is not None:
+            blocks.insert(0, np.hstack([g_rows, np.zeros((len(g_rows), m))]))
+            bounds.insert(0, h_rows)
+        p_ext = np.zeros((n + m, n + m))
+        p_ext[:n, :n] = p
+        p_ext[n:, n:] = weight * np.eye(m)
+        q_ext = np.concatenate([q, np.zeros(m)])
+        lb_ext, ub_ext = np.concatenate([lb, np.zeros(m)]), np.concatenate([ub, np.full(m, 1e3)])
+        g_ext, h_ext = np.vstack(blocks), np.concatenate(bounds)
+        z, solver_ms = self._backend.solve(p_ext, q_ext, lb_ext, ub_ext, None, g_ext, h_ext)
+        return self._finish(x, None if z is None else z[:n], solver_ms, has_plan)
+
+    def _finish(self, x: np.ndarray, u_tilde: np.ndarray | None, solver_ms: float, has_plan: bool) -> ControlResult:
+        """The plan of a solve ũ (or its fallback), remembered for the next step, with its prediction."""
+        nu = self._nu
+        lb, ub, u_nom, free = self._out[2], self._out[3], self._out[4], self._out[5]
         ok, status = outcome(u_tilde is not None, solver_ms, self._budget, has_plan=has_plan)
         if not ok:
             u_tilde = np.clip(self._shifted_plan(u_nom) if has_plan else -u_nom, lb, ub)

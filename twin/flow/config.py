@@ -84,6 +84,12 @@ class FlowConfig(Checked):
         "round_robin", choices=("random", "size", "round_robin"), doc="sort: which exit each parcel goes to"
     )
     planner: str = spec("reservation", choices=("reservation",), doc="the coordinator's planner")
+    coordination: str = spec(
+        "plans",
+        choices=("plans", "mpc"),
+        doc="plans: each parcel's MPC follows its plan alone; mpc: its LMPC also keeps its predicted footprint "
+        "clear of higher-priority neighbours' over the horizon (margin from plant.noise_variance)",
+    )
     entry: str = spec(
         "queue",
         choices=ENTRIES,

@@ -20,7 +20,9 @@ if TYPE_CHECKING:
     from twin.status import Outcome
 
 # metrics that measure the machine rather than the run: they differ between identical reruns
-TIMING_KEYS = frozenset({"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step", "allocation_ms"})
+TIMING_KEYS = frozenset(
+    {"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step", "allocation_ms", "coordination_ms"}
+)
 _AT_BOUND = 1e-6  # relative tolerance for counting a step as saturated
 
 
@@ -131,6 +133,10 @@ def episode_metrics(
         **plant_facts,
         **allocation_metrics(log),
     }
+    if trace.coordination_ms is not None:  # flow.coordination = "mpc": the separation rows' cost per parcel step
+        occupied = trace.occupied()
+        assert occupied.coordination_ms is not None
+        out["coordination_ms"] = summary(occupied.coordination_ms)
     if trace.x_est is not None:  # controller.estimator: how far the estimates were from the true poses
         err = trace.estimate_errors()
         out["estimate_error_rms"] = _rms(err)

@@ -64,6 +64,7 @@ class Trace:
     ids: np.ndarray | None = None  # (k, j) which parcel a flow's slot held (−1: none)
     x_est: np.ndarray | None = None  # (k, j, 3) the estimated poses (controller.estimator); None: no estimator
     x_meas: np.ndarray | None = None  # (k, j, 3) the measured poses beside them (controller.estimator)
+    coordination_ms: np.ndarray | None = None  # (k, j) building the separation rows (flow.coordination = "mpc")
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:

@@ -134,6 +134,11 @@ class Scenario(Checked):
                     f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "
                     "plans would ask more than the controllers may command; allowed: ≤ controller.v_max"
                 )
+            if self.flow.coordination == "mpc" and self.controller.kind != "lmpc":
+                raise ScenarioError(
+                    f"flow.coordination = 'mpc': the separation constraints are built into the LMPC, not "
+                    f"controller.kind = {self.controller.kind!r}; allowed: controller.kind = 'lmpc'"
+                )
             if self.controller.model != "holonomic":
                 raise ScenarioError(
                     f"controller.model = {self.controller.model!r}: a flow's plans move parcels sideways at a set "
