@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.flow.geometry import footprints_at
+from twin.flow.geometry import edge_normals, footprints_at
 
 
 @dataclass(frozen=True)
@@ -32,39 +32,35 @@ class SeparationRows:
     n_groups: int
 
 
-def _axes(corners: np.ndarray) -> np.ndarray:
-    """Unit edge normals (T, k, 2) of convex polygons (T, k, 2), both senses left to the caller."""
-    edges = np.roll(corners, -1, axis=1) - corners
-    normal = np.stack([edges[..., 1], -edges[..., 0]], axis=-1)
-    return normal / np.maximum(np.linalg.norm(normal, axis=-1, keepdims=True), 1e-12)
-
-
 def separation_rows(
     own: np.ndarray, footprint: np.ndarray, others: list[tuple[np.ndarray, np.ndarray]], margin: float
 ) -> SeparationRows:
     """Rows keeping a parcel near poses `own` (H, 3) `margin` [m] from each of `others` [(poses (H, 3), footprint)].
 
-    `own` and the others' poses are stages 1..H of the horizon; footprints are corners (k, 2) in the parcel frame.
+    `own` and the others' poses are stages 1..H of the horizon; footprints are corners (k, 2) in the
+    parcel frame. Neighbours with footprints of as many corners are measured at once.
     """
-    h = len(own)
-    mine = footprints_at(footprint, own)  # (H, k, 2)
-    normals, bounds, stages, groups = [], [], [], []
-    for g, (poses, fp) in enumerate(others):
-        theirs = footprints_at(fp, poses[:h])
-        axes = np.concatenate([_axes(mine), _axes(theirs)], axis=1)
-        axes = np.concatenate([axes, -axes], axis=1)  # (H, c, 2): each candidate, both senses
-        lo_mine = np.min(np.einsum("tcd,tkd->tck", axes, mine), axis=2)
-        hi_theirs = np.max(np.einsum("tcd,tkd->tck", axes, theirs), axis=2)
-        best = np.argmax(lo_mine - hi_theirs, axis=1)  # the axis with the widest gap (least overlap)
-        n = axes[np.arange(h), best]
-        extent = np.min(np.einsum("td,tkd->tk", n, mine - own[:, None, :2]), axis=1)  # ≤ 0: corner behind centre
-        normals.append(n)
-        bounds.append(hi_theirs[np.arange(h), best] - extent + margin)
-        stages.append(np.arange(1, h + 1))
-        groups.append(np.full(h, g))
-    if not others:
+    h, m = len(own), len(others)
+    if not m:
         empty = np.zeros(0)
         return SeparationRows(np.zeros((0, 2)), empty, empty.astype(int), empty.astype(int), 0)
-    return SeparationRows(
-        np.concatenate(normals), np.concatenate(bounds), np.concatenate(stages), np.concatenate(groups), len(others)
-    )
+    mine = footprints_at(footprint, own)  # (H, k, 2)
+    normals, bounds = np.zeros((m, h, 2)), np.zeros((m, h))
+    by_size: dict[int, list[int]] = {}
+    for g, (_, fp) in enumerate(others):
+        by_size.setdefault(len(fp), []).append(g)
+    own_axes = edge_normals(mine)
+    for members in by_size.values():
+        theirs = np.stack([footprints_at(others[g][1], others[g][0][:h]) for g in members])  # (g, H, k, 2)
+        mine_axes = np.broadcast_to(own_axes, (len(members), *own_axes.shape))
+        axes = np.concatenate([mine_axes, edge_normals(theirs)], axis=2)
+        axes = np.concatenate([axes, -axes], axis=2)  # (g, H, c, 2): each candidate, both senses
+        lo_mine = (axes @ mine.swapaxes(-1, -2)).min(axis=3)  # (g, H, c): projections of the corners
+        hi_theirs = (axes @ theirs.swapaxes(-1, -2)).max(axis=3)
+        best = np.argmax(lo_mine - hi_theirs, axis=2)[..., None]  # the axis with the widest gap (least overlap)
+        n = np.take_along_axis(axes, best[..., None], axis=2)[:, :, 0]  # (g, H, 2)
+        extent = (n[:, :, None, :] @ (mine - own[:, None, :2]).swapaxes(-1, -2)).min(axis=(2, 3))  # ≤ 0: behind
+        normals[members] = n
+        bounds[members] = np.take_along_axis(hi_theirs, best, axis=2)[..., 0] - extent + margin
+    stages = np.tile(np.arange(1, h + 1), m)
+    return SeparationRows(normals.reshape(-1, 2), bounds.reshape(-1), stages, np.repeat(np.arange(m), h), m)

@@ -9,7 +9,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.control.policy import ControllerPolicy
+from twin.control.policy import ControllerPolicy, flow_separation
 from twin.envs.base import TwinEnv
 from twin.envs.tracking import TrackingEnv
 from twin.errors import TwinError
@@ -40,7 +40,8 @@ class MpcPolicy:
             raise TwinError("MpcPolicy: the environment has not been reset")
         if env.episode != self._episode:  # a new episode: a flow's parcels are new, a tracker forgets warm starts
             if self._policy is None or self.flow:
-                self._policy = ControllerPolicy(env.scenario.controller, env.task)
+                separation = flow_separation(env.setup)  # flow.coordination = "mpc", as in `twin run`
+                self._policy = ControllerPolicy(env.scenario.controller, env.task, separation=separation)
             else:
                 self._policy.reset(env.task)
             self._episode = env.episode

@@ -17,7 +17,7 @@ def footprints_at(footprint: np.ndarray, poses: np.ndarray) -> np.ndarray:
     return np.stack([poses[:, :1] + c * fx - s * fy, poses[:, 1:2] + s * fx + c * fy], axis=-1)
 
 
-def _normals(poly: np.ndarray) -> np.ndarray:
+def edge_normals(poly: np.ndarray) -> np.ndarray:
     """Unit edge normals (T, k, 2) of polygons (T, k, 2)."""
     edges = np.roll(poly, -1, axis=-2) - poly
     normals = np.stack([edges[..., 1], -edges[..., 0]], axis=-1)
@@ -26,7 +26,7 @@ def _normals(poly: np.ndarray) -> np.ndarray:
 
 def overlapping(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Whether convex polygons a (T, k, 2) and b (T, m, 2) overlap, per row (T,): no separating edge normal."""
-    axes = np.concatenate([_normals(a), _normals(b)], axis=-2)  # (T, k + m, 2)
+    axes = np.concatenate([edge_normals(a), edge_normals(b)], axis=-2)  # (T, k + m, 2)
     pa = np.einsum("tad,tvd->tav", axes, a)
     pb = np.einsum("tad,tvd->tav", axes, b)
     apart = (pa.max(axis=-1) <= pb.min(axis=-1)) | (pb.max(axis=-1) <= pa.min(axis=-1))
