@@ -58,6 +58,7 @@ def test_a_coordinated_flow_reports_its_cost_and_without_noise_matches_the_plans
     plans = twin.run(load_scenario("sort", flow)).metrics
     mpc = twin.run(load_scenario("sort", {**flow, "flow.coordination": "mpc"})).metrics
     assert mpc["coordination_ms"]["median"] > 0 and "coordination_ms" not in plans
+    assert mpc["separation_short_steps"] == 0  # without noise the plans' 60 mm never crowd the 10 mm margin
     assert mpc["collisions"] == plans["collisions"] == 0
     assert mpc["delivered"] == plans["delivered"] > 0
 
@@ -70,3 +71,4 @@ def test_under_process_noise_the_coordinated_flow_does_not_collide():
     mpc = twin.run(load_scenario("singulate", {**noisy, "flow.coordination": "mpc"})).metrics
     assert plans["collisions"] > 0
     assert mpc["collisions"] == 0 and mpc["delivered"] == mpc["arrived"]
+    assert 0 < mpc["separation_slack_max"] < mpc["min_clearance"] + 0.066  # reported, never hidden

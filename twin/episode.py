@@ -106,6 +106,7 @@ class Command:
     step_ms: np.ndarray | None = None  # (slots,)
     solver_ms: np.ndarray | None = None  # (slots,)
     coordination_ms: np.ndarray | None = None  # (slots,) building the separation rows (flow.coordination = "mpc")
+    slack: np.ndarray | None = None  # (slots,) how far inside its separation margin each parcel had to plan [m]
 
 
 @dataclass
@@ -212,6 +213,10 @@ class Episode:
             if trace.coordination_ms is None:
                 trace.coordination_ms = np.zeros_like(trace.step_ms)
             trace.coordination_ms[k] = command.coordination_ms
+        if command.slack is not None:
+            if trace.slack is None:
+                trace.slack = np.zeros_like(trace.step_ms)
+            trace.slack[k] = command.slack
         if trace.active is not None and trace.ids is not None:
             trace.active[k, obs.active] = True
             trace.ids[k, obs.active] = obs.ids

@@ -320,6 +320,7 @@ class LinearMPC:
         The rows n_kᵀ p ≥ bound_k − s_g bound the predicted centres, affine in ũ through Γ; the slacks
         s ≥ 0 join ũ as variables with cost ½ weight s², so the QP stays feasible.
         """
+        self.slack = 0.0  # the largest slack of the last solve [m]: how far inside the margin it had to go
         if not len(rows.bounds):
             return self.step(x, ref_states, ref_twist)
         has_plan, nx = self._plan is not None, self.model.nx
@@ -345,6 +346,7 @@ class LinearMPC:
         lb_ext, ub_ext = np.concatenate([lb, np.zeros(m)]), np.concatenate([ub, np.full(m, 1e3)])
         g_ext, h_ext = np.vstack(blocks), np.concatenate(bounds)
         z, solver_ms = self._backend.solve(p_ext, q_ext, lb_ext, ub_ext, None, g_ext, h_ext)
+        self.slack = 0.0 if z is None else float(np.max(z[n:]))
         return self._finish(x, None if z is None else z[:n], solver_ms, has_plan)
 
     def _finish(self, x: np.ndarray, u_tilde: np.ndarray | None, solver_ms: float, has_plan: bool) -> ControlResult:

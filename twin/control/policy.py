@@ -114,6 +114,7 @@ class ControllerPolicy:
         self.failed = []
         order = list(enumerate(obs.active.tolist()))
         coordination_ms = np.zeros(slots) if self.separation is not None else None
+        slack = np.zeros(slots)
         if self.separation is not None:  # priority order: a parcel yields to those that arrived before it
             order.sort(key=lambda item: obs.ids[item[0]])
         solved: dict[int, np.ndarray] = {}  # this step's horizons of the parcels solved so far
@@ -126,6 +127,7 @@ class ControllerPolicy:
                 rows = self._rows(pid, obs.state[j], ref_states, solved)
                 coordination_ms[j] = 1e3 * (time.perf_counter() - started)
                 res = ctrl.step_separated(obs.state[j], ref_states, ref_inputs, rows, self.separation.weight)  # type: ignore[attr-defined]
+                slack[j] = ctrl.slack  # type: ignore[attr-defined]
                 solved[pid] = res.predicted
                 self._last[pid] = res.predicted
             else:
@@ -141,7 +143,9 @@ class ControllerPolicy:
             self._last = {pid: h for pid, h in self._last.items() if pid in on}
         held = self.cfg.horizon + 1  # a parked slot is expected to stay where it is
         horizons = [np.repeat(obs.true[j][None], held, axis=0) if p is None else p for j, p in enumerate(predicted)]
-        return Command(u, horizons, ok, step_ms, solver_ms, coordination_ms)
+        return Command(
+            u, horizons, ok, step_ms, solver_ms, coordination_ms, slack if coordination_ms is not None else None
+        )
 
     def _rows(self, pid: int, x: np.ndarray, ref_states: np.ndarray, solved: dict[int, np.ndarray]) -> Any:
         """Separation rows of parcel `pid` against the higher-priority parcels within reach, solved this step."""

@@ -24,6 +24,7 @@ TIMING_KEYS = frozenset(
     {"step_ms", "solver_ms", "wall_s", "rtf", "physics_us_per_step", "allocation_ms", "coordination_ms"}
 )
 _AT_BOUND = 1e-6  # relative tolerance for counting a step as saturated
+SLACK_REPORTED = 1e-3  # [m] a separation slack above this counts as a step the margin was not kept
 
 
 def at_bound(values: np.ndarray, bound: float | np.ndarray) -> np.ndarray:
@@ -137,6 +138,9 @@ def episode_metrics(
         occupied = trace.occupied()
         assert occupied.coordination_ms is not None
         out["coordination_ms"] = summary(occupied.coordination_ms)
+        if occupied.slack is not None:  # the margin not kept, reported: parcel steps and the worst [m]
+            out["separation_slack_max"] = float(np.max(occupied.slack)) if occupied.slack.size else 0.0
+            out["separation_short_steps"] = int(np.sum(occupied.slack > SLACK_REPORTED))
     if trace.x_est is not None:  # controller.estimator: how far the estimates were from the true poses
         err = trace.estimate_errors()
         out["estimate_error_rms"] = _rms(err)

@@ -65,6 +65,7 @@ class Trace:
     x_est: np.ndarray | None = None  # (k, j, 3) the estimated poses (controller.estimator); None: no estimator
     x_meas: np.ndarray | None = None  # (k, j, 3) the measured poses beside them (controller.estimator)
     coordination_ms: np.ndarray | None = None  # (k, j) building the separation rows (flow.coordination = "mpc")
+    slack: np.ndarray | None = None  # (k, j) how far inside its separation margin a parcel had to plan [m]
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
