@@ -72,3 +72,11 @@ def test_under_process_noise_the_coordinated_flow_does_not_collide():
     assert plans["collisions"] > 0
     assert mpc["collisions"] == 0 and mpc["delivered"] == mpc["arrived"]
     assert 0 < mpc["separation_slack_max"] < mpc["min_clearance"] + 0.066  # reported, never hidden
+
+
+def test_compare_refuses_coordination_before_any_run(tmp_path, capsys):
+    from twin.cli import main
+
+    args = ["compare", "singulate", "--plant", "kinematic", "--no-rrd", "--out", str(tmp_path / "c")]
+    assert main([*args, "--set", "flow.coordination=mpc"]) == 2
+    assert "flow.coordination" in capsys.readouterr().err and not (tmp_path / "c").exists()
