@@ -80,3 +80,18 @@ def test_compare_refuses_coordination_before_any_run(tmp_path, capsys):
     args = ["compare", "singulate", "--plant", "kinematic", "--no-rrd", "--out", str(tmp_path / "c")]
     assert main([*args, "--set", "flow.coordination=mpc"]) == 2
     assert "flow.coordination" in capsys.readouterr().err and not (tmp_path / "c").exists()
+
+
+def test_a_flow_recording_draws_the_lines_the_parcels_keep_to(tmp_path):
+    """The lines of the run's steps are in the recording, step by step, each a 0.4 m segment across its axis."""
+    from twin.cli import main
+    from twin.outputs.playback import read_recording
+
+    sets = ["--set", "flow.coordination=mpc", "--set", "plant.noise_variance=2e-4", "--set", "flow.duration=10"]
+    assert main(["run", "singulate", "--plant", "kinematic", "--out", str(tmp_path / "f"), "--quiet", *sets]) == 0
+    rec = read_recording(tmp_path / "f" / "run.rrd")
+    steps, strips = rec.column("/world/separation", "LineStrips3D:strips")
+    drawn = [len(s) for s in strips]
+    assert sum(drawn) > 0 and len(steps) > 0
+    segment = np.array(next(s for s in strips if len(s))[0])[:, :2]
+    assert np.hypot(*(segment[1] - segment[0])) == pytest.approx(0.4, abs=1e-5)  # float32

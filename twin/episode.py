@@ -107,6 +107,7 @@ class Command:
     solver_ms: np.ndarray | None = None  # (slots,)
     coordination_ms: np.ndarray | None = None  # (slots,) building the separation rows (flow.coordination = "mpc")
     slack: np.ndarray | None = None  # (slots,) how far inside its separation margin each parcel had to plan [m]
+    lines: np.ndarray | None = None  # (g, 2, 2) the separating lines the parcels keep to this step [m]
 
 
 @dataclass
@@ -217,6 +218,10 @@ class Episode:
             if trace.slack is None:
                 trace.slack = np.zeros_like(trace.step_ms)
             trace.slack[k] = command.slack
+        if command.lines is not None:
+            if trace.lines is None:
+                trace.lines = [np.zeros((0, 2, 2))] * trace.steps
+            trace.lines[k] = command.lines
         if trace.active is not None and trace.ids is not None:
             trace.active[k, obs.active] = True
             trace.ids[k, obs.active] = obs.ids

@@ -14,6 +14,7 @@ HORIZON = (1.0, 0.78, 0.16)  # the MPC's predicted horizon
 OUTLINE = (0.3, 0.85, 0.55)  # the edge of a surface of any outline (conveyor.outline)
 ESTIMATE = (0.75, 0.45, 1.0)  # the estimated pose (controller.estimator), violet
 MEASURED = (1.0, 0.3, 0.6)  # the measured pose it was made from, pink
+SEPARATION = (1.0, 1.0, 0.4)  # a separating line a parcel keeps to (flow.coordination = "mpc"), yellow
 
 
 def parcel_color(j: int) -> tuple[float, float, float]:

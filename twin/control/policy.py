@@ -115,6 +115,7 @@ class ControllerPolicy:
         order = list(enumerate(obs.active.tolist()))
         coordination_ms = np.zeros(slots) if self.separation is not None else None
         slack = np.zeros(slots)
+        lines: list[np.ndarray] = []  # the separating lines kept at the first stage (g, 2, 2) each
         if self.separation is not None:  # priority order: a parcel yields to those that arrived before it
             order.sort(key=lambda item: obs.ids[item[0]])
         solved: dict[int, np.ndarray] = {}  # this step's horizons of the parcels solved so far
@@ -128,6 +129,8 @@ class ControllerPolicy:
                 coordination_ms[j] = 1e3 * (time.perf_counter() - started)
                 res = ctrl.step_separated(obs.state[j], ref_states, ref_inputs, rows, self.separation.weight)  # type: ignore[attr-defined]
                 slack[j] = ctrl.slack  # type: ignore[attr-defined]
+                if len(rows.bounds):
+                    lines.append(rows.lines(res.predicted[1]))
                 solved[pid] = res.predicted
                 self._last[pid] = res.predicted
             else:
@@ -143,9 +146,10 @@ class ControllerPolicy:
             self._last = {pid: h for pid, h in self._last.items() if pid in on}
         held = self.cfg.horizon + 1  # a parked slot is expected to stay where it is
         horizons = [np.repeat(obs.true[j][None], held, axis=0) if p is None else p for j, p in enumerate(predicted)]
-        return Command(
-            u, horizons, ok, step_ms, solver_ms, coordination_ms, slack if coordination_ms is not None else None
-        )
+        if coordination_ms is None:
+            return Command(u, horizons, ok, step_ms, solver_ms)
+        kept = np.concatenate(lines) if lines else np.zeros((0, 2, 2))
+        return Command(u, horizons, ok, step_ms, solver_ms, coordination_ms, slack, kept)
 
     def _rows(self, pid: int, x: np.ndarray, ref_states: np.ndarray, solved: dict[int, np.ndarray]) -> Any:
         """Separation rows of parcel `pid` against the higher-priority parcels within reach, solved this step."""

@@ -23,13 +23,26 @@ from twin.flow.geometry import edge_normals, footprints_at
 
 @dataclass(frozen=True)
 class SeparationRows:
-    """Rows n_kᵀ p_{stage_k} ≥ bound_k − s_{group_k}: normals (m, 2), bounds (m,), stages (m,) in 1..H, groups (m,)."""
+    """Rows n_kᵀ p_{stage_k} ≥ bound_k − s_{group_k}: normals (m, 2), bounds (m,), stages (m,) in 1..H, groups (m,).
+
+    `edges` (m,): where the footprint itself must stay beyond, n_kᵀ v ≥ edge_k for its corners v: the
+    line the parcel keeps to (drawn in a flow's recording).
+    """
 
     normals: np.ndarray
     bounds: np.ndarray
     stages: np.ndarray
     groups: np.ndarray
     n_groups: int
+    edges: np.ndarray
+
+    def lines(self, centre: np.ndarray, half_length: float = 0.2) -> np.ndarray:
+        """The first stage's lines as segments (g, 2, 2) [m] centred where `centre` (2,) projects onto each."""
+        first = self.stages == 1
+        n, edge = self.normals[first], self.edges[first]
+        foot = centre[None, :2] + (edge - n @ centre[:2])[:, None] * n
+        along = np.column_stack([-n[:, 1], n[:, 0]]) * half_length
+        return np.stack([foot - along, foot + along], axis=1)
 
 
 def separation_rows(
@@ -43,9 +56,9 @@ def separation_rows(
     h, m = len(own), len(others)
     if not m:
         empty = np.zeros(0)
-        return SeparationRows(np.zeros((0, 2)), empty, empty.astype(int), empty.astype(int), 0)
+        return SeparationRows(np.zeros((0, 2)), empty, empty.astype(int), empty.astype(int), 0, empty)
     mine = footprints_at(footprint, own)  # (H, k, 2)
-    normals, bounds = np.zeros((m, h, 2)), np.zeros((m, h))
+    normals, bounds, edges = np.zeros((m, h, 2)), np.zeros((m, h)), np.zeros((m, h))
     by_size: dict[int, list[int]] = {}
     for g, (_, fp) in enumerate(others):
         by_size.setdefault(len(fp), []).append(g)
@@ -61,6 +74,8 @@ def separation_rows(
         n = np.take_along_axis(axes, best[..., None], axis=2)[:, :, 0]  # (g, H, 2)
         extent = (n[:, :, None, :] @ (mine - own[:, None, :2]).swapaxes(-1, -2)).min(axis=(2, 3))  # ≤ 0: behind
         normals[members] = n
-        bounds[members] = np.take_along_axis(hi_theirs, best, axis=2)[..., 0] - extent + margin
+        edges[members] = np.take_along_axis(hi_theirs, best, axis=2)[..., 0] + margin
+        bounds[members] = edges[members] - extent
     stages = np.tile(np.arange(1, h + 1), m)
-    return SeparationRows(normals.reshape(-1, 2), bounds.reshape(-1), stages, np.repeat(np.arange(m), h), m)
+    groups = np.repeat(np.arange(m), h)
+    return SeparationRows(normals.reshape(-1, 2), bounds.reshape(-1), stages, groups, m, edges.reshape(-1))

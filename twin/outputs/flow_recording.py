@@ -165,8 +165,21 @@ def _log(rec: rr.RecordingStream, result: Result) -> None:
     )
     rec.send_columns("world/rollers/active", index, active.partition(roller_counts))
     _log_estimates(rec, index, trace, active_slots, counts, z)
+    _log_separation(rec, index, trace, z)
     _log_series(rec, index, result)
     _log_events(rec, result)
+
+
+def _log_separation(rec: rr.RecordingStream, index: list, trace: Trace, z: float) -> None:
+    """The lines the parcels keep to (flow.coordination = "mpc"), every step, as short segments."""
+    if trace.lines is None:
+        return
+    segments = trace.lines[: trace.steps]
+    strips = [np.column_stack([seg, np.full(2, z + 5e-3)]) for step in segments for seg in step]
+    lines = rr.LineStrips3D.columns(
+        strips=strips, colors=[palette.rgb8(palette.SEPARATION)] * len(strips), radii=[-1.5] * len(strips)
+    )
+    rec.send_columns("world/separation", index, lines.partition([len(step) for step in segments]))
 
 
 def _log_estimates(

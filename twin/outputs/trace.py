@@ -66,6 +66,7 @@ class Trace:
     x_meas: np.ndarray | None = None  # (k, j, 3) the measured poses beside them (controller.estimator)
     coordination_ms: np.ndarray | None = None  # (k, j) building the separation rows (flow.coordination = "mpc")
     slack: np.ndarray | None = None  # (k, j) how far inside its separation margin a parcel had to plan [m]
+    lines: list[np.ndarray] | None = None  # per step k: the separating lines kept (g, 2, 2) [m], all parcels
 
     @classmethod
     def allocate(cls, steps: int, n_parcels: int, horizon: int, ts: float) -> Trace:
@@ -124,7 +125,7 @@ class Trace:
         per_slot = [
             name
             for name in self.__dataclass_fields__
-            if name not in ("t", "active", "ids") and getattr(self, name) is not None
+            if name not in ("t", "active", "ids", "lines") and getattr(self, name) is not None
         ]
         return Trace(t=self.t[step], **{name: getattr(self, name)[step, slot][:, None] for name in per_slot})
 
