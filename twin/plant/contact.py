@@ -4,236 +4,79 @@ One control step runs its allocation stage (the inverse kinematics: rollers near
 their setpoints, looking ahead along the MPC horizons), places the pooled roller bodies under and
 around the parcels (conveyor.rollers = "pool"; with "all" every cell has its own body), and then
 runs Ts/dt physics steps inside MuJoCo, where the per-joint PIDs track the setpoints. The
-controllers only ever see the measured poses.
+controllers only ever see the measured poses. What it shares with the surface plant (parcels,
+slots, checks, log) is `twin.plant.friction`'s.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import logging
-import time
-from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-import mujoco
 import numpy as np
 
-from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.conveyor.mjcf import compiled_model
-from twin.planar import to_world, twist_to_body, wrap_angle
-from twin.plant.base import Scene, StepLog, left_surface
-from twin.plant.camera import Camera
-from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
-from twin.plant.parcel_slots import ParcelSlots
+from twin.plant.friction import FrictionPlant
 from twin.plant.roller_bank import FullGrid, PooledGrid, pooled_slots
-from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
-    from twin.conveyor.parcels import ParcelShape
+    from twin.conveyor.allocation import DriveSet
     from twin.setup import Setup
 
-MAX_TILT_DEG = 30.0  # a parcel tilted further has tipped over
-log = logging.getLogger("twin")
-# MuJoCo's own warnings go to our log, not to MUJOCO_LOG.TXT in the current folder: the plant reads
-# the warning counters itself and stops a run that diverges
-mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
 
-
-class ContactPlant:
+class ContactPlant(FrictionPlant):
     """N parcels on the generated conveyor; its allocation looks ahead along the horizons it is handed."""
-
-    lookahead = True
 
     def __init__(self, setup: Setup, start_poses: np.ndarray | None = None) -> None:
         cfg = setup.scenario.conveyor
-        self._ts = setup.scenario.controller.ts
-        self.substeps = setup.scenario.substeps
-        self.layout, self.shapes = setup.layout, list(setup.shapes)
-        self.outline = setup.outline  # the surface's polygon (conveyor.outline), None: the rectangle
-        self.open_edges = setup.flow is not None  # a flow's parcels leave across the edges by design
-        # the parcels on the surface: a flow's slots start parked
-        self.active = np.full(len(self.shapes), not self.open_edges)
-        faults = setup.faults
-        stuck = ~np.isnan(faults.stuck_angle)
-        self._healthy = ~faults.dead & ~stuck
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
-        self.model = compiled_model(setup, start_poses, pool=slots)
-        self.data = mujoco.MjData(self.model)
-        self.parcels = ParcelBodies(self.model, len(self.shapes))
-        self.slots = ParcelSlots(self.model, self.data, self.parcels, self.shapes, cfg.friction, setup.cell.top)
+        model = compiled_model(setup, start_poses, pool=slots)
+        super().__init__(setup, model)
+        reach = 0.0
         if slots:
             pooled = PooledGrid(self.model, setup, slots)
             self.bank: FullGrid | PooledGrid = pooled
-            reach = pooled.reach + pooled.guard
+            reach = pooled.reach + pooled.guard  # its bodies stand wherever a parcel can touch within the step
         else:
             self.bank = FullGrid(self.model, self.data, setup)
-            reach = 0.0
         self.rollers = self.bank.joints
-        self.cell = setup.cell  # the cells' hardware: their tops, drives and drawing
-        drives = self.cell.drives(self.layout)
-        self.radius = drives.radius
-        self.allocation = RollerAllocation.of(
-            self.layout,
-            tuple(self.shapes),
-            faults,
-            drives,
-            margin=cfg.drive_margin,
-            lookahead=cfg.lookahead,
-            reach=reach,
-            method=cfg.allocation,
-            speed_max=cfg.roller_speed_max,
-        )
-        mujoco.mj_forward(self.model, self.data)
-        self.driven = np.zeros(0, dtype=int)
-        self._predicted: list[np.ndarray] = [pose[None] for pose in self.observe()]
-        self.outcome: Outcome = OK
-        self.log = StepLog(actuated=True)
-        self._physics_s = 0.0
-        self._physics_steps = 0
-        self._warnings = warning_counts(self.data)
-        self._camera: Camera | None = None
-        self._frame_every = 0
+        self._ready(setup, reach=reach)
 
     @classmethod
     def from_setup(cls, setup: Setup) -> ContactPlant:
         return cls(setup)
 
-    def observe(self) -> np.ndarray:
-        return self.parcels.poses(self.data)
+    def cell_angles(self) -> np.ndarray:
+        return self.bank.cell_angles(self.data)
 
-    def twists(self) -> np.ndarray:
-        """Parcel-frame (v_x, v_y, ω) of every parcel, from MuJoCo's velocities."""
-        return twist_to_body(self.parcels.velocities(self.data), self.observe()[:, 2])
-
-    def expect(self, predicted: Sequence[np.ndarray]) -> None:
-        """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
-        self._predicted = list(predicted)
-
-    def surface_velocity(self, angle: np.ndarray, spin: np.ndarray) -> np.ndarray:
-        """Top-of-roller velocities (m, 2) [m/s] of rollers at steer `angle` [rad] spinning at `spin` [rad/s]."""
-        return (spin * self.radius)[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
-
-    def scene(self) -> Scene:
-        """The surface read back from the compiled model, every cell (pooled or not) drawn where it is."""
-        parcels = [self.slots.geometry(j) for j in range(len(self.shapes))]
-        surface = self.model.geom("surface").size[:2].copy()
-        return Scene(parcels=parcels, surface_half=surface, cells=self.cell.drawing(self.layout))
-
-    def step(self, u: np.ndarray) -> None:
+    def _actuate(self, drive: DriveSet, poses: np.ndarray) -> str | None:
+        """Roller bodies where they are needed; the released ones hold their angle, the driven get setpoints."""
         d = self.data
-        u = np.asarray(u, dtype=float)
-        poses = self.observe()
-        start_pose = self.parcels.body_poses(d)
-        drive = self._allocate(poses, u)
         fault = self.bank.place(d, np.union1d(drive.cells, drive.reach), d.time, poses)
         if fault is not None:
-            self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
-            return
+            return fault
         # rollers driven last step and not now hold their angle (those that left the pool are parked)
         released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
         self.rollers.hold(d, self.bank.bodies(self.bank.placed(released)))
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
-        self.driven = drive.cells
-        start = time.perf_counter()
-        self.rollers.advance(self.model, d, self.substeps)
-        self._physics_s += time.perf_counter() - start
-        self._physics_steps += self.substeps
-        self._measure(u, drive, start_pose)
-        step = len(self.log.body_pose) - 1
-        if self._camera is not None and step % self._frame_every == 0:
-            self.log.frames.append((step, self._camera.render(d)))
+        return None
 
-    def enable_camera(self, fps: float) -> None:
-        """Render a frame every 1/fps simulated seconds (rounded to whole control steps)."""
-        self._frame_every = max(1, round(1.0 / (fps * self._ts)))
-        self._camera = Camera(self.model, extent=float(np.max(self.layout.half_extent)))
+    def _physics(self) -> None:
+        self.rollers.advance(self.model, self.data, self.substeps)
 
-    def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
-        """Log the finished step (all StepLog lists grow together) and check for faults."""
-        vel = self.parcels.velocities(self.data)
-        poses = self.observe()
-        commanded = to_world(u[:, :2], poses[:, 2])
-        log = self.log
-        log.body_pose.append(start_pose)
-        log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
-        if drive.residual is not None:
-            log.residual.append(drive.residual)
-            log.allocation_ms.append(drive.solve_ms / len(self.shapes))
+    def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
         bodies = self.bank.bodies(drive.cells)
-        angle, spin = self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
-        log.driven.append(drive.cells)
-        log.roller_angle.append(angle)
-        log.roller_spin.append(spin)
-        log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
-        log.achieved.append(self.surface_velocity(angle, spin))
-        # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
-        healthy = self._healthy[drive.cells]
-        spin_err = (drive.spin - spin)[healthy] * self.radius
-        log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
-        steer_err = wrap_angle(drive.angle - angle)[healthy]
-        log.steer_error.append(float(np.sqrt(np.mean(steer_err**2))) if steer_err.size else np.nan)
-        tilt = self.parcels.tilts_deg(self.data)
-        log.tilt_max_deg.append(float(tilt.max()))
-        self.outcome = self._check(poses, tilt)
+        return self.rollers.angles(self.data, bodies), self.rollers.spins(self.data, bodies)
 
-    def _allocate(self, poses: np.ndarray, u: np.ndarray) -> DriveSet:
-        """The allocation for the parcels on the surface (a flow's parked slots take no rollers)."""
-        angles = self.bank.cell_angles(self.data)
-        if not self.open_edges:  # a fixed set of parcels, all on the surface
-            return self.allocation(poses, u, self._predicted, angles)
-        on = np.flatnonzero(self.active)
-        if not on.size:  # nothing on the surface: every roller idles
-            none = np.zeros(0, dtype=int)
-            residual = None if self.allocation.qp is None else np.zeros(len(self.shapes))
-            return DriveSet(none, none, np.zeros(0), np.zeros(0), none, residual)
-        allocation = dataclasses.replace(self.allocation, shapes=tuple(self.shapes[j] for j in on))
-        drive = allocation(poses[on], u[on], [self._predicted[j] for j in on], angles)
-        if drive.residual is None:
-            return drive
-        residual = np.zeros(len(self.shapes))
-        residual[on] = drive.residual
-        return dataclasses.replace(drive, owner=on[drive.owner], residual=residual)
+    def bare_cells(self, poses: np.ndarray) -> str | None:
+        return self.bank.bare_cells(poses)
 
-    def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
-        """Put parcel slot j (a box) on the cells at `pose` moving with parcel-frame `twist` (a flow's arrival)."""
-        self.slots.place(j, shape, pose, twist)
-        self.active[j] = True
+    def shapes_changed(self) -> None:
         self.bank.set_shapes(tuple(self.shapes))
-
-    def park(self, j: int, pose: np.ndarray) -> None:
-        """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""
-        self.slots.park(j, pose)
-        self.active[j] = False
-
-    def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
-        """Pairs of `slots` whose parcels touch now, from MuJoCo's contacts."""
-        return self.slots.contacts(slots)
-
-    def _check(self, poses: np.ndarray, tilt: np.ndarray) -> Outcome:
-        fault = physics_fault(self.data, self._warnings)
-        if fault is None:
-            fault = self.bank.bare_cells(poses)
-        if fault is None:
-            half = self.layout.half_extent
-            for j in np.flatnonzero(self.active):
-                pose = poses[j]
-                fault = None if self.open_edges else left_surface(int(j), pose, half, self.outline)
-                if fault is None and tilt[j] > MAX_TILT_DEG:
-                    fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
-                if fault:
-                    break
-        return OK if fault is None else Outcome(RunStatus.PLANT_FAULT, fault)
-
-    def physics_seconds(self) -> tuple[float, int]:
-        """Wall time spent inside mj_step so far [s] and the number of physics steps it covered."""
-        return self._physics_s, self._physics_steps
 
     def metrics(self) -> dict[str, float | int]:
         """The physics' own cost and the roller bodies it used (the log's figures are `twin.outputs.metrics`'s)."""
         return {
-            "physics_us_per_step": 1e6 * self._physics_s / max(self._physics_steps, 1),
-            "physics_steps": self._physics_steps,
-            "rollers": len(self.layout.centers),
+            **super().metrics(),
             "roller_bodies": self.bank.size,
             "roller_bodies_used_max": self.bank.in_use_max,
         }
