@@ -27,6 +27,7 @@ from twin.models import ParcelModel
 from twin.outputs.base import NullRecorder, Recorder
 from twin.outputs.trace import Trace
 from twin.plant import Plant, Scene, StepLog, make_plant
+from twin.registry import MUJOCO_PLANTS
 from twin.scenario.schema import ControllerConfig, Scenario
 from twin.setup import Setup, prepare
 from twin.status import Outcome, RunStatus
@@ -85,7 +86,7 @@ def run(
         cfg = setup.scenario.controller
         if setup.flow is not None and recorder is not None:
             raise TwinError("run: a flow's recording is written from its result (twin.save), not streamed")
-        cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind == "contact" else ""
+        cells = f" ({len(setup.layout.centers)} roller cells)" if setup.scenario.plant.kind in MUJOCO_PLANTS else ""
         stage(f"building the {setup.scenario.plant.kind} plant{cells}")
         plant = plant_factory(setup)
         if render_fps:

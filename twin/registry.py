@@ -85,8 +85,16 @@ CONTROLLERS = Registry(
 PLANTS = Registry(
     "plant",
     Entry("kinematic", "twin.plant.kinematic:KinematicPlant", "the paper's model with its noise (Eq. 7)"),
+    Entry(
+        "surface",
+        "twin.plant.surface:SurfacePlant",
+        "MuJoCo parcels on static cell tops moving as the actuators respond (no roller bodies)",
+    ),
     Entry("contact", "twin.plant.contact:ContactPlant", "MuJoCo rollers moving the parcels by friction"),
 )
+
+# the plants that simulate the parcels in MuJoCo on the cells (their checks, camera and timestep apply)
+MUJOCO_PLANTS = ("surface", "contact")
 
 REFERENCES = Registry(
     "reference",

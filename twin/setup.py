@@ -27,7 +27,7 @@ from twin.flow.geometry import footprints_at, overlapping
 from twin.flow.setup import FlowSetup, prepare_flow
 from twin.models import ParcelModel
 from twin.reference import Reference, build_reference
-from twin.registry import CELLS
+from twin.registry import CELLS, MUJOCO_PLANTS
 from twin.scenario.schema import ReferenceConfig, Scenario
 
 
@@ -132,7 +132,7 @@ def prepare(scenario: Scenario) -> Setup:
         outline = outline_of(layout)
         if outline is not None:  # an outline is the surface on every plant
             _check_in_outline(scenario, j, outline, shape, ref)
-        elif scenario.plant.kind == "contact":
+        elif scenario.plant.kind in MUJOCO_PLANTS:
             _check_on_surface(scenario, j, layout, shape, ref)
         references.append(ref)
         shapes.append(shape)

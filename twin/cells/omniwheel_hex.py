@@ -68,6 +68,7 @@ class OmniwheelHex:
         self.mount_height = self.radius
         self.top = diameter
         self.reach = self.radius  # a parcel touches a sphere only near its top, within its radius
+        self.top_half = WIDTH_RATIO * self.radius  # half the double wheel's width
 
     @functools.cached_property
     def _modules(self) -> HexLayout:

@@ -114,6 +114,7 @@ class SteerableRoller:
         self.mount_height = cfg.roller_radius
         self.top = 2.0 * cfg.roller_radius
         self.reach = float(np.hypot(0.5 * cfg.roller_length, cfg.roller_radius))
+        self.top_half = 0.5 * cfg.roller_length  # the line it touches along, at any steering angle
 
     def layout(self) -> GridLayout:
         return GridLayout.of(self.cfg)

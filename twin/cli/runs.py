@@ -17,7 +17,7 @@ from twin.loop import run
 from twin.outputs import save
 from twin.outputs.files import check_output_dir, check_output_file, write_atomic, write_json
 from twin.outputs.report import metrics_table, summary_table
-from twin.registry import CONTROLLERS, PLANTS
+from twin.registry import CONTROLLERS, MUJOCO_PLANTS, PLANTS
 from twin.scenario import Scenario, load_scenario
 from twin.setup import prepare
 from twin.status import RunStatus
@@ -48,8 +48,8 @@ def check_recording_options(args: argparse.Namespace, scenario: Scenario) -> Non
     if args.render is not None:
         if args.no_rrd and not live:
             raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")
-        if scenario.plant.kind != "contact":
-            raise TwinError("--render: camera frames need the contact plant (--plant contact)")
+        if scenario.plant.kind not in MUJOCO_PLANTS:
+            raise TwinError("--render: camera frames need a MuJoCo plant; allowed: --plant surface or --plant contact")
         # headless machines render through EGL unless the user chose a backend; must precede `import mujoco`
         if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
             os.environ.setdefault("MUJOCO_GL", "egl")
@@ -84,7 +84,7 @@ def _execute(
             recorder=live_recorder(args, name),
             progress=progress,
             strict=getattr(args, "strict", False),
-            render_fps=args.render if scenario.plant.kind == "contact" else None,
+            render_fps=args.render if scenario.plant.kind in MUJOCO_PLANTS else None,
         )
     stopped_before = STOP.requested
     rrd_path = getattr(args, "rrd", None)
@@ -175,7 +175,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
                         controller_dynamics=dynamics,
                     )
                     scenario = load_scenario(args.scenario, overrides)
-                    if plant == "contact" or args.render is None:
+                    if plant in MUJOCO_PLANTS or args.render is None:
                         check_recording_options(args, scenario)
                     label = f"{kind.upper()} {f'{model}/{dynamics} ' if model else ''}{plant}"
                     folder = out / label.lower().replace(" ", "-").replace("/", "-")

@@ -22,7 +22,7 @@ from twin.cells.base import CellBuild, CellKind, Layout
 from twin.conveyor.faults import RollerFaults
 from twin.conveyor.outline import outward_normals
 from twin.conveyor.parcels import ParcelShape
-from twin.palette import SURFACE, parcel_rgba
+from twin.palette import ROLLER, SURFACE, parcel_rgba
 
 if TYPE_CHECKING:
     from twin.setup import Setup
@@ -138,16 +138,46 @@ def _add_parcel(
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"{name}_mesh", **common)
 
 
-def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0) -> mujoco.MjSpec:
+TOP_HALF_THICKNESS = 0.005  # of a surface plant's static cell top [m]
+
+
+def _add_tops(spec: mujoco.MjSpec, kind: CellKind, rows: list[tuple[str, list[CellBuild]]], friction: float) -> None:
+    """A static flat box per cell (or pool slot), its upper face at the cells' top: the surface plant's cells.
+
+    Box tops, not curved ones: a box on a curved geom with a surface velocity sinks through it (MuJoCo 4.1).
+    Axis-aligned, so a top's surface velocity (given in the geom's frame) is the world's.
+    """
+    h = kind.top_half
+    for prefix, cells in rows:
+        for cell in cells:
+            x, y, z = cell.pos
+            spec.worldbody.add_geom(
+                name=prefix + cell.name,
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[h, h, TOP_HALF_THICKNESS],
+                pos=[x, y, kind.top - TOP_HALF_THICKNESS if z >= 0.0 else z],
+                contype=0,
+                conaffinity=0,
+                friction=[friction, 0.005, 0.0001],
+                rgba=[*ROLLER, 1.0],
+            )
+
+
+def build_spec(
+    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, tops: bool = False
+) -> mujoco.MjSpec:
     """The conveyor and its parcels (placed at `start_poses` (N, 3), default their references' first poses).
 
     With `pool` > 0 the model holds that many roller slots, parked, instead of one roller per cell
-    (conveyor.rollers = "pool"); the plant places them under the parcels.
+    (conveyor.rollers = "pool"); the plant places them under the parcels. With `tops` every cell (or
+    slot) is a static flat top instead of its kind's jointed bodies (the surface plant).
     """
     cfg, kind = setup.scenario.conveyor, setup.cell
     layout, faults, shapes = setup.layout, setup.faults, setup.shapes
     start_poses = setup.start_poses if start_poses is None else start_poses
-    sleep = cfg.sleep  # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken
+    # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken; static tops never wake
+    # a parcel resting on them, and have nothing to sleep themselves
+    sleep = cfg.sleep and not tops
     spec = mujoco.MjSpec()
     kind_name = "" if cfg.cell == "steerable_roller" else f"{cfg.cell}_"  # the paper's rollers keep their names
     spec.modelname = f"conveyor_{kind_name}{cfg.rows}x{cfg.cols}" + (f"_pool{pool}" if pool else "_all")
@@ -173,9 +203,12 @@ def build_spec(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int
         name="sun", pos=[0, 0, 3.0], dir=[0, 0, -1], type=int(mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     )
     rows = _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
-    for prefix, cells in rows:
-        frame = spec.worldbody.add_frame()
-        spec.attach(_row_spec(kind, cells, sleep=sleep), frame=frame, prefix=prefix)
+    if tops:
+        _add_tops(spec, kind, rows, cfg.friction)
+    else:
+        for prefix, cells in rows:
+            frame = spec.worldbody.add_frame()
+            spec.attach(_row_spec(kind, cells, sleep=sleep), frame=frame, prefix=prefix)
     roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]
     flow = setup.flow is not None
     for j, shape in enumerate(shapes):
@@ -262,7 +295,7 @@ _COMPILED: dict[str, mujoco.MjModel] = {}
 _CACHE_SIZE = 16
 
 
-def model_key(setup: Setup, start_poses: np.ndarray, pool: int) -> str:
+def model_key(setup: Setup, start_poses: np.ndarray, pool: int, tops: bool = False) -> str:
     """A digest of everything that changes the compiled model.
 
     That is the conveyor table, the parcels' shapes and start poses, the pool size, a flow's open
@@ -270,6 +303,8 @@ def model_key(setup: Setup, start_poses: np.ndarray, pool: int) -> str:
     """
     digest = hashlib.sha256()
     digest.update(repr((setup.scenario.conveyor, pool, setup.flow is not None)).encode())
+    if tops:  # the surface plant's model (the contact plant's keys stay as they were)
+        digest.update(b"tops")
     if setup.flow is not None and setup.flow.section.openings is not None:  # an outline's chutes, where parcels go
         digest.update(np.ascontiguousarray(setup.flow.section.openings).tobytes())
     for shape in setup.shapes:
@@ -283,16 +318,18 @@ def model_key(setup: Setup, start_poses: np.ndarray, pool: int) -> str:
     return digest.hexdigest()
 
 
-def compiled_model(setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0) -> mujoco.MjModel:
+def compiled_model(
+    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, tops: bool = False
+) -> mujoco.MjModel:
     """The compiled model of `build_spec`, from an in-process cache when the same model was compiled before.
 
     A copy is returned each time: the plant changes its model (pooled rollers are moved, faults applied).
     """
     start_poses = setup.start_poses if start_poses is None else np.asarray(start_poses, dtype=float)
-    key = model_key(setup, start_poses, pool)
+    key = model_key(setup, start_poses, pool, tops)
     model = _COMPILED.get(key)
     if model is None:
-        model = build_spec(setup, start_poses, pool=pool).compile()
+        model = build_spec(setup, start_poses, pool=pool, tops=tops).compile()
         if len(_COMPILED) >= _CACHE_SIZE:
             _COMPILED.pop(next(iter(_COMPILED)))
         _COMPILED[key] = model

@@ -22,6 +22,7 @@ from twin.errors import TwinError, TwinWarning
 from twin.outputs import recording_failure
 from twin.outputs.files import check_output_dir
 from twin.plant import Plant, make_plant
+from twin.registry import MUJOCO_PLANTS
 from twin.scenario import load_scenario
 from twin.scenario.schema import Scenario
 from twin.setup import Setup
@@ -210,10 +211,12 @@ class TwinEnv(gym.Env):
         self._plant_factory = plant_factory or make_plant
         if render_mode not in (None, "rgb_array"):
             raise TwinError(f"render_mode = {render_mode!r}: allowed: None or 'rgb_array' (contact plant)")
-        if render_mode == "rgb_array" and scenario.plant.kind != "contact":
-            raise TwinError("render_mode = 'rgb_array': camera frames need the contact plant (plant='contact')")
+        if render_mode == "rgb_array" and scenario.plant.kind not in MUJOCO_PLANTS:
+            raise TwinError(
+                "render_mode = 'rgb_array': camera frames need a MuJoCo plant; allowed: plant='surface' or 'contact'"
+            )
         self.render_mode = render_mode
-        modes = ["rgb_array"] if scenario.plant.kind == "contact" else []
+        modes = ["rgb_array"] if scenario.plant.kind in MUJOCO_PLANTS else []
         self.metadata = {**self.metadata, "render_modes": modes, "render_fps": 1.0 / scenario.controller.ts}
         self._record = None if record is None else Path(record)
         if self._record is not None:

@@ -24,6 +24,7 @@ from twin.outputs.base import series_name
 from twin.outputs.files import write_atomic
 from twin.outputs.trace import ADDED_COLUMNS, CSV_COLUMNS
 from twin.planar import rigid_field, to_world
+from twin.registry import MUJOCO_PLANTS
 from twin.scenario import Scenario, from_dict
 from twin.setup import Setup, prepare
 
@@ -266,7 +267,7 @@ def write_figures(run_dir: Path, *, field_step: int | None = None, fmt: str = "p
         f"{metrics.get('scenario', scenario.name)} — {str(metrics.get('controller', '')).upper()} on "
         f"{metrics.get('plant', scenario.plant.kind)}"
     )
-    contact = metrics.get("plant") == "contact"
+    contact = metrics.get("plant") in MUJOCO_PLANTS  # a MuJoCo run has slip and a roller field
     if setup.flow is not None:
         if field_step is not None:
             raise TwinError("--step: a flow run has no roller-field figure (it has space_time, paths, gaps)")

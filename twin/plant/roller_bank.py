@@ -83,31 +83,24 @@ class FullGrid:
         """Nothing depends on the parcels' shapes."""
 
 
-class PooledGrid:
-    """rollers = pool: `size` roller bodies placed (model.body_pos) at the cells that need one."""
+class CellPool:
+    """`size` pooled bodies or geoms placed at the cells that need one; the subclass moves them (`_save`, `_restore`).
 
-    def __init__(self, model: mujoco.MjModel, setup: Setup, size: int) -> None:
-        layout, faults = setup.layout, setup.faults
+    The bookkeeping every pool shares: which slot stands at which cell, which cells a parcel can
+    reach, whether a parcel outran the pool's guard band, and no slot moved while a parcel touches it.
+    """
+
+    def __init__(self, model: mujoco.MjModel, setup: Setup, size: int, geom: np.ndarray, reach: float) -> None:
+        """`geom` (size,) each slot's contact geom; `reach` [m]: how far outside a footprint a cell can touch it."""
+        layout = setup.layout
         self.model, self.layout, self.size, self.shapes = model, layout, size, setup.shapes
-        self.reach, self.guard, self.mount_height = setup.cell.reach, motion_guard(setup), setup.cell.mount_height
+        self.geom = geom
+        self.reach, self.guard = reach, motion_guard(setup)
         self._radii = np.array([shape.radius for shape in setup.shapes])
         self._placed_for = setup.start_poses
         self._needed = np.zeros(0, dtype=int)  # the cells placed for last step (sorted)
-        self.joints = setup.cell.joints(model, [slot_name(i) for i in range(size)])
         self.pool = RollerPool(size, len(layout.centers))
         self.in_use_max = 0
-        stuck = ~np.isnan(faults.stuck_angle)
-        # each cell's state while it has no body (the direction it holds, its spin, its PID state)
-        direction = setup.cell.drives(layout).direction
-        held = np.where(stuck, faults.stuck_angle, np.where(np.isnan(direction), 0.0, direction))
-        self.state = self.joints.rest_state(held)
-        self.released_at = np.zeros(len(layout.centers))
-        # a cell's faults become its body's: no motor torque, braked joints
-        self._dead, self._stuck = faults.dead, stuck
-        self._seized = faults.dead & (faults.dead_mode == "stuck")
-        self.spin_decay = self.joints.idle_decay(self._dead, self._seized)  # time constant [s] of an idle cell's spin
-        for slot in range(size):
-            model.body_pos[self.joints.body[slot]] = parked_position(slot, layout)
 
     def set_shapes(self, shapes: tuple[ParcelShape, ...]) -> None:
         """The parcels' shapes changed (a flow placed one in a slot)."""
@@ -129,13 +122,6 @@ class PooledGrid:
         """Those of `cells` that have a roller now."""
         return np.asarray(cells)[self.pool.slot_of[cells] >= 0]
 
-    def cell_angles(self, data: mujoco.MjData) -> np.ndarray:
-        """The drive direction of every cell [rad]: live where a body stands, held elsewhere."""
-        angles = self.state[:, 0].copy()
-        busy = self.pool.cell_of >= 0
-        angles[self.pool.cell_of[busy]] = self.joints.angles(data, np.flatnonzero(busy))
-        return angles
-
     def place(self, data: mujoco.MjData, needed: np.ndarray, t: float, poses: np.ndarray) -> str | None:
         """Put a roller at every cell of `needed` for parcels at `poses` (moving only rollers nothing touches).
 
@@ -150,7 +136,7 @@ class PooledGrid:
             return f"roller pool exhausted: {exc}; set conveyor.pool_size higher"
         self._needed = needed
         if len(placement.released):
-            touching = np.isin(data.contact.geom[: data.ncon], self.joints.geom[placement.released]).any()
+            touching = np.isin(data.contact.geom[: data.ncon], self.geom[placement.released]).any()
             if touching:
                 return "a pooled roller was to be moved while a parcel touched it (the guard band is too small)"
             self._save(data, placement.released, placement.released_cells, t)
@@ -173,6 +159,44 @@ class PooledGrid:
         if len(bare):
             return f"a parcel reached {len(bare)} cell(s) without a roller (faster than the pool's guard band)"
         return None
+
+    def _save(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
+        """Slots leave `cells` at time `t`: keep what the cells must remember, park the slots."""
+        raise NotImplementedError
+
+    def _restore(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
+        """Slots take over `cells` at time `t`."""
+        raise NotImplementedError
+
+
+class PooledGrid(CellPool):
+    """rollers = pool: `size` roller bodies placed (model.body_pos) at the cells that need one."""
+
+    def __init__(self, model: mujoco.MjModel, setup: Setup, size: int) -> None:
+        layout, faults = setup.layout, setup.faults
+        joints = setup.cell.joints(model, [slot_name(i) for i in range(size)])
+        super().__init__(model, setup, size, joints.geom, setup.cell.reach)
+        self.joints = joints
+        self.mount_height = setup.cell.mount_height
+        stuck = ~np.isnan(faults.stuck_angle)
+        # each cell's state while it has no body (the direction it holds, its spin, its PID state)
+        direction = setup.cell.drives(layout).direction
+        held = np.where(stuck, faults.stuck_angle, np.where(np.isnan(direction), 0.0, direction))
+        self.state = self.joints.rest_state(held)
+        self.released_at = np.zeros(len(layout.centers))
+        # a cell's faults become its body's: no motor torque, braked joints
+        self._dead, self._stuck = faults.dead, stuck
+        self._seized = faults.dead & (faults.dead_mode == "stuck")
+        self.spin_decay = self.joints.idle_decay(self._dead, self._seized)  # time constant [s] of an idle cell's spin
+        for slot in range(size):
+            model.body_pos[self.joints.body[slot]] = parked_position(slot, layout)
+
+    def cell_angles(self, data: mujoco.MjData) -> np.ndarray:
+        """The drive direction of every cell [rad]: live where a body stands, held elsewhere."""
+        angles = self.state[:, 0].copy()
+        busy = self.pool.cell_of >= 0
+        angles[self.pool.cell_of[busy]] = self.joints.angles(data, np.flatnonzero(busy))
+        return angles
 
     def _save(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
         self.state[cells] = self.joints.save(data, slots)

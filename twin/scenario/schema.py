@@ -17,7 +17,7 @@ from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
 from twin.flow.section import Section
 from twin.models import DYNAMICS
-from twin.registry import CELLS, PLANTS
+from twin.registry import CELLS, MUJOCO_PLANTS, PLANTS
 from twin.scenario.controller_config import ControllerConfig
 from twin.scenario.conveyor_config import ConveyorConfig
 from twin.scenario.limits import NAME_BYTES, NAME_PATTERN
@@ -146,12 +146,12 @@ class Scenario(Checked):
                 f"(no path separators), starting with a letter or digit, at most 100 characters and "
                 f"{NAME_BYTES} bytes in UTF-8 (run folders are named after it, and a folder name holds 255 bytes)"
             )
-        if self.plant.kind == "contact" and self.plant.dynamics != "kinematic":
+        if self.plant.kind in MUJOCO_PLANTS and self.plant.dynamics != "kinematic":
             raise ScenarioError(
-                f"plant.dynamics = {self.plant.dynamics!r}: has no effect on the contact plant (its friction is "
-                "MuJoCo's); allowed: with plant.kind = 'kinematic' (twin compare: add --plant kinematic)"
+                f"plant.dynamics = {self.plant.dynamics!r}: has no effect on the {self.plant.kind} plant (its "
+                "friction is MuJoCo's); allowed: with plant.kind = 'kinematic' (twin compare: add --plant kinematic)"
             )
-        if self.plant.kind == "contact":
+        if self.plant.kind in MUJOCO_PLANTS:
             ts, dt = self.controller.ts, self.conveyor.timestep
             n = round(ts / dt)
             if n < 1 or abs(n * dt - ts) > 1e-9 * ts:

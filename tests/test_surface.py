@@ -1,0 +1,235 @@
+"""The surface plant: parcels on static moving tops, the actuator response, and agreement with the contact plant."""
+
+import math
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import twin.envs  # noqa: F401  (registers the environments)
+from twin import load_scenario, prepare, run
+from twin.cli import main
+from twin.plant.response import CellStates, Channel, Response, measured
+from twin.plant.surface import SurfacePlant
+
+SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
+HEX = {"conveyor.cell": "omniwheel_hex", "conveyor.rows": 13, "conveyor.cols": 11, "controller.model": "holonomic"}
+
+
+def _plant(overrides=None) -> SurfacePlant:
+    return SurfacePlant(prepare(load_scenario("conveyor", {"plant.kind": "surface", **(overrides or {})})))
+
+
+def _hold(plant, u, steps: int) -> np.ndarray:
+    """Command the parcel-frame twist `u` (3,) for `steps` control steps; the world velocities (steps, 3)."""
+    out = []
+    for _ in range(steps):
+        plant.expect([plant.observe()[0][None]])
+        plant.step(np.array([u], dtype=float))
+        assert plant.outcome.ok, plant.outcome
+        out.append(plant.parcels.velocities(plant.data)[0])
+    return np.array(out)
+
+
+# --- a parcel on the tops ---
+
+
+def test_a_box_on_the_tops_moves_at_the_commanded_speed_in_the_commanded_direction():
+    plant = _plant()
+    start = plant.observe()[0]
+    v = _hold(plant, [0.3, 0.0, 0.0], 20)  # 1 s
+    end = plant.observe()[0]
+    heading = np.array([math.cos(end[2]), math.sin(end[2])])  # the parcel-frame x axis, where it points now
+    np.testing.assert_allclose(v[-1, :2], 0.3 * heading, atol=2e-4)
+    assert abs(v[-1, 2]) < 1e-3 and abs(end[2] - start[2]) < 0.05
+    assert plant.model.nbody == 1 + 1 and plant.model.njnt == 1  # the world and the parcel: no roller bodies
+
+
+def test_a_setpoint_change_is_not_instantaneous():
+    """The first step's tops ramp at the spin's rate limit: the parcel ends it slower than a settled surface would."""
+    plant = _plant()
+    plant.expect([plant.observe()[0][None]])
+    plant.step(np.array([[0.3, 0.0, 0.0]]))
+    first = plant.log.achieved[-1]
+    assert np.allclose(np.hypot(*first.T), 0.3, atol=1e-6)  # reached by the end of the 50 ms step …
+    plant.states.set(plant.driven, plant.data.time, plant.states.angle_now[plant.driven], np.zeros(len(plant.driven)))
+    spin = plant.states.at(plant.driven, plant.data.time + np.array([0.002]))[2][0]
+    assert np.all(spin * plant.radius > 0.25)  # … and 2 ms after a stop is set the tops still move (≈ 0.28 m/s)
+
+
+# --- the response model ---
+
+
+def test_a_first_order_channel_reaches_63_percent_at_its_time_constant():
+    channel = Channel(rate=math.inf, tau=0.02)
+    t = np.array([[0.0], [0.02], [0.04], [1.0]])
+    y, r = channel.at(np.zeros(1), np.zeros(1), np.array([2.0]), t)
+    np.testing.assert_allclose(y[:, 0], 2.0 * (1.0 - np.exp(-t[:, 0] / 0.02)), rtol=1e-12)
+    np.testing.assert_allclose(r[:, 0], 2.0)  # no rate limit: the setpoint jumps
+
+
+def test_a_rate_limited_channel_ramps_then_lags_by_its_time_constant():
+    channel = Channel(rate=10.0, tau=0.01)
+    t = np.linspace(0.0, 0.5, 501)[:, None]
+    y, r = channel.at(np.zeros(1), np.zeros(1), np.array([1.0]), t)
+    np.testing.assert_allclose(r[:, 0], np.minimum(10.0 * t[:, 0], 1.0), atol=1e-12)
+    # a lagged ramp trails by rate·τ once the start has faded, then decays to the target
+    k = 60  # t = 0.06 s, well before the ramp ends at 0.1 s
+    assert y[k, 0] == pytest.approx(10.0 * t[k, 0] - 0.1 + 0.1 * math.exp(-6.0), rel=1e-9)
+    ydot = np.diff(y[:, 0]) / np.diff(t[:, 0])
+    lagged = np.diff(y[:, 0]) / 0.001
+    np.testing.assert_allclose(ydot, lagged)
+    # the same trajectory integrated step by step (Euler, 1 µs) agrees
+    fine = np.arange(0.0, 0.2, 1e-6)
+    yy, ref = 0.0, np.minimum(10.0 * fine, 1.0)
+    out = np.empty(len(fine))
+    for i, rr in enumerate(ref):
+        out[i] = yy
+        yy += (rr - yy) / 0.01 * 1e-6
+    exact, _ = channel.at(np.zeros(1), np.zeros(1), np.array([1.0]), fine[::1000, None])
+    np.testing.assert_allclose(exact[:, 0], out[::1000], atol=1e-4)
+
+
+def test_a_target_changed_midway_continues_from_where_the_channel_stood():
+    states = CellStates(
+        Response(Channel(100.0, 0.005), Channel(10.0, 0.01)), np.zeros(2), np.full(2, np.nan), np.zeros(2, bool)
+    )
+    cells = np.arange(2)
+    states.set(cells, 0.0, np.array([1.0, 1.0]), np.array([5.0, 5.0]))
+    before = states.at(cells, np.array([0.03]))
+    states.set(cells[:1], 0.03, np.array([0.0]), np.array([0.0]))  # cell 0 turns back and stops at t = 0.03 s
+    after = states.at(cells, np.array([0.03]))
+    for a, b in zip(before, after, strict=True):
+        np.testing.assert_allclose(a, b, atol=1e-12)  # no jump at the change
+    later = states.at(cells, np.array([0.06]))
+    assert later[2][0, 0] < after[2][0, 0] and later[2][0, 1] >= after[2][0, 1]  # only cell 0 slows
+    assert later[0][0, 0] < after[0][0, 0] and later[0][0, 1] > after[0][0, 1]  # and turns back
+
+
+def test_the_response_is_fitted_to_the_contact_plants_own_cell():
+    """The fitted channels reproduce what one simulated contact-plant roller does, and the physics behind them."""
+    setup = prepare(load_scenario("conveyor"))
+    cfg = setup.scenario.conveyor
+    response = measured(setup.cell, cfg.timestep, key=("test", cfg))
+    inertia = 0.5 * cfg.roller_mass * cfg.roller_radius**2 + cfg.armature
+    assert response.spin.rate == pytest.approx(cfg.spin_torque / inertia, rel=0.1)  # torque-limited ramp
+    assert response.spin.tau < cfg.timestep  # the speed loop's own lag is shorter than a physics step
+    assert response.steer is not None
+    assert response.steer.rate == pytest.approx(cfg.steer_slewmax, rel=0.1)  # the steering's setpoint slew limit
+    assert 0.005 < response.steer.tau < 0.03  # the PID's lag behind it
+    hexes = prepare(load_scenario("conveyor_hex"))
+    wheel = measured(hexes.cell, cfg.timestep, key=("test hex", hexes.scenario.conveyor))
+    assert wheel.steer is None and wheel.spin.rate > 100.0
+
+
+# --- the same cells, the same scenarios, as the contact plant ---
+
+
+def test_the_figure_eight_agrees_with_the_contact_plant():
+    """Issue 23's agreement targets on `conveyor`: RMS within 0.5 mm, slip RMS within 30 %."""
+    surface = run(load_scenario("conveyor", {"plant.kind": "surface"})).metrics
+    contact = run(load_scenario("conveyor", {"plant.kind": "contact"})).metrics
+    assert surface["status"] == contact["status"] == "ok" and surface["plant"] == "surface"
+    assert abs(surface["rms_pos"] - contact["rms_pos"]) < 5e-4
+    assert surface["slip_rms"] == pytest.approx(contact["slip_rms"], rel=0.3)
+    for key in ("physics_us_per_step", "rollers", "roller_bodies", "tilt_max_deg", "roller_speed_error_rms"):
+        assert key in surface
+
+
+def test_the_pool_of_tops_is_sized_by_the_parcel_not_the_surface():
+    small = _plant(SHORT)
+    big = _plant({**SHORT, "conveyor.rows": 100, "conveyor.cols": 400})
+    assert big.model.ngeom == small.model.ngeom and big.model.npair == small.model.npair
+
+
+def test_a_full_grid_of_tops_moves_the_parcel_as_the_pool_does():
+    pooled = run(load_scenario("conveyor", {**SHORT, "plant.kind": "surface"})).trace.x
+    full = run(load_scenario("conveyor", {**SHORT, "plant.kind": "surface", "conveyor.rollers": "all"})).trace.x
+    np.testing.assert_allclose(full, pooled, atol=1e-5)
+
+
+# --- omni-wheels: grip along the drive direction, slide across ---
+
+
+def test_an_omniwheel_top_moves_with_the_parcel_across_its_drive_direction_and_holds_it_along():
+    """Across its drive direction a wheel's top follows the parcel (nothing to rub), along it the wheel's speed."""
+    plant = SurfacePlant(
+        prepare(load_scenario("conveyor", {"plant.kind": "surface", **HEX, "conveyor.rollers": "all"}))
+    )
+    under = plant.allocation(plant.observe(), np.zeros((1, 3)), [plant.observe()[0][None]], plant.cell_angles()).cells
+    plant.states.set(under, 0.0, plant.states.angle_now[under], np.zeros(len(under)))  # wheels at rest
+    plant._live, plant._owner = under, np.zeros(len(under), dtype=int)
+    dof = plant.parcels.dof[0]
+    plant.data.qvel[dof : dof + 2] = [0.3, 0.1]
+    plant._physics()
+    top = plant.model.geom_surfacevel[plant.tops.geom[under], :2]
+    d = np.column_stack([np.cos(plant.states.angle_now[under]), np.sin(plant.states.angle_now[under])])
+    np.testing.assert_allclose(np.einsum("ij,ij->i", top, d), 0.0, atol=1e-12)  # along: the stopped wheel
+    v = plant.parcels.velocities(plant.data)[0]
+    across = np.column_stack([-d[:, 1], d[:, 0]])
+    np.testing.assert_allclose(np.einsum("ij,ij->i", top, across), across @ v[:2], atol=0.02)  # across: the parcel
+    assert np.hypot(*v[:2]) < 0.3  # wheels of three directions at rest brake it
+
+
+def test_the_figure_eight_on_omniwheels_agrees_with_the_contact_plant():
+    over = {**HEX, **SHORT}
+    surface = run(load_scenario("conveyor", {**over, "plant.kind": "surface"})).metrics
+    contact = run(load_scenario("conveyor", {**over, "plant.kind": "contact"})).metrics
+    assert surface["status"] == contact["status"] == "ok"
+    assert abs(surface["rms_pos"] - contact["rms_pos"]) < 1e-3
+
+
+# --- faults ---
+
+
+def test_faults_are_the_cells_own_a_dead_top_is_at_rest_and_a_stuck_one_keeps_its_direction():
+    over = ["faults.stuck_steering=[[10,10,0.5]]", "faults.dead_rollers=[[10,11]]", 'faults.dead_mode="stuck"']
+    over += [f"{k}={v}" for k, v in SHORT.items()] + ['plant.kind="surface"']
+    plant = SurfacePlant(prepare(load_scenario("conveyor", over)))
+    stuck, dead = plant.layout.index(10, 10, "t"), plant.layout.index(10, 11, "t")
+    cells = np.array([stuck, dead])
+    plant.states.set(cells, 0.0, np.array([1.0, 1.0]), np.array([10.0, 10.0]))
+    angle, _, spin, _ = plant.states.at(cells, np.array([0.5]))
+    assert angle[0, 0] == pytest.approx(0.5) and spin[0, 0] == pytest.approx(10.0)
+    assert spin[0, 1] == 0.0
+    m = run(load_scenario("conveyor", over)).metrics
+    assert m["status"] == "ok"
+
+
+# --- through the envs and the command line ---
+
+
+def test_tracking_env_passes_the_checker_on_the_surface_plant():
+    env = gymnasium.make("twin/Tracking-v0", scenario="conveyor", overrides=SHORT, plant="surface")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        check_env(env.unwrapped, skip_render_check=True)
+
+
+def test_flow_env_passes_the_checker_on_the_surface_plant():
+    env = gymnasium.make("twin/Flow-v0", scenario="singulate", plant="surface", overrides={"flow.duration": 4.0})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        check_env(env.unwrapped, skip_render_check=True)
+
+
+@pytest.mark.parametrize(
+    ("argv", "fragment"),
+    [
+        (["--set", "plant.dynamics=friction"], "plant.dynamics"),
+        (["--set", "conveyor.timestep=0.003"], "conveyor.timestep"),
+    ],
+)
+def test_bad_input_on_the_surface_plant_is_one_line_and_exit_2(argv, fragment, capsys, tmp_path):
+    code = main(["run", "conveyor", "--plant", "surface", "--out", str(tmp_path / "r"), *argv])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and fragment in err[0], err
+    assert not (tmp_path / "r").exists()
+
+
+def test_twin_compare_lists_three_plants():
+    from twin.registry import PLANTS
+
+    assert PLANTS.names == ("kinematic", "surface", "contact")  # the fidelity ladder, in order
