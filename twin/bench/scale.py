@@ -27,6 +27,7 @@ TARGETS = {
     "build_s_max": 0.5,
     "cached_build_s_max": 0.05,
     "trajectory_gap_m_max": 1e-3,
+    "surface_physics_ratio_max": 1.3,  # issue 23: the surface plant's tops pooled as the contact plant's rollers
 }
 
 
@@ -38,6 +39,8 @@ TARGET_ROWS = (
     ("model build, slowest pool [s]", "build_s_max", "build_s_max", ".3f", "≤"),
     ("cached build, slowest [s]", "cached_build_s_max", "cached_build_s_max", ".4f", "≤"),
     ("pool vs all, trajectory gap [m]", "trajectory_gap_m", "trajectory_gap_m_max", ".1e", "≤"),
+    ("surface plant 80×80 / 20×20", "surface_physics_ratio_80x80", "surface_physics_ratio_max", ".2f", "≤"),
+    ("surface plant 400×100 / 20×20", "surface_physics_ratio_400x100", "surface_physics_ratio_max", ".2f", "≤"),
 )
 
 
@@ -46,34 +49,44 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
 
     Physics: one parcel under a fixed command (v = 0.3 m/s, ω = 1 rad/s) on the middle of the
     grid, in stretches taken in turn on every grid (the first one dropped), the best of three.
-    End to end: the default scenario's figure-eight on that grid, the better of two runs.
+    End to end: the default scenario's figure-eight on that grid, the better of two runs. Every
+    pooled grid also gets a row for the surface plant (mode "surface": its pool of static tops).
     """
     from twin.conveyor import mjcf
     from twin.plant.contact import ContactPlant
     from twin.plant.roller_bank import pooled_slots
+    from twin.plant.surface import SurfacePlant
 
     out: dict[str, Any] = {}
     plants: dict[str, Any] = {}
     for rows, cols, modes in SCALE_GRIDS:
-        for mode in modes:
-            grid = {"conveyor.rows": rows, "conveyor.cols": cols, "conveyor.rollers": mode}
+        for mode in (*modes, "surface") if "pool" in modes else modes:
+            surface = mode == "surface"
+            grid = {"conveyor.rows": rows, "conveyor.cols": cols, "conveyor.rollers": "pool" if surface else mode}
+            if surface:
+                grid["plant.kind"] = "surface"
             setup = prepare(load_scenario("conveyor", grid))
-            pool = pooled_slots(setup) if mode == "pool" else 0
+            pool = pooled_slots(setup) if mode != "all" else 0
             mjcf._COMPILED.clear()
             t0 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=pool)
+            mjcf.compiled_model(setup, pool=pool, tops=surface)
             t1 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=pool)
+            mjcf.compiled_model(setup, pool=pool, tops=surface)
             t2 = time.perf_counter()
             name = f"{rows}x{cols} {mode}"
-            plants[name] = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
+            if surface:
+                plants[name] = SurfacePlant(setup, np.array([[0.0, 0.0, 0.3]]))
+                size = plants[name].tops.size
+            else:
+                plants[name] = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
+                size = plants[name].bank.size
             e2e = max((run(setup).metrics for _ in range(2)), key=lambda m: m["rtf"])
             out[name] = {
                 "rows": rows,
                 "cols": cols,
                 "mode": mode,
                 "cells": rows * cols,
-                "roller_bodies": plants[name].bank.size,
+                "roller_bodies": size,
                 "build_s": t1 - t0,
                 "cached_build_s": t2 - t1,
                 "rtf_end_to_end": e2e["rtf"],
@@ -93,8 +106,8 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
                 per_step[name].append((physics - physics0) / (physics_steps - steps0))
     for name, samples in per_step.items():
         out[name]["us_per_physics_step"] = 1e6 * min(samples)
-    base = out["20x20 pool"]["us_per_physics_step"]
-    for row in out.values():
+    for row in out.values():  # each plant against its own 20 × 20 pool
+        base = out["20x20 surface" if row["mode"] == "surface" else "20x20 pool"]["us_per_physics_step"]
         row["physics_ratio_to_20x20_pool"] = row["us_per_physics_step"] / base
     full = run(load_scenario("conveyor", {"conveyor.rollers": "all"}))
     pooled = run(load_scenario("conveyor", {"conveyor.rollers": "pool"}))
@@ -107,6 +120,8 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
         "build_s_max": max(r["build_s"] for r in pool_rows),
         "cached_build_s_max": max(r["cached_build_s"] for r in out.values() if isinstance(r, dict) and "mode" in r),
         "trajectory_gap_m": float(gap.max()),
+        "surface_physics_ratio_80x80": out["80x80 surface"]["physics_ratio_to_20x20_pool"],
+        "surface_physics_ratio_400x100": out["100x400 surface"]["physics_ratio_to_20x20_pool"],
         "limits": TARGETS,
     }
     return out

@@ -40,10 +40,11 @@ if TYPE_CHECKING:
 class SurfacePlant(FrictionPlant):
     """N parcels on static cell tops; the tops' surface velocities follow the setpoints through the cells' response."""
 
-    def __init__(self, setup: Setup) -> None:
+    def __init__(self, setup: Setup, start_poses: np.ndarray | None = None) -> None:
+        """`start_poses` (N, 3): where the parcels start instead of their references' first poses."""
         cfg = setup.scenario.conveyor
         slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
-        super().__init__(setup, compiled_model(setup, pool=slots, tops=True))
+        super().__init__(setup, compiled_model(setup, start_poses, pool=slots, tops=True))
         self.model.flg_surfacevel = 1  # a model compiled with every surface at rest has it off
         self.tops: AllTops | PooledTops = PooledTops(self.model, setup, slots) if slots else AllTops(self.model, setup)
         self.dt = cfg.timestep

@@ -1,0 +1,125 @@
+"""Issue 23's measurements: the same scenarios on the kinematic, surface and contact plants, in one process.
+
+Every comparison runs its plants interleaved in this one process (these machines differ about 2×
+from one to the next; only ratios within one run mean anything), timings as the median of
+`--reps` runs. Prints one JSON document: per scenario and plant the figures of the fidelity
+ladder (docs/performance.md), the speed ratios against the contact plant, and the surface plant's
+physics cost per step on 20 × 20, 80 × 80 and 400 × 100 grids.
+
+    python scripts/fidelity_ladder.py --reps 3 > ladder.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+import warnings
+
+import numpy as np
+
+PLANTS = ("kinematic", "surface", "contact")
+KEYS = ("status", "rms_pos", "max_pos", "slip_rms", "slip_max", "tilt_max_deg", "delivered", "collisions")
+KEYS += ("gap_error_rms", "physics_us_per_step")
+SCENARIOS = ("conveyor", "start_from_rest", "singulate", "sort", "conveyor_hex", "singulate_hex")
+
+
+def ladder(reps: int, scenarios: tuple[str, ...]) -> dict:
+    """Each scenario on each plant, `reps` times interleaved: its figures, the median RTF."""
+    from twin import load_scenario, run
+
+    out: dict = {}
+    for name in scenarios:
+        runs: dict[str, list[dict]] = {p: [] for p in PLANTS}
+        for _ in range(reps):
+            for plant in PLANTS:
+                over = {"plant.kind": plant}
+                if plant == "kinematic":
+                    over |= {"plant.noise_variance": 0.0, "plant.dynamics": "friction"}
+                runs[plant].append(run(load_scenario(name, over)).metrics)
+        out[name] = {}
+        for plant, ms in runs.items():
+            row = {k: ms[0].get(k) for k in KEYS if k in ms[0]}
+            row["rtf"] = statistics.median(m["rtf"] for m in ms)
+            out[name][plant] = row
+        out[name]["rtf_surface_over_contact"] = out[name]["surface"]["rtf"] / out[name]["contact"]["rtf"]
+    return out
+
+
+def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int) -> dict:
+    """Steps per second of `env_id` on each plant under the same seeded random actions (median of `reps`)."""
+    import gymnasium
+
+    import twin.envs  # noqa: F401  (registers the environments)
+
+    rates: dict[str, list[float]] = {p: [] for p in PLANTS}
+    for _ in range(reps):
+        for plant in PLANTS:
+            env = gymnasium.make(env_id, scenario=scenario, plant=plant, overrides=dict(overrides))
+            env.reset(seed=0)
+            env.action_space.seed(0)
+            count, start = 0, time.perf_counter()
+            while count < steps:
+                _, _, term, trunc, _ = env.step(env.action_space.sample())
+                count += 1
+                if term or trunc:
+                    env.reset(seed=count)
+            rates[plant].append(count / (time.perf_counter() - start))
+            env.close()
+    out = {p: statistics.median(r) for p, r in rates.items()}
+    out["surface_over_contact"] = out["surface"] / out["contact"]
+    return out
+
+
+def grid_cost(steps: int = 25) -> dict:
+    """The surface plant's µs per physics step on 20 × 20, 80 × 80, 400 × 100 (pool), in turns, the best of 3."""
+    from twin import load_scenario, prepare
+    from twin.plant.surface import SurfacePlant
+
+    grids = {"20x20": (20, 20), "80x80": (80, 80), "400x100": (100, 400)}
+    plants = {}
+    for name, (rows, cols) in grids.items():
+        setup = prepare(
+            load_scenario("conveyor", {"plant.kind": "surface", "conveyor.rows": rows, "conveyor.cols": cols})
+        )
+        plants[name] = SurfacePlant(setup)
+    u = np.array([[0.3, 0.0, 1.0]])
+    samples: dict[str, list[float]] = {n: [] for n in plants}
+    for stretch in range(4):
+        for name, plant in plants.items():
+            s0, n0 = plant.physics_seconds()
+            for _ in range(steps):
+                plant.expect([plant.observe()[0][None]])
+                plant.step(u)
+            s1, n1 = plant.physics_seconds()
+            if stretch:
+                samples[name].append(1e6 * (s1 - s0) / (n1 - n0))
+    us = {n: min(s) for n, s in samples.items()}
+    return {"us_per_physics_step": us, "ratio_to_20x20": {n: v / us["20x20"] for n, v in us.items()}}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--reps", type=int, default=3)
+    parser.add_argument("--scenarios", nargs="*", default=list(SCENARIOS))
+    parser.add_argument("--env-steps", type=int, default=300)
+    args = parser.parse_args()
+    warnings.simplefilter("ignore")
+    result = {
+        "grid_cost": grid_cost(),
+        "tracking_v0_steps_per_s": env_rate(
+            "twin/Tracking-v0", "conveyor", {"reference.points": 60, "reference.laps": 0.15}, args.env_steps, args.reps
+        ),
+        "flow_v0_steps_per_s": env_rate(
+            "twin/Flow-v0", "singulate", {"flow.duration": 20.0}, args.env_steps, args.reps
+        ),
+        "ladder": ladder(args.reps, tuple(args.scenarios)),
+    }
+    json.dump(result, sys.stdout, indent=1, default=float)
+    print()
+
+
+if __name__ == "__main__":
+    main()
