@@ -164,7 +164,7 @@ def test_an_omniwheel_top_moves_with_the_parcel_across_its_drive_direction_and_h
     dof = plant.parcels.dof[0]
     plant.data.qvel[dof : dof + 2] = [0.3, 0.1]
     plant._physics()
-    top = plant.model.geom_surfacevel[plant.tops.geom[under], :2]
+    top = plant.model.geom_surfacevel[plant.tops.geom[under], :3] @ plant._to_geom.T  # the geom frame's, in the world
     d = np.column_stack([np.cos(plant.states.angle_now[under]), np.sin(plant.states.angle_now[under])])
     np.testing.assert_allclose(np.einsum("ij,ij->i", top, d), 0.0, atol=1e-12)  # along: the stopped wheel
     v = plant.parcels.velocities(plant.data)[0]

@@ -139,22 +139,33 @@ def _add_parcel(
 
 
 TOP_HALF_THICKNESS = 0.005  # of a surface plant's static cell top [m]
+TOP_CHAMFER = 0.02  # how far a top's sloped sides reach out beyond its flat face, 2·TOP_HALF_THICKNESS down [m]
 
 
 def _add_tops(spec: mujoco.MjSpec, kind: CellKind, rows: list[tuple[str, list[CellBuild]]], friction: float) -> None:
-    """A static flat box per cell (or pool slot), its upper face at the cells' top: the surface plant's cells.
+    """A static flat top per cell (or pool slot), its upper face at the cells' top: the surface plant's cells.
 
-    Box tops, not curved ones: a box on a curved geom with a surface velocity sinks through it (MuJoCo 4.1).
-    Axis-aligned, so a top's surface velocity (given in the geom's frame) is the world's.
+    Flat, not curved: a box on a curved geom with a surface velocity sinks through it (MuJoCo 4.1). A
+    square face with sides sloping out and down (a frustum mesh), not a box: a parcel resting a
+    fraction of a millimetre into the tops caught the vertical side of every box top it reached
+    (MuJoCo took the side as the contact normal while the overlap was thinner than the sinking),
+    a bump every pitch that raised `start_from_rest`'s maximum slip from 17 to 95 mm/s. MuJoCo turns
+    a mesh geom to its principal axes and moves it to its centroid: the plant reads that frame back
+    for the surface velocity and the offset for where a pooled top stands.
     """
     h = kind.top_half
+    w, t = h + TOP_CHAMFER, 2.0 * TOP_HALF_THICKNESS
+    corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
+    vertices = [(sx * h, sy * h, TOP_HALF_THICKNESS) for sx, sy in corners]
+    vertices += [(sx * w, sy * w, TOP_HALF_THICKNESS - t) for sx, sy in corners]
+    spec.add_mesh(name="cell_top", uservert=np.ravel(vertices).tolist())
     for prefix, cells in rows:
         for cell in cells:
             x, y, z = cell.pos
             spec.worldbody.add_geom(
                 name=prefix + cell.name,
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[h, h, TOP_HALF_THICKNESS],
+                type=mujoco.mjtGeom.mjGEOM_MESH,
+                meshname="cell_top",
                 pos=[x, y, kind.top - TOP_HALF_THICKNESS if z >= 0.0 else z],
                 contype=0,
                 conaffinity=0,

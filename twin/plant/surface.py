@@ -56,6 +56,10 @@ class SurfacePlant(FrictionPlant):
         self.states = CellStates(self.response, held, fixed, faults.dead)
         self._free = self._free_axes(setup, fixed)
         self._live = np.zeros(0, dtype=int)  # the cells whose tops were set in the last step
+        # a top's surface velocity is in its geom frame, which MuJoCo turned to the mesh's principal axes
+        frame = np.empty(9)
+        mujoco.mju_quat2Mat(frame, self.model.geom_quat[self.tops.geom[0]])
+        self._to_geom = frame.reshape(3, 3)[:2]  # world (vx, vy) row-vector times this: the geom frame's
         reach = top_reach(setup) + (motion_guard(setup) if slots else 0.0)
         self._ready(setup, reach=reach)
 
@@ -116,7 +120,7 @@ class SurfacePlant(FrictionPlant):
         free = along | across
         if not free.any():
             for k in range(n):
-                m.geom_surfacevel[geoms, :2] = velocity[k]
+                m.geom_surfacevel[geoms, :3] = velocity[k] @ self._to_geom
                 mujoco.mj_step(m, d)
         else:
             self._step_passing(velocity, angle, geoms, free, along, across)
@@ -148,7 +152,7 @@ class SurfacePlant(FrictionPlant):
             v = velocity[k].copy()
             v[free, 0] += par * c - perp * s
             v[free, 1] += par * s + perp * c
-            m.geom_surfacevel[geoms, :2] = v
+            m.geom_surfacevel[geoms, :3] = v @ self._to_geom
             mujoco.mj_step(m, d)
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:

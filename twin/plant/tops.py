@@ -21,7 +21,11 @@ if TYPE_CHECKING:
 
 
 def top_reach(setup: Setup) -> float:
-    """How far outside a footprint a cell's centre can be and its square top still touch the parcel [m]."""
+    """How far outside a footprint a cell's centre can be and its square top still touch the parcel [m].
+
+    The flat face's half diagonal: the sloped sides beyond it lie below the face, reached only as far
+    as a parcel sinks into the tops over their slope (a fraction of a millimetre).
+    """
     return max(setup.cell.reach, float(np.sqrt(2.0)) * setup.cell.top_half)
 
 
@@ -59,13 +63,16 @@ class PooledTops(CellPool):
         geom = np.array([model.geom(slot_name(i)).id for i in range(size)], dtype=int)
         super().__init__(model, setup, size, geom, top_reach(setup))
         self.height = setup.cell.top - TOP_HALF_THICKNESS
+        # MuJoCo moves a mesh geom to its centroid: where a top stands is its frame plus this offset
+        self.offset = model.geom_pos[geom[0]] - parked_position(0, self.layout) if size else np.zeros(3)
 
     def _save(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
         """Park the tops (a cell's state is `CellStates`'), at rest."""
         for slot in slots:
-            self.model.geom_pos[self.geom[slot]] = parked_position(int(slot), self.layout)
+            self.model.geom_pos[self.geom[slot]] = parked_position(int(slot), self.layout) + self.offset
         self.model.geom_surfacevel[self.geom[slots]] = 0.0
 
     def _restore(self, data: mujoco.MjData, slots: np.ndarray, cells: np.ndarray, t: float) -> None:
         x, y = self.layout.centers[cells].T
-        self.model.geom_pos[self.geom[slots]] = np.column_stack([x, y, np.full(len(cells), self.height)])
+        spot = np.column_stack([x, y, np.full(len(cells), self.height)])
+        self.model.geom_pos[self.geom[slots]] = spot + self.offset
