@@ -48,24 +48,30 @@ def ladder(reps: int, scenarios: tuple[str, ...]) -> dict:
     return out
 
 
-def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int) -> dict:
-    """Steps per second of `env_id` on each plant under the same seeded random actions (median of `reps`)."""
+def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int, policy: str) -> dict:
+    """Steps per second of `env_id` on each plant (median of `reps`), the policy's time included.
+
+    `policy` "mpc": the scenario's own controller through the env (`MpcPolicy`: the parcels move as
+    in `twin run`); "random": the same seeded random actions on every plant.
+    """
     import gymnasium
 
-    import twin.envs  # noqa: F401  (registers the environments)
+    from twin.envs import MpcPolicy
 
     rates: dict[str, list[float]] = {p: [] for p in PLANTS}
     for _ in range(reps):
         for plant in PLANTS:
             env = gymnasium.make(env_id, scenario=scenario, plant=plant, overrides=dict(overrides))
-            env.reset(seed=0)
+            obs, _ = env.reset(seed=0)
             env.action_space.seed(0)
+            space = env.action_space
+            act = MpcPolicy(env) if policy == "mpc" else (lambda _, space=space: space.sample())
             count, start = 0, time.perf_counter()
             while count < steps:
-                _, _, term, trunc, _ = env.step(env.action_space.sample())
+                obs, _, term, trunc, _ = env.step(act(obs))
                 count += 1
                 if term or trunc:
-                    env.reset(seed=count)
+                    obs, _ = env.reset(seed=count)
             rates[plant].append(count / (time.perf_counter() - start))
             env.close()
     out = {p: statistics.median(r) for p, r in rates.items()}
@@ -105,18 +111,20 @@ def main() -> None:
     parser.add_argument("--reps", type=int, default=3)
     parser.add_argument("--scenarios", nargs="*", default=list(SCENARIOS))
     parser.add_argument("--env-steps", type=int, default=300)
+    parser.add_argument("--policy", choices=("mpc", "random"), default="mpc", help="what acts in the envs")
+    parser.add_argument("--sections", nargs="*", default=["grid", "envs", "ladder"], choices=["grid", "envs", "ladder"])
     args = parser.parse_args()
     warnings.simplefilter("ignore")
-    result = {
-        "grid_cost": grid_cost(),
-        "tracking_v0_steps_per_s": env_rate(
-            "twin/Tracking-v0", "conveyor", {"reference.points": 60, "reference.laps": 0.15}, args.env_steps, args.reps
-        ),
-        "flow_v0_steps_per_s": env_rate(
-            "twin/Flow-v0", "singulate", {"flow.duration": 20.0}, args.env_steps, args.reps
-        ),
-        "ladder": ladder(args.reps, tuple(args.scenarios)),
-    }
+    result: dict = {}
+    if "grid" in args.sections:
+        result["grid_cost"] = grid_cost()
+    if "envs" in args.sections:
+        short = {"reference.points": 60, "reference.laps": 0.15}
+        rate = (args.env_steps, args.reps, args.policy)
+        result["tracking_v0_steps_per_s"] = env_rate("twin/Tracking-v0", "conveyor", short, *rate)
+        result["flow_v0_steps_per_s"] = env_rate("twin/Flow-v0", "singulate", {"flow.duration": 20.0}, *rate)
+    if "ladder" in args.sections:
+        result["ladder"] = ladder(args.reps, tuple(args.scenarios))
     json.dump(result, sys.stdout, indent=1, default=float)
     print()
 
