@@ -140,15 +140,18 @@ class SurfacePlant(FrictionPlant):
         owner = self._owner[free]
         dof = self.parcels.dof[owner]
         qpos = self.parcels.qpos[owner]
+        where = np.stack([qpos, qpos + 1], axis=1)
         centres = self.layout.centers[self._live[free]]
+        cos, sin = np.cos(angle[:, free]), np.sin(angle[:, free])  # (k, f) the cells' directions, step by step
+        along, across = along[free], across[free]
         for k in range(len(velocity)):
-            c, s = np.cos(angle[k, free]), np.sin(angle[k, free])
-            rel = centres - d.qpos[np.stack([qpos, qpos + 1], axis=1)]
+            c, s = cos[k], sin[k]
+            rel = centres - d.qpos[where]
             spin = d.qvel[dof + 5]  # about the parcel's own z: the vertical while it lies flat
             vx = d.qvel[dof] - spin * rel[:, 1]
             vy = d.qvel[dof + 1] + spin * rel[:, 0]
-            par = np.where(along[free], vx * c + vy * s, 0.0)
-            perp = np.where(across[free], -vx * s + vy * c, 0.0)
+            par = np.where(along, vx * c + vy * s, 0.0)
+            perp = np.where(across, -vx * s + vy * c, 0.0)
             v = velocity[k].copy()
             v[free, 0] += par * c - perp * s
             v[free, 1] += par * s + perp * c
