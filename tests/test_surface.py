@@ -233,3 +233,31 @@ def test_twin_compare_lists_three_plants():
     from twin.registry import PLANTS
 
     assert PLANTS.names == ("kinematic", "surface", "contact")  # the fidelity ladder, in order
+
+
+@pytest.mark.parametrize(
+    ("cell", "mode", "along", "across"),
+    [
+        ("steerable_roller", "free", True, False),  # a free-wheeling roller rolls with the parcel, grips across
+        ("steerable_roller", "stuck", False, False),  # a seized one is a top at rest: friction all round
+        ("omniwheel_hex", "free", True, True),  # a dead wheel turns freely, its passive rollers too
+        ("omniwheel_hex", "stuck", False, True),  # a seized wheel still lets the parcel slide along its axle
+    ],
+)
+def test_a_dead_cell_lets_the_parcel_pass_where_its_hardware_would(cell, mode, along, across):
+    over = [
+        f'conveyor.cell="{cell}"',
+        "faults.dead_rollers=[[3,4]]",
+        f'faults.dead_mode="{mode}"',
+        'plant.kind="surface"',
+    ]
+    if cell == "omniwheel_hex":
+        over += ["conveyor.rows=13", "conveyor.cols=11", 'controller.model="holonomic"']
+    plant = SurfacePlant(prepare(load_scenario("conveyor", over)))
+    dead = int(np.flatnonzero(plant.states.dead)[0])
+    free_along, free_across = plant._free
+    assert (free_along[dead], free_across[dead]) == (along, across)
+    healthy = int(np.flatnonzero(~plant.states.dead)[0])
+    assert (free_along[healthy], free_across[healthy]) == (False, cell == "omniwheel_hex")
+    plant.states.set(np.array([dead]), 0.0, np.array([0.0]), np.array([20.0]))
+    assert plant.states.at(np.array([dead]), np.array([1.0]))[2][0, 0] == 0.0  # asked to spin, it does not
