@@ -60,6 +60,7 @@ class SurfacePlant(FrictionPlant):
         frame = np.empty(9)
         mujoco.mju_quat2Mat(frame, self.model.geom_quat[self.tops.geom[0]])
         self._to_geom = frame.reshape(3, 3)[:2]  # world (vx, vy) row-vector times this: the geom frame's
+        self._surfacevel = self.model.geom_surfacevel  # one view of the model's array, written every physics step
         reach = top_reach(setup) + (motion_guard(setup) if slots else 0.0)
         self._ready(setup, reach=reach)
 
@@ -119,8 +120,11 @@ class SurfacePlant(FrictionPlant):
         along, across = self._free[0][cells], self._free[1][cells]
         free = along | across
         if not free.any():
+            rows = np.zeros((n, len(cells), 6))  # the tops' whole surfacevel rows, linear part in their frame
+            rows[..., :3] = velocity @ self._to_geom
+            view = self._surfacevel
             for k in range(n):
-                m.geom_surfacevel[geoms, :3] = velocity[k] @ self._to_geom
+                view[geoms] = rows[k]
                 mujoco.mj_step(m, d)
         else:
             self._step_passing(velocity, angle, geoms, free, along, across)
@@ -144,6 +148,7 @@ class SurfacePlant(FrictionPlant):
         centres = self.layout.centers[self._live[free]]
         cos, sin = np.cos(angle[:, free]), np.sin(angle[:, free])  # (k, f) the cells' directions, step by step
         along, across = along[free], across[free]
+        view = self._surfacevel
         for k in range(len(velocity)):
             c, s = cos[k], sin[k]
             rel = centres - d.qpos[where]
@@ -155,7 +160,7 @@ class SurfacePlant(FrictionPlant):
             v = velocity[k].copy()
             v[free, 0] += par * c - perp * s
             v[free, 1] += par * s + perp * c
-            m.geom_surfacevel[geoms, :3] = v @ self._to_geom
+            view[geoms, :3] = v @ self._to_geom
             mujoco.mj_step(m, d)
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
