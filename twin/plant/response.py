@@ -6,12 +6,12 @@ constant `tau`: ẏ = (r − y)/τ. Both are solved in closed form, so a channel
 follows from where it stood when its target last changed: a cell nobody drives costs nothing,
 whatever the size of the grid.
 
-The numbers are the contact plant's own: `measured(kind, dt)` builds one cell of the kind as the
+The numbers are the contact plant's own: `measured(kind, dt, key=...)` builds one cell of the kind as the
 contact plant does (its PIDs, torque limits, inertias), steps its setpoints in MuJoCo and fits
-(rate, tau) to the step responses. On the default steerable roller (tests/test_surface.py):
-the spin ramps at the torque limit over the roller's inertia (≈ 915 rad/s², a 0.3 m/s step in
-13 ms) with a speed-loop tail τ ≈ 1 ms; the steering follows its `steer_slewmax` (20 rad/s) with a
-≈ 20 ms lag and a 9 % overshoot the model leaves out.
+(rate, tau) to the step responses. On the default steerable roller (measured with dt = 2 ms;
+tests/test_surface.py checks them against the physics): the spin ramps at 950 rad/s² (torque
+limit over inertia: 915; a 0.3 m/s step in 13 ms) with τ = 0.29 ms; the steering at 18.7 rad/s
+(its `steer_slewmax`: 20) with τ = 14.9 ms, and a 9 % overshoot the model leaves out.
 """
 
 from __future__ import annotations
