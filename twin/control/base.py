@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, NamedTuple, Protocol
+from typing import TYPE_CHECKING, NamedTuple, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -11,6 +11,7 @@ from twin.planar import wrap_scalar
 from twin.registry import CONTROLLERS
 
 if TYPE_CHECKING:
+    from twin.control.separation import SeparationRows
     from twin.scenario.schema import ControllerConfig
 
 
@@ -41,6 +42,18 @@ class Controller(Protocol):
         x: the measured pose (3,), or pose and parcel-frame twist (6,); ref_states (H+1, 3) from now
         on; ref_inputs: the reference twists (H, 3) = (v_x, v_y, ω).
         """
+
+
+@runtime_checkable
+class SeparatedController(Controller, Protocol):
+    """A controller that keeps its predicted footprint clear of its neighbours' (flow.coordination = "mpc")."""
+
+    slack: float  # the largest slack of the last separated solve [m]: how far inside the margin it went
+
+    def step_separated(
+        self, x: np.ndarray, ref_states: np.ndarray, ref_twist: np.ndarray, rows: SeparationRows, weight: float
+    ) -> ControlResult:
+        """`step` with the separation rows `rows`, their slacks weighed by `weight`."""
 
 
 def align_heading(x: np.ndarray, theta_ref: float) -> np.ndarray:

@@ -215,6 +215,7 @@ class LinearMPC:
         """`backend` replaces the one `cfg.lmpc.solver` names (tests use a failing one)."""
         self.model = model = model or ParcelModel()
         self.horizon = h = cfg.horizon
+        self.slack = 0.0  # the largest slack of the last separated solve [m] (flow.coordination = "mpc")
         self._budget = cfg.time_budget_ms
         self.formulation = cfg.lmpc.formulation
         self.solver = cfg.lmpc.solver
@@ -320,7 +321,7 @@ class LinearMPC:
         The rows n_kᵀ p ≥ bound_k − s_g bound the predicted centres, affine in ũ through Γ; the slacks
         s ≥ 0 join ũ as variables with cost ½ weight s², so the QP stays feasible.
         """
-        self.slack = 0.0  # the largest slack of the last solve [m]: how far inside the margin it had to go
+        self.slack = 0.0
         if not len(rows.bounds):
             return self.step(x, ref_states, ref_twist)
         has_plan, nx = self._plan is not None, self.model.nx

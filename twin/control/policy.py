@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from twin.control.base import Controller, make_controller
+from twin.control.base import Controller, SeparatedController, make_controller
 from twin.control.separation import separation_rows
 
 if TYPE_CHECKING:
@@ -127,8 +127,9 @@ class ControllerPolicy:
             if self.separation is not None and coordination_ms is not None:
                 rows = self._rows(pid, obs.state[j], ref_states, solved)
                 coordination_ms[j] = 1e3 * (time.perf_counter() - started)
-                res = ctrl.step_separated(obs.state[j], ref_states, ref_inputs, rows, self.separation.weight)  # type: ignore[attr-defined]
-                slack[j] = ctrl.slack  # type: ignore[attr-defined]
+                assert isinstance(ctrl, SeparatedController), "flow.coordination = 'mpc' is checked to be LMPC's"
+                res = ctrl.step_separated(obs.state[j], ref_states, ref_inputs, rows, self.separation.weight)
+                slack[j] = ctrl.slack
                 if len(rows.bounds):
                     lines.append(rows.lines(res.predicted[1]))
                 solved[pid] = res.predicted
