@@ -170,12 +170,17 @@ class KinematicPlant:
     def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
         """Pairs of `slots` whose footprints overlap now (the kinematic plant's collisions)."""
         outlines = [footprints_at(self._shapes[j].footprint, self._x[j])[0] for j in slots]
-        out = set()
-        for a in range(len(slots)):
-            for b in range(a):
-                if overlapping(outlines[a][None], outlines[b][None])[0]:
-                    out.add((int(slots[b]), int(slots[a])))
-        return out
+        if len(outlines) < 2:
+            return set()
+        # only footprints whose bounding circles meet can overlap: the exact test runs on those pairs alone
+        centres = np.array([o.mean(axis=0) for o in outlines])
+        radii = np.array([np.linalg.norm(o - c, axis=1).max() for o, c in zip(outlines, centres, strict=True)])
+        near = np.linalg.norm(centres[:, None] - centres[None], axis=-1) <= radii[:, None] + radii[None]
+        return {
+            (int(slots[b]), int(slots[a]))
+            for b, a in zip(*np.nonzero(np.triu(near, 1)), strict=True)
+            if overlapping(outlines[a][None], outlines[b][None])[0]
+        }
 
     def metrics(self) -> dict[str, float | int]:
         """Nothing of its own: its slip (friction dynamics) is in the log."""
