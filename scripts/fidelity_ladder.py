@@ -18,8 +18,6 @@ import sys
 import time
 import warnings
 
-import numpy as np
-
 PLANTS = ("kinematic", "surface", "contact")
 KEYS = ("status", "rms_pos", "max_pos", "slip_rms", "slip_max", "tilt_max_deg", "delivered", "collisions")
 KEYS += ("gap_error_rms", "physics_us_per_step")
@@ -82,6 +80,7 @@ def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int,
 def grid_cost(steps: int = 25) -> dict:
     """The surface plant's µs per physics step on 20 × 20, 80 × 80, 400 × 100 (pool), in turns, the best of 3."""
     from twin import load_scenario, prepare
+    from twin.bench.scale import physics_us_per_step
     from twin.plant.surface import SurfacePlant
 
     grids = {"20x20": (20, 20), "80x80": (80, 80), "400x100": (100, 400)}
@@ -91,18 +90,7 @@ def grid_cost(steps: int = 25) -> dict:
             load_scenario("conveyor", {"plant.kind": "surface", "conveyor.rows": rows, "conveyor.cols": cols})
         )
         plants[name] = SurfacePlant(setup)
-    u = np.array([[0.3, 0.0, 1.0]])
-    samples: dict[str, list[float]] = {n: [] for n in plants}
-    for stretch in range(4):
-        for name, plant in plants.items():
-            s0, n0 = plant.physics_seconds()
-            for _ in range(steps):
-                plant.expect([plant.observe()[0][None]])
-                plant.step(u)
-            s1, n1 = plant.physics_seconds()
-            if stretch:
-                samples[name].append(1e6 * (s1 - s0) / (n1 - n0))
-    us = {n: min(s) for n, s in samples.items()}
+    us = physics_us_per_step(plants, steps)
     return {"us_per_physics_step": us, "ratio_to_20x20": {n: v / us["20x20"] for n, v in us.items()}}
 
 

@@ -18,6 +18,27 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 
+def physics_us_per_step(plants: dict[str, Any], steps: int) -> dict[str, float]:
+    """µs per physics step of each plant: stretches of `steps` control steps taken in turn on every plant.
+
+    These machines drift, so the plants share the drift and the least of the stretches is the cost;
+    the first stretch is the start-up and is not counted. The parcel drives a 0.3 m circle, which stays
+    on the smallest grid for the whole measurement.
+    """
+    u = np.array([[0.3, 0.0, 1.0]])
+    per_step: dict[str, list[float]] = {name: [] for name in plants}
+    for stretch in range(4):
+        for name, plant in plants.items():
+            physics0, steps0 = plant.physics_seconds()
+            for _ in range(steps):
+                plant.expect([plant.observe()[0][None]])
+                plant.step(u)
+            physics, physics_steps = plant.physics_seconds()
+            if stretch:
+                per_step[name].append((physics - physics0) / (physics_steps - steps0))
+    return {name: 1e6 * min(samples) for name, samples in per_step.items()}
+
+
 SCALE_GRIDS = ((20, 20, ("all", "pool")), (80, 80, ("all", "pool")), (100, 400, ("pool",)))  # rows, cols, modes
 
 
@@ -92,20 +113,8 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
                 "rtf_end_to_end": e2e["rtf"],
                 "status": e2e["status"],
             }
-    # physics: stretches taken in turn on every plant (these machines drift; the minimum is the cost)
-    u = np.array([[0.3, 0.0, 1.0]])  # a 0.3 m circle: it stays on the smallest grid for the whole run
-    per_step: dict[str, list[float]] = {name: [] for name in plants}
-    for stretch in range(4):
-        for name, plant in plants.items():
-            physics0, steps0 = plant.physics_seconds()
-            for _ in range(steps):
-                plant.expect([plant.observe()[0][None]])
-                plant.step(u)
-            physics, physics_steps = plant.physics_seconds()
-            if stretch:  # the first stretch is the start-up
-                per_step[name].append((physics - physics0) / (physics_steps - steps0))
-    for name, samples in per_step.items():
-        out[name]["us_per_physics_step"] = 1e6 * min(samples)
+    for name, us in physics_us_per_step(plants, steps).items():
+        out[name]["us_per_physics_step"] = us
     for row in out.values():  # each plant against its own 20 × 20 pool
         base = out["20x20 surface" if row["mode"] == "surface" else "20x20 pool"]["us_per_physics_step"]
         row["physics_ratio_to_20x20_pool"] = row["us_per_physics_step"] / base
