@@ -71,7 +71,6 @@ class RerunRecorder:
         self._rec = rr.RecordingStream(APP_ID, recording_id=recording_id, send_properties=False)
         self._targets = (path, connect, spawn)
         self._temporary: contextlib.ExitStack | None = None
-        self._tmp_path: Path | None = None
         self._file: RrdFile | None = None
         self._sent = 0
         self._z = 0.0
@@ -89,8 +88,8 @@ class RerunRecorder:
         path, connect, spawn = self._targets
         if path is not None:
             self._temporary = contextlib.ExitStack()
-            self._tmp_path = self._temporary.enter_context(temporary_beside(path))
-            self._file = self._temporary.enter_context(RrdFile(rec, self._tmp_path, bp, timeout_s=FLUSH_TIMEOUT_S))
+            tmp = self._temporary.enter_context(temporary_beside(path))
+            self._file = self._temporary.enter_context(RrdFile(rec, tmp, bp, timeout_s=FLUSH_TIMEOUT_S))
         if connect is not None:
             rec.connect_grpc(connect, default_blueprint=bp)
         if spawn:
@@ -120,15 +119,16 @@ class RerunRecorder:
         self._rec.log(
             "meta/report", rr.TextDocument(metrics_markdown(metrics), media_type="text/markdown"), static=True
         )
-        self._rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
-        with self._temporary or contextlib.nullcontext():  # the temporary name is removed whatever happens
-            if self._file is not None:
-                self._file.finish()
+        file, path = self._file, self._targets[0]
+        if file is None or path is None or self._temporary is None:  # a live viewer only
+            self._rec.flush(timeout_sec=FLUSH_TIMEOUT_S)
             self._rec.disconnect()
-            path = self._targets[0]
-            if path is not None and self._tmp_path is not None:
-                check_recording(self._tmp_path, path)
-                os.replace(self._tmp_path, path)
+            return
+        with self._temporary:  # the temporary name is removed whatever happens
+            file.finish()  # flushes the recording into the file
+            self._rec.disconnect()
+            check_recording(file.path, path)
+            os.replace(file.path, path)
         self._temporary = self._file = None
 
     def _send(self, trace: Trace, log: StepLog, a: int, b: int) -> None:

@@ -33,6 +33,7 @@ class RrdFile:
         self._stream = rr.binary_stream(rec)
         rec.send_blueprint(blueprint, make_active=False, make_default=True)
         self._timeout_s = timeout_s
+        self.path = path
         self._file: BinaryIO = path.open("wb")
 
     def finish(self) -> None:
