@@ -82,6 +82,9 @@ CONTROLLERS = Registry(
     ),
 )
 
+# the controllers that keep separation rows against their neighbours (flow.coordination = "mpc")
+SEPARATED_CONTROLLERS = ("lmpc", "nmpc")
+
 PLANTS = Registry(
     "plant",
     Entry("kinematic", "twin.plant.kinematic:KinematicPlant", "the paper's model with its noise (Eq. 7)"),

@@ -20,7 +20,7 @@ from typing import Any
 
 from rich.console import Console
 
-from twin.bench.controllers import bench_controllers, bench_models
+from twin.bench.controllers import bench_controllers, bench_models, bench_separation
 from twin.bench.scale import bench_accuracy, bench_end_to_end, bench_scale, bench_step_profile
 from twin.bench.tables import tables
 from twin.outputs.files import write_json
@@ -66,6 +66,7 @@ def main(out: Path = Path("bench.json")) -> dict[str, Any]:
         ("end_to_end", bench_end_to_end),
         ("accuracy", bench_accuracy),
         ("models", bench_models),
+        ("separation", bench_separation),
     ):
         with console.status(f"benchmark: {name}"):
             results[name] = fn()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import time
 import warnings
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
@@ -111,6 +112,49 @@ def bench_models() -> dict[str, Any]:
         out[f"contact allocation {alloc}"] = {"step_ms": m["step_ms"], "rtf": m["rtf"], "rms_pos": m["rms_pos"]}
         if alloc == "qp":
             out[f"contact allocation {alloc}"]["allocation_ms"] = m["allocation_ms"]
+    return out
+
+
+SEPARATION_TARGETS_MS = {"lmpc": 0.3, "nmpc": 1.0}  # issue 24: median step with 4 neighbours' rows
+_BOX = np.array([[0.15, 0.1], [-0.15, 0.1], [-0.15, -0.1], [0.15, -0.1]])  # 0.3 × 0.2 m
+_AROUND = np.array([[0.45, 0.0], [0.0, 0.28], [0.0, -0.28], [-0.42, 0.05]])  # neighbours' centres [m]
+
+
+def bench_separation(steps: int = 300, seed: int = 0) -> dict[str, Any]:
+    """Each MPC's step with separation rows against 0, 1, 2 and 4 standing neighbours (flow.coordination = "mpc").
+
+    A 0.3 × 0.2 m box runs at 0.3 m/s towards its first neighbour, the others beside and behind it
+    (5–8 cm away); every step starts a few mm off the reference (seeded), so the warm start does
+    not make the solve trivial. Building the rows is timed apart from the step.
+    """
+    from twin.control.base import SeparatedController, make_controller
+    from twin.control.separation import separation_rows
+    from twin.models import ParcelModel
+
+    rng = np.random.default_rng(seed)
+    out: dict[str, Any] = {}
+    for kind in ("lmpc", "nmpc"):
+        cfg = load_scenario("singulate", {"controller.kind": kind}).controller
+        h, ts = cfg.horizon, cfg.ts
+        ref = np.column_stack([0.3 * ts * np.arange(h + 1), np.zeros(h + 1), np.zeros(h + 1)])
+        twist = np.tile([0.3, 0.0, 0.0], (h, 1))
+        for count in (0, 1, 2, 4):
+            ctrl = make_controller(cfg, ParcelModel("holonomic"))
+            assert isinstance(ctrl, SeparatedController)
+            others = [(np.tile([*c, 0.0], (h, 1)), _BOX) for c in _AROUND[:count]]
+            step_ms, rows_ms = [], []
+            for _ in range(steps):
+                x = np.array([*rng.normal(0.0, 0.003, 2), rng.normal(0.0, 0.01)])
+                started = time.perf_counter()
+                rows = separation_rows(ref[1:] + np.array([*x[:2], 0.0]), _BOX, others, margin=0.01)
+                built = time.perf_counter()
+                ctrl.step_separated(x, ref, twist, rows, weight=1e8)
+                rows_ms.append(1e3 * (built - started))
+                step_ms.append(1e3 * (time.perf_counter() - built))
+            out[f"{kind} {count}"] = {
+                "step_ms": _percentiles(np.array(step_ms[1:])),  # the first builds the separated NLP
+                "rows_ms": _percentiles(np.array(rows_ms[1:])),
+            }
     return out
 
 

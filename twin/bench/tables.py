@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 from rich.table import Table
 
-from twin.bench.controllers import ALLOCATION_TARGET_MS, MODEL_TARGETS_MS
+from twin.bench.controllers import ALLOCATION_TARGET_MS, MODEL_TARGETS_MS, SEPARATION_TARGETS_MS
 from twin.bench.scale import TARGET_ROWS
 
 if TYPE_CHECKING:
@@ -83,7 +83,8 @@ def tables(results: dict[str, Any]) -> list[Table]:
             f"dt = {1e3 * float(dt):g} ms: RMS error (mm), vs 0.5 ms, RTF",
             f"{1e3 * row['rms_pos']:.2f}, {100 * row['relative_difference']:.1f} % off, {row['rtf']:.1f}",
         )
-    return [ctrl, phys, targets, profile, other, models_table(results["models"])]
+    tabs = [ctrl, phys, targets, profile, other, models_table(results["models"])]
+    return [*tabs, separation_table(results["separation"])]
 
 
 def models_table(models: dict[str, Any]) -> Table:
@@ -120,3 +121,23 @@ def models_table(models: dict[str, Any]) -> Table:
         f"≤ {ALLOCATION_TARGET_MS} ms: {'met' if alloc_ms <= ALLOCATION_TARGET_MS else 'NOT MET'}",
     )
     return per_model
+
+
+def separation_table(separation: dict[str, Any]) -> Table:
+    """The `bench_separation` figures with issue 24's targets (4 neighbours)."""
+    table = Table(title="MPC step with separation rows (flow.coordination = mpc), standing neighbours (ms)")
+    for col in ("controller, neighbours", "step median", "p95", "rows median", "target"):
+        table.add_column(col, justify="right")
+    for name, row in separation.items():
+        kind, count = name.split()
+        median = row["step_ms"]["median"]
+        limit = SEPARATION_TARGETS_MS[kind] if count == "4" else None
+        verdict = "" if limit is None else f"≤ {limit} ms: {'met' if median <= limit else 'NOT MET'}"
+        table.add_row(
+            f"{kind.upper()}, {count}",
+            f"{median:.4f}",
+            f"{row['step_ms']['p95']:.4f}",
+            f"{row['rows_ms']['median']:.4f}",
+            verdict,
+        )
+    return table

@@ -159,8 +159,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         raise TwinError("--models: a parcel flow runs the holonomic model only (its plans move parcels sideways)")
     if first.flow.on and first.flow.coordination == "mpc":
         raise TwinError(
-            "flow.coordination = 'mpc': its separation constraints are the LMPC's, and twin compare runs every "
-            "controller; allowed: twin run, or flow.coordination = 'plans' with twin compare"
+            "flow.coordination = 'mpc': its separation constraints are the MPCs', and twin compare runs every "
+            "controller (the feed-forward too); allowed: twin run, or flow.coordination = 'plans' with twin compare"
         )
     if args.render is not None and args.no_rrd and not (args.connect or args.spawn):
         raise TwinError("--render: the frames go into the recording, and --no-rrd writes none")

@@ -24,7 +24,7 @@ ControllerFactory = Callable[["ControllerConfig", "ParcelModel"], Controller]
 
 @dataclass(frozen=True)
 class Separation:
-    """flow.coordination = "mpc": what each parcel's LMPC keeps from its higher-priority neighbours.
+    """flow.coordination = "mpc": what each parcel's MPC keeps from its higher-priority neighbours.
 
     `footprint(pid)` the parcel's corners (k, 2) in its frame; `margin` [m] the distance kept between
     predicted footprints; `weight` the slack's cost; `reach` [m] how far beyond both circumradii a
@@ -44,7 +44,7 @@ SLACK_WEIGHT = 1e8  # cost ½ w s² of a slack s [m]: 1 mm costs like 30 mm of e
 
 
 def flow_separation(setup: Setup) -> Separation | None:
-    """The separation a flow's LMPCs keep with flow.coordination = "mpc" (None otherwise).
+    """The separation a flow's MPCs keep with flow.coordination = "mpc" (None otherwise).
 
     The margin grows with the disturbance the scenario declares: the kinematic plant moves each parcel
     by w (1, 1) per step, w ~ N(0, σ²) with σ² = plant.noise_variance, so two parcels' relative
@@ -127,7 +127,7 @@ class ControllerPolicy:
             if self.separation is not None and coordination_ms is not None:
                 rows = self._rows(pid, obs.state[j], ref_states, solved)
                 coordination_ms[j] = 1e3 * (time.perf_counter() - started)
-                assert isinstance(ctrl, SeparatedController), "flow.coordination = 'mpc' is checked to be LMPC's"
+                assert isinstance(ctrl, SeparatedController), "flow.coordination = 'mpc' is checked to be an MPC's"
                 res = ctrl.step_separated(obs.state[j], ref_states, ref_inputs, rows, self.separation.weight)
                 slack[j] = ctrl.slack
                 if len(rows.bounds):

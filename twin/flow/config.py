@@ -87,8 +87,8 @@ class FlowConfig(Checked):
     coordination: str = spec(
         "plans",
         choices=("plans", "mpc"),
-        doc="plans: each parcel's MPC follows its plan alone; mpc: its LMPC also keeps its predicted footprint "
-        "clear of higher-priority neighbours' over the horizon (margin from plant.noise_variance)",
+        doc="plans: each parcel's MPC follows its plan alone; mpc: its MPC (lmpc, nmpc) also keeps its predicted "
+        "footprint clear of higher-priority neighbours' over the horizon (margin from plant.noise_variance)",
     )
     entry: str = spec(
         "queue",

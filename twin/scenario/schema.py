@@ -17,7 +17,7 @@ from twin.fields import Checked, key, spec
 from twin.flow.config import FlowConfig
 from twin.flow.section import Section
 from twin.models import DYNAMICS
-from twin.registry import CELLS, MUJOCO_PLANTS, PLANTS
+from twin.registry import CELLS, MUJOCO_PLANTS, PLANTS, SEPARATED_CONTROLLERS
 from twin.scenario.controller_config import ControllerConfig
 from twin.scenario.conveyor_config import ConveyorConfig
 from twin.scenario.limits import NAME_BYTES, NAME_PATTERN
@@ -134,10 +134,10 @@ class Scenario(Checked):
                     f"flow.speed = {self.flow.speed:g}: above controller.v_max = {self.controller.v_max:g}, the "
                     "plans would ask more than the controllers may command; allowed: ≤ controller.v_max"
                 )
-            if self.flow.coordination == "mpc" and self.controller.kind != "lmpc":
+            if self.flow.coordination == "mpc" and self.controller.kind not in SEPARATED_CONTROLLERS:
                 raise ScenarioError(
-                    f"flow.coordination = 'mpc': the separation constraints are built into the LMPC, not "
-                    f"controller.kind = {self.controller.kind!r}; allowed: controller.kind = 'lmpc'"
+                    f"flow.coordination = 'mpc': the separation constraints are built into the MPCs, not "
+                    f"controller.kind = {self.controller.kind!r}; allowed: controller.kind = 'lmpc' or 'nmpc'"
                 )
             if self.controller.model != "holonomic":
                 raise ScenarioError(
