@@ -91,7 +91,7 @@ PLANTS = Registry(
     Entry(
         "surface",
         "twin.plant.surface:SurfacePlant",
-        "MuJoCo parcels on static cell tops moving as the actuators respond (no roller bodies)",
+        "MuJoCo parcels, each on a carrier moving as the cells under it would move it (no cell bodies)",
     ),
     Entry("contact", "twin.plant.contact:ContactPlant", "MuJoCo rollers moving the parcels by friction"),
 )

@@ -48,7 +48,7 @@ TARGETS = {
     "build_s_max": 0.5,
     "cached_build_s_max": 0.05,
     "trajectory_gap_m_max": 1e-3,
-    "surface_physics_ratio_max": 1.3,  # issue 23: the surface plant's tops pooled as the contact plant's rollers
+    "surface_physics_ratio_max": 1.3,  # issue 23: the surface plant's carriers, whatever the grid
 }
 
 
@@ -71,12 +71,12 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
     Physics: one parcel under a fixed command (v = 0.3 m/s, ω = 1 rad/s) on the middle of the
     grid, in stretches taken in turn on every grid (the first one dropped), the best of three.
     End to end: the default scenario's figure-eight on that grid, the better of two runs. Every
-    pooled grid also gets a row for the surface plant (mode "surface": its pool of static tops).
+    pooled grid also gets a row for the surface plant (mode "surface": the parcel on its carrier).
     """
     from twin.conveyor import mjcf
     from twin.plant.contact import ContactPlant
     from twin.plant.roller_bank import pooled_slots
-    from twin.plant.surface import SurfacePlant
+    from twin.plant.surface import SurfacePlant, carrier_half
 
     out: dict[str, Any] = {}
     plants: dict[str, Any] = {}
@@ -88,16 +88,17 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
                 grid["plant.kind"] = "surface"
             setup = prepare(load_scenario("conveyor", grid))
             pool = pooled_slots(setup) if mode != "all" else 0
+            carrier = carrier_half(setup) if surface else 0.0
             mjcf._COMPILED.clear()
             t0 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=pool, tops=surface)
+            mjcf.compiled_model(setup, pool=0 if surface else pool, carrier=carrier)
             t1 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=pool, tops=surface)
+            mjcf.compiled_model(setup, pool=0 if surface else pool, carrier=carrier)
             t2 = time.perf_counter()
             name = f"{rows}x{cols} {mode}"
             if surface:
                 plants[name] = SurfacePlant(setup, np.array([[0.0, 0.0, 0.3]]))
-                size = plants[name].tops.size
+                size = 0  # no cell bodies: a carrier under the parcel
             else:
                 plants[name] = ContactPlant(setup, np.array([[0.0, 0.0, 0.3]]))
                 size = plants[name].bank.size

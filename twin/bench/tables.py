@@ -35,7 +35,7 @@ def tables(results: dict[str, Any]) -> list[Table]:
             same,
         )
     scale = results["scale"]
-    phys = Table(title="at scale: one parcel, contact plant (roller pool vs a body per cell) and surface plant (tops)")
+    phys = Table(title="at scale: one parcel, contact plant (roller pool vs a body per cell), surface plant (carrier)")
     for col in ("grid", "rollers", "bodies", "build (s)", "cached (ms)", "µs / physics step", "× 20×20 pool", "RTF"):
         phys.add_column(col, justify="right")
     for name, row in scale.items():

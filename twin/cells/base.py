@@ -147,7 +147,8 @@ class CellKind(Protocol):
     mount_height: float  # height of a placed cell body's origin [m]
     top: float  # height of the cells' tops, where parcels rest [m]
     reach: float  # how far outside a footprint a cell's centre can be and still touch the parcel [m]
-    # half side of the flat square top that stands for the cell on the surface plant [m]: what it touches
+    # how far outside a footprint a cell's centre can be and its top still carry the parcel [m] (the surface
+    # plant weighs the cells within it)
     top_half: float
 
     def layout(self) -> Layout:

@@ -138,57 +138,44 @@ def _add_parcel(
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"{name}_mesh", **common)
 
 
-TOP_HALF_THICKNESS = 0.005  # of a surface plant's static cell top [m]
-TOP_CHAMFER = 0.02  # how far a top's sloped sides reach out beyond its flat face, 2·TOP_HALF_THICKNESS down [m]
+CARRIER_HALF_THICKNESS = 0.005  # of a surface plant's parcel carrier [m]
 
 
-def _add_tops(spec: mujoco.MjSpec, kind: CellKind, rows: list[tuple[str, list[CellBuild]]], friction: float) -> None:
-    """A static flat top per cell (or pool slot), its upper face at the cells' top: the surface plant's cells.
+def _add_carriers(spec: mujoco.MjSpec, parcels: int, half: float, layout: Layout) -> None:
+    """A carrier per parcel slot for the surface plant: a thin square box (half side `half`), parked below the floor.
 
-    Flat, not curved: a box on a curved geom with a surface velocity sinks through it (MuJoCo 4.1). A
-    square face with sides sloping out and down (a frustum mesh), not a box: a parcel resting a
-    fraction of a millimetre into the tops caught the vertical side of every box top it reached
-    (MuJoCo took the side as the contact normal while the overlap was thinner than the sinking),
-    a bump every pitch that raised `start_from_rest`'s maximum slip from 17 to 95 mm/s. MuJoCo turns
-    a mesh geom to its principal axes and moves it to its centroid: the plant reads that frame back
-    for the surface velocity and the offset for where a pooled top stands.
+    A mocap body, so the plant places it under its parcel each control step, its top face level
+    with the cells' tops; it touches its own parcel only (an explicit pair), whatever lies above it.
     """
-    h = kind.top_half
-    w, t = h + TOP_CHAMFER, 2.0 * TOP_HALF_THICKNESS
-    corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
-    vertices = [(sx * h, sy * h, TOP_HALF_THICKNESS) for sx, sy in corners]
-    vertices += [(sx * w, sy * w, TOP_HALF_THICKNESS - t) for sx, sy in corners]
-    spec.add_mesh(name="cell_top", uservert=np.ravel(vertices).tolist())
-    for prefix, cells in rows:
-        for cell in cells:
-            x, y, z = cell.pos
-            spec.worldbody.add_geom(
-                name=prefix + cell.name,
-                type=mujoco.mjtGeom.mjGEOM_MESH,
-                meshname="cell_top",
-                pos=[x, y, kind.top - TOP_HALF_THICKNESS if z >= 0.0 else z],
-                contype=0,
-                conaffinity=0,
-                friction=[friction, 0.005, 0.0001],
-                rgba=[*ROLLER, 1.0],
-            )
+    for j in range(parcels):
+        x, y, z = parked_position(j, layout)
+        body = spec.worldbody.add_body(name=f"carrier{j}", mocap=True, pos=[x, y, z])
+        body.add_geom(
+            name=f"carrier{j}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[half, half, CARRIER_HALF_THICKNESS],
+            pos=[0.0, 0.0, -CARRIER_HALF_THICKNESS],
+            contype=0,
+            conaffinity=0,
+            rgba=[*ROLLER, 0.0],  # drawn as the cells, not as a plate
+        )
 
 
 def build_spec(
-    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, tops: bool = False
+    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, carrier: float = 0.0
 ) -> mujoco.MjSpec:
     """The conveyor and its parcels (placed at `start_poses` (N, 3), default their references' first poses).
 
     With `pool` > 0 the model holds that many roller slots, parked, instead of one roller per cell
-    (conveyor.rollers = "pool"); the plant places them under the parcels. With `tops` every cell (or
-    slot) is a static flat top instead of its kind's jointed bodies (the surface plant).
+    (conveyor.rollers = "pool"); the plant places them under the parcels. With `carrier` > 0 there
+    are no cell bodies: each parcel has a carrier of that half side instead (the surface plant).
     """
     cfg, kind = setup.scenario.conveyor, setup.cell
     layout, faults, shapes = setup.layout, setup.faults, setup.shapes
     start_poses = setup.start_poses if start_poses is None else start_poses
-    # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken; static tops never wake
-    # a parcel resting on them, and have nothing to sleep themselves
-    sleep = cfg.sleep and not tops
+    # pooled bodies sleep too: parked ones cost next to nothing, placed ones are woken; a carrier never
+    # wakes a parcel resting on it, and has nothing to sleep itself
+    sleep = cfg.sleep and not carrier
     spec = mujoco.MjSpec()
     kind_name = "" if cfg.cell == "steerable_roller" else f"{cfg.cell}_"  # the paper's rollers keep their names
     spec.modelname = f"conveyor_{kind_name}{cfg.rows}x{cfg.cols}" + (f"_pool{pool}" if pool else "_all")
@@ -213,14 +200,14 @@ def build_spec(
     spec.worldbody.add_light(
         name="sun", pos=[0, 0, 3.0], dir=[0, 0, -1], type=int(mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     )
-    rows = _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
-    if tops:
-        _add_tops(spec, kind, rows, cfg.friction)
+    rows = [] if carrier else _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
+    if carrier:
+        _add_carriers(spec, len(shapes), carrier, layout)
     else:
         for prefix, cells in rows:
             frame = spec.worldbody.add_frame()
             spec.attach(_row_spec(kind, cells, sleep=sleep), frame=frame, prefix=prefix)
-    roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]
+    roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]  # a parcel's carrier: its own
     flow = setup.flow is not None
     for j, shape in enumerate(shapes):
         _add_parcel(spec, j, shape, start_poses[j], kind.top, parked=flow)
@@ -232,7 +219,7 @@ def build_spec(
         else:
             _add_chutes(spec, openings, kind.top, len(shapes))
     for j in range(len(shapes)):
-        for name in roller_names:
+        for name in [f"carrier{j}"] if carrier else roller_names:
             spec.add_pair(
                 geomname1=f"parcel{j}",
                 geomname2=name,
@@ -306,7 +293,7 @@ _COMPILED: dict[str, mujoco.MjModel] = {}
 _CACHE_SIZE = 16
 
 
-def model_key(setup: Setup, start_poses: np.ndarray, pool: int, tops: bool = False) -> str:
+def model_key(setup: Setup, start_poses: np.ndarray, pool: int, carrier: float = 0.0) -> str:
     """A digest of everything that changes the compiled model.
 
     That is the conveyor table, the parcels' shapes and start poses, the pool size, a flow's open
@@ -314,8 +301,8 @@ def model_key(setup: Setup, start_poses: np.ndarray, pool: int, tops: bool = Fal
     """
     digest = hashlib.sha256()
     digest.update(repr((setup.scenario.conveyor, pool, setup.flow is not None)).encode())
-    if tops:  # the surface plant's model (the contact plant's keys stay as they were)
-        digest.update(b"tops")
+    if carrier:  # the surface plant's model (the contact plant's keys stay as they were)
+        digest.update(f"carrier {carrier!r}".encode())
     if setup.flow is not None and setup.flow.section.openings is not None:  # an outline's chutes, where parcels go
         digest.update(np.ascontiguousarray(setup.flow.section.openings).tobytes())
     for shape in setup.shapes:
@@ -330,17 +317,17 @@ def model_key(setup: Setup, start_poses: np.ndarray, pool: int, tops: bool = Fal
 
 
 def compiled_model(
-    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, tops: bool = False
+    setup: Setup, start_poses: np.ndarray | None = None, *, pool: int = 0, carrier: float = 0.0
 ) -> mujoco.MjModel:
     """The compiled model of `build_spec`, from an in-process cache when the same model was compiled before.
 
     A copy is returned each time: the plant changes its model (pooled rollers are moved, faults applied).
     """
     start_poses = setup.start_poses if start_poses is None else np.asarray(start_poses, dtype=float)
-    key = model_key(setup, start_poses, pool, tops)
+    key = model_key(setup, start_poses, pool, carrier)
     model = _COMPILED.get(key)
     if model is None:
-        model = build_spec(setup, start_poses, pool=pool, tops=tops).compile()
+        model = build_spec(setup, start_poses, pool=pool, carrier=carrier).compile()
         if len(_COMPILED) >= _CACHE_SIZE:
             _COMPILED.pop(next(iter(_COMPILED)))
         _COMPILED[key] = model

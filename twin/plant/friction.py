@@ -5,7 +5,7 @@ parcels: the allocation stage (rollers near each parcel and their setpoints, loo
 the MPC horizons), reading poses and twists, a flow's slots (place, park, contacts), the
 off-surface and tipping checks, the step log and the physics cost. A subclass says how the
 setpoints reach the parcels: the contact plant's jointed roller bodies with PIDs inside
-`mj_step` (`twin.plant.contact`), or the surface plant's static tops with a modelled actuator
+`mj_step` (`twin.plant.contact`), or the surface plant's carriers with a modelled actuator
 response (`twin.plant.surface`).
 """
 

@@ -5,7 +5,7 @@ directions and spins through the cell kind's joints; with the pool, it first tel
 cells need a body this step. A cell without a body keeps its state (the kind's joints save and
 restore it): the direction it holds, its spin decaying to rest (free-wheeling dead rollers slowly,
 healthy ones within milliseconds) and its PID's internal state. `CellPool` is the bookkeeping any
-pool of cell stand-ins shares (the surface plant's pooled tops too, `twin.plant.tops`).
+pool of cell stand-ins shares.
 """
 
 from __future__ import annotations

@@ -1,22 +1,25 @@
-"""The surface plant: the contact plant's parcels on static cell tops whose surfaces move as the actuators would.
+"""The surface plant: the contact plant's parcels, each on a flat carrier moving as the cells under it would move it.
 
 Between the kinematic plant (no friction, no contacts) and the contact plant (a jointed body with
 PIDs per roller): the parcels, their masses, frictions, contacts with one another, tipping, slots
-and outfeed are the contact plant's (`twin.plant.friction`), but every cell is one static flat
-box top at the cell's contact height whose `geom_surfacevel` is set before each physics step. Its
-velocity is the allocation's setpoint passed through the actuator response the contact plant's
-own cell shows (`twin.plant.response`: a rate limit and a first-order lag per channel, measured
-from one simulated cell of the kind), so a setpoint change is not instantaneous.
+and outfeed are the contact plant's (`twin.plant.friction`), but no cell is in the physics. Each
+cell's steering and spin follow the allocation's setpoints through the response the contact
+plant's own cell shows (`twin.plant.response`: a rate limit and a first-order lag per channel,
+measured from one simulated cell of the kind), so a setpoint change is not instantaneous; and
+each parcel rests on its own carrier — a thin static-looking box under it (a mocap body placed
+under the parcel each control step, touching only that parcel) whose surface velocity
+(`geom_surfacevel`: a linear and an angular part, a rigid field) is, every physics step, the
+twist the cells under the parcel move it at (`twin.plant.carriers`: where they agree, their field;
+where they do not, the least-slip twist of quasi-static Coulomb sliding on the axes each cell grips).
 
-A top grips in every direction, a roller only where it cannot roll. Where a cell lets the parcel
-pass (an omni-wheel across its drive direction: its passive rollers; a free-wheeling dead roller
-along its rolling direction; a dead omni-wheel along both), the top's surface velocity along that
-axis is set to the parcel's own velocity there, from the state at the start of each physics step,
-so friction has nothing to oppose along it (one physics step late; a rotating parcel's points
-differ across a top by at most ω times its half side). A seized cell is a top at rest, a stuck
-steering a fixed direction. Left out: the rollers' load (a parcel accelerating on the rollers
-slows them in the contact plant, never here), the rollers' curvature and rolling resistance, the
-response's overshoot, and the free-wheeling cells' own inertia.
+Why a carrier, not a top per cell: a parcel on the cells' own tops had a dozen contacts whose
+collision and constraint cost (46 µs a physics step on `conveyor`) matched the contact plant's
+pooled, sleeping rollers (50 µs), so the tier was no faster; a carrier is one box–box pair, four
+contacts, a few µs, whatever the grid. Left out with it: the load each cell carries (every cell
+under a parcel weighs the same in the fit; a parcel partly over an edge is carried whole, where
+the contact plant holds it by the part still on the cells), the rollers' load (a parcel
+accelerating on the rollers slows them in the contact plant, never here), the rollers'
+curvature and rolling resistance, the response's overshoot and the free-wheeling cells' inertia.
 """
 
 from __future__ import annotations
@@ -26,27 +29,42 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.conveyor.mjcf import compiled_model
+from twin.conveyor.mjcf import compiled_model, parked_position
+from twin.plant.carriers import carried_twist
 from twin.plant.friction import FrictionPlant
 from twin.plant.response import CellStates, measured
-from twin.plant.roller_bank import motion_guard, pooled_slots
-from twin.plant.tops import AllTops, PooledTops, top_reach
+from twin.plant.roller_bank import motion_guard
 
 if TYPE_CHECKING:
     from twin.conveyor.allocation import DriveSet
     from twin.setup import Setup
 
 
+# physics steps a carrier's field is held for, set at the stretch's middle: at 2 ms, 10 ms, against the steering's
+# 15 ms lag (conveyor: the same RMS as every step, 20 % faster; start_from_rest's peak slip 15 against 11 mm/s)
+FIELD_HOLD = 5
+
+
+def carrier_half(setup: Setup) -> float:
+    """Half side of a parcel's carrier [m]: the largest parcel at any heading, wherever it moves within a step."""
+    shapes = setup.shapes if setup.flow is None else (*setup.shapes, *setup.flow.shapes)
+    return max(shape.radius for shape in shapes) + motion_guard(setup)
+
+
 class SurfacePlant(FrictionPlant):
-    """N parcels on static cell tops; the tops' surface velocities follow the setpoints through the cells' response."""
+    """N parcels on their carriers; each carrier's surface moves at the twist the cells under its parcel deliver."""
 
     def __init__(self, setup: Setup, start_poses: np.ndarray | None = None) -> None:
         """`start_poses` (N, 3): where the parcels start instead of their references' first poses."""
         cfg = setup.scenario.conveyor
-        slots = pooled_slots(setup) if cfg.rollers == "pool" else 0
-        super().__init__(setup, compiled_model(setup, start_poses, pool=slots, tops=True))
+        super().__init__(setup, compiled_model(setup, start_poses, carrier=carrier_half(setup)))
         self.model.flg_surfacevel = 1  # a model compiled with every surface at rest has it off
-        self.tops: AllTops | PooledTops = PooledTops(self.model, setup, slots) if slots else AllTops(self.model, setup)
+        n = len(self.shapes)
+        self._carrier = np.array([self.model.geom(f"carrier{j}").id for j in range(n)], dtype=int)
+        self._mocap = np.array([self.model.body(f"carrier{j}").mocapid[0] for j in range(n)], dtype=int)
+        self._parked = np.array([parked_position(j, self.layout) for j in range(n)])
+        self._top = setup.cell.top
+        self._touch = setup.cell.top_half
         self.dt = cfg.timestep
         faults, drives = setup.faults, self._drives
         stuck = ~np.isnan(faults.stuck_angle)
@@ -54,125 +72,75 @@ class SurfacePlant(FrictionPlant):
         held = np.where(np.isnan(fixed), 0.0, fixed)
         self.response = measured(self.cell, self.dt, key=(cfg, self.dt))
         self.states = CellStates(self.response, held, fixed, faults.dead)
-        self._free = self._free_axes(setup, fixed)
-        self._live = np.zeros(0, dtype=int)  # the cells whose tops were set in the last step
-        # a top's surface velocity is in its geom frame, which MuJoCo turned to the mesh's principal axes
-        frame = np.empty(9)
-        mujoco.mju_quat2Mat(frame, self.model.geom_quat[self.tops.geom[0]])
-        self._to_geom = frame.reshape(3, 3)[:2]  # world (vx, vy) row-vector times this: the geom frame's
-        self._surfacevel = self.model.geom_surfacevel  # one view of the model's array, written every physics step
-        reach = top_reach(setup) + (motion_guard(setup) if slots else 0.0)
-        self._ready(setup, reach=reach)
+        # (n, 2): whether a cell holds a parcel along / across its drive direction
+        freewheel = faults.dead & (faults.dead_mode != "stuck")
+        slides = np.zeros(len(fixed), dtype=bool) if drives.slides is None else drives.slides
+        self._grip = np.column_stack([~freewheel, ~slides]).astype(float)
+        self._loads: list[tuple[int, np.ndarray, np.ndarray]] = []  # (parcel, its cells, their offsets) this step
+        self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
+        self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step
+        self._ready(setup, reach=setup.cell.reach)
 
     @classmethod
     def from_setup(cls, setup: Setup) -> SurfacePlant:
         return cls(setup)
 
-    @staticmethod
-    def _free_axes(setup: Setup, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Per cell, whether it lets the parcel pass along (n,) and across (n,) its drive direction."""
-        faults, drives = setup.faults, setup.cell.drives(setup.layout)
-        freewheel = faults.dead & (faults.dead_mode != "stuck")
-        across = np.zeros(len(fixed), dtype=bool) if drives.slides is None else drives.slides.copy()
-        return freewheel.copy(), across
-
     def cell_angles(self) -> np.ndarray:
         return self.states.angle_now
 
     def _actuate(self, drive: DriveSet, poses: np.ndarray) -> str | None:
-        """Tops where they are needed; the driven cells aim at their setpoints, the released ones hold and stop."""
-        d, t = self.data, self.data.time
-        fault = self.tops.place(d, np.union1d(drive.cells, drive.reach), t, poses)
-        if fault is not None:
-            return fault
+        """The driven cells aim at their setpoints, the released ones hold and stop; carriers go under their parcels."""
+        t = self.data.time
         released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
-        self.states.set(released, t, self.states.angle_now[released], np.zeros(len(released)))
-        self.states.set(drive.cells, t, drive.angle, drive.spin)
-        # the tops set this step: driven, reachable, or slowing down after being driven (if they still have a top)
-        live = self.tops.placed(np.union1d(np.union1d(drive.cells, drive.reach), self.driven))
-        gone = self.tops.placed(np.setdiff1d(self._live, live, assume_unique=True))  # at rest from now on
-        self.model.geom_surfacevel[self.tops.geom[self.tops.bodies(gone)]] = 0.0
-        self._live = live
-        self._owner = self._owners(live, drive, poses)
+        self.states.set(
+            np.concatenate([released, drive.cells]),
+            t,
+            np.concatenate([self.states.angle_now[released], drive.angle]),
+            np.concatenate([np.zeros(len(released)), drive.spin]),
+        )
+        near = self._near = np.union1d(np.union1d(drive.cells, drive.reach), released)
+        self._loads = []
+        mocap = self.data.mocap_pos
+        mocap[self._mocap] = self._parked
+        for j in np.flatnonzero(self.active):
+            pose = poses[j]
+            offsets = self.layout.centers[near] - pose[:2]
+            c, s = np.cos(pose[2]), np.sin(pose[2])
+            local = np.abs(offsets @ np.array([[c, -s], [s, c]]))  # the cells in the parcel's frame
+            half = self.shapes[j].footprint.max(axis=0)
+            under = np.all(local <= half + self._touch, axis=1)
+            self._loads.append((int(j), near[under], offsets[under]))
+            mocap[self._mocap[j]] = [pose[0], pose[1], self._top]
         return None
 
-    def _owners(self, cells: np.ndarray, drive: DriveSet, poses: np.ndarray) -> np.ndarray:
-        """The parcel (m,) each of `cells` carries: the allocation's owner where it drives one, else the nearest."""
-        on = np.flatnonzero(self.active)
-        if not on.size:
-            return np.zeros(len(cells), dtype=int)
-        centres = self.layout.centers[cells]
-        gap = np.hypot(*(centres[:, None, :] - poses[None, on, :2]).transpose(2, 0, 1))
-        owner = on[np.argmin(gap, axis=1)]
-        driven = np.searchsorted(drive.cells, cells)
-        mine = (driven < len(drive.cells)) & (drive.cells[np.minimum(driven, len(drive.cells) - 1)] == cells)
-        owner[mine] = drive.owner[driven[mine]]
-        return owner
-
     def _physics(self) -> None:
-        m, d, cells = self.model, self.data, self._live
-        n = self.substeps
-        mid = d.time + (np.arange(n) + 0.5) * self.dt  # each physics step moves with its middle's velocity
-        angle, _, spin, _ = self.states.at(cells, mid)
-        speed = spin * self.radius
-        velocity = np.stack([speed * np.cos(angle), speed * np.sin(angle)], axis=-1)  # (n, m, 2)
-        geoms = self.tops.geom[self.tops.bodies(cells)]
-        along, across = self._free[0][cells], self._free[1][cells]
-        free = along | across
-        if not free.any():
-            rows = np.zeros((n, len(cells), 6))  # the tops' whole surfacevel rows, linear part in their frame
-            rows[..., :3] = velocity @ self._to_geom
-            view = self._surfacevel
-            for k in range(n):
-                view[geoms] = rows[k]
-                mujoco.mj_step(m, d)
-        else:
-            self._step_passing(velocity, angle, geoms, free, along, across)
-        self.states.angle_now[cells] = self.states.at(cells, np.array([d.time]))[0][0]
-
-    def _step_passing(
-        self,
-        velocity: np.ndarray,
-        angle: np.ndarray,
-        geoms: np.ndarray,
-        free: np.ndarray,
-        along: np.ndarray,
-        across: np.ndarray,
-    ) -> None:
-        """Physics steps where some tops let the parcel pass along an axis: there they move with the parcel."""
-        m, d = self.model, self.data
-        owner = self._owner[free]
-        dof = self.parcels.dof[owner]
-        qpos = self.parcels.qpos[owner]
-        where = np.stack([qpos, qpos + 1], axis=1)
-        centres = self.layout.centers[self._live[free]]
-        cos, sin = np.cos(angle[:, free]), np.sin(angle[:, free])  # (k, f) the cells' directions, step by step
-        along, across = along[free], across[free]
-        view = self._surfacevel
-        for k in range(len(velocity)):
-            c, s = cos[k], sin[k]
-            rel = centres - d.qpos[where]
-            spin = d.qvel[dof + 5]  # about the parcel's own z: the vertical while it lies flat
-            vx = d.qvel[dof] - spin * rel[:, 1]
-            vy = d.qvel[dof + 1] + spin * rel[:, 0]
-            par = np.where(along, vx * c + vy * s, 0.0)
-            perp = np.where(across, -vx * s + vy * c, 0.0)
-            v = velocity[k].copy()
-            v[free, 0] += par * c - perp * s
-            v[free, 1] += par * s + perp * c
-            view[geoms, :3] = v @ self._to_geom
-            mujoco.mj_step(m, d)
+        """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set at a stretch's middle."""
+        m, d, n = self.model, self.data, self.substeps
+        stretches = np.array_split(np.arange(n), -(-n // FIELD_HOLD))
+        mid = d.time + np.array([0.5 * (s[0] + s[-1] + 1) for s in stretches]) * self.dt
+        rows = np.zeros((len(stretches), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
+        if self._loads:
+            vel = self.parcels.velocities(d)  # (N, 3) world (v_x, v_y, ω) of every parcel at its centre
+            cells = np.concatenate([c for _, c, _ in self._loads])
+            angle, _, spin, _ = self.states.at(cells, mid)
+            start = 0
+            for j, mine, offsets in self._loads:
+                part = slice(start, start + len(mine))
+                start += len(mine)
+                twist = carried_twist(offsets, angle[:, part], spin[:, part] * self.radius, self._grip[mine], vel[j])
+                rows[:, j, :2], rows[:, j, 5] = twist[:, :2], twist[:, 2]
+        view = m.geom_surfacevel
+        for k, stretch in enumerate(stretches):
+            view[self._carrier] = rows[k]
+            mujoco.mj_step(m, d, nstep=len(stretch))
+        angle, _, spin, _ = self.states.at(self._near, np.array([d.time]))
+        self.states.angle_now[self._near] = angle[0]
+        self._end = angle[0], spin[0]
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
-        angle, _, spin, _ = self.states.at(drive.cells, np.array([self.data.time]))
-        return angle[0], spin[0]
-
-    def bare_cells(self, poses: np.ndarray) -> str | None:
-        return self.tops.bare_cells(poses)
-
-    def shapes_changed(self) -> None:
-        self.tops.set_shapes(tuple(self.shapes))
+        at = np.searchsorted(self._near, drive.cells)  # the driven cells are among those near (sorted)
+        return self._end[0][at], self._end[1][at]
 
     def metrics(self) -> dict[str, float | int]:
-        """The physics' own cost and the tops it used (`roller_bodies`: static tops here, no bodies)."""
-        return {**super().metrics(), "roller_bodies": self.tops.size, "roller_bodies_used_max": self.tops.in_use_max}
+        """The physics' own cost (`roller_bodies`: none here; `carriers`: one per parcel slot)."""
+        return {**super().metrics(), "roller_bodies": 0, "roller_bodies_used_max": 0, "carriers": len(self._carrier)}

@@ -66,7 +66,8 @@ class _ConveyorShared(Checked):
     rollers: str = spec(
         "pool",
         choices=("pool", "all"),
-        doc="pool: roller bodies only where parcels are, placed as they move; all: a body per cell (the reference)",
+        doc="pool: roller bodies only where parcels are, placed as they move; all: a body per cell (the reference); "
+        "the surface plant has no cell bodies",
     )
     pool_size: int = spec(
         0, lo=0, hi=100_000, doc="roller bodies in the pool; 0: from the parcels' sizes and the horizon"

@@ -1,0 +1,55 @@
+"""The rigid field a parcel's cells move it at: what the surface plant's carrier under the parcel moves with.
+
+A parcel rests on several cells, each moving its contact point at its own surface velocity and
+holding it only along the axes it grips (a roller along and across its direction; an omni-wheel
+along its drive direction alone; a free-wheeling dead cell not along the way it rolls). MuJoCo's
+friction is a soft constraint: below the cone, a contact's friction force grows with its slip,
+each contact alike. So on the contact plant a parcel on cells that disagree (a seized cell among
+driven ones, a saturated allocation, steering still turning) slips on all of them in proportion,
+and settles at the twist that leaves the least squared slip over the gripped axes — the least
+squares fit of the cells' velocities, solved here per parcel and time. Where the cells agree (a
+rigid allocation, settled cells) it is their own field. Along directions no cell grips the
+parcel keeps its own twist (a small pull towards it keeps every solve regular).
+
+Measured against the contact plant (`conveyor`, 10 % seized rollers, seeds 0–3): 3.3–5.3 mm RMS
+against 2.3–14.5 mm; the least total slip (Coulomb's rule for rigid friction, where the agreeing
+cells hold the parcel and a seized one slides under it) gave 1.3–1.4 mm, as if nothing were seized.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+PULL = 1e-6  # weight of the parcel's own twist against one gripping axis
+
+
+def grip_rows(offsets: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rows (k, 2m, 3) mapping a twist (v_x, v_y, ω) about the origin to each cell's velocity along, across it.
+
+    `offsets` (m, 2): the cells' contact points from the origin [m]; `angle` (k, m) their drive
+    directions [rad]. Row 2i is cell i's along its direction e = (cos, sin), e · (v + ω × r); row 2i + 1 across it.
+    """
+    c, s = np.cos(angle), np.sin(angle)
+    rx, ry = offsets[:, 0], offsets[:, 1]
+    along = np.stack([c, s, s * rx - c * ry], axis=-1)
+    across = np.stack([-s, c, c * rx + s * ry], axis=-1)
+    return np.stack([along, across], axis=-2).reshape(len(angle), -1, 3)
+
+
+def carried_twist(
+    offsets: np.ndarray, angle: np.ndarray, speed: np.ndarray, grip: np.ndarray, own: np.ndarray
+) -> np.ndarray:
+    """The twists (k, 3) about the origin the cells move the parcel at, one per time of `angle`/`speed` (k, m).
+
+    `speed` [m/s] along each cell's direction (nothing across it); `grip` (m, 2) 1 where a cell holds
+    the parcel along / across its direction, else 0; `own` (3,) the parcel's twist about the origin.
+    """
+    k, m = speed.shape
+    held = grip.reshape(-1)  # (2m,) the gripped rows
+    rows = grip_rows(offsets, angle) * held[None, :, None]  # (k, 2m, 3): free axes drop out
+    target = np.zeros((k, 2 * m))
+    target[:, 0::2] = speed
+    target *= held
+    normal = rows.transpose(0, 2, 1) @ rows + PULL * np.eye(3)
+    rhs = (rows.transpose(0, 2, 1) @ target[..., None])[..., 0] + PULL * own
+    return np.linalg.solve(normal, rhs[..., None])[..., 0]
