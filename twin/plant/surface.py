@@ -66,6 +66,8 @@ class SurfacePlant(FrictionPlant):
         self._top = setup.cell.top
         self._touch = setup.cell.top_half
         self.dt = cfg.timestep
+        count = -(-self.substeps // FIELD_HOLD)  # stretches of at most FIELD_HOLD physics steps, near equal
+        self._stretches = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
         faults, drives = setup.faults, self._drives
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = np.where(stuck, faults.stuck_angle, drives.direction)
@@ -115,10 +117,9 @@ class SurfacePlant(FrictionPlant):
 
     def _physics(self) -> None:
         """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set at a stretch's middle."""
-        m, d, n = self.model, self.data, self.substeps
-        stretches = np.array_split(np.arange(n), -(-n // FIELD_HOLD))
-        mid = d.time + np.array([0.5 * (s[0] + s[-1] + 1) for s in stretches]) * self.dt
-        rows = np.zeros((len(stretches), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
+        m, d, lengths = self.model, self.data, self._stretches
+        mid = d.time + (np.cumsum(lengths) - 0.5 * lengths) * self.dt
+        rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         if self._loads:
             vel = self.parcels.velocities(d)  # (N, 3) world (v_x, v_y, ω) of every parcel at its centre
             cells = np.concatenate([c for _, c, _ in self._loads])
@@ -130,9 +131,9 @@ class SurfacePlant(FrictionPlant):
                 twist = carried_twist(offsets, angle[:, part], spin[:, part] * self.radius, self._grip[mine], vel[j])
                 rows[:, j, :2], rows[:, j, 5] = twist[:, :2], twist[:, 2]
         view = m.geom_surfacevel
-        for k, stretch in enumerate(stretches):
+        for k, length in enumerate(lengths.tolist()):
             view[self._carrier] = rows[k]
-            mujoco.mj_step(m, d, nstep=len(stretch))
+            mujoco.mj_step(m, d, nstep=length)
         angle, _, spin, _ = self.states.at(self._near, np.array([d.time]))
         self.states.angle_now[self._near] = angle[0]
         self._end = angle[0], spin[0]
