@@ -3,9 +3,10 @@
     python scripts/baseline_metrics.py tests/data/baseline_metrics.json
     python scripts/baseline_metrics.py --flows tests/data/baseline_flows.json
 
-Recorded once before the 2026-12 redesign (the flows before the episode core of issue 20);
-tests/test_baseline.py checks every run still gives them. Run it again only when a change of
-results is intended, and say so in the commit.
+Recorded once before the 2026-12 redesign (the flows before the episode core of issue 20; the
+surface plant's cases when it moved to carriers, issue 23); tests/test_baseline.py checks every
+run still gives them. Run it again only when a change of results is intended, and say so in the
+commit; `--only NAME ...` records just those cases into the file, keeping the others as they are.
 """
 
 import json
@@ -24,6 +25,7 @@ CASES = {
     "conveyor-lmpc-contact": ("conveyor", ["controller.kind=lmpc"]),
     "conveyor-nmpc-contact": ("conveyor", ["controller.kind=nmpc"]),
     "conveyor-lmpc-kinematic": ("conveyor", ["controller.kind=lmpc", "plant.kind=kinematic"]),
+    "conveyor-lmpc-surface": ("conveyor", ["controller.kind=lmpc", "plant.kind=surface"]),  # added with the carriers
     "two_parcels-lmpc-contact": ("two_parcels", []),
     "two_parcels-nmpc-kinematic": ("two_parcels", ["controller.kind=nmpc", "plant.kind=kinematic"]),
     "conveyor-faults-contact": (
@@ -43,6 +45,7 @@ FLOW_CASES = {
     "singulate-kinematic": ("singulate", ["plant.kind=kinematic"]),
     "sort-contact": ("sort", []),
     "sort-kinematic": ("sort", ["plant.kind=kinematic"]),
+    "singulate-surface": ("singulate", ["plant.kind=surface"]),  # added with the carriers
 }
 
 
@@ -54,12 +57,19 @@ def kept_metrics(metrics: dict) -> dict:
 if __name__ == "__main__":
     warnings.simplefilter("ignore")
     flows = sys.argv[1] == "--flows"
+    only = sys.argv[sys.argv.index("--only") + 1 : -1] if "--only" in sys.argv else None
     out = {}
+    if only is not None:
+        with open(sys.argv[-1]) as fh:
+            out = json.load(fh)
     for name, (source, overrides) in (FLOW_CASES if flows else CASES).items():
+        if only is not None and name not in only:
+            continue
         result = run(load_scenario(source, overrides))
         out[name] = {"source": source, "overrides": overrides, "metrics": kept_metrics(result.metrics)}
         if flows:
             out[name]["flow"] = [dict(zip(FLOW_COLUMNS, r.row(), strict=True)) for r in result.flow.records]
         print(name, result.metrics["rms_pos"], result.metrics["status"], file=sys.stderr)
     with open(sys.argv[-1], "w") as fh:
-        json.dump(out, fh, indent=1)
+        json.dump(out, fh, indent=1 if flows else 2)  # as each file was first written
+        fh.write("" if flows else "\n")
