@@ -114,6 +114,18 @@ def run(
     return result
 
 
+def judge_solves(episode: Episode) -> None:
+    """After an episode's last step: the count of failed solves logged, and status solver_failed if every one failed."""
+    done = episode.steps_done
+    trace = episode.trace
+    solves = int(np.sum(trace.active[:done])) if trace.active is not None else done * trace.n_parcels
+    failures = int(np.sum(~trace.ok[:done]))
+    if failures > MAX_LOGGED_FAILURES:
+        log.warning("%d solver failures in all (counted in metrics.json)", failures)
+    if episode.outcome.ok and solves and failures == solves:
+        episode.stop(Outcome(RunStatus.SOLVER_FAILED, f"every solve failed ({failures} of {solves})"))
+
+
 class _GuardedRecorder:
     """A recorder whose failure (an unreachable viewer, a full disk) costs the recording, never the run.
 
@@ -174,14 +186,7 @@ class _Driver:
             else:
                 episode.stop(Outcome(RunStatus.ERROR, f"{type(exc).__name__}: {exc}".splitlines()[0]))
                 self.error = traceback.format_exc()
-        done = episode.steps_done
-        trace = episode.trace
-        solves = int(np.sum(trace.active[:done])) if trace.active is not None else done * trace.n_parcels
-        failures = int(np.sum(~trace.ok[:done]))
-        if failures > MAX_LOGGED_FAILURES:
-            log.warning("%d solver failures in all (counted in metrics.json)", failures)
-        if episode.outcome.ok and solves and failures == solves:
-            episode.stop(Outcome(RunStatus.SOLVER_FAILED, f"every solve failed ({failures} of {solves})"))
+        judge_solves(episode)
 
     def _steps(self) -> None:
         episode, trace = self.episode, self.episode.trace

@@ -1,4 +1,4 @@
-"""The `twin` command line: run, compare, model, view, inspect, plot, sweep, bench.
+"""The `twin` command line: run, compare, model, view, inspect, plot, sweep, evaluate, serve, bench.
 
 Exit codes: 0 ok; 1 a run that stopped early (its outputs are kept, the status is in
 metrics.json); 2 bad input, checked before any work (one line naming the key, file or option);
@@ -28,6 +28,7 @@ from twin.cli.batch import cmd_bench, cmd_sweep
 from twin.cli.console import error, warn
 from twin.cli.evaluation import cmd_evaluate
 from twin.cli.runs import check_positive_fps, cmd_compare, cmd_model, cmd_run
+from twin.cli.serving import check_rate, cmd_serve
 from twin.cli.viewing import cmd_inspect, cmd_plot, cmd_view
 from twin.errors import TwinError, TwinWarning, WriteError
 from twin.interrupt import Interrupted
@@ -146,6 +147,44 @@ def parser() -> argparse.ArgumentParser:
     p_eval.add_argument("--episodes", type=int, default=1, help="episodes, seeded seed, seed + 1, ... (default: 1)")
     _add_scenario_args(p_eval)
     p_eval.set_defaults(scenario=None)  # the environment's own: conveyor (Tracking-v0), singulate (Flow-v0)
+    p_serve = sub.add_parser("serve", help="serve the twin over OPC UA for a PLC or any client (virtual commissioning)")
+    _add_scenario_args(p_serve)
+    p_serve.add_argument(
+        "--endpoint", default="opc.tcp://127.0.0.1:4840", help="where to listen (default: %(default)s, loopback)"
+    )
+    p_serve.add_argument(
+        "--mode",
+        choices=("lockstep", "realtime"),
+        default="lockstep",
+        help="lockstep: time advances only in Step(n); realtime: at --rate x wall-clock time (default: %(default)s)",
+    )
+    p_serve.add_argument(
+        "--rate", type=check_rate, help="realtime: simulated seconds per wall-clock second (default 1)"
+    )
+    p_serve.add_argument(
+        "--control",
+        choices=("internal", "external"),
+        default="internal",
+        help="internal: the scenario's controllers; external: the client writes Commands/<slot> (default: %(default)s)",
+    )
+    p_serve.add_argument(
+        "--controller", choices=CONTROLLERS.names, help="internal control: controller (default: the scenario's)"
+    )
+    p_serve.add_argument("--out", type=_path, help="output folder (default: runs/<scenario>-serve-<control>-<plant>)")
+    p_serve.add_argument("--no-rrd", action="store_true", help="write no Rerun recording")
+    p_serve.add_argument(
+        "--users",
+        type=_path,
+        metavar="FILE",
+        help="a TOML [users] table: name = password; anonymous clients then only read",
+    )
+    p_serve.add_argument(
+        "--cert", type=_path, help="server certificate (DER or PEM): offer only Basic256Sha256 sign and encrypt"
+    )
+    p_serve.add_argument("--key", type=_path, help="the certificate's private key (PEM)")
+    p_serve.add_argument(
+        "--make-cert", type=_path, metavar="DIR", help="write a self-signed certificate and key into DIR, then exit"
+    )
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")
     p_bench.add_argument("--out", type=_path, default=Path("bench.json"), help="JSON results (default: %(default)s)")
     return top
@@ -161,6 +200,7 @@ COMMANDS = {
     "sweep": cmd_sweep,
     "bench": cmd_bench,
     "evaluate": cmd_evaluate,
+    "serve": cmd_serve,
 }
 
 

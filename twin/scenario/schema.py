@@ -22,6 +22,7 @@ from twin.scenario.controller_config import ControllerConfig
 from twin.scenario.conveyor_config import ConveyorConfig
 from twin.scenario.limits import NAME_BYTES, NAME_PATTERN
 from twin.scenario.reference_config import ReferenceConfig
+from twin.scenario.serve_config import SensorsConfig, ServeConfig
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,8 @@ class Scenario(Checked):
     )
     faults: FaultsConfig = spec(FaultsConfig())
     flow: FlowConfig = spec(FlowConfig(), doc="a stream of parcels instead of [parcel]/[[parcels]] and [reference]")
+    sensors: SensorsConfig = spec(SensorsConfig(), doc="photo-eyes a served twin reports (twin serve)")
+    serve: ServeConfig = spec(ServeConfig(), doc="how a served twin treats a client's commands (twin serve)")
 
     def check(self, where: str) -> None:
         if self.flow.on:

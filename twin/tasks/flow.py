@@ -10,6 +10,7 @@ counted as collisions.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from typing import TYPE_CHECKING, Any
@@ -108,6 +109,21 @@ class FlowTask:
         rec = self.log.records[pid]
         rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
         rec.entry_t, rec.status = k * self.ts, "on_surface"
+
+    def route(self, pid: int, exit_: int) -> str | None:
+        """Send parcel `pid` to exit `exit_` instead (a routing order); why not, or None once done.
+
+        Accepted until the parcel arrives: its plan, to its exit, is made then (and kept to, so a
+        parcel on the surface is never sent across the others' reservations).
+        """
+        if not 0 <= exit_ < len(self.flow.section.exits):
+            return f"exit {exit_}: allowed: 0 to {len(self.flow.section.exits) - 1}"
+        for i, a in enumerate(self.pending):
+            if a.id == pid:
+                self.pending[i] = dataclasses.replace(a, exit=exit_)
+                self.log.records[pid].target_exit = exit_
+                return None
+        return f"parcel {pid} has arrived (its plan is made); allowed: before it arrives"
 
     def parcel_model(self, pid: int) -> ParcelModel:
         """What parcel `pid`'s controller predicts with: the scenario's model, the parcel's friction limits."""
