@@ -1,0 +1,255 @@
+"""`twin serve` from outside: a real server process on loopback, a real asyncua client (no mocks of the protocol).
+
+Lockstep external control reproduces `twin run` on the kinematic plant when the client commands with the
+MPC's own commands; photo-eye edges agree with flow.csv's crossings; the watchdog; users and passwords;
+SIGTERM saves the run; reconnects. The hostile-client cases are in tests/test_serve_hostile.py.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import csv
+import hashlib
+import json
+import signal
+
+import numpy as np
+import pytest
+from asyncua import Client, ua
+from serving import NS, call, node, served, u32
+
+import twin
+from twin.control.policy import ControllerPolicy
+from twin.episode import Observation
+from twin.plant import make_plant
+from twin.tasks import make_task
+
+AXES = ("Vx", "Vy", "Omega")
+POSE = ("X", "Y", "Theta", "Vx", "Vy", "Omega")
+CONVEYOR = ["conveyor", "--plant", "kinematic", "--set", "reference.points=120"]
+
+
+def test_lockstep_external_control_reproduces_twin_run(tmp_path):
+    """The client reads each parcel's state, runs the scenario's LMPC itself and writes its commands: same run."""
+    scenario = twin.load_scenario("conveyor", {"plant.kind": "kinematic", "reference.points": 120})
+    setup = twin.prepare(scenario)
+    task = make_task(setup, make_plant(setup))
+    policy = ControllerPolicy(scenario.controller, task)
+    slots = task.slots
+
+    async def drive(endpoint: str) -> None:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            state = [[node(client, idx, f"Parcels.{j}.{name}") for name in POSE] for j in range(slots)]
+            commands = [[node(client, idx, f"Commands.{j}.{axis}") for axis in AXES] for j in range(slots)]
+            status = node(client, idx, "Conveyor.Status")
+            k = 0
+            while await status.read_value() == "ready":
+                measured = np.array([await client.read_values(row) for row in state])
+                active = np.arange(slots)
+                windows = [task.window(k, j) for j in range(slots)]
+                obs = Observation(k, measured[:, :3], measured, active, list(range(slots)), windows)
+                u = policy(obs).u
+                for j in range(slots):
+                    await client.write_values(commands[j], [ua.Variant(float(v), ua.VariantType.Double) for v in u[j]])
+                await call(client, idx, "Step", u32(1))
+                k += 1
+            await call(client, idx, "Shutdown")
+
+    with served(tmp_path / "served", *CONVEYOR, "--control", "external") as server:
+        asyncio.run(drive(server.endpoint))
+        assert server.wait() == 0, server.output
+    served_metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    local = twin.run(scenario).metrics
+    assert served_metrics["steps"] == local["steps"] == setup.steps
+    assert served_metrics["rms_pos"] == pytest.approx(local["rms_pos"], abs=1e-9)
+    assert served_metrics["rms_theta"] == pytest.approx(local["rms_theta"], abs=1e-9)
+    assert served_metrics["controller"] == "opcua" and served_metrics["serve"]["mode"] == "lockstep"
+
+
+def test_photo_eye_edges_agree_with_flow_csv(tmp_path):
+    """Infeed eye rising edges at the parcels' entries, outlet eye falling edges at their exits, within a step."""
+    events: list[tuple[str, bool, float]] = []
+
+    class Handler:
+        def event_notification(self, event) -> None:
+            events.append((event.Eye, event.Blocked, event.SimTime))
+
+    async def drive(endpoint: str) -> None:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            eyes = node(client, idx, "PhotoEyes")
+            event_type = await client.nodes.base_event_type.get_child(f"{idx}:PhotoEyeEdgeEventType")
+            sub = await client.create_subscription(10, Handler())
+            await sub.subscribe_events(eyes, event_type, queuesize=100_000)
+            status = node(client, idx, "Conveyor.Status")
+            while await status.read_value() == "ready":
+                await call(client, idx, "Step", u32(50))
+            counts = {}
+            for name in ("Infeed", "Outlet"):
+                counts[name] = await node(client, idx, f"PhotoEyes.{name}.Edges").read_value()
+            for _ in range(100):  # the last notifications on their way
+                if len(events) >= sum(counts.values()):
+                    break
+                await asyncio.sleep(0.05)
+            await call(client, idx, "Shutdown")
+
+    args = ["singulate", "--plant", "kinematic", "--set", "flow.duration=8", "--set", "flow.drain=10"]
+    with served(tmp_path / "served", *args) as server:
+        asyncio.run(drive(server.endpoint))
+        assert server.wait() == 0, server.output
+    ts = twin.load_scenario("singulate").controller.ts
+    with open(tmp_path / "served" / "flow.csv") as fh:
+        rows = [r for r in csv.DictReader(fh) if r["status"] == "delivered"]
+    assert len(rows) >= 3
+    rising = {name: [t for eye, up, t in events if eye == name and up] for name in ("Infeed", "Outlet")}
+    falling = {name: [t for eye, up, t in events if eye == name and not up] for name in ("Infeed", "Outlet")}
+    assert len(rising["Outlet"]) == len(falling["Outlet"]) == len(rows)
+    for row in rows:
+        entry, exit_t = float(row["entry_t"]), float(row["exit_t"])
+        assert min(abs(t - entry) for t in rising["Infeed"]) <= ts + 1e-9
+        assert min(abs(t - exit_t) for t in falling["Outlet"]) <= ts + 1e-9
+    for row in rows[1:]:  # the front's crossing, from the gap flow.csv measures: the outlet eye's rising edge
+        gap = float(row["gap_to_previous"])
+        if not np.isnan(gap):
+            prev_exit = max(float(r["exit_t"]) for r in rows if float(r["exit_t"]) < float(row["exit_t"]))
+            front = prev_exit + gap / 0.6
+            assert min(abs(t - front) for t in rising["Outlet"]) <= ts + 1e-9
+
+
+def test_watchdog_holds_then_stops_a_slot_without_fresh_commands(tmp_path):
+    async def drive(endpoint: str) -> list:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            xy = [node(client, idx, "Parcels.0.X"), node(client, idx, "Parcels.0.Y")]
+            seen = [await client.read_values(xy)]
+            await node(client, idx, "Commands.0.Vx").write_value(ua.Variant(0.2, ua.VariantType.Double))
+            for _ in range(5):  # one fresh step, three held ones, then stopped
+                await call(client, idx, "Step", u32(1))
+                seen.append(await client.read_values(xy))
+            held = await node(client, idx, "Commands.0.Held").read_value()
+            stopped = await node(client, idx, "Commands.0.Stopped").read_value()
+            trips = await node(client, idx, "Metrics.WatchdogTrips").read_value()
+            await node(client, idx, "Commands.0.Vx").write_value(ua.Variant(0.2, ua.VariantType.Double))
+            await call(client, idx, "Step", u32(1))
+            seen.append(await client.read_values(xy))
+            again = await node(client, idx, "Commands.0.Stopped").read_value()
+            await call(client, idx, "Shutdown")
+            return [seen, held, stopped, trips, again]
+
+    args = [*CONVEYOR, "--control", "external", "--set", "serve.watchdog=3", "--set", "plant.noise_variance=0"]
+    with served(tmp_path / "served", *args) as server:
+        seen, held, stopped, trips, again = asyncio.run(drive(server.endpoint))
+        assert server.wait() == 1  # stopped before the reference's end: outputs kept
+    moves = np.hypot(*np.diff(np.array(seen), axis=0).T)
+    assert moves[:4] == pytest.approx([0.2 * 0.05] * 4, rel=1e-6)  # fresh, then held for 3 steps
+    assert moves[4] == 0.0 and stopped and trips == 1 and held == 4
+    assert moves[5] == pytest.approx(0.01, rel=1e-6) and not again
+    metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    assert metrics["status"] == "interrupted" and metrics["steps"] == 6
+
+
+def test_sigterm_saves_the_run_and_a_client_can_reconnect(tmp_path):
+    async def session(endpoint: str, steps: int) -> int:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            await call(client, idx, "Step", u32(steps))
+            return await node(client, idx, "Conveyor.StepCount").read_value()
+
+    with served(tmp_path / "served", *CONVEYOR) as server:
+        assert asyncio.run(session(server.endpoint, 7)) == 7
+        assert asyncio.run(session(server.endpoint, 3)) == 10  # a second connection finds the run where it was
+        assert server.stop(signal.SIGTERM) == 1, server.output
+    metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    assert metrics["steps"] == 10 and metrics["status"] == "interrupted"
+    assert sorted(p.name for p in (tmp_path / "served").iterdir()) == ["metrics.json", "scenario.json", "trace.csv"]
+
+
+def test_users_file_refuses_a_wrong_password_and_anonymous_writes(tmp_path):
+    users = tmp_path / "users.toml"
+    digest = hashlib.sha256(b"pw").hexdigest()
+    users.write_text(f'[users]\nplc = "s3cret"\nscada = "sha256:{digest}"\n')
+
+    async def attempt(endpoint: str, user: str | None, password: str | None) -> str:
+        client = Client(endpoint)
+        if user is not None:
+            client.set_user(user)
+            client.set_password(password or "")
+        try:
+            await client.connect()
+        except Exception as exc:
+            return f"refused: {type(exc).__name__}"
+        try:
+            idx = await client.get_namespace_index(NS)
+            await node(client, idx, "Conveyor.SimTime").read_value()  # everyone may read
+            try:
+                await node(client, idx, "Commands.0.Vx").write_value(ua.Variant(0.1, ua.VariantType.Double))
+            except ua.UaStatusCodeError as exc:
+                return f"read only: {type(exc).__name__}"
+            return "wrote"
+        finally:
+            await client.disconnect()
+
+    with served(tmp_path / "served", *CONVEYOR, "--control", "external", "--users", str(users)) as server:
+        assert asyncio.run(attempt(server.endpoint, "plc", "s3cret")) == "wrote"
+        assert asyncio.run(attempt(server.endpoint, "scada", "pw")) == "wrote"
+        assert asyncio.run(attempt(server.endpoint, "plc", "wrong")).startswith("refused")
+        assert asyncio.run(attempt(server.endpoint, "nobody", "s3cret")).startswith("refused")
+        assert asyncio.run(attempt(server.endpoint, None, None)) == "read only: BadUserAccessDenied"
+        assert server.stop() == 1
+
+
+def test_sign_and_encrypt_with_a_made_certificate(tmp_path):
+    """--make-cert writes a self-signed pair; a server with it offers only Basic256Sha256 sign and encrypt."""
+    from twin.cli import main
+    from twin.serve.security import make_certificate
+
+    assert main(["serve", "--make-cert", str(tmp_path / "pki")]) == 0
+    client_cert, client_key = make_certificate(tmp_path / "client")
+    cert, key = tmp_path / "pki" / "server-cert.der", tmp_path / "pki" / "server-key.pem"
+
+    async def attempt(endpoint: str, secure: bool) -> float:
+        client = Client(endpoint)
+        if secure:
+            await client.set_security_string(f"Basic256Sha256,SignAndEncrypt,{client_cert},{client_key}")
+        async with client:
+            idx = await client.get_namespace_index(NS)
+            return float(await call(client, idx, "Step", u32(2)))
+
+    with served(tmp_path / "served", *CONVEYOR, "--cert", str(cert), "--key", str(key)) as server:
+        assert asyncio.run(attempt(server.endpoint, True)) == pytest.approx(0.1)
+        with pytest.raises(Exception):  # noqa: B017 - asyncua refuses the unsecured channel its own way
+            asyncio.run(attempt(server.endpoint, False))
+        assert server.stop() == 1
+
+
+def test_routing_orders_a_parcel_to_another_exit(tmp_path):
+    """Internal control of a sort: TargetExit written before a parcel arrives sends it there; after, it is refused."""
+
+    async def drive(endpoint: str) -> tuple:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            target = node(client, idx, "Parcels.3.TargetExit")
+            now = await target.read_value()
+            new = (now + 1) % 3
+            await target.write_value(ua.Variant(new, ua.VariantType.Int32))
+            with pytest.raises(ua.UaStatusCodeError) as bad_exit:
+                await target.write_value(ua.Variant(7, ua.VariantType.Int32))
+            while await node(client, idx, "Parcels.0.Status").read_value() == "coming":
+                await call(client, idx, "Step", u32(1))
+            with pytest.raises(ua.UaStatusCodeError) as arrived:
+                await node(client, idx, "Parcels.0.TargetExit").write_value(ua.Variant(new, ua.VariantType.Int32))
+            status = node(client, idx, "Conveyor.Status")
+            while await status.read_value() == "ready":
+                await call(client, idx, "Step", u32(100))
+            await call(client, idx, "Shutdown")
+            return new, type(bad_exit.value).__name__, type(arrived.value).__name__
+
+    args = ["sort", "--plant", "kinematic", "--set", "flow.duration=6", "--set", "flow.drain=10"]
+    with served(tmp_path / "served", *args) as server:
+        new, bad_exit, arrived = asyncio.run(drive(server.endpoint))
+        assert server.wait() == 0, server.output
+    assert bad_exit == "BadOutOfRange" and arrived == "BadInvalidState"
+    with open(tmp_path / "served" / "flow.csv") as fh:
+        row = next(r for r in csv.DictReader(fh) if r["id"] == "3")
+    assert int(row["target_exit"]) == new and int(row["exit"]) == new and row["status"] == "delivered"
