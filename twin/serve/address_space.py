@@ -71,6 +71,9 @@ class GuardedAttributes(AttributeService):
     async def write(self, params: ua.WriteParameters, user: User = User(role=UserRole.Admin)) -> list[ua.StatusCode]:  # noqa: B008
         results = []
         for item in params.NodesToWrite:
+            if item.NodeId not in self._aspace:
+                results.append(bad(ua.StatusCodes.BadNodeIdUnknown))
+                continue
             guard = self.guards.get(item.NodeId)
             if guard is None or item.AttributeId != ua.AttributeIds.Value:
                 code = ua.StatusCodes.BadNotWritable if guard is not None else None

@@ -70,8 +70,8 @@ class Runner:
         refused = self._refused()
         if refused is not None:
             return refused
-        if self.options.realtime:
-            return bad(ua.StatusCodes.BadInvalidState)  # the clock steps a realtime twin
+        if self.options.realtime or not self.running.is_set():
+            return bad(ua.StatusCodes.BadInvalidState)  # the clock steps a realtime twin; a stopped one stays
         async with self._lock:
             edges: list[Edge] = []
             for _ in range(n):
