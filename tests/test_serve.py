@@ -253,3 +253,36 @@ def test_routing_orders_a_parcel_to_another_exit(tmp_path):
     with open(tmp_path / "served" / "flow.csv") as fh:
         row = next(r for r in csv.DictReader(fh) if r["id"] == "3")
     assert int(row["target_exit"]) == new and int(row["exit"]) == new and row["status"] == "delivered"
+
+
+def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
+    """--mode realtime steps on the clock (Step is refused), pauses on Stop, and writes its pacing to metrics.json."""
+
+    async def drive(endpoint: str) -> tuple:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            refused = "Good"
+            try:
+                await call(client, idx, "Step", u32(1))
+            except ua.UaStatusCodeError as exc:
+                refused = type(exc).__name__
+            await call(client, idx, "Stop")
+            paused = await node(client, idx, "Conveyor.StepCount").read_value()
+            await asyncio.sleep(0.3)
+            still = await node(client, idx, "Conveyor.StepCount").read_value()
+            await call(client, idx, "Start")
+            status = node(client, idx, "Conveyor.Status")
+            while await status.read_value() == "running":
+                await asyncio.sleep(0.05)
+            final = await status.read_value()
+            await call(client, idx, "Shutdown")
+            return refused, paused, still, final
+
+    args = [*CONVEYOR[:-1], "reference.points=40", "--mode", "realtime", "--rate", "4"]
+    with served(tmp_path / "served", *args) as server:
+        refused, paused, still, final = asyncio.run(drive(server.endpoint))
+        assert server.wait() == 0, server.output
+    assert refused == "BadInvalidState" and paused == still and final == "finished"
+    pacing = json.loads((tmp_path / "served" / "metrics.json").read_text())["serve"]
+    assert pacing["mode"] == "realtime" and pacing["rate"] == 4.0 and pacing["steps"] == 40
+    assert {"jitter_p50_ms", "jitter_p99_ms", "overruns"} <= pacing.keys()
