@@ -1,85 +1,13 @@
-"""A real `twin serve` process on loopback for the tests, and a real asyncua client to talk to it.
-
-The server is started as `python -m twin serve ... --endpoint opc.tcp://127.0.0.1:<free port>` and stopped by
-the fixture (SIGTERM, then SIGKILL if it hangs); nothing of the protocol is mocked.
-"""
+"""The tests' client side of `twin serve`: node ids by path, method calls (the server is `twin.serve.launch`)."""
 
 from __future__ import annotations
 
-import contextlib
-import os
-import select
-import signal
-import socket
-import subprocess
-import sys
-import time
-from collections.abc import Iterator
-from dataclasses import dataclass
-from pathlib import Path
-
 from asyncua import Client, ua
 
-START_TIMEOUT = 120.0  # [s] building a plant on a busy 2-core machine
-NS = "urn:conveyor-twin"
+from twin.serve.address_space import NAMESPACE as NS
+from twin.serve.launch import served
 
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-@dataclass
-class Served:
-    """A running server: its process, endpoint and output folder; what it printed once it has ended."""
-
-    proc: subprocess.Popen
-    endpoint: str
-    out: Path
-    output: str = ""
-
-    def stop(self, sig: int = signal.SIGTERM, timeout: float = 120.0) -> int:
-        """Signal the server and wait for it to save and exit; its exit code."""
-        if self.proc.poll() is None:
-            self.proc.send_signal(sig)
-        return self.wait(timeout)
-
-    def wait(self, timeout: float = 120.0) -> int:
-        try:
-            rest, err = self.proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            rest, err = self.proc.communicate()
-        self.output += (rest or "") + (err or "")
-        return int(self.proc.returncode)
-
-
-@contextlib.contextmanager
-def served(out: Path, *args: str) -> Iterator[Served]:
-    """`twin serve ARGS` on a free loopback port, yielded once it prints that it is serving."""
-    port = free_port()
-    endpoint = f"opc.tcp://127.0.0.1:{port}"
-    cmd = [sys.executable, "-m", "twin", "serve", *args, "--endpoint", endpoint, "--out", str(out), "--no-rrd"]
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    server = Served(proc, endpoint, out)
-    try:
-        deadline = time.monotonic() + START_TIMEOUT
-        assert proc.stdout is not None
-        while True:
-            ready, _, _ = select.select([proc.stdout], [], [], max(deadline - time.monotonic(), 0.0))
-            line = proc.stdout.readline() if ready else ""
-            server.output += line
-            if line.startswith("serving "):
-                break
-            if not line and (proc.poll() is not None or time.monotonic() > deadline):
-                server.wait(5)
-                raise AssertionError(f"twin serve did not start: {server.output}")
-        yield server
-    finally:
-        if proc.poll() is None:
-            server.stop()
+__all__ = ["NS", "call", "node", "served", "u32"]
 
 
 def node(client: Client, idx: int, path: str):

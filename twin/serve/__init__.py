@@ -6,6 +6,7 @@
 - `address_space`: the nodes under namespace `urn:conveyor-twin` and the checks on writes
 - `security`: the endpoint's address, users and passwords, certificates
 - `server`: lockstep and realtime stepping, methods, signals
+- `launch`: `twin serve` as a process of its own, for test harnesses and benchmarks
 
 Needs the `serve` extra (`pip install 'conveyor-twin[serve]'`); the rest of the package does not import it.
 """
