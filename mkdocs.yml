@@ -32,6 +32,7 @@ nav:
       - Sweeps: sweeps.md
       - Parcel flows: flows.md
       - Gymnasium: gymnasium.md
+      - Virtual commissioning (OPC UA): commissioning.md
   - The models: models.md
   - Performance: performance.md
   - Extending the twin: extending.md

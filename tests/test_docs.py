@@ -161,6 +161,7 @@ def test_the_scenario_reference_holds_every_key(source):
     rows = {line.split("`")[1]: line for line in page.splitlines() if line.startswith("| `")}
     for key in _keys(twin.load_scenario(source).to_dict()):
         key = re.sub(r"^parcels?(\[\])?\.reference\.", "reference.", key)  # a parcel's path: the [reference] keys
+        key = key if key in rows else f"{key}[]"  # an empty array of tables ([[sensors.photo_eyes]] unset)
         assert key in rows, f"{source}: {key} is not in the scenario reference"
         cells = [c.strip() for c in re.split(r"(?<!\\)\|", rows[key])[1:-1]]
         assert len(cells) == 5 and cells[2], f"{key}: a row without its range: {rows[key]}"
@@ -183,7 +184,18 @@ def test_the_cli_reference_holds_every_subcommand_and_option():
     page = _PAGES["cli_page"]()
     top = twin.cli.parser()
     sub = next(a for a in top._actions if isinstance(a, argparse._SubParsersAction))
-    assert set(sub.choices) == {"run", "compare", "model", "view", "inspect", "plot", "sweep", "evaluate", "bench"}
+    assert set(sub.choices) == {
+        "run",
+        "compare",
+        "model",
+        "view",
+        "inspect",
+        "plot",
+        "sweep",
+        "evaluate",
+        "serve",
+        "bench",
+    }
     for name, parser in sub.choices.items():
         section = page.split(f"## `twin {name}`\n", 1)[1].split("\n## ", 1)[0]
         for action in parser._actions:
