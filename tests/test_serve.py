@@ -12,6 +12,9 @@ import csv
 import hashlib
 import json
 import signal
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -286,3 +289,25 @@ def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
     pacing = json.loads((tmp_path / "served" / "metrics.json").read_text())["serve"]
     assert pacing["mode"] == "realtime" and pacing["rate"] == 4.0 and pacing["steps"] == 40
     assert {"jitter_p50_ms", "jitter_p99_ms", "overruns"} <= pacing.keys()
+
+
+@pytest.mark.parametrize(
+    ("example", "args", "said"),
+    [
+        ("plc_gapping.py", ["singulate", "--control", "external"], "collisions 0"),
+        ("plc_routing.py", ["sort"], "delivered"),
+    ],
+)
+def test_the_examples_drive_a_served_flow(tmp_path, example, args, said):
+    """The PLC examples against a short flow on the kinematic plant: they run it to its end and shut the twin down."""
+    short = ["--plant", "kinematic", "--set", "flow.duration=6", "--set", "flow.drain=10"]
+    script = Path(__file__).parent.parent / "examples" / example
+    with served(tmp_path / "served", *args, *short) as server:
+        done = subprocess.run(
+            [sys.executable, str(script), "--endpoint", server.endpoint], capture_output=True, text=True, timeout=600
+        )
+        assert done.returncode == 0, done.stderr
+        assert server.wait() == 0, server.output
+    assert said in done.stdout
+    metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    assert metrics["status"] == "ok" and metrics["delivered"] == metrics["arrived"] > 0
