@@ -259,7 +259,7 @@ def test_routing_orders_a_parcel_to_another_exit(tmp_path):
 
 
 def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
-    """--mode realtime steps on the clock (Step is refused), pauses on Stop, and writes its pacing to metrics.json."""
+    """--mode realtime steps on the clock (Step refused), pauses on Stop, resets, writes its pacing to metrics.json."""
 
     async def drive(endpoint: str) -> tuple:
         async with Client(endpoint) as client:
@@ -274,6 +274,8 @@ def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
             await asyncio.sleep(0.3)
             still = await node(client, idx, "Conveyor.StepCount").read_value()
             await call(client, idx, "Start")
+            await call(client, idx, "Reset")  # a new episode, on a new schedule
+            assert await node(client, idx, "Conveyor.StepCount").read_value() < paused + 2
             status = node(client, idx, "Conveyor.Status")
             while await status.read_value() == "running":
                 await asyncio.sleep(0.05)

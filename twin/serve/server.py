@@ -32,6 +32,7 @@ from twin.serve.security import APP_URI, PasswordUsers, ReadOnlyAnonymous
 SPIN = 0.002  # [s] the last part of a realtime wait spent polling the clock (asyncio's sleep wakes up to ~1 ms late)
 SHUTDOWN_GRACE = 0.2  # [s] between refusing new work and closing the connections: a client may hang up itself
 PACING_EVERY = 20  # realtime steps between updates of the jitter percentiles
+IDLE = 0.02  # [s] between looks at a paused or finished realtime twin
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,7 @@ class Runner:
         self.running.set()
         self.lateness: list[float] = []  # [s] how late each realtime step began
         self.overruns = 0
+        self.epoch = 0  # Resets so far: the realtime clock starts a new schedule on each
         self._lock = asyncio.Lock()  # one step (or reset) at a time, whichever client asks
 
     # --- the Conveyor methods ---
@@ -101,6 +103,7 @@ class Runner:
         async with self._lock:
             self.engine.reset()
             self.lateness, self.overruns = [], 0
+            self.epoch += 1  # a realtime schedule starts again
             await self._published([])
         return ua.StatusCode()
 
@@ -164,21 +167,28 @@ class Runner:
         await space.set("Conveyor.Overruns", self.overruns)
 
     async def pace(self) -> None:
-        """Realtime: a step every Ts / rate seconds until the episode ends or serving does."""
+        """Realtime: a step every Ts / rate seconds while running, until serving ends.
+
+        The schedule starts again (from the step reached) after a pause, a finished episode or a Reset,
+        so a step is never made up for; only its lateness counts.
+        """
         period = self.engine.ts / self.options.rate
-        anchor, base = time.perf_counter(), self.engine.episode.k
-        while not self.closing.is_set() and not self.engine.done:
-            if not self.running.is_set():
-                await self.running.wait()
-                anchor, base = time.perf_counter(), self.engine.episode.k
+        anchor: float | None = None
+        base, epoch = 0, self.epoch
+        while not self.closing.is_set():
+            if not self.running.is_set() or self.engine.done:
+                anchor = None
+                await asyncio.sleep(IDLE)
                 continue
+            if anchor is None or epoch != self.epoch:
+                anchor, base, epoch = time.perf_counter(), self.engine.episode.k, self.epoch
             target = anchor + (self.engine.episode.k - base) * period
             wait = target - time.perf_counter()
             if wait > SPIN:
                 await asyncio.sleep(wait - SPIN)
             while time.perf_counter() < target:
                 pass
-            if not self.running.is_set() or self.closing.is_set():
+            if not self.running.is_set() or self.closing.is_set() or epoch != self.epoch or self.engine.done:
                 continue
             late = time.perf_counter() - target
             self.lateness.append(late)
@@ -188,7 +198,6 @@ class Runner:
                 await self._published(edges)
             if len(self.lateness) % PACING_EVERY == 0 or self.engine.done:
                 await self._show_pacing()
-        await self._show_pacing()
 
 
 async def serve(engine: Engine, options: ServeOptions, *, ready: Callable[[str], None]) -> Runner:
@@ -230,6 +239,7 @@ async def serve(engine: Engine, options: ServeOptions, *, ready: Callable[[str],
             clock.cancel()
             with contextlib.suppress(asyncio.CancelledError):
                 await clock
+            await runner._show_pacing()
         await server.stop()
     finally:
         for sig in (signal.SIGINT, signal.SIGTERM):
