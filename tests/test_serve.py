@@ -11,6 +11,7 @@ import asyncio
 import csv
 import hashlib
 import json
+import math
 import signal
 import subprocess
 import sys
@@ -159,13 +160,14 @@ def test_sigterm_saves_the_run_and_a_client_can_reconnect(tmp_path):
             await call(client, idx, "Step", u32(steps))
             return await node(client, idx, "Conveyor.StepCount").read_value()
 
-    with served(tmp_path / "served", *CONVEYOR) as server:
+    with served(tmp_path / "served", *CONVEYOR, rrd=True) as server:
         assert asyncio.run(session(server.endpoint, 7)) == 7
         assert asyncio.run(session(server.endpoint, 3)) == 10  # a second connection finds the run where it was
         assert server.stop(signal.SIGTERM) == 1, server.output
     metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
     assert metrics["steps"] == 10 and metrics["status"] == "interrupted"
-    assert sorted(p.name for p in (tmp_path / "served").iterdir()) == ["metrics.json", "scenario.json", "trace.csv"]
+    files = sorted(p.name for p in (tmp_path / "served").iterdir())
+    assert files == ["metrics.json", "run.rrd", "scenario.json", "trace.csv"]
 
 
 def test_users_file_refuses_a_wrong_password_and_anonymous_writes(tmp_path):
@@ -313,3 +315,60 @@ def test_the_examples_drive_a_served_flow(tmp_path, example, args, said):
     assert said in done.stdout
     metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
     assert metrics["status"] == "ok" and metrics["delivered"] == metrics["arrived"] > 0
+
+
+def test_the_contact_plant_reports_its_cells(tmp_path):
+    async def drive(endpoint: str) -> tuple:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            await call(client, idx, "Step", u32(3))
+            names = ("Cells.Driven", "Cells.Setpoint", "Cells.Measured")
+            return tuple([await node(client, idx, name).read_value() for name in names])
+
+    with served(tmp_path / "served", "conveyor", "--set", "reference.points=20") as server:
+        driven, setpoint, measured = asyncio.run(drive(server.endpoint))
+        assert server.stop() == 1
+    assert len(driven) == len(setpoint) == len(measured) > 0
+    assert max(setpoint) > 0.0 and all(math.isfinite(v) for v in measured)
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["--endpoint", "http://127.0.0.1:4840"], "allowed: opc.tcp://HOST:PORT"),
+        (["--endpoint", "opc.tcp://127.0.0.1:99999"], "allowed: opc.tcp://HOST:PORT"),
+        (["--endpoint", "opc.tcp://127.0.0.1:4840/path"], "a path is not served"),
+        (["--rate", "2"], "--rate: paces --mode realtime"),
+        (["--mode", "realtime", "--rate", "0"], "allowed: a number > 0"),
+        (["--cert", "cert.der"], "--cert and --key"),
+        (["--control", "external", "--controller", "nmpc"], "--controller"),
+        (["--users", "missing.toml"], "no such file"),
+        (["--set", "serve.watchdog=0"], "serve.watchdog = 0"),
+        (["--set", 'sensors.photo_eyes=[{name="9x"}]'], "sensors.photo_eyes[0].name"),
+    ],
+)
+def test_bad_options_are_refused_before_any_work(tmp_path, capsys, monkeypatch, args, says):
+    from twin.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    assert main(["serve", "--plant", "kinematic", *args]) == 2
+    assert says in capsys.readouterr().err
+    assert not (tmp_path / "runs").exists()
+
+
+def test_a_users_file_must_be_a_users_table(tmp_path, capsys):
+    from twin.cli import main
+
+    bad = tmp_path / "users.toml"
+    for text in ("plc = 1\n", "[users]\nplc = 3\n", "[users]\n", "not toml ["):
+        bad.write_text(text)
+        assert main(["serve", "--users", str(bad)]) == 2
+        assert "--users" in capsys.readouterr().err
+
+
+def test_endpoints_name_loopback_or_not():
+    from twin.serve.security import parse_endpoint
+
+    assert parse_endpoint("opc.tcp://127.0.0.1:4840") == ("127.0.0.1", 4840, True)
+    assert parse_endpoint("opc.tcp://localhost:4841")[2]
+    assert not parse_endpoint("opc.tcp://10.1.2.3:4840")[2]  # served with a warning (never bound in the tests)
