@@ -6,11 +6,12 @@ import argparse
 import asyncio
 import math
 import sys
+import warnings
 from pathlib import Path
 
 from twin.cli.console import info, warn
 from twin.cli.runs import exit_code, scenario_overrides
-from twin.errors import TwinError
+from twin.errors import TwinError, TwinWarning
 from twin.interrupt import STOP, Interrupted, catching_stops
 from twin.outputs import save
 from twin.outputs.files import check_output_dir
@@ -64,7 +65,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
     options = ServeOptions(host, port, args.mode == "realtime", args.rate or 1.0, users, args.cert, args.key)
     external = args.control == "external"
     with catching_stops():
-        engine = Engine(prepare(scenario), external=external)
+        setup = prepare(scenario)
+        for message in setup.warnings:
+            warnings.warn(message, TwinWarning, stacklevel=2)
+        engine = Engine(setup, external=external)
         if STOP.requested:
             raise Interrupted(f"stopped by {STOP.signal} before serving began")
 
@@ -78,6 +82,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if not engine.done:
         engine.episode.stop(Outcome(RunStatus.INTERRUPTED, f"serving ended at t = {engine.sim_time:.2f} s"))
     result = engine.result(controller="opcua" if external else None)
+    for message in result.metrics["warnings"][len(setup.warnings) :]:
+        warnings.warn(message, TwinWarning, stacklevel=2)
     result.metrics["serve"] = pacing_metrics(runner)
     written = save(result, out, rrd=not args.no_rrd)
     info("wrote " + ", ".join(map(str, written)))

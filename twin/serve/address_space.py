@@ -263,13 +263,18 @@ class AddressSpace:
                 live = self.engine.flow
                 if live is None:
                     return bad(ua.StatusCodes.BadNotSupported), "a tracking scenario has no exits"
-                why = live.route(pid, int(value))
+                why = live.why_not_route(pid, int(value))
                 if why is None:
                     return None
                 code = ua.StatusCodes.BadOutOfRange if why.startswith("exit") else ua.StatusCodes.BadInvalidState
                 return bad(code), why
 
-            guard = Guard(V.Int32, check, lambda value: None)
+            def route(value: Any, pid: int = pid) -> None:
+                live = self.engine.flow
+                assert live is not None  # checked first
+                live.route(pid, int(value))
+
+            guard = Guard(V.Int32, check, route)
             await self._writable(node, f"{base}.TargetExit", int(exit_), V.Int32, guard, doc="the exit it goes to")
 
     async def _make_eyes(self, objects: Node) -> None:

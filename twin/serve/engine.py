@@ -11,14 +11,13 @@ or when the clock says so (realtime). Internal control commands with the scenari
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 
 import numpy as np
 
 from twin.control.policy import ControllerPolicy, flow_separation
 from twin.episode import Episode, Observation, Result
 from twin.loop import judge_solves
-from twin.plant import Plant, make_plant
+from twin.plant import make_plant
 from twin.serve.commands import CommandSlots
 from twin.serve.photo_eyes import Edge, PhotoEyeBank, outlines, photo_eyes
 from twin.setup import Setup
@@ -29,15 +28,15 @@ from twin.tasks.flow import FlowTask
 class Engine:
     """One served episode at a time: its steps, its photo-eyes, its live figures; a new one on `reset`."""
 
-    def __init__(self, setup: Setup, *, external: bool, plant_factory: Callable[[Setup], Plant] = make_plant) -> None:
-        self.setup, self.external, self.plant_factory = setup, external, plant_factory
+    def __init__(self, setup: Setup, *, external: bool) -> None:
+        self.setup, self.external = setup, external
         self.ts = setup.scenario.controller.ts
         self.reset()
 
     def reset(self) -> None:
         """A new episode of the same setup (same seed): a new plant, task, controllers, commands and eyes."""
         setup = self.setup
-        plant = self.plant_factory(setup)
+        plant = make_plant(setup)
         self.task = make_task(setup, plant)
         self.episode = Episode(setup, plant, self.task)
         self.policy: ControllerPolicy | None = None

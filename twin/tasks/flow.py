@@ -110,20 +110,24 @@ class FlowTask:
         rec.entry_x, rec.entry_y, rec.entry_theta = (float(v) for v in pose)
         rec.entry_t, rec.status = k * self.ts, "on_surface"
 
-    def route(self, pid: int, exit_: int) -> str | None:
-        """Send parcel `pid` to exit `exit_` instead (a routing order); why not, or None once done.
+    def why_not_route(self, pid: int, exit_: int) -> str | None:
+        """Why parcel `pid` cannot be sent to exit `exit_` now, or None if it can (`route`).
 
         Accepted until the parcel arrives: its plan, to its exit, is made then (and kept to, so a
         parcel on the surface is never sent across the others' reservations).
         """
         if not 0 <= exit_ < len(self.flow.section.exits):
             return f"exit {exit_}: allowed: 0 to {len(self.flow.section.exits) - 1}"
+        if not any(a.id == pid for a in self.pending):
+            return f"parcel {pid} has arrived (its plan is made); allowed: before it arrives"
+        return None
+
+    def route(self, pid: int, exit_: int) -> None:
+        """Send parcel `pid`, not yet arrived, to exit `exit_` instead (a routing order, checked by `why_not_route`)."""
         for i, a in enumerate(self.pending):
             if a.id == pid:
                 self.pending[i] = dataclasses.replace(a, exit=exit_)
                 self.log.records[pid].target_exit = exit_
-                return None
-        return f"parcel {pid} has arrived (its plan is made); allowed: before it arrives"
 
     def parcel_model(self, pid: int) -> ParcelModel:
         """What parcel `pid`'s controller predicts with: the scenario's model, the parcel's friction limits."""
