@@ -17,6 +17,7 @@ The stages of a run, in order (each a module or package of its own):
     outputs/    trace, metrics, run files, Rerun recording, playback, figures, terminal tables
     sweep/      many variants in parallel;  cli/  the `twin` command
     envs/       Gymnasium environments (twin/Tracking-v0, twin/Flow-v0) on the same episode core
+    serve/      `twin serve`: the same episode core behind an OPC UA server (the serve extra)
     planar.py   the plane's maths (rotations, angle wrap, rigid field), used by all of the above
 
 The public API:

@@ -6,7 +6,8 @@ The dm_control shape: an `Episode` steps a `Plant` for a `Task`. Each control st
     episode.advance(command)             # traced, the plant steps, the task times exits, the end is checked
 
 `twin run` (its controllers through `twin.control.policy.ControllerPolicy`), `twin compare`, sweeps,
-`twin evaluate` and both Gymnasium environments (a policy's action) drive this same loop, so a
+`twin evaluate`, both Gymnasium environments (a policy's action) and `twin serve` (an OPC UA client's
+commands, or the controllers in step with a client) drive this same loop, so a
 trace, a flow log and a `Result` mean the same thing however they were produced.
 """
 
