@@ -52,10 +52,10 @@ def _unit(symbol: str) -> ua.EUInformation:
 
 @dataclass(frozen=True)
 class Guard:
-    """What a writable node accepts: its variant type, a check of the value (why not, or None), what applies it."""
+    """What a writable node accepts: its variant type, a check of the value (a Bad code, or None), what applies it."""
 
     vtype: ua.VariantType
-    check: Callable[[Any], tuple[ua.StatusCode, str] | None]
+    check: Callable[[Any], ua.StatusCode | None]
     apply: Callable[[Any], None]
 
 
@@ -65,7 +65,6 @@ class GuardedAttributes(AttributeService):
     def __init__(self, iserver: InternalServer) -> None:
         super().__init__(iserver.aspace)
         self.guards: dict[ua.NodeId, Guard] = {}
-        self.refused: list[str] = []  # the last few refusals, for the log
         self.closed = False  # shutting down: every write refused
 
     async def write(self, params: ua.WriteParameters, user: User = User(role=UserRole.Admin)) -> list[ua.StatusCode]:  # noqa: B008
@@ -95,22 +94,15 @@ class GuardedAttributes(AttributeService):
         variant = None if value is None else value.Value
         if variant is None or variant.VariantType != guard.vtype or variant.is_array:
             return bad(ua.StatusCodes.BadTypeMismatch)
-        why = guard.check(variant.Value)
-        if why is None:
-            return None
-        code, text = why
-        self.refused = [*self.refused[-9:], text]
-        return code
+        return guard.check(variant.Value)
 
     async def _one(self, item: ua.WriteValue, user: User) -> ua.StatusCode:
         return (await super().write(ua.WriteParameters(NodesToWrite=[item]), user))[0]
 
 
-def _double_in(lo: float, hi: float) -> Callable[[Any], tuple[ua.StatusCode, str] | None]:
-    def check(value: Any) -> tuple[ua.StatusCode, str] | None:
-        if not (math.isfinite(value) and lo <= value <= hi):
-            return bad(ua.StatusCodes.BadOutOfRange), f"{value!r}: allowed: {lo:g} to {hi:g}"
-        return None
+def _double_in(lo: float, hi: float) -> Callable[[Any], ua.StatusCode | None]:
+    def check(value: Any) -> ua.StatusCode | None:
+        return None if math.isfinite(value) and lo <= value <= hi else bad(ua.StatusCodes.BadOutOfRange)
 
     return check
 
@@ -259,15 +251,14 @@ class AddressSpace:
             await self._var(node, f"{base}.Width", float(size[1]), V.Double, "m")
             await self._var(node, f"{base}.Mass", float(mass), V.Double, "kg")
 
-            def check(value: Any, pid: int = pid) -> tuple[ua.StatusCode, str] | None:
+            def check(value: Any, pid: int = pid) -> ua.StatusCode | None:
                 live = self.engine.flow
-                if live is None:
-                    return bad(ua.StatusCodes.BadNotSupported), "a tracking scenario has no exits"
+                if live is None:  # a tracking scenario has no exits
+                    return bad(ua.StatusCodes.BadNotSupported)
                 why = live.why_not_route(pid, int(value))
                 if why is None:
                     return None
-                code = ua.StatusCodes.BadOutOfRange if why.startswith("exit") else ua.StatusCodes.BadInvalidState
-                return bad(code), why
+                return bad(ua.StatusCodes.BadOutOfRange if why.startswith("exit") else ua.StatusCodes.BadInvalidState)
 
             def route(value: Any, pid: int = pid) -> None:
                 live = self.engine.flow
