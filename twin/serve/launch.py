@@ -1,8 +1,9 @@
 """Start `twin serve` as a process of its own and wait until it serves: for test harnesses and benchmarks.
 
-`served(out, *args)` runs `python -m twin serve ARGS --endpoint opc.tcp://127.0.0.1:<free port> --out OUT
---no-rrd`, yields once the server prints that it is serving, and stops it (SIGTERM, then SIGKILL if it hangs)
-when the block ends. Commissioning tests of a PLC program can drive the twin the same way.
+`served(out, *args)` runs `python -m twin serve ARGS --endpoint opc.tcp://127.0.0.1:<free port> --out OUT`
+(with `--no-rrd` unless `rrd=True`), yields once the server prints that it is serving, and stops it
+(SIGTERM, then SIGKILL if it hangs) when the block ends. Commissioning tests of a PLC program can drive
+the twin the same way.
 """
 
 from __future__ import annotations
@@ -14,16 +15,18 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO
 
 START_TIMEOUT = 120.0  # [s] building a plant on a busy 2-core machine
-NS = "urn:conveyor-twin"
 
 
 def free_port() -> int:
+    """A loopback TCP port nobody listens on now (the kernel's choice)."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
@@ -36,6 +39,7 @@ class Served:
     proc: subprocess.Popen[str]
     endpoint: str
     out: Path
+    errors: IO[str]  # its stderr, in a file: a pipe nobody reads would stall a long, talkative run
     output: str = ""
 
     def stop(self, sig: int = signal.SIGTERM, timeout: float = 120.0) -> int:
@@ -46,11 +50,13 @@ class Served:
 
     def wait(self, timeout: float = 120.0) -> int:
         try:
-            rest, err = self.proc.communicate(timeout=timeout)
+            rest, _ = self.proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
             self.proc.kill()
-            rest, err = self.proc.communicate()
-        self.output += (rest or "") + (err or "")
+            rest, _ = self.proc.communicate()
+        self.errors.seek(0)
+        self.output += (rest or "") + self.errors.read()
+        self.errors.truncate(0)
         return int(self.proc.returncode)
 
 
@@ -63,21 +69,28 @@ def served(out: Path, *args: str, rrd: bool = False) -> Iterator[Served]:
     if not rrd:
         cmd.append("--no-rrd")
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    server = Served(proc, endpoint, out)
-    try:
-        deadline = time.monotonic() + START_TIMEOUT
-        assert proc.stdout is not None
-        while True:
-            ready, _, _ = select.select([proc.stdout], [], [], max(deadline - time.monotonic(), 0.0))
-            line = proc.stdout.readline() if ready else ""
-            server.output += line
-            if line.startswith("serving "):
-                break
-            if not line and (proc.poll() is not None or time.monotonic() > deadline):
-                server.wait(5)
-                raise AssertionError(f"twin serve did not start: {server.output}")
-        yield server
-    finally:
-        if proc.poll() is None:
-            server.stop()
+    with tempfile.TemporaryFile("w+") as errors:
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=errors, text=True, env=env)
+        server = Served(proc, endpoint, out, errors)
+        try:
+            _wait_until_serving(server)
+            yield server
+        finally:
+            if proc.poll() is None:
+                server.stop()
+
+
+def _wait_until_serving(server: Served) -> None:
+    """Read the server's stdout until it says it is serving; its output in the error if it never does."""
+    proc = server.proc
+    deadline = time.monotonic() + START_TIMEOUT
+    assert proc.stdout is not None
+    while True:
+        ready, _, _ = select.select([proc.stdout], [], [], max(deadline - time.monotonic(), 0.0))
+        line = proc.stdout.readline() if ready else ""
+        server.output += line
+        if line.startswith("serving "):
+            return
+        if not line and (proc.poll() is not None or time.monotonic() > deadline):
+            server.wait(5)
+            raise RuntimeError(f"twin serve did not start: {server.output}")
