@@ -23,7 +23,7 @@ import numpy as np
 
 from twin.errors import ScenarioError
 from twin.inputs import read_text
-from twin.planar import to_body
+from twin.planar import to_body, wrap_scalar
 from twin.registry import REFERENCES
 from twin.scenario.limits import SPAN
 from twin.scenario.schema import ReferenceConfig
@@ -293,3 +293,28 @@ def build_reference(cfg: ReferenceConfig, ts: float, where: str = "reference") -
         if where != "reference" and message.startswith("reference."):
             message = where + message.removeprefix("reference")
         raise ScenarioError(message) from None
+
+
+def is_closed(ref: Reference, tol: float = 1e-9) -> bool:
+    """Whether the reference ends where it began, heading included (a whole lap of a figure-eight or circle)."""
+    if ref.steps < 3:
+        return False
+    gap = ref.states[-1] - ref.states[0]
+    return bool(np.hypot(gap[0], gap[1]) <= tol and abs(wrap_scalar(float(gap[2]))) <= 1e-6)
+
+
+def from_phase(ref: Reference, k: int) -> Reference:
+    """A closed reference begun at its sample k instead of 0: the same loop, the same duration.
+
+    The heading stays unwrapped across the seam (the lap's net turn added to the samples moved to the
+    end), and the twist is derived again, so the seam is as smooth as the rest of the loop.
+    """
+    if not is_closed(ref):
+        raise ValueError("from_phase: the reference is not closed")
+    n = ref.steps - 1  # distinct samples: the last repeats the first
+    k %= n
+    order = np.r_[np.arange(k, n), np.arange(0, k + 1)]
+    xy = ref.states[order, :2]
+    theta = ref.states[order, 2].copy()
+    theta[n - k :] += ref.states[-1, 2] - ref.states[0, 2]
+    return from_positions(xy, ref.ts, theta)
