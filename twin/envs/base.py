@@ -24,6 +24,7 @@ from twin.outputs.files import check_output_dir
 from twin.plant import Plant, make_plant
 from twin.registry import MUJOCO_PLANTS
 from twin.scenario import load_scenario
+from twin.scenario.loading import apply_overrides, from_dict
 from twin.scenario.schema import Scenario
 from twin.setup import Setup
 from twin.tasks import make_task
@@ -54,6 +55,53 @@ def positive(name: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
         raise TwinError(f"{name} = {value!r}: allowed: a number > 0")
     return float(value)
+
+
+def flag(name: str, value: Any) -> bool:
+    """A keyword argument that must be True or False, refused in one line otherwise."""
+    if not isinstance(value, bool):
+        raise TwinError(f"{name} = {value!r}: allowed: True or False")
+    return value
+
+
+def fraction(name: str, value: Any) -> float:
+    """A keyword argument that must be a number in (0, 1], refused in one line otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0.0 < value <= 1.0):
+        raise TwinError(f"{name} = {value!r}: allowed: a number in (0, 1]")
+    return float(value)
+
+
+RANDOMIZE_STREAM = 26  # the draws' own stream of the episode seed, apart from the plant's noise and the faults
+
+
+def randomize_ranges(value: Any, scenario: Scenario) -> dict[str, tuple[float, float]]:
+    """`randomize`: {scenario key: (low, high)}, each key checked by building the scenario at both ends.
+
+    The controller's keys are refused: the scenario's controller (the MPC, the residual's base) is
+    built from the environment's scenario, so a drawn controller key would change only half of it.
+    """
+    if value is None:
+        return {}
+    allowed = "a mapping {scenario key: (low, high)}, e.g. {'parcel.mass': (2.0, 20.0)}"
+    if not isinstance(value, dict):
+        raise TwinError(f"randomize = {value!r}: allowed: {allowed}")
+    out = {}
+    for name, bounds in value.items():
+        if not isinstance(name, str) or name.startswith("controller."):
+            raise TwinError(f"randomize: key {name!r}: allowed: a scenario key outside [controller]")
+        ok = isinstance(bounds, (tuple, list)) and len(bounds) == 2
+        ok = ok and all(isinstance(b, (int, float)) and not isinstance(b, bool) and math.isfinite(b) for b in bounds)
+        if not ok or bounds[0] > bounds[1]:
+            raise TwinError(f"randomize[{name!r}] = {bounds!r}: allowed: (low, high), finite numbers, low ≤ high")
+        for end in bounds:
+            with_values(scenario, {name: float(end)})  # a key that is not a number, or out of its range, fails here
+        out[name] = (float(bounds[0]), float(bounds[1]))
+    return out
+
+
+def with_values(scenario: Scenario, values: dict[str, float]) -> Scenario:
+    """`scenario` with some keys set, validated as `--set` is (a ScenarioError names the key and its range)."""
+    return from_dict(apply_overrides(scenario.to_dict(), values))
 
 
 def env_scenario(
@@ -101,7 +149,35 @@ class TwinEnv(gym.Env):
     scenario: Scenario  # what every episode runs (its seed drawn per episode)
     task: Task  # this episode's task (tracking, or a flow)
 
+    residual = False  # the action corrects the scenario's controller (`_residual_options`)
+    _base: Any = None  # residual: the scenario's controller (an MpcPolicy), acting on every observation
+    _base_action: np.ndarray | None = None  # residual: its action for the current observation
+    _randomize: dict[str, tuple[float, float]] = {}  # noqa: RUF012  (replaced per env, never mutated)
+
     # --- the episode core, which every step goes through ---
+
+    def episode_scenario(self, seed: int) -> Scenario:
+        """The scenario of the episode seeded `seed`: the seed set and the `randomize` keys drawn from it."""
+        scenario = dataclasses.replace(self.scenario, seed=seed)
+        if not self._randomize:
+            return scenario
+        rng = np.random.default_rng([seed, RANDOMIZE_STREAM])
+        return with_values(scenario, {k: float(rng.uniform(lo, hi)) for k, (lo, hi) in self._randomize.items()})
+
+    def _residual_options(self, residual: Any, share: Any) -> float:
+        """Check `residual` and `residual_fraction`; the correction's share of the bounds when residual."""
+        self.residual = flag("residual", residual)
+        share = fraction("residual_fraction", share)
+        if self.residual:
+            from twin.envs.policies import MpcPolicy  # the policies module imports the envs
+
+            self._base = MpcPolicy(self)
+        return share
+
+    def _act_base(self) -> None:
+        """residual: the scenario's controller acts on the observation just taken (its horizons proposed)."""
+        if self._base is not None and not self._done:
+            self._base_action = np.asarray(self._base.act(), dtype=float)
 
     def _begin_episode(self, setup: Setup) -> None:
         """A new episode of `setup` on a new plant; its first observation taken."""
@@ -113,6 +189,7 @@ class TwinEnv(gym.Env):
         self._proposed: tuple[int, list[np.ndarray]] | None = None
         self._done = False
         self._now: Observation = self.core.observe()
+        self._act_base()
         if self._camera is not None:
             self._camera.close()
             self._camera = None
@@ -173,6 +250,7 @@ class TwinEnv(gym.Env):
         terminated = not core.outcome.ok or self._task_done()
         truncated = not terminated and core.done
         self._done = terminated or truncated
+        self._act_base()
         return terminated, truncated
 
     def _task_done(self) -> bool:

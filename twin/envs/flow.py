@@ -29,7 +29,7 @@ import gymnasium as gym
 import numpy as np
 
 from twin.conveyor.outlined import outline_of, surface_layout
-from twin.envs.base import TwinEnv, env_scenario, numeric_action, weight
+from twin.envs.base import TwinEnv, env_scenario, numeric_action, randomize_ranges, weight
 from twin.episode import Command
 from twin.errors import TwinError
 from twin.flow.section import Section
@@ -59,8 +59,15 @@ class FlowEnv(TwinEnv):
         gap: float = 10.0,
         collision: float = 10.0,
         slots: int | None = None,
+        randomize: dict[str, tuple[float, float]] | None = None,
+        residual: bool = False,
+        residual_fraction: float = 0.2,
     ) -> None:
-        """`slots`: the fixed number of parcel slots (default: what the scenario's flow sizes for seed 0)."""
+        """`slots`: the fixed number of parcel slots (default: what the scenario's flow sizes for seed 0).
+
+        `randomize`: scenario keys drawn per episode from its seed; `residual`: the action corrects the
+        MPC's command by at most `residual_fraction` of the bounds (the module's doc).
+        """
         delivered, gap, collision = weight("delivered", delivered), weight("gap", gap), weight("collision", collision)
         base = env_scenario("FlowEnv", scenario, overrides, plant)
         if not base.flow.on:
@@ -78,9 +85,12 @@ class FlowEnv(TwinEnv):
         ctrl = base.controller
         self.horizon, self.ts = ctrl.horizon, ctrl.ts
         self._bounds = np.array([ctrl.v_max, ctrl.v_max, ctrl.omega_max])
-        bound = np.tile(self._bounds, count).astype(np.float32)
+        self._randomize = randomize_ranges(randomize, base)
+        share = self._residual_options(residual, residual_fraction)
+        self._correction = np.tile(share * self._bounds if self.residual else self._bounds, count)
+        bound = self._correction.astype(np.float32)
         self.action_space = gym.spaces.Box(-bound, bound, dtype=np.float32)
-        size = count * (SLOT_FEATURES + 3 * (self.horizon + 1))
+        size = count * (self._slot_features + 3 * (self.horizon + 1))
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
 
     # --- Gymnasium API ---
@@ -90,7 +100,7 @@ class FlowEnv(TwinEnv):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
         episode_seed = int(self.np_random.integers(2**31)) if seed is None else int(seed)
-        self._begin_episode(prepare(dataclasses.replace(self.scenario, seed=episode_seed)))
+        self._begin_episode(prepare(self.episode_scenario(episode_seed)))
         self._counted = (0, 0)  # parcels delivered and collisions already rewarded
         assert self.setup.flow is not None
         return self._observation(), {"k": 0, "seed": episode_seed, "arrivals": len(self.setup.flow.arrivals)}
@@ -100,6 +110,8 @@ class FlowEnv(TwinEnv):
         action = numeric_action(action, self.action_space.shape)
         if action.shape != self.action_space.shape or not np.all(np.isfinite(action)):
             raise TwinError(f"action: allowed: {self.action_space.shape[0]} finite numbers (slots × 3)")
+        if self._base_action is not None:  # residual: a bounded correction of the MPC's command
+            action = self._base_action + np.clip(action, -self._correction, self._correction)
         u = np.clip(action.reshape(self.slots, 3), -self._bounds, self._bounds)
         u[:, :2] = scale_into(u[:, :2], self._bounds[0])  # the speed bound is a disc
         core.advance(Command(u, self._proposal()))
@@ -118,6 +130,11 @@ class FlowEnv(TwinEnv):
         return self.task.parcel_model(pid)
 
     # --- internals ---
+
+    @property
+    def _slot_features(self) -> int:
+        """Features per slot before its plan: mask, pose, size, twist, exit, and the MPC's command when residual."""
+        return SLOT_FEATURES + (3 if self.residual else 0)
 
     def _task_done(self) -> bool:
         """Every parcel handled before the drain time: the episode reached its end (terminated)."""
@@ -141,8 +158,10 @@ class FlowEnv(TwinEnv):
     def _observation(self) -> np.ndarray:
         task, flow, now = self.task, self.setup.flow, self._now
         assert flow is not None
-        per_slot = SLOT_FEATURES + 3 * (self.horizon + 1)
+        per_slot = self._slot_features + 3 * (self.horizon + 1)
         obs = np.zeros((self.slots, per_slot))
+        if self._base_action is not None:  # residual: every slot's MPC command (zeros for a parked slot)
+            obs[:, -3:] = self._base_action.reshape(self.slots, 3)
         section = flow.section
         for i, (j, pid) in enumerate(zip(now.active.tolist(), now.ids, strict=True)):
             shape = flow.shapes[pid]
@@ -156,5 +175,5 @@ class FlowEnv(TwinEnv):
             obs[j, 4:6] = 2.0 * shape.half_size[:2]
             obs[j, 6:9] = now.state[j, 3:6]
             obs[j, 9:12] = (*exit_xy, ex.heading + section.angle)
-            obs[j, 12:] = states.ravel()
+            obs[j, SLOT_FEATURES : SLOT_FEATURES + states.size] = states.ravel()
         return obs.ravel().astype(np.float32)

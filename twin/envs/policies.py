@@ -35,6 +35,14 @@ class MpcPolicy:
         self._episode = -1
 
     def __call__(self, observation: np.ndarray) -> np.ndarray:
+        if self.env.residual:
+            raise TwinError(
+                "MpcPolicy: this env is residual (it adds the MPC's command itself); the MPC alone is the zero action"
+            )
+        return self.act()
+
+    def act(self) -> np.ndarray:
+        """The controller's action for the environment's current observation (`env.now`), its horizons proposed."""
         env = self.env
         if env.core is None:
             raise TwinError("MpcPolicy: the environment has not been reset")

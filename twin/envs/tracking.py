@@ -32,15 +32,18 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from twin.envs.base import TwinEnv, env_scenario, numeric_action, positive, weight
+from twin.envs.base import TwinEnv, env_scenario, flag, numeric_action, positive, randomize_ranges, weight
 from twin.episode import Command
 from twin.errors import TwinError
 from twin.planar import wrap_scalar
 from twin.plant import Plant
+from twin.reference import from_phase, is_closed
 from twin.scenario.schema import Scenario
 from twin.setup import Setup, prepare
 
 DEFAULT_TOLERANCE = (0.003, 0.03)  # [m, rad] when the scenario states none
+STARTS = ("beginning", "random")  # where an episode begins along the reference
+PHASE_STREAM = 27  # the start phase's own stream of the episode seed
 if not os.environ.get("DISPLAY") and "mujoco" not in sys.modules:
     os.environ.setdefault("MUJOCO_GL", "egl")  # headless training machines render through EGL (as `--render`)
 
@@ -61,13 +64,25 @@ class TrackingEnv(TwinEnv):
         effort: float = 1e-3,
         cost_cap: float = 100.0,
         tolerance: tuple[float, float] | None = None,
+        reward_scale: float = 1.0,
+        normalize: bool = False,
+        start: str = "beginning",
+        randomize: dict[str, tuple[float, float]] | None = None,
+        residual: bool = False,
+        residual_fraction: float = 0.2,
     ) -> None:
         """`record`: a folder where every finished episode is written as `episode-<seed>-<pid>-<n>.rrd`.
 
         `tolerance` = (position m, heading rad) scales the reward (default: the scenario's
-        `controller.tolerance`, else 3 mm and 0.03 rad — set it for a scenario in other units).
+        `controller.tolerance`, else 3 mm and 0.03 rad — set it for a scenario in other units);
+        `reward_scale` multiplies every reward term. What a learner needs (the module's doc):
+        `normalize`, `start = "random"`, `randomize`, `residual` with `residual_fraction`.
         """
         effort, cost_cap = weight("effort", effort), positive("cost_cap", cost_cap)
+        self.reward_scale, self.normalize = positive("reward_scale", reward_scale), flag("normalize", normalize)
+        if start not in STARTS:
+            raise TwinError(f"start = {start!r}: allowed: {' or '.join(map(repr, STARTS))}")
+        self.start = start
         base = env_scenario("TrackingEnv", scenario, overrides, plant)
         if base.flow.on:
             raise TwinError(f"twin/Tracking-v0: scenario {base.name!r} is a parcel flow; use twin/Flow-v0")
@@ -78,16 +93,27 @@ class TrackingEnv(TwinEnv):
         self._options(base, render_mode, record, plant_factory)
         self.scenario, self.effort, self.cost_cap = base, effort, cost_cap
         ctrl = base.controller
-        self.parcel_model = prepare(base).parcel_model(0)  # the parcel's friction limits are the same for every seed
+        first = prepare(base)
+        if start == "random" and not is_closed(first.references[0]):
+            raise TwinError(
+                f"start = 'random': scenario {base.name!r}'s reference does not end where it begins; "
+                "allowed: a closed reference (a whole lap: reference.laps a whole number), or start = 'beginning'"
+            )
+        self.parcel_model = first.parcel_model(0)  # the parcel's friction limits are the same for every seed
+        self._randomize = randomize_ranges(randomize, base)  # drawn per episode (the model above is the MPC's)
         bounds = np.array(
             [ctrl.v_max, ctrl.omega_max] if self.parcel_model.nu == 2 else [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
         )
-        self.action_space = gym.spaces.Box(-bounds.astype(np.float32), bounds.astype(np.float32), dtype=np.float32)
+        share = self._residual_options(residual, residual_fraction)
+        self._correction = share * bounds if self.residual else bounds  # what the action spans, physically
+        high = np.ones_like(bounds) if self.normalize else self._correction
+        self.action_space = gym.spaces.Box(-high.astype(np.float32), high.astype(np.float32), dtype=np.float32)
         self._bound_list = bounds.tolist()
         self._twist_index = list(self.parcel_model.twist_index)
         self.horizon = ctrl.horizon
-        size = 6 + 6 * self.horizon
+        size = 6 + 6 * self.horizon + (len(bounds) if self.residual else 0)
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(size,), dtype=np.float32)
+        self._obs_scale = self._observation_scale(bounds) if self.normalize else None
         if tolerance is not None and not (
             isinstance(tolerance, (tuple, list))
             and len(tolerance) == 2
@@ -97,6 +123,7 @@ class TrackingEnv(TwinEnv):
             raise TwinError(f"tolerance = {tolerance!r}: allowed: (position m, heading rad), both > 0")
         self._tolerance = tuple(tolerance or ctrl.tolerance or DEFAULT_TOLERANCE)
         self._setups: dict[int, Setup] = {}
+        self._phases: dict[int, int] = {}  # start = "random": the sample each seed's episode begins at
 
     # --- Gymnasium API ---
 
@@ -106,7 +133,8 @@ class TrackingEnv(TwinEnv):
         setup = self._setup_for(episode_seed)
         self._begin_episode(setup)
         self.reference = setup.references[0]
-        return self._observation(), {"k": 0, "seed": episode_seed}
+        info = {"k": 0, "seed": episode_seed, "phase": self._phases.get(episode_seed, 0)}
+        return self._observation(), info
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict]:
         core = self._check_steppable()
@@ -121,11 +149,12 @@ class TrackingEnv(TwinEnv):
         pos, head = self._tolerance
         position, heading = (dx * dx + dy * dy) / pos**2, dtheta * dtheta / head**2
         scale = min(1.0, self.cost_cap / max(position + heading, 1e-300))  # the tracking cost saturates
+        scale, gain = scale * self.reward_scale, self.reward_scale
         terms = {
             "position": -scale * position,
             "heading": -scale * heading,
-            "effort": -self.effort * self._effort,
-            "terminal": -self.cost_cap * (self.reference.steps - self.k) if terminated else 0.0,
+            "effort": -gain * self.effort * self._effort,
+            "terminal": -gain * self.cost_cap * (self.reference.steps - self.k) if terminated else 0.0,
         }
         outcome = core.outcome
         info: dict[str, Any] = {"k": self.k, "reward_terms": terms, "status": str(outcome.status)}
@@ -140,6 +169,12 @@ class TrackingEnv(TwinEnv):
         raw = numeric_action(action, self.action_space.shape)
         if raw.shape != self.action_space.shape:
             raise TwinError(f"action {raw.tolist()}: allowed: {len(self._bound_list)} finite numbers")
+        if not np.all(np.isfinite(raw)):
+            raise TwinError(f"action {raw.tolist()}: allowed: finite numbers within ±{self.action_space.high.tolist()}")
+        if self.normalize:  # ±1 → ± what the action spans
+            raw = np.clip(raw, -1.0, 1.0) * self._correction
+        if self._base_action is not None:  # residual: a bounded correction of the controller's command
+            raw = self._base_action + np.clip(raw, -self._correction, self._correction)
         twist, self._effort = bounded_twist(raw.tolist(), self._bound_list, self._twist_index)
         return np.array(twist)
 
@@ -150,8 +185,26 @@ class TrackingEnv(TwinEnv):
         if seed not in self._setups:
             if len(self._setups) > 64:
                 self._setups.clear()
-            self._setups[seed] = prepare(dataclasses.replace(self.scenario, seed=seed))
+                self._phases.clear()
+            setup = prepare(self.episode_scenario(seed))
+            if self.start == "random":  # the loop begun at a sample drawn from the seed
+                ref = setup.references[0]
+                phase = int(np.random.default_rng([seed, PHASE_STREAM]).integers(ref.steps - 1))
+                setup = dataclasses.replace(setup, references=(from_phase(ref, phase),))
+                self._phases[seed] = phase
+            self._setups[seed] = setup
         return self._setups[seed]
+
+    def _observation_scale(self, bounds: np.ndarray) -> np.ndarray:
+        """normalize: the observation's divisors, in units of one control step at full speed (see the module's doc)."""
+        ctrl = self.scenario.controller
+        reach, turn = ctrl.v_max * ctrl.ts, ctrl.omega_max * ctrl.ts  # [m], [rad] in one step at the bounds
+        pose = [reach, reach, turn]
+        twist = [ctrl.v_max, ctrl.v_max, ctrl.omega_max]
+        scale = [*pose, *twist, *pose * self.horizon, *twist * self.horizon]
+        if self.residual:
+            scale += bounds.tolist()
+        return 1.0 / np.array(scale)
 
     def _observation(self) -> np.ndarray:
         """Pose error, twist, the window's poses seen from the parcel and its twists (see the module's doc).
@@ -171,6 +224,10 @@ class TrackingEnv(TwinEnv):
         for row in seen[1:]:
             flat.extend(row)
         flat.extend(ref_twist.ravel().tolist())
+        if self._base_action is not None:
+            flat.extend(self._base_action.tolist())
+        if self._obs_scale is not None:
+            return (np.array(flat) * self._obs_scale).astype(np.float32)
         return np.array(flat, dtype=np.float32)
 
 
