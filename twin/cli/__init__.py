@@ -144,6 +144,15 @@ def parser() -> argparse.ArgumentParser:
     p_eval.add_argument("policy", help="mpc | zero | module:callable (called with the env, returns obs -> action)")
     p_eval.add_argument("--env", default="twin/Tracking-v0", help="environment id (default: %(default)s)")
     p_eval.add_argument("--episodes", type=int, default=1, help="episodes, seeded seed, seed + 1, ... (default: 1)")
+    p_eval.add_argument(
+        "--option",
+        dest="options",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="an environment option (constructor keyword), VALUE read as TOML, e.g. --option normalize=true",
+    )
+    p_eval.add_argument("--out", type=_path, metavar="FILE.json", help="also write every episode and the means as JSON")
     _add_scenario_args(p_eval)
     p_eval.set_defaults(scenario=None)  # the environment's own: conveyor (Tracking-v0), singulate (Flow-v0)
     p_bench = sub.add_parser("bench", help="time the controllers (with peers) and the contact twin")

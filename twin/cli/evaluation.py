@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import tomllib
+from typing import Any
 
 import numpy as np
 
@@ -10,6 +12,7 @@ from twin.cli import codes
 from twin.cli.console import console, error, info
 from twin.errors import TwinError
 from twin.interrupt import STOP, catching_stops
+from twin.outputs.files import write_json
 from twin.scenario import load_scenario
 from twin.scenario.loading import DEFAULT_SCENARIO
 
@@ -51,7 +54,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.scenario is None:  # each environment's own default
         args.scenario = "singulate" if args.env == "twin/Flow-v0" else DEFAULT_SCENARIO
     scenario = load_scenario(args.scenario, args.overrides)  # bad scenario input: refused before any work
-    env = gymnasium.make(args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant)
+    options = env_options(args.options)
+    try:
+        env = gymnasium.make(
+            args.env, scenario=args.scenario, overrides=list(args.overrides), plant=args.plant, **options
+        )
+    except TypeError as exc:  # an option the environment does not take
+        raise TwinError(f"--option: {exc}") from None
     try:
         policy = load_policy(args.policy, env)
         seed = scenario.seed if args.seed is None else args.seed
@@ -78,10 +87,45 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         f"RMS position {1e3 * mean['rms_pos']:.3f} mm, max {1e3 * mean['max_pos']:.3f} mm, "
         f"RMS heading {np.degrees(mean['rms_theta']):.3f} deg"
     )
+    if args.out is not None:
+        options = {k: repr(v) for k, v in env_options(args.options).items()}
+        write_json(
+            args.out, {"policy": args.policy, "env": args.env, "options": options, "mean": mean, "episodes": episodes}
+        )
     if len(episodes) < args.episodes:
         error(f"evaluation stopped by {STOP.signal}: {len(episodes)} of {args.episodes} episode(s) ran")
         return codes.STOPPED
     return 0
+
+
+RESERVED = ("scenario", "overrides", "plant")  # set by the command's own arguments
+
+
+def env_options(items: list[str]) -> dict[str, Any]:
+    """`--option NAME=VALUE` items as constructor keywords (VALUE as TOML, else a string; TOML arrays as tuples)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep or not name.isidentifier():
+            raise TwinError(f"--option {item!r}: expected NAME=VALUE, e.g. normalize=true")
+        if name in RESERVED:
+            raise TwinError(f"--option {name}: set by the command itself; use the scenario argument, --set or --plant")
+        try:
+            value = tomllib.loads(f"v = {text}")["v"]
+        except tomllib.TOMLDecodeError:
+            value = text
+        out[name] = _tuples(value)
+    return out
+
+
+def _tuples(value: Any) -> Any:
+    """TOML arrays as tuples (the envs' pairs, such as `tolerance` and `randomize`'s ranges), tables kept."""
+    if isinstance(value, list):
+        return tuple(_tuples(v) for v in value)
+    if isinstance(value, dict):
+        return {k: _tuples(v) for k, v in value.items()}
+    return value
 
 
 def _cell(value: object, scale: float) -> str:
