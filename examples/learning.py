@@ -10,6 +10,7 @@ Needs the `[rl]` extra (stable-baselines3, PyTorch); everything runs on the CPU,
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import subprocess
@@ -58,7 +59,6 @@ def train(
     out: Path,
     ppo: dict[str, Any],
     n_envs: int = 4,
-    max_episode_steps: int | None = None,
     check_every: int = 50_000,
     check_seeds: tuple[int, ...] = (500, 501),
     seed: int = 0,
@@ -77,7 +77,7 @@ def train(
     torch.set_num_threads(1)  # the machine is shared: one core per training
     kwargs = {k: v for k, v in env_kwargs.items() if k != "id"}
     venv = make_vec_env(
-        lambda: gymnasium.make(env_kwargs["id"], max_episode_steps=max_episode_steps, **kwargs),
+        lambda: gymnasium.make(env_kwargs["id"], **kwargs),
         n_envs=n_envs,
         seed=seed,
     )
@@ -197,3 +197,39 @@ def table(learned: dict[str, Any], mpc: dict[str, Any], label: str) -> str:
     mean_a, mean_b = learned["mean"]["rms_pos"], mpc["mean"]["rms_pos"]
     rows.append(f"| mean | {1e3 * mean_a:.2f} | {1e3 * mean_b:.2f} | {100.0 * (mean_a / mean_b - 1.0):+.0f} % | | |")
     return "\n".join(rows) + "\n"
+
+
+def example(
+    argv: list[str] | None,
+    *,
+    doc: str,
+    env: dict[str, Any],
+    baseline: dict[str, Any],
+    ppo: dict[str, Any],
+    steps: int,
+    out: Path,
+    label: str,
+    target: Callable[[float], float],
+    held_out: tuple[int, int] = (1000, 10),
+) -> None:
+    """An example's command line: train on `env`, then `twin evaluate` the policy and `mpc` on `baseline`.
+
+    `target(mpc_mm)` is the learning curve's target level [mm]; `held_out` the first seed and count.
+    """
+    args = argparse.ArgumentParser(description=doc.splitlines()[0])
+    args.add_argument("--steps", type=int, default=steps, help="PPO training steps (default: %(default)s)")
+    args.add_argument("--out", type=Path, default=out, help="output folder (default: %(default)s)")
+    args.add_argument("--check-every", type=int, default=50_000, help="steps between deterministic checks")
+    args.add_argument("--episodes", type=int, default=held_out[1], help="held-out evaluation episodes")
+    opts = args.parse_args(argv)
+    curve = train(env, steps=opts.steps, out=opts.out, ppo=ppo, check_every=opts.check_every)
+    seeds = (held_out[0], opts.episodes)
+    model = opts.out / "model.zip"
+    command, learned = twin_evaluate("learning:policy", env, seeds=seeds, out=opts.out / "learned.json", model=model)
+    _, mpc = twin_evaluate("mpc", baseline, seeds=seeds, out=opts.out / "mpc.json")
+    mpc_mm = 1e3 * mpc["mean"]["rms_pos"]
+    title = f"{label} on {env['id']} ({env['scenario']}, {env['plant']})"
+    plot_curve(curve, opts.out / "curve.png", title=title, mpc_mm=mpc_mm, target_mm=target(mpc_mm))
+    text = table(learned, mpc, label)
+    (opts.out / "table.md").write_text(f"`{' '.join(command)}`\n\n{text}")
+    print(f"{opts.steps} steps in {curve['wall_s'] / 60:.1f} min\n{text}")

@@ -1,11 +1,9 @@
 """twin/Tracking-v0: the Gymnasium contract, seeding, the MPC through the env, vectorisation, `twin evaluate`."""
 
-import importlib.util
 import os
 import subprocess
 import sys
 import warnings
-from pathlib import Path
 
 import gymnasium
 import numpy as np
@@ -205,16 +203,6 @@ def test_twin_evaluate_refuses_a_failing_policy_in_one_line(tmp_path, monkeypatc
     assert "building it failed (RuntimeError: no model here)" in capsys.readouterr().err
     assert main(["evaluate", "mypolicies:wrong_shape", *args]) == 2
     assert main(["evaluate", "mpc", "--seed", "-1", *args]) == 2
-
-
-def test_the_ppo_example_imports_and_steps():
-    spec = importlib.util.spec_from_file_location("train_ppo", Path(__file__).parents[1] / "examples" / "train_ppo.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    env = module.make_env()
-    obs, _ = env.reset(seed=0)
-    assert env.observation_space.contains(obs)
-    env.step(env.action_space.sample())
 
 
 @pytest.mark.parametrize("failure", ["rerun", "full disk"])

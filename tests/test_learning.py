@@ -3,6 +3,7 @@
 The training examples run end to end for a few hundred steps where stable-baselines3 is installed.
 """
 
+import importlib
 import json
 import subprocess
 import sys
@@ -245,6 +246,18 @@ def test_twin_evaluate_takes_env_options_and_writes_json(tmp_path, capsys):
     assert main(["evaluate", "zero", *args, "--option", "plant=surface"]) == 2
     err = capsys.readouterr().err
     assert "bad" in err and "residual_fraction = 7" in err and "--option plant" in err
+
+
+@pytest.mark.parametrize("example", ["train_ppo", "train_residual"])
+def test_the_training_examples_import_and_their_envs_step(example, monkeypatch):
+    """Without stable-baselines3 too: the examples import it only to train."""
+    monkeypatch.syspath_prepend(str(EXAMPLES))
+    module = importlib.import_module(example)
+    kwargs = {k: v for k, v in module.ENV.items() if k != "id"}
+    env = gymnasium.make(module.ENV["id"], **kwargs)
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    assert env.observation_space.contains(env.step(env.action_space.sample())[0])
 
 
 @pytest.mark.parametrize("example", ["train_ppo.py", "train_residual.py"])

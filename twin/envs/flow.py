@@ -14,7 +14,10 @@ the parcels' MPCs.
   parcel (|gap − target| when it was paced, the shortfall otherwise), −`collision` per new
   collision; terms in `info`;
 - terminated when every parcel has been handled (or the plant faults), truncated at the drain
-  time; `info["flow_metrics"]` at the end carries `twin run`'s flow metrics.
+  time; `info["flow_metrics"]` at the end carries `twin run`'s flow metrics;
+- `randomize` and `residual` as in `twin/Tracking-v0`: with `residual`, each slot's action is a
+  correction of at most `residual_fraction` of the bounds added to its MPC's command, and each slot's
+  features gain that command (3) before its plan.
 """
 
 from __future__ import annotations

@@ -16,7 +16,20 @@ surface or tips (terminated; on the kinematic plant where the reference stays on
   (p, h) the scenario's `controller.tolerance` (3 mm and 0.03 rad when it has none); the tracking
   cost saturates at `cost_cap` (100: an error of 10 tolerances), and leaving the surface costs
   `cost_cap` for every step the episode had left, so ending an episode early never pays. The
-  terms are in `info`.
+  terms are in `info`, each multiplied by `reward_scale`.
+
+For a learner (all off by default, so the MPC through the env still reproduces `twin run`):
+
+- `normalize`: the action in [−1, 1] per input (±1 the bounds), and the observation divided by
+  fixed physical scales — distances by v_max·Ts and angles by ω_max·Ts (how far one control step at
+  full speed goes), twists by the bounds — so its entries are of order one;
+- `start = "random"`: the episode begins at a sample of the reference drawn from its seed (a closed
+  reference only, such as a whole lap of the figure-eight: the loop then runs once from there);
+- `randomize` = {scenario key: (low, high)}: each episode's values drawn uniformly from its seed
+  (e.g. the parcel's mass and friction), while the scenario's controller keeps the scenario's;
+- `residual`: the action is a correction, at most `residual_fraction` (0.2) of the bounds, added to
+  the scenario's own controller's command (which the observation gains at its end, scaled by the
+  bounds when normalised); the zero action is that controller exactly.
 """
 
 from __future__ import annotations
@@ -169,8 +182,6 @@ class TrackingEnv(TwinEnv):
         raw = numeric_action(action, self.action_space.shape)
         if raw.shape != self.action_space.shape:
             raise TwinError(f"action {raw.tolist()}: allowed: {len(self._bound_list)} finite numbers")
-        if not np.all(np.isfinite(raw)):
-            raise TwinError(f"action {raw.tolist()}: allowed: finite numbers within ±{self.action_space.high.tolist()}")
         if self.normalize:  # ±1 → ± what the action spans
             raw = np.clip(raw, -1.0, 1.0) * self._correction
         if self._base_action is not None:  # residual: a bounded correction of the controller's command
