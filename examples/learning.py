@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shlex
 import subprocess
 import sys
 import time
@@ -135,7 +136,7 @@ def plot_curve(curve: dict[str, Any], path: Path, *, title: str, mpc_mm: float, 
         color="tab:blue",
         label="deterministic policy (check seeds)",
     )
-    ax.axhline(mpc_mm, color="tab:orange", ls="--", label=f"MPC alone ({mpc_mm:.1f} mm)")
+    ax.axhline(mpc_mm, color="tab:orange", ls="--", label=f"MPC, held-out seeds ({mpc_mm:.2g} mm)")
     if target_mm is not None:
         ax.axhline(target_mm, color="tab:green", ls=":", label=f"target ({target_mm:g} mm)")
     ax.set_yscale("log")
@@ -231,5 +232,5 @@ def example(
     title = f"{label} on {env['id']} ({env['scenario']}, {env['plant']})"
     plot_curve(curve, opts.out / "curve.png", title=title, mpc_mm=mpc_mm, target_mm=target(mpc_mm))
     text = table(learned, mpc, label)
-    (opts.out / "table.md").write_text(f"`{' '.join(command)}`\n\n{text}")
+    (opts.out / "table.md").write_text(f"`{shlex.join(command)}`\n\n{text}")
     print(f"{opts.steps} steps in {curve['wall_s'] / 60:.1f} min\n{text}")

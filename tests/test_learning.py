@@ -273,3 +273,16 @@ def test_the_training_examples_run_a_few_hundred_steps(example, tmp_path):
     assert "twin evaluate learning:policy" in table and "| 1000 |" in table and "| mean |" in table
     curve = json.loads((tmp_path / "curve.json").read_text())
     assert curve["episodes"] and len(curve["checks"]) >= 2 and curve["checks"][-1]["step"] >= 300
+
+
+def test_the_shipped_tracking_model_loads_through_twin_evaluate_and_tracks(tmp_path, monkeypatch):
+    """examples/models/ppo_tracking.zip (train_ppo.py's, 1 M steps) scored by `twin evaluate learning:policy`."""
+    pytest.importorskip("stable_baselines3")
+    monkeypatch.syspath_prepend(str(EXAMPLES))
+    monkeypatch.setenv("TWIN_MODEL", str(EXAMPLES / "models" / "ppo_tracking.zip"))
+    out = tmp_path / "ppo.json"
+    args = ["--plant", "kinematic", "--option", "normalize=true", "--option", 'start="random"', "--seed", "1000"]
+    assert main(["evaluate", "learning:policy", *args, "--out", str(out)]) == 0
+    episode = json.loads(out.read_text())["episodes"][0]
+    assert episode["status"] == "ok" and episode["rms_pos"] < 0.010  # the issue's target: ≤ 10 mm
+    assert main(["evaluate", "learning:policy", *args, "--option", "residual=true"]) == 2  # other spaces: refused
