@@ -120,6 +120,7 @@ def train(
 def plot_curve(curve: dict[str, Any], path: Path, *, title: str, mpc_mm: float, target_mm: float | None) -> None:
     """The learning curve: training episodes' RMS, the deterministic checks, the MPC's and the target's levels."""
     import matplotlib
+    import matplotlib.ticker
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -136,10 +137,15 @@ def plot_curve(curve: dict[str, Any], path: Path, *, title: str, mpc_mm: float, 
         color="tab:blue",
         label="deterministic policy (check seeds)",
     )
-    ax.axhline(mpc_mm, color="tab:orange", ls="--", label=f"MPC, held-out seeds ({mpc_mm:.2g} mm)")
+    ax.axhline(mpc_mm, color="tab:orange", ls="--", label=f"MPC alone, held-out seeds ({mpc_mm:.3g} mm)")
     if target_mm is not None:
-        ax.axhline(target_mm, color="tab:green", ls=":", label=f"target ({target_mm:g} mm)")
+        ax.axhline(target_mm, color="tab:green", ls=":", label=f"target ({target_mm:.3g} mm)")
     ax.set_yscale("log")
+    millimetres = matplotlib.ticker.FuncFormatter(lambda value, _: f"{value:g}")  # 200, not 2×10²
+    ax.yaxis.set_major_formatter(millimetres)
+    low, high = ax.get_ylim()
+    if high / low < 10.0:  # within one decade the minor ticks are the only labels
+        ax.yaxis.set_minor_formatter(millimetres)
     ax.set_xlabel("training steps")
     ax.set_ylabel("RMS position error [mm]")
     ax.set_title(f"{title} — {curve['wall_s'] / 60:.1f} min on one thread")

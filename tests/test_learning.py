@@ -25,6 +25,7 @@ from twin.setup import prepare
 SHORT = {"reference.points": 60, "reference.laps": 0.15}
 LOOP = {"reference.points": 200}  # one whole lap of the figure-eight in 10 s: closed, so it may start anywhere
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+RESERVED = ("id", "scenario", "plant", "overrides")  # what an example's env dict sets outside --option
 
 
 def _env(overrides=None, plant="kinematic", **kwargs):
@@ -222,7 +223,8 @@ def test_check_env_passes_residual_on_the_surface_and_in_a_flow():
                 normalize=True,
                 start="random",
                 randomize={"parcel.mass": (8.0, 20.0), "parcel.friction": (0.2, 0.5)},
-            ).unwrapped
+            ).unwrapped,
+            skip_render_check=True,  # camera frames need MUJOCO_GL set before MuJoCo loads (test_envs renders)
         )
         flow = gymnasium.make(
             "twin/Flow-v0", plant="kinematic", overrides={"flow.duration": 3.0}, residual=True
@@ -286,3 +288,22 @@ def test_the_shipped_tracking_model_loads_through_twin_evaluate_and_tracks(tmp_p
     episode = json.loads(out.read_text())["episodes"][0]
     assert episode["status"] == "ok" and episode["rms_pos"] < 0.010  # the issue's target: ≤ 10 mm
     assert main(["evaluate", "learning:policy", *args, "--option", "residual=true"]) == 2  # other spaces: refused
+
+
+def test_the_shipped_residual_model_beats_the_mpc_on_the_mismatched_twin(tmp_path, monkeypatch):
+    """examples/models/residual_surface.zip (train_residual.py's, 400 k steps) and the MPC on a held-out seed."""
+    pytest.importorskip("stable_baselines3")
+    monkeypatch.syspath_prepend(str(EXAMPLES))
+    monkeypatch.setenv("TWIN_MODEL", str(EXAMPLES / "models" / "residual_surface.zip"))
+    import train_residual
+    from learning import toml_value
+
+    options = [f"--option={k}={toml_value(v)}" for k, v in train_residual.MISMATCH.items() if k not in RESERVED]
+    args = ["--plant", "surface", "--set", "faults.pose_delay=2", *options, "--seed", "1001"]
+    scores = {}
+    for name, extra in (("learning:policy", ["--option", "residual=true"]), ("mpc", [])):
+        out = tmp_path / f"{name.split(':')[0]}.json"
+        assert main(["evaluate", name, *args, *extra, "--out", str(out)]) == 0
+        scores[name] = json.loads(out.read_text())["episodes"][0]
+    assert scores["learning:policy"]["status"] == "ok"  # never leaves the surface
+    assert scores["learning:policy"]["rms_pos"] < 0.8 * scores["mpc"]["rms_pos"]  # the issue's target: ≥ 20 % lower
