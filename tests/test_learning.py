@@ -264,9 +264,18 @@ def test_the_training_examples_import_and_their_envs_step(example, monkeypatch):
 
 @pytest.mark.parametrize("example", ["train_ppo.py", "train_residual.py"])
 def test_the_training_examples_run_a_few_hundred_steps(example, tmp_path):
-    """Each trains for 512 steps, saves, draws its curve and evaluates through `twin evaluate learning:policy`."""
+    """Each trains one PPO rollout (4 envs × 512 steps), saves, draws its curve, evaluates via `twin evaluate`."""
     pytest.importorskip("stable_baselines3")
-    args = ["--steps", "300", "--check-every", "300", "--episodes", "1", "--out", str(tmp_path)]
+    args = [
+        "--steps",
+        "300",
+        "--check-every",
+        "100000",
+        "--episodes",
+        "1",
+        "--out",
+        str(tmp_path),
+    ]  # checks: first, last
     run = subprocess.run([sys.executable, str(EXAMPLES / example), *args], capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr[-3000:]
     for name in ("model.zip", "curve.json", "curve.png", "table.md"):
