@@ -39,7 +39,7 @@ import numpy as np
 
 from twin.control.base import ControlResult, model_state, outcome
 from twin.control.qp import QPBackend, make_backend
-from twin.control.separation import SeparationRows
+from twin.control.separation import SLACK_MAX, SeparationRows
 from twin.models import NX, ParcelModel
 from twin.planar import wrap_scalar
 from twin.scenario.schema import ControllerConfig
@@ -344,7 +344,7 @@ class LinearMPC:
         p_ext[:n, :n] = p
         p_ext[n:, n:] = weight * np.eye(m)
         q_ext = np.concatenate([q, np.zeros(m)])
-        lb_ext, ub_ext = np.concatenate([lb, np.zeros(m)]), np.concatenate([ub, np.full(m, 1e3)])
+        lb_ext, ub_ext = np.concatenate([lb, np.zeros(m)]), np.concatenate([ub, np.full(m, SLACK_MAX)])
         g_ext, h_ext = np.vstack(blocks), np.concatenate(bounds)
         z, solver_ms = self._backend.solve(p_ext, q_ext, lb_ext, ub_ext, None, g_ext, h_ext)
         self.slack = 0.0 if z is None else float(np.max(z[n:]))

@@ -21,18 +21,16 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import casadi as ca
 import numpy as np
 
 from twin.control.base import ControlResult, align_heading, model_state, outcome
 from twin.control.lmpc import bind_buffers, input_bounds, input_rows, input_weights
+from twin.control.separation import SLACK_MAX, SeparationRows
 from twin.models import NX, ParcelModel
 from twin.scenario.schema import ControllerConfig
-
-if TYPE_CHECKING:
-    from twin.control.separation import SeparationRows
 
 _SQP_OPTIONS: dict[str, Any] = {
     "qpsol": "qrqp",
@@ -77,7 +75,6 @@ KKT_DUAL_TOL = 1e-6  # max |∇L| of an accepted solution
 SEPARATED_OPTIONS: dict[str, dict[str, Any]] = {"sqpmethod": {"tol_pr": KKT_PRIMAL_TOL, "tol_du": KKT_DUAL_TOL}}
 RESCUE_ITER = 100  # IPOPT's iterations for a separated solve sqpmethod did not finish
 MIN_SLOTS = 4  # neighbour slots of the first separated NLP (more: the next power of two, built when needed)
-SLACK_MAX = 1e3  # [m] a slack's upper bound, as the LMPC's
 
 
 def _sqp_tolerance(model: ParcelModel) -> dict[str, float]:
@@ -304,7 +301,7 @@ class NonlinearMPC:
         """`step` with separation rows (flow.coordination = "mpc"): one slack per neighbour, weighed by `weight`.
 
         The rows bound the predicted centres x_k[:2] of stages 1..H; the NLP with enough neighbour
-        slots is built on first use (a few hundred ms) and kept.
+        slots is built on first use (about 10 ms) and kept.
         """
         self.slack = 0.0
         if not len(rows.bounds):

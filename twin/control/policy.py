@@ -6,12 +6,12 @@ import math
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from twin.control.base import Controller, SeparatedController, make_controller
-from twin.control.separation import separation_rows
+from twin.control.separation import SeparationRows, separation_rows
 
 if TYPE_CHECKING:
     from twin.episode import Command, Observation, Task
@@ -152,7 +152,7 @@ class ControllerPolicy:
         kept = np.concatenate(lines) if lines else np.zeros((0, 2, 2))
         return Command(u, horizons, ok, step_ms, solver_ms, coordination_ms, slack, kept)
 
-    def _rows(self, pid: int, x: np.ndarray, ref_states: np.ndarray, solved: dict[int, np.ndarray]) -> Any:
+    def _rows(self, pid: int, x: np.ndarray, ref_states: np.ndarray, solved: dict[int, np.ndarray]) -> SeparationRows:
         """Separation rows of parcel `pid` against the higher-priority parcels within reach, solved this step."""
         sep = self.separation
         assert sep is not None

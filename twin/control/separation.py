@@ -20,6 +20,8 @@ import numpy as np
 
 from twin.flow.geometry import edge_normals, footprints_at
 
+SLACK_MAX = 1e3  # [m] upper bound of a separation slack in either MPC: far beyond any surface, so never binding
+
 
 @dataclass(frozen=True)
 class SeparationRows:
