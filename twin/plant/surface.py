@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+from twin.conveyor.allocation import inside
 from twin.conveyor.mjcf import compiled_model, parked_position
 from twin.plant.carriers import carried_twist
 from twin.plant.friction import FrictionPlant
@@ -104,14 +105,11 @@ class SurfacePlant(FrictionPlant):
         self._loads = []
         mocap = self.data.mocap_pos
         mocap[self._mocap] = self._parked
+        centres = self.layout.centers[near]
         for j in np.flatnonzero(self.active):
             pose = poses[j]
-            offsets = self.layout.centers[near] - pose[:2]
-            c, s = np.cos(pose[2]), np.sin(pose[2])
-            local = np.abs(offsets @ np.array([[c, -s], [s, c]]))  # the cells in the parcel's frame
-            half = self.shapes[j].footprint.max(axis=0)
-            under = np.all(local <= half + self._touch, axis=1)
-            self._loads.append((int(j), near[under], offsets[under]))
+            under = inside(centres, pose, self.shapes[j], self._touch)
+            self._loads.append((int(j), near[under], centres[under] - pose[:2]))
             mocap[self._mocap[j]] = [pose[0], pose[1], self._top]
         return None
 
