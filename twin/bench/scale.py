@@ -87,13 +87,13 @@ def bench_scale(steps: int = 25) -> dict[str, Any]:
             if surface:
                 grid["plant.kind"] = "surface"
             setup = prepare(load_scenario("conveyor", grid))
-            pool = pooled_slots(setup) if mode != "all" else 0
+            pool = pooled_slots(setup) if mode == "pool" else 0
             carrier = carrier_half(setup) if surface else 0.0
             mjcf._COMPILED.clear()
             t0 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=0 if surface else pool, carrier=carrier)
+            mjcf.compiled_model(setup, pool=pool, carrier=carrier)
             t1 = time.perf_counter()
-            mjcf.compiled_model(setup, pool=0 if surface else pool, carrier=carrier)
+            mjcf.compiled_model(setup, pool=pool, carrier=carrier)
             t2 = time.perf_counter()
             name = f"{rows}x{cols} {mode}"
             if surface:

@@ -200,14 +200,15 @@ def build_spec(
     spec.worldbody.add_light(
         name="sun", pos=[0, 0, 3.0], dir=[0, 0, -1], type=int(mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     )
-    rows = [] if carrier else _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
+    roller_names: list[str] = []  # with carriers, each parcel touches its own carrier instead
     if carrier:
         _add_carriers(spec, len(shapes), carrier, layout)
     else:
+        rows = _pool_rows(layout, pool) if pool else _grid_rows(kind, layout, faults)
         for prefix, cells in rows:
             frame = spec.worldbody.add_frame()
             spec.attach(_row_spec(kind, cells, sleep=sleep), frame=frame, prefix=prefix)
-    roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]  # a parcel's carrier: its own
+        roller_names = [prefix + cell.name for prefix, cells in rows for cell in cells]
     flow = setup.flow is not None
     for j, shape in enumerate(shapes):
         _add_parcel(spec, j, shape, start_poses[j], kind.top, parked=flow)
