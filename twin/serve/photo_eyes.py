@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.flow.geometry import edge_normals, footprints_at
+from twin.flow.geometry import footprints_at, overlapping
 from twin.setup import Setup
 
 INFEED_INSET = 0.05  # [m] the infeed eye's beam inside the infeed edge: an entering footprint starts 0.01 m past it
@@ -29,12 +29,8 @@ class PhotoEye:
     end: np.ndarray  # (2,)
 
     def cut_by(self, outline: np.ndarray) -> bool:
-        """Whether the convex polygon `outline` (k, 2) meets the beam (no separating axis between them)."""
-        beam = self.end - self.start
-        axes = np.vstack([edge_normals(outline), [[-beam[1], beam[0]]]])
-        seg = np.stack([axes @ self.start, axes @ self.end], axis=1)
-        poly = outline @ axes.T  # (k, axes)
-        return not bool(np.any((poly.max(axis=0) < seg.min(axis=1)) | (poly.min(axis=0) > seg.max(axis=1))))
+        """Whether the convex polygon `outline` (k, 2) meets the beam: the footprints' overlap test on a 2-gon."""
+        return bool(overlapping(outline[None], np.stack([self.start, self.end])[None])[0])
 
 
 @dataclass(frozen=True)
