@@ -26,6 +26,7 @@ import numpy as np
 
 import twin.envs  # noqa: F401  (registers the environments)
 from twin.envs import evaluate
+from twin.scenario.toml import toml_literal
 
 MODEL_VARIABLE = "TWIN_MODEL"  # where `policy` finds the model: this variable, else DEFAULT_MODEL
 DEFAULT_MODEL = Path("runs/ppo-tracking/model.zip")
@@ -156,19 +157,6 @@ def plot_curve(curve: dict[str, Any], path: Path, *, title: str, mpc_mm: float, 
     plt.close(fig)
 
 
-def toml_value(value: Any) -> str:
-    """A Python option as the TOML text `twin evaluate --option NAME=VALUE` reads back."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, str):
-        return json.dumps(value)
-    if isinstance(value, (tuple, list)):
-        return "[" + ", ".join(toml_value(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{json.dumps(k)} = {toml_value(v)}" for k, v in value.items()) + "}"
-    return repr(value)
-
-
 def twin_evaluate(
     name: str, env_kwargs: dict[str, Any], *, seeds: tuple[int, int], out: Path, model: Path | None = None
 ) -> tuple[list[str], dict[str, Any]]:
@@ -179,9 +167,9 @@ def twin_evaluate(
         if key == "plant":
             command += ["--plant", value]
         elif key == "overrides":
-            command += [arg for k, v in value.items() for arg in ("--set", f"{k}={toml_value(v)}")]
+            command += [arg for k, v in value.items() for arg in ("--set", f"{k}={toml_literal(v)}")]
         elif key not in ("id", "scenario"):
-            command += ["--option", f"{key}={toml_value(value)}"]
+            command += ["--option", f"{key}={toml_literal(value)}"]
     environ = {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE), os.environ.get("PYTHONPATH", "")])}
     if model is not None:
         environ[MODEL_VARIABLE] = str(model)

@@ -305,9 +305,10 @@ def test_the_shipped_residual_model_beats_the_mpc_on_the_mismatched_twin(tmp_pat
     monkeypatch.syspath_prepend(str(EXAMPLES))
     monkeypatch.setenv("TWIN_MODEL", str(EXAMPLES / "models" / "residual_surface.zip"))
     import train_residual
-    from learning import toml_value
 
-    options = [f"--option={k}={toml_value(v)}" for k, v in train_residual.MISMATCH.items() if k not in RESERVED]
+    from twin.scenario.toml import toml_literal
+
+    options = [f"--option={k}={toml_literal(v)}" for k, v in train_residual.MISMATCH.items() if k not in RESERVED]
     args = ["--plant", "surface", "--set", "faults.pose_delay=2", *options, "--seed", "1001"]
     scores = {}
     for name, extra in (("learning:policy", ["--option", "residual=true"]), ("mpc", [])):

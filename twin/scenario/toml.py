@@ -1,4 +1,4 @@
-"""Values written back as TOML source: the scenario reference's defaults, sweep overrides, exported scenarios."""
+"""Values written back as TOML source: the reference's defaults, sweep overrides, `twin evaluate --option` values."""
 
 from __future__ import annotations
 
@@ -21,4 +21,7 @@ def toml_literal(value: Any) -> str:
         return json.dumps(value, ensure_ascii=False)
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(toml_literal(v) for v in value) + "]"
+    if isinstance(value, dict):  # an inline table, its keys quoted
+        pairs = (f"{json.dumps(str(k), ensure_ascii=False)} = {toml_literal(v)}" for k, v in value.items())
+        return "{" + ", ".join(pairs) + "}"
     raise TypeError(f"value {value!r}: not representable in TOML")
