@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import tomllib
 from typing import Any
 
 import numpy as np
@@ -15,6 +14,7 @@ from twin.interrupt import STOP, catching_stops
 from twin.outputs.files import write_json
 from twin.scenario import load_scenario
 from twin.scenario.loading import DEFAULT_SCENARIO
+from twin.scenario.toml import read_literal
 
 # the per-episode columns, as (header, scale): millimetres and degrees, as the summary line
 SHOWN = {
@@ -111,11 +111,7 @@ def env_options(items: list[str]) -> dict[str, Any]:
             raise TwinError(f"--option {item!r}: expected NAME=VALUE, e.g. normalize=true")
         if name in RESERVED:
             raise TwinError(f"--option {name}: set by the command itself; use the scenario argument, --set or --plant")
-        try:
-            value = tomllib.loads(f"v = {text}")["v"]
-        except tomllib.TOMLDecodeError:
-            value = text
-        out[name] = _tuples(value)
+        out[name] = _tuples(read_literal(text))
     return out
 
 

@@ -20,6 +20,7 @@ from twin.inputs import read_text
 from twin.registry import CONTROLLERS
 from twin.scenario.reference_config import REFERENCE_KEYS
 from twin.scenario.schema import Scenario
+from twin.scenario.toml import read_literal
 
 PATH_KEYS = ("path", "mesh")  # string values that name files
 DEFAULT_SCENARIO = "conveyor"
@@ -69,11 +70,7 @@ def parse_override(item: str) -> tuple[list[str], Any]:
     name, sep, text = item.partition("=")
     if not sep or not name.strip():
         raise ScenarioError(f"--set {item!r}: expected KEY=VALUE, e.g. plant.noise_variance=0")
-    try:
-        value = tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
-        value = text
-    return [part.strip() for part in name.split(".")], value
+    return [part.strip() for part in name.split(".")], read_literal(text)
 
 
 def _pairs(overrides: Overrides) -> list[tuple[str, list[str], Any]]:

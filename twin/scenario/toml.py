@@ -1,10 +1,19 @@
-"""Values written back as TOML source: the reference's defaults, sweep overrides, `twin evaluate --option` values."""
+"""Values as TOML source and back: the reference's defaults, sweep overrides, `--set` and `--option` values."""
 
 from __future__ import annotations
 
 import json
 import math
+import tomllib
 from typing import Any
+
+
+def read_literal(text: str) -> Any:
+    """A command-line value: `text` read as a TOML value, else the plain string it is (`--set kind=lmpc`)."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
 
 
 def toml_literal(value: Any) -> str:
