@@ -17,7 +17,7 @@ from twin.errors import TwinError
 from twin.flow.geometry import footprints_at, overlapping
 from twin.models import scale_into, twist_step
 from twin.planar import twist_to_body, twist_to_world
-from twin.plant.base import ParcelGeometry, Scene, StepLog, left_surface, planar_body_pose
+from twin.plant.base import CellSetpoints, ParcelGeometry, Scene, StepLog, left_surface, planar_body_pose
 from twin.status import OK, Outcome, RunStatus
 
 if TYPE_CHECKING:
@@ -111,7 +111,8 @@ class KinematicPlant:
             return self._twist.copy()
         return twist_to_body(self._velocity, self._x[:, 2])
 
-    def step(self, u: np.ndarray) -> None:
+    def step(self, u: np.ndarray, cells: CellSetpoints | None = None) -> None:
+        """u as commanded; cell setpoints (`cells`) have no cells to drive here: u is the twist they carry at."""
         pose = planar_body_pose(self._x)
         pose[:, 2] = self._heights  # resting on the plane z = 0
         u = np.asarray(u, dtype=float).reshape(-1, 3)
@@ -169,7 +170,11 @@ class KinematicPlant:
 
     def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:
         """Pairs of `slots` whose footprints overlap now (the kinematic plant's collisions)."""
-        outlines = [footprints_at(self._shapes[j].footprint, self._x[j])[0] for j in slots]
+        outlines = []
+        for j in slots:
+            shape = self._shapes[j]
+            assert shape is not None, f"slot {j} holds no parcel"  # a flow asks for the slots it placed parcels in
+            outlines.append(footprints_at(shape.footprint, self._x[j])[0])
         if len(outlines) < 2:
             return set()
         # only footprints whose bounding circles meet can overlap: the exact test runs on those pairs alone

@@ -158,8 +158,8 @@ class FlowTask:
         poses = self.plant.observe()
         t = (k + 1) * self.ts
         active = self.active()
-        outlines = {j: footprints_at(self.flow.shapes[self.parcel_in[j]].footprint, poses[j])[0] for j in active}
         ids = {int(j): self.parcel_id(int(j)) for j in active}
+        outlines = {j: footprints_at(self.flow.shapes[ids[int(j)]].footprint, poses[j])[0] for j in active}
         for a, b in self.watch.new_collisions(self.plant.parcel_contacts(active), ids):
             self.log.events.append(CollisionEvent(t, a, b))
             self.log.records[a].collisions += 1
