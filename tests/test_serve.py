@@ -342,6 +342,7 @@ def test_the_contact_plant_reports_its_cells(tmp_path):
         (["--mode", "realtime", "--rate", "0"], "allowed: a number > 0"),
         (["--cert", "cert.der"], "--cert and --key"),
         (["--control", "external", "--controller", "nmpc"], "--controller"),
+        (["--control", "cells", "--controller", "nmpc"], "--controller: with --control cells"),
         (["--users", "missing.toml"], "no such file"),
         (["--set", "serve.watchdog=0"], "serve.watchdog = 0"),
         (["--set", 'sensors.photo_eyes=[{name="9x"}]'], "sensors.photo_eyes[0].name"),

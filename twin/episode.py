@@ -23,6 +23,7 @@ from twin.control.estimator import make_estimator
 from twin.models import held_rollout
 from twin.outputs.metrics import episode_metrics
 from twin.outputs.trace import Trace
+from twin.plant.base import CellSetpoints
 from twin.sensor import PoseSensor
 from twin.status import OK, Outcome
 
@@ -109,6 +110,7 @@ class Command:
     coordination_ms: np.ndarray | None = None  # (slots,) building the separation rows (flow.coordination = "mpc")
     slack: np.ndarray | None = None  # (slots,) how far inside its separation margin each parcel had to plan [m]
     lines: np.ndarray | None = None  # (g, 2, 2) the separating lines the parcels keep to this step [m]
+    cells: CellSetpoints | None = None  # a cell-level controller's setpoints, driven instead of allocating u
 
 
 @dataclass
@@ -228,7 +230,7 @@ class Episode:
             trace.ids[k, obs.active] = obs.ids
         if plant.lookahead and predicted is not None:
             plant.expect(predicted)
-        plant.step(u)
+        plant.step(u, command.cells)
         log = plant.log
         if len(log.slip) > k:
             trace.slip[k] = log.slip[k]

@@ -35,6 +35,7 @@ from twin.interrupt import Interrupted
 from twin.outputs.files import overlong_name
 from twin.registry import CONTROLLERS, PLANTS
 from twin.scenario import DEFAULT_SCENARIO
+from twin.serve import CONTROLS
 
 
 def _path(text: str) -> Path:
@@ -172,9 +173,10 @@ def parser() -> argparse.ArgumentParser:
     )
     p_serve.add_argument(
         "--control",
-        choices=("internal", "external"),
+        choices=CONTROLS,
         default="internal",
-        help="internal: the scenario's controllers; external: the client writes Commands/<slot> (default: %(default)s)",
+        help="internal: the scenario's controllers; external: the client writes Commands/<slot>; "
+        "cells: the client writes every cell's setpoints to Cells (default: %(default)s)",
     )
     p_serve.add_argument(
         "--controller", choices=CONTROLLERS.names, help="internal control: controller (default: the scenario's)"

@@ -52,8 +52,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     for option, path in (("--cert", args.cert), ("--key", args.key)):
         if path is not None and not path.is_file():
             raise TwinError(f"{option} {path}: no such file")
-    if args.control == "external" and args.controller:
-        raise TwinError("--controller: with --control external the client commands; allowed: --control internal")
+    if args.control != "internal" and args.controller:
+        raise TwinError(f"--controller: with --control {args.control} the client commands; allowed: --control internal")
     users = load_users(args.users) if args.users is not None else None
     scenario = load_scenario(args.scenario, scenario_overrides(args, controller_kind=args.controller))
     out = args.out or Path("runs") / f"{scenario.name}-serve-{args.control}-{scenario.plant.kind}"
@@ -63,12 +63,11 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if users and args.cert is None and not loopback:
         warn("--users without --cert: passwords cross the network unencrypted")
     options = ServeOptions(host, port, args.mode == "realtime", args.rate or 1.0, users, args.cert, args.key)
-    external = args.control == "external"
     with catching_stops():
         setup = prepare(scenario)
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
-        engine = Engine(setup, external=external)
+        engine = Engine(setup, control=args.control)
         if STOP.requested:
             raise Interrupted(f"stopped by {STOP.signal} before serving began")
 
@@ -81,7 +80,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     runner = asyncio.run(serve(engine, options, ready=ready))
     if not engine.done:
         engine.episode.stop(Outcome(RunStatus.INTERRUPTED, f"serving ended at t = {engine.sim_time:.2f} s"))
-    result = engine.result(controller="opcua" if external else None)
+    result = engine.result(controller="opcua" if engine.external else None)
     for message in result.metrics["warnings"][len(setup.warnings) :]:
         warnings.warn(message, TwinWarning, stacklevel=2)
     result.metrics["serve"] = pacing_metrics(runner)

@@ -30,6 +30,18 @@ class ParcelGeometry:
 
 
 @dataclass(frozen=True)
+class CellSetpoints:
+    """Every cell's setpoints as a cell-level controller wrote them (`twin serve --control cells`).
+
+    `angle` (n,) [rad] the steering angle (a cell that cannot steer drives along its own direction
+    whatever is written), `speed` (n,) [m/s] the signed top-surface speed along it.
+    """
+
+    angle: np.ndarray
+    speed: np.ndarray
+
+
+@dataclass(frozen=True)
 class Scene:
     """Static geometry of a run: the surface and its cells (none on the kinematic plant) and the parcels."""
 
@@ -99,8 +111,12 @@ class Plant(Protocol):
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """The horizons (H+1, 3) each parcel is expected to follow in the coming step (when `lookahead`)."""
 
-    def step(self, u: np.ndarray) -> None:
-        """Apply the commanded surface twists u (N, 3) = (v_x, v_y, ω) in each parcel's frame for one period."""
+    def step(self, u: np.ndarray, cells: CellSetpoints | None = None) -> None:
+        """Apply the commanded surface twists u (N, 3) = (v_x, v_y, ω) in each parcel's frame for one period.
+
+        With `cells` a plant with cells drives them at those setpoints instead of allocating u (then
+        the twist the setpoints carry each parcel at); the kinematic plant moves the parcels at u.
+        """
 
     def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
         """Put parcel slot j on the surface at `pose` with parcel-frame `twist`, friction `limits` (a_max, α_max)."""

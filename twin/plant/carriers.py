@@ -18,9 +18,24 @@ cells hold the parcel and a seized one slides under it) gave 1.3–1.4 mm, as if
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
+if TYPE_CHECKING:
+    from twin.cells.base import Drives
+
 PULL = 1e-6  # weight of the parcel's own twist against one gripping axis
+
+
+def cell_grip(drives: Drives, freewheel: np.ndarray) -> np.ndarray:
+    """(n, 2) 1 where each cell holds a parcel along / across its drive direction, else 0.
+
+    Along: every cell but a free-wheeling dead one (`freewheel`); across: every cell but one that
+    lets a parcel slide that way (an omni-wheel's passive rollers, `drives.slides`).
+    """
+    slides = np.zeros(len(freewheel), dtype=bool) if drives.slides is None else drives.slides
+    return np.column_stack([~freewheel, ~slides]).astype(float)
 
 
 def grip_rows(offsets: np.ndarray, angle: np.ndarray) -> np.ndarray:

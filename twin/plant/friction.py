@@ -22,7 +22,7 @@ import numpy as np
 
 from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.planar import to_world, twist_to_body, wrap_angle
-from twin.plant.base import Scene, StepLog, left_surface
+from twin.plant.base import CellSetpoints, Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
 from twin.plant.parcel_slots import ParcelSlots
@@ -135,12 +135,14 @@ class FrictionPlant:
         """Why a parcel at `poses` touches a cell the model does not simulate now (a pool outrun), or None."""
         return None
 
-    def step(self, u: np.ndarray) -> None:
+    def step(self, u: np.ndarray, cells: CellSetpoints | None = None) -> None:
         d = self.data
         u = np.asarray(u, dtype=float)
         poses = self.observe()
         start_pose = self.parcels.body_poses(d)
         drive = self._allocate(poses, u)
+        if cells is not None:
+            drive = self._as_written(drive, cells)
         fault = self._actuate(drive, poses)
         if fault is not None:
             self.outcome = Outcome(RunStatus.PLANT_FAULT, fault)
@@ -154,6 +156,21 @@ class FrictionPlant:
         step = len(self.log.body_pose) - 1
         if self._camera is not None and step % self._frame_every == 0:
             self.log.frames.append((step, self._camera.render(d)))
+
+    def _as_written(self, drive: DriveSet, cells: CellSetpoints) -> DriveSet:
+        """The allocation's cells (near the parcels, where a pool needs bodies) at the setpoints a client wrote.
+
+        A written angle is a direction: a cell turns the short way to it (modulo 2π) from where it
+        stands, as a steering drive given an absolute angle does. A cell that cannot steer drives along
+        its own direction; a fault acts in the physics, as it does on any setpoint. No allocation
+        residual: nothing was allocated.
+        """
+        direction = self._drives.direction[drive.cells]
+        now = self.cell_angles()[drive.cells]
+        toward = now + wrap_angle(cells.angle[drive.cells] - now)
+        angle = np.where(np.isnan(direction), toward, direction)
+        spin = cells.speed[drive.cells] / self.radius
+        return dataclasses.replace(drive, angle=angle, spin=spin, residual=None, solve_ms=0.0)
 
     def enable_camera(self, fps: float) -> None:
         """Render a frame every 1/fps simulated seconds (rounded to whole control steps)."""

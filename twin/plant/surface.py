@@ -31,7 +31,7 @@ import numpy as np
 
 from twin.conveyor.allocation import inside
 from twin.conveyor.mjcf import compiled_model, parked_position
-from twin.plant.carriers import carried_twist
+from twin.plant.carriers import carried_twist, cell_grip
 from twin.plant.friction import FrictionPlant
 from twin.plant.response import CellStates, measured
 from twin.plant.roller_bank import motion_guard
@@ -75,10 +75,7 @@ class SurfacePlant(FrictionPlant):
         held = np.where(np.isnan(fixed), 0.0, fixed)
         self.response = measured(self.cell, self.dt, key=(cfg, self.dt))
         self.states = CellStates(self.response, held, fixed, faults.dead)
-        # (n, 2): whether a cell holds a parcel along / across its drive direction
-        freewheel = faults.dead & (faults.dead_mode != "stuck")
-        slides = np.zeros(len(fixed), dtype=bool) if drives.slides is None else drives.slides
-        self._grip = np.column_stack([~freewheel, ~slides]).astype(float)
+        self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
         self._loads: list[tuple[int, np.ndarray, np.ndarray]] = []  # (parcel, its cells, their offsets) this step
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
         self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step

@@ -57,6 +57,7 @@ class Guard:
     vtype: ua.VariantType
     check: Callable[[Any], ua.StatusCode | None]
     apply: Callable[[Any], None]
+    array: bool = False  # a one-dimensional array of vtype (the whole array written at once), not a scalar
 
 
 class GuardedAttributes(AttributeService):
@@ -92,7 +93,7 @@ class GuardedAttributes(AttributeService):
         if self.closed:
             return bad(ua.StatusCodes.BadShutdown)
         variant = None if value is None else value.Value
-        if variant is None or variant.VariantType != guard.vtype or variant.is_array:
+        if variant is None or variant.VariantType != guard.vtype or variant.is_array != guard.array:
             return bad(ua.StatusCodes.BadTypeMismatch)
         return guard.check(variant.Value)
 
@@ -103,6 +104,19 @@ class GuardedAttributes(AttributeService):
 def _double_in(lo: float, hi: float) -> Callable[[Any], ua.StatusCode | None]:
     def check(value: Any) -> ua.StatusCode | None:
         return None if math.isfinite(value) and lo <= value <= hi else bad(ua.StatusCodes.BadOutOfRange)
+
+    return check
+
+
+def _doubles_in(count: int, lo: float, hi: float) -> Callable[[Any], ua.StatusCode | None]:
+    """An array write's check: `count` finite values within [lo, hi]."""
+
+    def check(values: Any) -> ua.StatusCode | None:
+        if not isinstance(values, list) or len(values) != count:
+            return bad(ua.StatusCodes.BadIndexRangeInvalid)
+        if not all(isinstance(v, float) and math.isfinite(v) and lo <= v <= hi for v in values):
+            return bad(ua.StatusCodes.BadOutOfRange)
+        return None
 
     return check
 
@@ -171,7 +185,7 @@ class AddressSpace:
         conveyor = await self._object(objects, "Conveyor")
         await self._var(conveyor, "Conveyor.Status", "ready", V.String, doc="ready|running|stopped|finished|fault")
         await self._var(conveyor, "Conveyor.Mode", mode, V.String, doc="lockstep or realtime")
-        await self._var(conveyor, "Conveyor.Control", "external" if engine.external else "internal", V.String)
+        await self._var(conveyor, "Conveyor.Control", engine.control, V.String, doc="internal|external|cells")
         await self._var(conveyor, "Conveyor.Scenario", s.name, V.String)
         await self._var(conveyor, "Conveyor.Ts", engine.ts, V.Double, "s", "the control step")
         await self._var(conveyor, "Conveyor.SimTime", 0.0, V.Double, "s", "simulated time at the next step")
@@ -203,11 +217,8 @@ class AddressSpace:
             await conveyor.add_method(self.nid(f"Conveyor.{name}"), ua.QualifiedName(name, self.idx), _no_args(action))
         await self._make_parcels(objects)
         await self._make_eyes(objects)
-        cells = await self._object(objects, "Cells")
-        await self._var(cells, "Cells.Driven", [], V.Int32, doc="indices of the cells driven in the last step")
-        await self._var(cells, "Cells.Setpoint", [], V.Double, "m/s", "commanded surface speed of each driven cell")
-        await self._var(cells, "Cells.Measured", [], V.Double, "m/s", "achieved surface speed of each driven cell")
-        if engine.external:
+        await self._make_cells(objects)
+        if engine.control == "external":
             await self._make_commands(objects)
         metrics = await self._object(objects, "Metrics")
         await self._var(metrics, "Metrics.RmsPos", 0.0, V.Double, "m", "RMS position error so far")
@@ -215,8 +226,8 @@ class AddressSpace:
             ("SolverFailures", "failed solves (internal control)"),
             ("Delivered", "parcels delivered (a flow)"),
             ("Collisions", "parcel collisions (a flow)"),
-            ("HeldCommands", "steps a parcel ran on a stale command (external control)"),
-            ("WatchdogTrips", "times a slot's watchdog stopped it (external control)"),
+            ("HeldCommands", "steps a parcel (external) or the cells (cells) ran on a stale command"),
+            ("WatchdogTrips", "times a watchdog stopped a slot (external) or the cells (cells)"),
         ):
             await self._var(metrics, f"Metrics.{name}", 0, V.Int64, doc=doc)
         await self._var(metrics, "Metrics.RealTimeFactor", 0.0, V.Double, doc="simulated over wall time spent stepping")
@@ -290,6 +301,31 @@ class AddressSpace:
         await folder.set_event_notifier([ua.EventNotifier.SubscribeToEvents])
         self.eyes = await self.server.get_event_generator(event_type, folder.nodeid)
 
+    async def _make_cells(self, objects: Node) -> None:
+        """The cells: where they are, what the last step drove; with --control cells, their setpoints to write."""
+        engine = self.engine
+        cells, layout, commands = await self._object(objects, "Cells"), engine.setup.layout, engine.cells
+        await self._var(cells, "Cells.Count", commands.count, V.Int32, doc="cells on the surface (array length)")
+        for axis, name in enumerate(("X", "Y")):
+            await self._var(cells, f"Cells.{name}", layout.centers[:, axis].tolist(), V.Double, "m", "cell centres")
+        await self._var(cells, "Cells.Steers", commands.steers.tolist(), V.Boolean, doc="whether each cell steers")
+        await self._var(cells, "Cells.Driven", [], V.Int32, doc="indices of the cells driven in the last step")
+        await self._var(cells, "Cells.Setpoint", [], V.Double, "m/s", "commanded surface speed of each driven cell")
+        await self._var(cells, "Cells.Measured", [], V.Double, "m/s", "achieved surface speed of each driven cell")
+        if engine.control != "cells":
+            return
+        n, top = commands.count, commands.speed_max
+        speed = Guard(V.Double, _doubles_in(n, -top, top), commands.write_speed, array=True)
+        doc = "cell-level control: every cell's signed top-surface speed along its angle"
+        await self._writable(cells, "Cells.SpeedCommand", commands.speed.tolist(), V.Double, speed, unit="m/s", doc=doc)
+        if commands.steers.any():
+            angle = Guard(V.Double, _doubles_in(n, -2.0 * math.pi, 2.0 * math.pi), commands.write_angle, array=True)
+            doc = "cell-level control: every cell's steering angle (a cell that cannot steer keeps its own)"
+            now = commands.angle.tolist()
+            await self._writable(cells, "Cells.AngleCommand", now, V.Double, angle, unit="rad", doc=doc)
+        await self._var(cells, "Cells.Held", 0, V.Int64, doc="steps run on stale setpoints")
+        await self._var(cells, "Cells.Stopped", False, V.Boolean, doc="the watchdog holds every cell stopped")
+
     async def _make_commands(self, objects: Node) -> None:
         folder = await self._object(objects, "Commands")
         cfg = self.engine.setup.scenario.controller
@@ -332,7 +368,13 @@ class AddressSpace:
             await self.set("Cells.Driven", [int(i) for i in log.driven[-1]])
             await self.set("Cells.Setpoint", np.hypot(*np.asarray(log.commanded[-1]).T).tolist())
             await self.set("Cells.Measured", np.hypot(*np.asarray(log.achieved[-1]).T).tolist())
-        if engine.external:
+        if engine.control == "cells":
+            cells = engine.cells
+            await self.set("Cells.Held", cells.held)
+            await self.set("Cells.Stopped", cells.stopped)
+            await self.set("Metrics.HeldCommands", cells.held)
+            await self.set("Metrics.WatchdogTrips", cells.trips)
+        elif engine.control == "external":
             cmds = engine.commands
             stopped = cmds.stopped()
             held_in = {int(j): pid for j, pid in zip(obs.active.tolist(), obs.ids, strict=True)}

@@ -4,13 +4,15 @@
 advance — except that the next step's observation is taken right after a step (what the address space
 shows is what the next command answers) and that a step happens when a client asks for it (lockstep)
 or when the clock says so (realtime). Internal control commands with the scenario's controllers
-(`ControllerPolicy`, the coordinator's plans for a flow); external control with what a client wrote
-(`CommandSlots`).
+(`ControllerPolicy`, the coordinator's plans for a flow); external control with the twists a client
+wrote per parcel slot (`CommandSlots`); cell-level control with the setpoints it wrote per cell
+(`CellCommands`), driven as written instead of the allocation's.
 """
 
 from __future__ import annotations
 
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,20 +20,32 @@ from twin.control.policy import ControllerPolicy, flow_separation
 from twin.episode import Episode, Observation, Result
 from twin.loop import judge_solves
 from twin.plant import make_plant
+from twin.serve import CONTROLS
+from twin.serve.cell_commands import CellCommands
 from twin.serve.commands import CommandSlots
 from twin.serve.photo_eyes import Edge, PhotoEyeBank, outlines, photo_eyes
 from twin.setup import Setup
 from twin.tasks import make_task
 from twin.tasks.flow import FlowTask
 
+if TYPE_CHECKING:
+    from twin.conveyor.parcels import ParcelShape
+
 
 class Engine:
     """One served episode at a time: its steps, its photo-eyes, its live figures; a new one on `reset`."""
 
-    def __init__(self, setup: Setup, *, external: bool) -> None:
-        self.setup, self.external = setup, external
+    def __init__(self, setup: Setup, *, control: str = "internal") -> None:
+        """`control`: one of CONTROLS (internal: the twin's controllers; external: parcel twists; cells: setpoints)."""
+        assert control in CONTROLS, control
+        self.setup, self.control = setup, control
         self.ts = setup.scenario.controller.ts
         self.reset()
+
+    @property
+    def external(self) -> bool:
+        """Whether a client commands (parcel twists or cell setpoints), not the twin's controllers."""
+        return self.control != "internal"
 
     def reset(self) -> None:
         """A new episode of the same setup (same seed): a new plant, task, controllers, commands and eyes."""
@@ -40,11 +54,13 @@ class Engine:
         self.task = make_task(setup, plant)
         self.episode = Episode(setup, plant, self.task)
         self.policy: ControllerPolicy | None = None
-        if not self.external:
+        if self.control == "internal":
             self.policy = ControllerPolicy(setup.scenario.controller, self.task, separation=flow_separation(setup))
             if setup.flow is None:
                 self.policy.prepare(range(self.task.slots))
-        self.commands = CommandSlots(self.task.slots, setup.scenario.serve.watchdog)
+        watchdog = setup.scenario.serve.watchdog
+        self.commands = CommandSlots(self.task.slots, watchdog)
+        self.cells = CellCommands(setup, watchdog)
         self.eyes = PhotoEyeBank(photo_eyes(setup))
         self.solver_failures = 0
         self.wall = 0.0  # [s] spent stepping
@@ -71,6 +87,9 @@ class Engine:
         if self.policy is not None:
             command = self.policy(obs)
             self.solver_failures += len(self.policy.failed)
+        elif self.control == "cells":
+            plant = episode.plant
+            command = self.cells.command(obs, self.slot_shapes(), plant.twists())
         else:
             command = self.commands.command(obs)
         k = obs.k
@@ -85,6 +104,14 @@ class Engine:
         self.obs = episode.observe()
         self.wall += time.perf_counter() - started
         return edges
+
+    def slot_shapes(self) -> list[ParcelShape]:
+        """What each parcel slot holds now (a flow's slots hold the parcels placed in them)."""
+        live = self.flow
+        if live is None:
+            return list(self.setup.shapes)
+        stream = live.flow
+        return [stream.placeholder if pid is None else stream.shapes[pid] for pid in live.parcel_in]
 
     @property
     def rms_pos(self) -> float:
