@@ -260,6 +260,50 @@ def test_routing_orders_a_parcel_to_another_exit(tmp_path):
     assert int(row["target_exit"]) == new and int(row["exit"]) == new and row["status"] == "delivered"
 
 
+def test_a_flow_rate_order_brings_new_parcels_and_a_reset_takes_them_away(tmp_path):
+    """Conveyor.FlowRate written at 5 s: new parcels get nodes and are delivered; bad rates get Bad codes."""
+
+    async def code(target, value: ua.Variant) -> str:
+        try:
+            await target.write_value(value)
+        except ua.UaStatusCodeError as exc:
+            return type(exc).__name__
+        return "Good"
+
+    async def drive(endpoint: str) -> dict:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            rate = node(client, idx, "Conveyor.FlowRate")
+            got = {"rate": await rate.read_value()}
+            await call(client, idx, "Step", u32(100))
+            got["negative"] = await code(rate, ua.Variant(-1.0, ua.VariantType.Double))
+            got["too many"] = await code(rate, ua.Variant(90_000.0, ua.VariantType.Double))
+            got["int"] = await code(rate, ua.Variant(4800, ua.VariantType.Int32))
+            got["order"] = await code(rate, ua.Variant(4800.0, ua.VariantType.Double))
+            await call(client, idx, "Step", u32(1))
+            got["parcels"] = len(await node(client, idx, "Parcels").get_children())
+            status = node(client, idx, "Conveyor.Status")
+            while await status.read_value() == "ready":
+                await call(client, idx, "Step", u32(100))
+            last = got["parcels"] - 1
+            got["last status"] = await node(client, idx, f"Parcels.{last}.Status").read_value()
+            await call(client, idx, "Reset")
+            got["after reset"] = len(await node(client, idx, "Parcels").get_children())
+            got["rate after reset"] = await rate.read_value()
+            await call(client, idx, "Shutdown")
+            return got
+
+    args = ["singulate", "--plant", "kinematic", "--set", "flow.duration=20", "--set", "flow.pool=12"]
+    with served(tmp_path / "served", *args) as server:
+        got = asyncio.run(drive(server.endpoint))
+        assert server.wait() == 1  # the Reset's new episode was stopped by the shutdown
+    own = len(twin.prepare(twin.load_scenario("singulate", {"flow.duration": 20})).flow.arrivals)
+    assert got["rate"] == got["rate after reset"] == 2400.0
+    assert got["negative"] == "BadOutOfRange" and got["too many"] == "BadResourceUnavailable"
+    assert got["int"] == "BadTypeMismatch" and got["order"] == "Good"
+    assert got["parcels"] > own and got["after reset"] == own and got["last status"] == "delivered"
+
+
 def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
     """--mode realtime steps on the clock (Step refused), pauses on Stop, resets, writes its pacing to metrics.json."""
 

@@ -31,12 +31,20 @@ SLOT_MARGIN = 3  # slots beyond Little's law's estimate
 class FlowSetup:
     """What a flow run adds to a Setup: arrivals with their shapes, the section, the slot count and run length."""
 
-    arrivals: tuple[Arrival, ...]
-    shapes: tuple[ParcelShape, ...]  # one per arrival
+    # the stream, one shape per arrival, by id; it grows only when a served flow is ordered to a higher rate
+    # (`extend`), and everything that looks a parcel up reads these same lists
+    arrivals: list[Arrival]
+    shapes: list[ParcelShape]
     section: Section
     slots: int
     steps: int  # the longest the run can last [control steps]
     placeholder: ParcelShape  # what a slot holds while parked
+
+    def extend(self, scenario: Scenario, more: list[Arrival]) -> None:
+        """Parcels that join the stream (ids following its last), with their shapes."""
+        assert all(a.id == len(self.arrivals) + i for i, a in enumerate(more)), "ids follow the stream's"
+        self.arrivals.extend(more)
+        self.shapes.extend(parcel_shapes(scenario, more))
 
     def parked_pose(self, slot: int) -> np.ndarray:
         """Where slot `slot` waits, off the surface beyond its south-west corner [m, rad]."""
@@ -45,8 +53,8 @@ class FlowSetup:
         return np.array([-hx - 2.0 - spacing * slot, -hy - 2.0, 0.0])
 
 
-def parcel_shapes(scenario: Scenario, stream: list[Arrival]) -> tuple[ParcelShape, ...]:
-    return tuple(box_shape(ParcelConfig(size=a.size, mass=a.mass, friction=a.friction)) for a in stream)
+def parcel_shapes(scenario: Scenario, stream: list[Arrival]) -> list[ParcelShape]:
+    return [box_shape(ParcelConfig(size=a.size, mass=a.mass, friction=a.friction)) for a in stream]
 
 
 def slot_estimate(scenario: Scenario, section: Section) -> int:
@@ -121,4 +129,4 @@ def prepare_flow(scenario: Scenario, world_half: np.ndarray, outline: np.ndarray
     slots = slot_estimate(scenario, section)
     if not scenario.flow.pool:
         slots = min(slots, max(len(stream), 1))
-    return FlowSetup(tuple(stream), shapes, section, slots, steps, placeholder)
+    return FlowSetup(stream, shapes, section, slots, steps, placeholder)

@@ -145,14 +145,17 @@ def flow_metrics(
     window = (float(np.median(transit)), duration + float(np.median(transit))) if transit else (0.0, duration)
     in_window = sum(window[0] <= r.exit_t < window[1] for r in delivered)
     gaps = np.array([r.gap_to_previous for r in delivered if not math.isnan(r.gap_to_previous)])
+    cancelled = sum(r.status == "cancelled" for r in records)  # a served flow's rate order took them away
+    arrived = len(records) - cancelled
     out: dict[str, Any] = {
-        "arrived": len(records),
+        "arrived": arrived,
         "delivered": len(delivered),
         "rejected": sum(r.status == "rejected" for r in records),
         "lost": sum(r.status == "lost" for r in records),
         "left_on_surface": sum(r.status == "on_surface" for r in records),
         "left_waiting": sum(r.status == "waiting" for r in records),  # planned or not, never entered
-        "arrival_pph": 3600.0 * len(records) / duration,
+        "cancelled": cancelled,
+        "arrival_pph": 3600.0 * arrived / duration,
         "rate_pph": rate,
         "throughput_pph": 3600.0 * in_window / (window[1] - window[0]),
         "transit_s": float(np.mean(transit)) if transit else 0.0,

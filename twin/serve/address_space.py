@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from asyncua import Node, Server, ua
+from asyncua.common.manage_nodes import delete_nodes
 from asyncua.crypto.permission_rules import User, UserRole
 from asyncua.server.address_space import AttributeService
 from asyncua.server.event_generator import EventGenerator
@@ -29,7 +30,7 @@ if TYPE_CHECKING:
 
 NAMESPACE = "urn:conveyor-twin"
 V = ua.VariantType
-UNITS = {"m": "MTR", "rad": "C81", "m/s": "MTS", "rad/s": "2A", "s": "SEC", "ms": "C26", "kg": "KGM"}
+UNITS = {"m": "MTR", "rad": "C81", "m/s": "MTS", "rad/s": "2A", "s": "SEC", "ms": "C26", "kg": "KGM", "1/h": "H10"}
 MAX_STEPS_PER_CALL = 100_000  # Step(n): a larger n would hold every other client for too long
 
 
@@ -215,7 +216,11 @@ class AddressSpace:
             ("Shutdown", controls.shutdown),
         ):
             await conveyor.add_method(self.nid(f"Conveyor.{name}"), ua.QualifiedName(name, self.idx), _no_args(action))
-        await self._make_parcels(objects)
+        if engine.flow is not None:
+            await self._make_flow_rate(conveyor)
+        self.parcel_folder = await self._object(objects, "Parcels")
+        self.parcel_nodes: dict[int, Node] = {}
+        await self._sync_parcels()
         await self._make_eyes(objects)
         await self._make_cells(objects)
         if engine.control == "external":
@@ -232,52 +237,92 @@ class AddressSpace:
             await self._var(metrics, f"Metrics.{name}", 0, V.Int64, doc=doc)
         await self._var(metrics, "Metrics.RealTimeFactor", 0.0, V.Double, doc="simulated over wall time spent stepping")
 
-    async def _make_parcels(self, objects: Node) -> None:
-        engine = self.engine
-        folder = await self._object(objects, "Parcels")
-        setup = engine.setup
+    async def _make_flow_rate(self, conveyor: Node) -> None:
+        """`Conveyor.FlowRate`: a flow's arrival rate, which an order changes for the parcels still to come."""
+
+        def check(value: Any) -> ua.StatusCode | None:
+            live = self.engine.flow
+            assert live is not None  # made for a flow only
+            why = live.why_not_rate(float(value)) if math.isfinite(value) else "not finite"
+            if why is None:
+                return None
+            full = "flow.pool" in why  # a rate the parcel slots cannot carry
+            return bad(ua.StatusCodes.BadResourceUnavailable if full else ua.StatusCodes.BadOutOfRange)
+
+        def order(value: Any) -> None:
+            engine = self.engine
+            assert engine.flow is not None
+            engine.flow.set_rate(float(value), engine.episode.k)
+
+        guard = Guard(V.Double, check, order)
+        rate = self.engine.setup.scenario.flow.rate
+        doc = "arrivals per hour; a write orders the parcels still to come to arrive at it"
+        await self._writable(conveyor, "Conveyor.FlowRate", float(rate), V.Double, guard, unit="1/h", doc=doc)
+
+    def _parcel_list(self) -> list[tuple[int, tuple[float, ...], float, int]]:
+        """(id, size, mass, exit) of every parcel of the run: a flow's stream (a rate order grows it), or its slots."""
+        setup = self.engine.setup
         if setup.flow is not None:
-            parcels = [(a.id, a.size, a.mass, a.exit) for a in setup.flow.arrivals]
-        else:  # a mesh parcel has no box edges: its footprint's extent instead
-            parcels = [
-                (j, tuple(np.ptp(shape.footprint, axis=0)), shape.mass, -1) for j, shape in enumerate(setup.shapes)
-            ]
-        for pid, size, mass, exit_ in parcels:
-            base = f"Parcels.{pid}"
-            node = await self._object(folder, base)
-            for name, unit in (
-                ("X", "m"),
-                ("Y", "m"),
-                ("Theta", "rad"),
-                ("Vx", "m/s"),
-                ("Vy", "m/s"),
-                ("Omega", "rad/s"),
-            ):
-                await self._var(node, f"{base}.{name}", 0.0, V.Double, unit)
-            await self._var(
-                node, f"{base}.Status", "", V.String, doc="coming|waiting|on_surface|delivered|lost|rejected"
-            )
-            await self._var(node, f"{base}.Slot", -1, V.Int32, doc="the parcel slot it holds (-1: none)")
-            await self._var(node, f"{base}.Length", float(size[0]), V.Double, "m")
-            await self._var(node, f"{base}.Width", float(size[1]), V.Double, "m")
-            await self._var(node, f"{base}.Mass", float(mass), V.Double, "kg")
+            return [(a.id, a.size, a.mass, a.exit) for a in setup.flow.arrivals]
+        # a mesh parcel has no box edges: its footprint's extent instead
+        return [(j, tuple(np.ptp(shape.footprint, axis=0)), shape.mass, -1) for j, shape in enumerate(setup.shapes)]
 
-            def check(value: Any, pid: int = pid) -> ua.StatusCode | None:
-                live = self.engine.flow
-                if live is None:  # a tracking scenario has no exits
-                    return bad(ua.StatusCodes.BadNotSupported)
-                why = live.why_not_route(pid, int(value))
-                if why is None:
-                    return None
-                return bad(ua.StatusCodes.BadOutOfRange if why.startswith("exit") else ua.StatusCodes.BadInvalidState)
+    async def _sync_parcels(self) -> None:
+        """A node per parcel of the run: new parcels (a rate order's) get theirs, a Reset's stream drops the rest."""
+        wanted = {pid: (size, mass, exit_) for pid, size, mass, exit_ in self._parcel_list()}
+        gone = [p for p in self.parcel_nodes if p not in wanted]
+        if gone:
+            await self._delete([self.parcel_nodes.pop(pid) for pid in gone])
+            prefixes = tuple(f"Parcels.{pid}." for pid in gone)
+            for path in [path for path in self.values if path.startswith(prefixes)]:
+                del self.values[path], self.vtypes[path]
+                self.guards.guards.pop(self.nid(path), None)
+        for pid, (size, mass, exit_) in wanted.items():
+            if pid not in self.parcel_nodes:
+                self.parcel_nodes[pid] = await self._make_parcel(pid, size, mass, exit_)
 
-            def route(value: Any, pid: int = pid) -> None:
-                live = self.engine.flow
-                assert live is not None  # checked first
-                live.route(pid, int(value))
+    async def _delete(self, nodes: list[Node]) -> None:
+        """Delete `nodes` and everything under them, and every reference to them, in one pass over the space.
 
-            guard = Guard(V.Int32, check, route)
-            await self._writable(node, f"{base}.TargetExit", int(exit_), V.Int32, guard, doc="the exit it goes to")
+        (asyncua's own removal of the references scans the whole address space once per node deleted:
+        seconds for a few parcels.)
+        """
+        deleted, _ = await delete_nodes(self.server.iserver.isession, nodes, True, False)
+        ids = {n.nodeid for n in deleted}
+        aspace = self.server.iserver.aspace
+        for key in list(aspace.keys()):
+            data = aspace[key]
+            data.references[:] = [ref for ref in data.references if ref.NodeId not in ids]
+
+    async def _make_parcel(self, pid: int, size: tuple[float, ...], mass: float, exit_: int) -> Node:
+        base = f"Parcels.{pid}"
+        node = await self._object(self.parcel_folder, base)
+        for name, unit in (("X", "m"), ("Y", "m"), ("Theta", "rad"), ("Vx", "m/s"), ("Vy", "m/s"), ("Omega", "rad/s")):
+            await self._var(node, f"{base}.{name}", 0.0, V.Double, unit)
+        doc = "coming|waiting|on_surface|delivered|lost|rejected|cancelled"
+        await self._var(node, f"{base}.Status", "", V.String, doc=doc)
+        await self._var(node, f"{base}.Slot", -1, V.Int32, doc="the parcel slot it holds (-1: none)")
+        await self._var(node, f"{base}.Length", float(size[0]), V.Double, "m")
+        await self._var(node, f"{base}.Width", float(size[1]), V.Double, "m")
+        await self._var(node, f"{base}.Mass", float(mass), V.Double, "kg")
+
+        def check(value: Any) -> ua.StatusCode | None:
+            live = self.engine.flow
+            if live is None:  # a tracking scenario has no exits
+                return bad(ua.StatusCodes.BadNotSupported)
+            why = live.why_not_route(pid, int(value))
+            if why is None:
+                return None
+            return bad(ua.StatusCodes.BadOutOfRange if why.startswith("exit") else ua.StatusCodes.BadInvalidState)
+
+        def route(value: Any) -> None:
+            live = self.engine.flow
+            assert live is not None  # checked first
+            live.route(pid, int(value))
+
+        guard = Guard(V.Int32, check, route)
+        await self._writable(node, f"{base}.TargetExit", int(exit_), V.Int32, guard, doc="the exit it goes to")
+        return node
 
     async def _make_eyes(self, objects: Node) -> None:
         folder = await self._object(objects, "PhotoEyes")
@@ -362,6 +407,9 @@ class AddressSpace:
         await self.set("Conveyor.SimTime", engine.sim_time)
         await self.set("Conveyor.StepCount", episode.k)
         await self.set("Conveyor.OnSurface", [int(i) for i in obs.ids])
+        if engine.flow is not None:
+            await self.set("Conveyor.FlowRate", float(engine.flow.rate))
+        await self._sync_parcels()
         await self._publish_parcels()
         log = episode.plant.log
         if log.driven:

@@ -24,7 +24,7 @@ from twin.serve import CONTROLS
 from twin.serve.cell_commands import CellCommands
 from twin.serve.commands import CommandSlots
 from twin.serve.photo_eyes import Edge, PhotoEyeBank, outlines, photo_eyes
-from twin.setup import Setup
+from twin.setup import Setup, prepare
 from twin.tasks import make_task
 from twin.tasks.flow import FlowTask
 
@@ -40,6 +40,7 @@ class Engine:
         assert control in CONTROLS, control
         self.setup, self.control = setup, control
         self.ts = setup.scenario.controller.ts
+        self._stream = len(setup.flow.arrivals) if setup.flow is not None else 0  # the scenario's own parcels
         self.reset()
 
     @property
@@ -49,6 +50,8 @@ class Engine:
 
     def reset(self) -> None:
         """A new episode of the same setup (same seed): a new plant, task, controllers, commands and eyes."""
+        if self.setup.flow is not None and len(self.setup.flow.arrivals) != self._stream:
+            self.setup = prepare(self.setup.scenario)  # a rate order grew the stream: the scenario's own again
         setup = self.setup
         plant = make_plant(setup)
         self.task = make_task(setup, plant)

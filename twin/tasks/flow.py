@@ -17,9 +17,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from twin.errors import ScenarioError
+from twin.flow.arrivals import Arrival, more_arrivals
 from twin.flow.geometry import footprints_at
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits
+from twin.flow.setup import free_transit
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_summary, flow_warnings
 from twin.planar import wrap_scalar
@@ -66,8 +69,12 @@ class FlowTask:
         self.replanning = Replanning(self.planner, self.flow.section, s.flow.replan)
         self.watch = FlowWatch(setup.layout)
         self._last_delivered: dict[int, ParcelRecord] = {}  # per exit
-        self.log = FlowLog([ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit) for a in self.flow.arrivals])
+        self.log = FlowLog([_record(a) for a in self.flow.arrivals])
         self.last_arrival = self.flow.arrivals[-1].t if self.flow.arrivals else 0.0
+        self.rate = s.flow.rate  # [parcels/h] the arrivals' rate now (a served flow may be ordered another)
+        self.rate_orders: list[tuple[float, float]] = []  # (t [s], rate [1/h]) of every order so far
+        self._covered = s.flow.duration  # [s] how far the stream is drawn (a Poisson stream's extension starts there)
+        self._last_t = 0.0  # [s] when the last parcel that arrived did
 
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
@@ -75,6 +82,7 @@ class FlowTask:
         t = k * self.ts
         while self.pending and self.pending[0].t <= t + 1e-9:
             a = self.pending.popleft()
+            self._last_t = a.t
             shape = self.flow.shapes[a.id]
             lateral = a.lateral
             if self.cfg.entry == "footprint":  # each parcel in its exit's lane across the infeed
@@ -128,6 +136,71 @@ class FlowTask:
             if a.id == pid:
                 self.pending[i] = dataclasses.replace(a, exit=exit_)
                 self.log.records[pid].target_exit = exit_
+
+    def why_not_rate(self, rate: float) -> str | None:
+        """Why the parcels still to come cannot arrive at `rate` [parcels/h] from now, or None (`set_rate`).
+
+        A higher rate is refused when even its mean number of parcels on the surface (at the free
+        transit time) exceeds the slots; nearer that, a burst can still fill them all and stop the run.
+        """
+        scenario = self.setup.scenario
+        try:
+            cfg = dataclasses.replace(self.cfg, rate=rate)
+        except ScenarioError as exc:
+            return str(exc)
+        if rate <= self.rate:
+            return None
+        # Little's law with the free transit time: the parcels on the surface at once, on average
+        mean = math.ceil(rate / 3600.0 * free_transit(dataclasses.replace(scenario, flow=cfg), self.flow.section))
+        if mean > self.slots:
+            return (
+                f"flow.rate = {rate:g}: keeps about {mean} parcels on the surface and the twin holds {self.slots} "
+                f"parcel slots; allowed: a rate its slots carry (serve it with a larger flow.pool)"
+            )
+        return None
+
+    def set_rate(self, rate: float, k: int) -> None:
+        """From step k on the parcels still to come arrive at `rate` [parcels/h] (checked by `why_not_rate`).
+
+        Their gaps from now scale by the old rate over the new: exact for either stream (a scaled
+        exponential gap is an exponential gap at the new rate, a fixed one the new period). Parcels
+        pushed past the stream's last arrival are cancelled (the run's length was set when it
+        started); a stream that now ends early is followed, up to that time, by new parcels drawn
+        from the seed for this order (`twin.flow.arrivals.more_arrivals`, ids after the stream's).
+        """
+        t, end, scale = k * self.ts, self.last_arrival, self.rate / rate
+        kept: deque[Arrival] = deque()
+        for a in self.pending:
+            when = t + (a.t - t) * scale if a.t > t else a.t
+            record = self.log.records[a.id]
+            if when > end + 1e-9:
+                record.status = "cancelled"
+                continue
+            record.arrival_t = when
+            kept.append(dataclasses.replace(a, t=when))
+        self.pending = kept
+        self._covered = t + max(self._covered - t, 0.0) * scale
+        self.rate = rate
+        self.rate_orders.append((t, rate))
+        if self.cfg.arrival == "poisson":
+            after = self._covered  # memoryless: the stream at the new rate goes on from where it is drawn to
+        else:  # a period after the last parcel, and not before now
+            after = max(kept[-1].t if kept else self._last_t, t - 3600.0 / rate)
+        if after >= end:
+            return
+        more = more_arrivals(
+            self.cfg,
+            self.setup.scenario.seed,
+            len(self.rate_orders),
+            first_id=len(self.flow.arrivals),
+            after=after,
+            until=end,
+            rate=rate,
+        )
+        self._covered = end
+        self.flow.extend(self.setup.scenario, more)
+        self.log.records.extend(_record(a) for a in more)
+        self.pending.extend(more)
 
     def parcel_model(self, pid: int) -> ParcelModel:
         """What parcel `pid`'s controller predicts with: the scenario's model, the parcel's friction limits."""
@@ -211,7 +284,13 @@ class FlowTask:
         """The flow metrics of the log so far (the plans of parcels still on the surface join the log)."""
         for pid, plan in self.planner.plans.items():
             self.log.plans.setdefault(pid, plan)
-        return flow_summary(self.log, self.cfg)
+        orders = [{"t": t, "rate_pph": rate} for t, rate in self.rate_orders]
+        return {**flow_summary(self.log, self.cfg), "rate_orders": orders}
 
     def warnings(self, outcome: Outcome) -> list[str]:
         return flow_warnings(self.log.records, self.cfg, keeping_up=outcome.ok)
+
+
+def _record(a: Arrival) -> ParcelRecord:
+    """The flow.csv row of an arrival before it arrives."""
+    return ParcelRecord(a.id, *a.size, a.mass, a.t, a.exit)
