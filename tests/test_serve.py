@@ -229,7 +229,7 @@ def test_sign_and_encrypt_with_a_made_certificate(tmp_path):
 
 
 def test_routing_orders_a_parcel_to_another_exit(tmp_path):
-    """Internal control of a sort: TargetExit written before a parcel arrives sends it there; after, it is refused."""
+    """Internal control of a sort: TargetExit before a parcel arrives and while it is on the surface; not after."""
 
     async def drive(endpoint: str) -> tuple:
         async with Client(endpoint) as client:
@@ -240,24 +240,33 @@ def test_routing_orders_a_parcel_to_another_exit(tmp_path):
             await target.write_value(ua.Variant(new, ua.VariantType.Int32))
             with pytest.raises(ua.UaStatusCodeError) as bad_exit:
                 await target.write_value(ua.Variant(7, ua.VariantType.Int32))
-            while await node(client, idx, "Parcels.0.Status").read_value() == "coming":
+            while await node(client, idx, "Parcels.0.Status").read_value() != "on_surface":
                 await call(client, idx, "Step", u32(1))
-            with pytest.raises(ua.UaStatusCodeError) as arrived:
-                await node(client, idx, "Parcels.0.TargetExit").write_value(ua.Variant(new, ua.VariantType.Int32))
+            await call(client, idx, "Step", u32(5))
+            first = node(client, idx, "Parcels.0.TargetExit")
+            moved = (await first.read_value() + 2) % 3
+            await first.write_value(ua.Variant(moved, ua.VariantType.Int32))  # on the surface: a new path there
             status = node(client, idx, "Conveyor.Status")
             while await status.read_value() == "ready":
                 await call(client, idx, "Step", u32(100))
+            with pytest.raises(ua.UaStatusCodeError) as delivered:
+                await first.write_value(ua.Variant((moved + 1) % 3, ua.VariantType.Int32))
+            shown = await first.read_value()
             await call(client, idx, "Shutdown")
-            return new, type(bad_exit.value).__name__, type(arrived.value).__name__
+            return new, moved, shown, type(bad_exit.value).__name__, type(delivered.value).__name__
 
     args = ["sort", "--plant", "kinematic", "--set", "flow.duration=6", "--set", "flow.drain=10"]
     with served(tmp_path / "served", *args) as server:
-        new, bad_exit, arrived = asyncio.run(drive(server.endpoint))
+        new, moved, shown, bad_exit, delivered = asyncio.run(drive(server.endpoint))
         assert server.wait() == 0, server.output
-    assert bad_exit == "BadOutOfRange" and arrived == "BadInvalidState"
+    assert bad_exit == "BadOutOfRange" and delivered == "BadInvalidState" and shown == moved
     with open(tmp_path / "served" / "flow.csv") as fh:
-        row = next(r for r in csv.DictReader(fh) if r["id"] == "3")
-    assert int(row["target_exit"]) == new and int(row["exit"]) == new and row["status"] == "delivered"
+        rows = {r["id"]: r for r in csv.DictReader(fh)}
+    for pid, exit_ in (("3", new), ("0", moved)):
+        row = rows[pid]
+        assert int(row["target_exit"]) == exit_ and int(row["exit"]) == exit_ and row["status"] == "delivered"
+    metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    assert metrics["collisions"] == 0 and metrics["sort_accuracy"] == 1.0
 
 
 def test_a_flow_rate_order_brings_new_parcels_and_a_reset_takes_them_away(tmp_path):

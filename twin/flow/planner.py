@@ -87,18 +87,36 @@ class Planner(Reservations):
         if pid in self.plans:
             self.done[pid] = self.plans.pop(pid)
 
-    def replan(self, pid: int, k: int, states: dict[int, Motion]) -> list[int]:
+    def reroute(self, pid: int, exit_: int, k: int, states: dict[int, Motion]) -> list[int] | None:
+        """Send parcel `pid` to exit `exit_`: a new path from where it is at step k, or from its entry if not yet in.
+
+        Clear of the plans of the parcels before it (as its first plan was), or nothing changes
+        (None); the later parcels its new plan disturbs are planned again, as after a replan.
+        `states` holds the flow-frame motion of the parcels on the surface. Returns the ids planned
+        again, `pid` first.
+        """
+        entering = self.plans[pid].start > k
+        motion, earliest = (self.entries[pid], self.plans[pid].start) if entering else (states[pid], k)
+        plan, clear = search(self, pid, motion, exit_, earliest, entering=entering, fresh=True)
+        if plan is None or not clear:
+            return None
+        self.plans[pid] = plan
+        return [pid, *self.replan(pid, k, states, own=False)]
+
+    def replan(self, pid: int, k: int, states: dict[int, Motion], *, own: bool = True) -> list[int]:
         """Plan parcel `pid` again from `states[pid]` at step k, then every later one its new plan disturbs.
 
         First it rejoins its own plan (its reservation in space and time stays, so nobody else
         moves); only if that is not clear is it planned afresh, and then every later parcel whose
         plan no longer fits is planned again too. `states` holds the flow-frame motion of the
         parcels on the surface; a later parcel not yet entered is planned again from its entry.
-        Returns the ids planned again.
+        Returns the ids planned again. With `own` False `pid` keeps its plan and only the later ones are.
         """
         changed = []
         for other in sorted(i for i in self.plans if i >= pid):
             plan = self.plans[other]
+            if other == pid and not own:
+                continue
             if other != pid and self.fits(plan, other):
                 continue
             on_surface = plan.start <= k

@@ -31,8 +31,11 @@ def search(
     *,
     entering: bool,
     keep: float = -math.inf,
+    fresh: bool = False,
 ) -> tuple[Plan | None, bool]:
     """The earliest clear plan for parcel `pid` from `motion` at step ≥ `earliest` (a replan: not before `keep`).
+
+    A replan follows the path its parcel was on; `fresh` (a parcel sent to another exit) finds a new one.
 
     Returns the plan (None: an entry found none within MAX_ATTEMPTS tries) and whether it is clear;
     a parcel on the surface must follow something, so a replan gets its most delayed try.
@@ -52,7 +55,7 @@ def search(
         need = lim.clearance + max(PLAN_SLACK * lim.clearance, MIN_SLACK)
     else:  # a parcel on the surface stays on the path it was on, only later (if any of it is left)
         old = res.plans[pid]
-        if old.gone - earliest >= 2:
+        if not fresh and old.gone - earliest >= 2:
             states = old.reference.states[earliest - old.start :]
             way = route_along(states, motion, res.section, ex, speed=lim.speed, accel=accel)
         else:

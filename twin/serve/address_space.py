@@ -451,6 +451,7 @@ class AddressSpace:
             for rec in flow.log.records:
                 status = "coming" if rec.id in coming else rec.status
                 await self.set(f"Parcels.{rec.id}.Status", status)
+                await self.set(f"Parcels.{rec.id}.TargetExit", rec.target_exit)
                 if rec.id not in slot_of:
                     await self.set(f"Parcels.{rec.id}.Slot", -1)
         else:

@@ -21,7 +21,7 @@ from twin.errors import ScenarioError
 from twin.flow.arrivals import Arrival, more_arrivals
 from twin.flow.geometry import footprints_at
 from twin.flow.planner import Planner, planning_accel
-from twin.flow.reservations import Limits
+from twin.flow.reservations import Limits, Plan
 from twin.flow.setup import free_transit
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_summary, flow_warnings
@@ -75,6 +75,9 @@ class FlowTask:
         self.rate_orders: list[tuple[float, float]] = []  # (t [s], rate [1/h]) of every order so far
         self._covered = s.flow.duration  # [s] how far the stream is drawn (a Poisson stream's extension starts there)
         self._last_t = 0.0  # [s] when the last parcel that arrived did
+        self._last_measured = (0, np.zeros((slots, 6)))  # (k, the states measured at step k): a routing order's start
+        # a routing order found clear by why_not_route: (parcel, exit, the plans with it, ids planned again, k)
+        self._route: tuple[int, int, dict[int, Plan], list[int], int] | None = None
 
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
@@ -119,23 +122,53 @@ class FlowTask:
         rec.entry_t, rec.status = k * self.ts, "on_surface"
 
     def why_not_route(self, pid: int, exit_: int) -> str | None:
-        """Why parcel `pid` cannot be sent to exit `exit_` now, or None if it can (`route`).
+        """Why parcel `pid` cannot be sent to exit `exit_` now, or None if it can (`route` then does).
 
-        Accepted until the parcel arrives: its plan, to its exit, is made then (and kept to, so a
-        parcel on the surface is never sent across the others' reservations).
+        Before it arrives the order only changes where the plan made then will go. A parcel planned
+        already (waiting upstream, or on the surface from where it was last measured) gets a new
+        path to that exit, clear of the plans of the parcels before it, and the later ones give way
+        as after a replan; if none is clear now the order is refused and the parcel keeps its plan.
+        The new plans found here are what `route` installs.
         """
+        self._route = None
         if not 0 <= exit_ < len(self.flow.section.exits):
             return f"exit {exit_}: allowed: 0 to {len(self.flow.section.exits) - 1}"
-        if not any(a.id == pid for a in self.pending):
-            return f"parcel {pid} has arrived (its plan is made); allowed: before it arrives"
+        if any(a.id == pid for a in self.pending):
+            return None
+        status = self.log.records[pid].status
+        if pid not in self.planner.plans or status not in ("waiting", "on_surface"):
+            return f"parcel {pid} is {status}; allowed: a parcel still to come, waiting or on the surface"
+        if self.planner.plans[pid].exit == exit_:
+            return None
+        k, measured = self._last_measured
+        motions = {p: self.replanning.motion(p, measured[j], k) for j, p in self.on_surface()}
+        planner = self.planner
+        plans, failures = dict(planner.plans), planner.failures
+        changed = planner.reroute(pid, exit_, k, motions)
+        if changed is not None:
+            self._route = (pid, exit_, planner.plans, changed, k)
+        planner.plans, planner.failures = plans, failures  # the order is only carried out by route()
+        if changed is None:
+            return f"parcel {pid}: no path to exit {exit_} clear of the parcels before it now; it keeps its plan"
         return None
 
     def route(self, pid: int, exit_: int) -> None:
-        """Send parcel `pid`, not yet arrived, to exit `exit_` instead (a routing order, checked by `why_not_route`)."""
+        """Send parcel `pid` to exit `exit_` instead (a routing order, checked by `why_not_route` just before)."""
         for i, a in enumerate(self.pending):
             if a.id == pid:
                 self.pending[i] = dataclasses.replace(a, exit=exit_)
-                self.log.records[pid].target_exit = exit_
+        found, self._route = self._route, None
+        if found is not None and found[:2] == (pid, exit_):
+            _, _, plans, changed, k = found
+            self.planner.plans = plans
+            self.replanning.replanned(changed, k)
+            for other in changed[1:]:
+                self.log.records[other].replans += 1
+        self.log.records[pid].target_exit = exit_
+
+    def on_surface(self) -> list[tuple[int, int]]:
+        """(slot, parcel id) of every parcel on the surface."""
+        return [(int(j), self.parcel_id(int(j))) for j in self.active()]
 
     def why_not_rate(self, rate: float) -> str | None:
         """Why the parcels still to come cannot arrive at `rate` [parcels/h] from now, or None (`set_rate`).
@@ -217,8 +250,8 @@ class FlowTask:
 
     def measured(self, k: int, measured: np.ndarray) -> None:
         """Plan again every parcel further than flow.replan from where its plan has it now."""
-        on_surface = [(int(j), self.parcel_id(int(j))) for j in self.active()]
-        for pid in self.replanning(k, on_surface, measured):
+        self._last_measured = (k, measured)
+        for pid in self.replanning(k, self.on_surface(), measured):
             self.log.records[pid].replans += 1
 
     def window(self, k: int, j: int) -> tuple[np.ndarray, np.ndarray]:

@@ -38,7 +38,7 @@ class Replanning:
                 strayed.append(pid)
         if not strayed:
             return []
-        motions = {pid: self._motion(pid, measured[j], k) for j, pid in on_surface}
+        motions = {pid: self.motion(pid, measured[j], k) for j, pid in on_surface}
         changed = []
         for pid in sorted(strayed):
             failures = self.planner.failures
@@ -49,7 +49,12 @@ class Replanning:
             self._wait[pid] = min(2 * self._wait.get(pid, REPLAN_EVERY), REPLAN_BACKOFF) if failed else REPLAN_EVERY
         return changed
 
-    def _motion(self, pid: int, measured: np.ndarray, k: int) -> Motion:
+    def replanned(self, ids: Sequence[int], k: int) -> None:
+        """Parcels given new plans at step k by someone else (a routing order): left alone for a few steps too."""
+        for pid in ids:
+            self._replanned[pid] = k
+
+    def motion(self, pid: int, measured: np.ndarray, k: int) -> Motion:
         """Where a parcel is (flow frame), moving along its plan's direction at its speed along it.
 
         The plan's direction rather than the measured velocity's: a controller correcting an error
