@@ -370,6 +370,20 @@ def test_the_examples_drive_a_served_flow(tmp_path, example, args, said):
     assert metrics["status"] == "ok" and metrics["delivered"] == metrics["arrived"] > 0
 
 
+def test_the_cell_level_example_parks_a_parcel(tmp_path):
+    """examples/plc_cells.py sets every cell itself (--control cells) and parks the parcel within 5 mm and 2°."""
+    script = Path(__file__).parent.parent / "examples" / "plc_cells.py"
+    with served(tmp_path / "served", "conveyor", "--plant", "surface", "--control", "cells") as server:
+        done = subprocess.run(
+            [sys.executable, str(script), "--endpoint", server.endpoint], capture_output=True, text=True, timeout=600
+        )
+        assert done.returncode == 0, done.stderr
+        assert server.wait() == 1, server.output  # shut down before the reference's end: outputs kept
+    assert done.stdout.startswith("parked after")
+    metrics = json.loads((tmp_path / "served" / "metrics.json").read_text())
+    assert metrics["controller"] == "opcua" and metrics["plant"] == "surface" and metrics["tilt_max_deg"] < 5.0
+
+
 def test_the_contact_plant_reports_its_cells(tmp_path):
     async def drive(endpoint: str) -> tuple:
         async with Client(endpoint) as client:
