@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Awaitable, Callable
+
+import numpy as np
 from asyncua import Client, ua
 
+from twin.episode import Observation
 from twin.serve.address_space import NAMESPACE as NS
 from twin.serve.launch import served
 
-__all__ = ["NS", "call", "node", "served", "u32"]
+__all__ = ["NS", "POSE", "call", "node", "run_with_mpc", "served", "u32"]
+
+POSE = ("X", "Y", "Theta", "Vx", "Vy", "Omega")
 
 
 def node(client: Client, idx: int, path: str):
@@ -21,3 +27,20 @@ async def call(client: Client, idx: int, method: str, *args: ua.Variant):
 
 def u32(n: int) -> ua.Variant:
     return ua.Variant(n, ua.VariantType.UInt32)
+
+
+async def run_with_mpc(
+    client: Client, idx: int, task, policy, write: Callable[[np.ndarray, np.ndarray], Awaitable[None]]
+) -> None:
+    """Until the run ends: read the slots' states, run `policy` (the client's own MPC), `write`(states, u), Step(1)."""
+    slots = task.slots
+    state = [[node(client, idx, f"Parcels.{j}.{name}") for name in POSE] for j in range(slots)]
+    status = node(client, idx, "Conveyor.Status")
+    k = 0
+    while await status.read_value() == "ready":
+        measured = np.array([await client.read_values(row) for row in state])
+        windows = [task.window(k, j) for j in range(slots)]
+        obs = Observation(k, measured[:, :3], measured, np.arange(slots), list(range(slots)), windows)
+        await write(measured, policy(obs).u)
+        await call(client, idx, "Step", u32(1))
+        k += 1

@@ -20,16 +20,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 from asyncua import Client, ua
-from serving import NS, call, node, served, u32
+from serving import NS, call, node, run_with_mpc, served, u32
 
 import twin
 from twin.control.policy import ControllerPolicy
-from twin.episode import Observation
 from twin.plant import make_plant
 from twin.tasks import make_task
 
 AXES = ("Vx", "Vy", "Omega")
-POSE = ("X", "Y", "Theta", "Vx", "Vy", "Omega")
 CONVEYOR = ["conveyor", "--plant", "kinematic", "--set", "reference.points=120"]
 
 
@@ -44,20 +42,13 @@ def test_lockstep_external_control_reproduces_twin_run(tmp_path):
     async def drive(endpoint: str) -> None:
         async with Client(endpoint) as client:
             idx = await client.get_namespace_index(NS)
-            state = [[node(client, idx, f"Parcels.{j}.{name}") for name in POSE] for j in range(slots)]
             commands = [[node(client, idx, f"Commands.{j}.{axis}") for axis in AXES] for j in range(slots)]
-            status = node(client, idx, "Conveyor.Status")
-            k = 0
-            while await status.read_value() == "ready":
-                measured = np.array([await client.read_values(row) for row in state])
-                active = np.arange(slots)
-                windows = [task.window(k, j) for j in range(slots)]
-                obs = Observation(k, measured[:, :3], measured, active, list(range(slots)), windows)
-                u = policy(obs).u
+
+            async def write(_: np.ndarray, u: np.ndarray) -> None:
                 for j in range(slots):
                     await client.write_values(commands[j], [ua.Variant(float(v), ua.VariantType.Double) for v in u[j]])
-                await call(client, idx, "Step", u32(1))
-                k += 1
+
+            await run_with_mpc(client, idx, task, policy, write)
             await call(client, idx, "Shutdown")
 
     with served(tmp_path / "served", *CONVEYOR, "--control", "external") as server:

@@ -16,15 +16,13 @@ import json
 import numpy as np
 import pytest
 from asyncua import Client, ua
-from serving import NS, call, node, served, u32
+from serving import NS, call, node, run_with_mpc, served, u32
 
 import twin
 from twin.control.policy import ControllerPolicy
-from twin.episode import Observation
 from twin.plant import make_plant
 from twin.tasks import make_task
 
-POSE = ("X", "Y", "Theta", "Vx", "Vy", "Omega")
 D = ua.VariantType.Double
 
 
@@ -63,7 +61,6 @@ def drive_by_cells(scenario_name: str, overrides: dict, args: list[str], out):
     setup = twin.prepare(scenario)
     task = make_task(setup, make_plant(setup))
     policy = ControllerPolicy(scenario.controller, task)
-    slots = task.slots
 
     async def drive(endpoint: str) -> None:
         async with Client(endpoint) as client:
@@ -71,19 +68,13 @@ def drive_by_cells(scenario_name: str, overrides: dict, args: list[str], out):
             count = await node(client, idx, "Cells.Count").read_value()
             centres = np.column_stack([await node(client, idx, f"Cells.{a}").read_value() for a in ("X", "Y")])
             plc = CellPlc(count)
-            state = [[node(client, idx, f"Parcels.{j}.{name}") for name in POSE] for j in range(slots)]
             angle_node, speed_node = node(client, idx, "Cells.AngleCommand"), node(client, idx, "Cells.SpeedCommand")
-            status = node(client, idx, "Conveyor.Status")
-            k = 0
-            while await status.read_value() == "ready":
-                measured = np.array([await client.read_values(row) for row in state])
-                windows = [task.window(k, j) for j in range(slots)]
-                obs = Observation(k, measured[:, :3], measured, np.arange(slots), list(range(slots)), windows)
-                u = policy(obs).u
+
+            async def write(measured: np.ndarray, u: np.ndarray) -> None:
                 angle, speed = plc.setpoints(rigid_field(centres, measured[0, :3], u[0]))
                 await client.write_values([angle_node, speed_node], [doubles(angle), doubles(speed)])
-                await call(client, idx, "Step", u32(1))
-                k += 1
+
+            await run_with_mpc(client, idx, task, policy, write)
             await call(client, idx, "Shutdown")
 
     with served(out, scenario_name, *args, "--control", "cells") as server:
