@@ -40,14 +40,16 @@ def test_a_periodic_stream_takes_the_new_period_from_the_order_on():
     assert task.rate == 3600.0 and task.rate_orders == [(t, 3600.0)]
 
 
-def test_a_poisson_stream_ordered_higher_arrives_at_the_new_rate():
-    """Counts over many seeds: mean arrivals after the order = new rate × remaining time (to 4 standard errors)."""
+@pytest.mark.parametrize("orders", [(4800.0,), (300.0, 4800.0), (4800.0, 300.0, 2400.0, 4800.0)])
+def test_a_poisson_stream_ordered_higher_arrives_at_the_new_rate(orders):
+    """Counts over many seeds: arrivals after the orders = last rate × remaining time (to 4 standard errors)."""
     counts, expected = [], []
     for seed in range(12):
         task = flow_task("flow.rate=1200", "flow.duration=300", f"seed={seed}")
         k = 600  # t = 30 s
         t = k * task.ts
-        task.set_rate(4800.0, k)
+        for rate in orders:
+            task.set_rate(rate, k)
         counts.append(len(times_after(task, t)))
         expected.append(4800.0 / 3600.0 * (task.last_arrival - t))
     total, mean = sum(counts), sum(expected)
@@ -87,6 +89,22 @@ def test_orders_the_flow_cannot_take_are_refused_naming_the_limit():
     too_many = task.why_not_rate(90_000.0)
     assert too_many is not None and f"holds {task.slots}" in too_many and "flow.pool" in too_many
     assert task.why_not_rate(100.0) is None and task.why_not_rate(task.rate) is None
+
+
+def test_a_flood_of_orders_cannot_grow_the_run_past_its_parcel_limit():
+    """Alternating orders cancel and draw parcels again and again; the records stop growing at MAX_ARRIVALS."""
+    from twin.flow.setup import MAX_ARRIVALS
+
+    task = flow_task("flow.duration=600", "flow.pool=200")
+    refused = None
+    for i in range(2000):
+        rate = 6000.0 if i % 2 else 600.0
+        refused = task.why_not_rate(rate)
+        if refused is not None:
+            break
+        task.set_rate(rate, 0)
+    assert refused is not None and f"at most {MAX_ARRIVALS}" in refused
+    assert len(task.log.records) <= MAX_ARRIVALS
 
 
 def test_a_run_ordered_higher_delivers_the_new_parcels():

@@ -22,7 +22,7 @@ from twin.flow.arrivals import Arrival, more_arrivals
 from twin.flow.geometry import footprints_at
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits, Plan
-from twin.flow.setup import free_transit
+from twin.flow.setup import MAX_ARRIVALS, free_transit
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_summary, flow_warnings
 from twin.planar import wrap_scalar
@@ -75,6 +75,7 @@ class FlowTask:
         self.rate_orders: list[tuple[float, float]] = []  # (t [s], rate [1/h]) of every order so far
         self._covered = s.flow.duration  # [s] how far the stream is drawn (a Poisson stream's extension starts there)
         self._last_t = 0.0  # [s] when the last parcel that arrived did
+        self._time = 0.0  # [s] the step now (begin)
         self._last_measured = (0, np.zeros((slots, 6)))  # (k, the states measured at step k): a routing order's start
         # a routing order found clear by why_not_route: (parcel, exit, the plans with it, ids planned again, k)
         self._route: tuple[int, int, dict[int, Plan], list[int], int] | None = None
@@ -82,7 +83,7 @@ class FlowTask:
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
         """Plan the arrivals up to step k and place those whose entry has come; an outcome if it cannot."""
-        t = k * self.ts
+        t = self._time = k * self.ts
         while self.pending and self.pending[0].t <= t + 1e-9:
             a = self.pending.popleft()
             self._last_t = a.t
@@ -183,6 +184,12 @@ class FlowTask:
             return str(exc)
         if rate <= self.rate:
             return None
+        coming = math.ceil(rate / 3600.0 * max(self.last_arrival - self._time, 0.0))
+        if len(self.log.records) + coming > MAX_ARRIVALS:  # cancelled parcels keep their records
+            return (
+                f"flow.rate = {rate:g}: would bring the run's parcels to about {len(self.log.records) + coming}; "
+                f"allowed: at most {MAX_ARRIVALS} per run (orders so far: {len(self.rate_orders)})"
+            )
         # Little's law with the free transit time: the parcels on the surface at once, on average
         mean = math.ceil(rate / 3600.0 * free_transit(dataclasses.replace(scenario, flow=cfg), self.flow.section))
         if mean > self.slots:
@@ -212,7 +219,8 @@ class FlowTask:
             record.arrival_t = when
             kept.append(dataclasses.replace(a, t=when))
         self.pending = kept
-        self._covered = t + max(self._covered - t, 0.0) * scale
+        # how far the stream is drawn now: scaled, and never past its end (what lay beyond was cancelled)
+        self._covered = min(t + max(self._covered - t, 0.0) * scale, end)
         self.rate = rate
         self.rate_orders.append((t, rate))
         if self.cfg.arrival == "poisson":
