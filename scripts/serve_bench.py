@@ -2,8 +2,9 @@
 
 - lockstep round trip on the kinematic plant, external control: `Step(1)` + reading one parcel's pose
   (X, Y, Theta) + writing one command (Vx, Vy, Omega), with 1 parcel (`conveyor`) and with 10 (ten small
-  parcels on circles of their own; and reading and commanding all ten, a whole PLC scan); the median and p90
-  over `--steps` round trips
+  parcels on circles of their own; and reading and commanding all ten, a whole PLC scan); and cell-level
+  control (`--control cells`): `Step(1)` + the pose + writing every cell's angle and speed (two arrays of 400);
+  the median and p90 over `--steps` round trips
 - realtime at 1x on the contact plant's default scenario (`conveyor`, its figure-eight stretched to
   `--seconds` at the same speed), internal control, a client sampling the parcel's pose at 10 Hz meanwhile:
   the pacing the server measured (how late each step began: p50, p99, max; overruns = steps begun more than
@@ -57,8 +58,8 @@ def ten_parcels(points: int) -> str:
     return text
 
 
-async def round_trips(endpoint: str, steps: int, parcels: int = 1) -> list[float]:
-    """`steps` lockstep round trips reading and commanding the first `parcels` parcels: [ms] each."""
+async def round_trips(endpoint: str, steps: int, parcels: int = 1, *, cells: bool = False) -> list[float]:
+    """`steps` lockstep round trips reading and commanding the first `parcels` parcels (or every cell): [ms] each."""
     async with Client(endpoint) as client:
         idx = await client.get_namespace_index(NAMESPACE)
 
@@ -66,15 +67,26 @@ async def round_trips(endpoint: str, steps: int, parcels: int = 1) -> list[float
             return client.get_node(ua.NodeId(path, idx))
 
         pose = [node(f"Parcels.{j}.{axis}") for j in range(parcels) for axis in ("X", "Y", "Theta")]
-        command = [node(f"Commands.{j}.{axis}") for j in range(parcels) for axis in ("Vx", "Vy", "Omega")]
+        if cells:
+            command = [node("Cells.AngleCommand"), node("Cells.SpeedCommand")]
+            count = await node("Cells.Count").read_value()
+        else:
+            command = [node(f"Commands.{j}.{axis}") for j in range(parcels) for axis in ("Vx", "Vy", "Omega")]
         conveyor, step = node("Conveyor"), node("Conveyor.Step")
         one = ua.Variant(1, ua.VariantType.UInt32)
         times = []
         for k in range(steps):
             started = time.perf_counter()
             await client.read_values(pose)
-            twist = (0.1 if k % 2 else -0.1, 0.0, 0.0) * parcels  # back and forth: the parcels stay on the surface
-            await client.write_values(command, [ua.Variant(v, ua.VariantType.Double) for v in twist])
+            speed = 0.1 if k % 2 else -0.1  # back and forth: the parcels stay on the surface
+            if cells:
+                values = [
+                    ua.Variant([0.0] * count, ua.VariantType.Double),
+                    ua.Variant([speed] * count, ua.VariantType.Double),
+                ]
+            else:
+                values = [ua.Variant(v, ua.VariantType.Double) for v in (speed, 0.0, 0.0) * parcels]
+            await client.write_values(command, values)
             await conveyor.call_method(step, one)
             times.append(1e3 * (time.perf_counter() - started))
         await conveyor.call_method(node("Conveyor.Shutdown"))
@@ -120,14 +132,16 @@ def main() -> None:
         points = opts.steps + 10
         ten = Path(tmp) / "ten.toml"
         ten.write_text(ten_parcels(points))
-        cases = {  # name: server arguments, parcels the client reads and commands each round trip
-            "lockstep_1_parcel": (["conveyor", "--plant", "kinematic", "--set", f"reference.points={points}"], 1),
-            "lockstep_10_parcels": ([str(ten)], 1),
-            "lockstep_10_parcels_all_read_and_commanded": ([str(ten)], 10),
+        conveyor = ["conveyor", "--plant", "kinematic", "--set", f"reference.points={points}"]
+        cases = {  # name: server arguments, parcels the client reads and commands each round trip, control
+            "lockstep_1_parcel": (conveyor, 1, "external"),
+            "lockstep_10_parcels": ([str(ten)], 1, "external"),
+            "lockstep_10_parcels_all_read_and_commanded": ([str(ten)], 10, "external"),
+            "lockstep_cells_400": (conveyor, 1, "cells"),
         }
-        for name, (args, parcels) in cases.items():
-            with served(Path(tmp) / name, *args, "--control", "external") as server:
-                times = asyncio.run(round_trips(server.endpoint, opts.steps, parcels))
+        for name, (args, parcels, control) in cases.items():
+            with served(Path(tmp) / name, *args, "--control", control) as server:
+                times = asyncio.run(round_trips(server.endpoint, opts.steps, parcels, cells=control == "cells"))
                 server.wait()
             report[name] = summary(times)
         if not opts.skip_realtime:
