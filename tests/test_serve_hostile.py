@@ -73,6 +73,9 @@ for name, path, variant, expected in [
     ("unknown_slot", "Commands.42.Vx", ua.Variant(0.1, D), ("BadNodeIdUnknown",)),
     ("exit_of_a_tracking_run", "Parcels.0.TargetExit", ua.Variant(1, I32), ("BadNotSupported",)),
     ("huge_string", "Conveyor.Scenario", ua.Variant("x" * 100_000, S), ("BadUserAccessDenied",)),
+    ("flow_rate_of_a_tracking_run", "Conveyor.FlowRate", ua.Variant(3000.0, D), ("BadNodeIdUnknown",)),
+    ("cell_setpoints_under_parcel_control", "Cells.SpeedCommand", ua.Variant([0.1] * 400, D), ("BadNodeIdUnknown",)),
+    ("write_the_cell_count", "Cells.Count", ua.Variant(4, I32), ("BadUserAccessDenied", "BadNotWritable")),
 ]:
     CASES[name] = writes_get(path, variant, *expected)
 
