@@ -230,7 +230,8 @@ class Episode:
             trace.ids[k, obs.active] = obs.ids
         if plant.lookahead and predicted is not None:
             plant.expect(predicted)
-        plant.step(u, command.cells)
+        cells = () if command.cells is None else (command.cells,)  # only a cell-level client's run has them
+        plant.step(u, *cells)
         log = plant.log
         if len(log.slip) > k:
             trace.slip[k] = log.slip[k]
