@@ -11,7 +11,8 @@ from gymnasium.utils.env_checker import check_env
 import twin.envs  # noqa: F401  (registers the environments)
 from twin import load_scenario, prepare, run
 from twin.cli import main
-from twin.plant.carriers import carried_twist, grip_rows
+from twin.conveyor.allocation import inside
+from twin.plant.carriers import carried_twist, carried_twists, grip_rows
 from twin.plant.response import CellStates, Channel, Response, measured
 from twin.plant.surface import SurfacePlant
 
@@ -208,6 +209,37 @@ def test_omniwheels_hold_along_their_drive_only_and_what_no_cell_holds_is_the_pa
     np.testing.assert_allclose(got[0], [0.2, 0.15, 0.0], atol=1e-5)
     nothing = carried_twist(OFFSETS, angle, speed, np.zeros((n, 2)), own)  # every cell free-wheeling both ways
     np.testing.assert_allclose(nothing[0], own, atol=1e-12)
+
+
+def test_parcels_fitted_together_get_each_the_twist_fitted_alone():
+    """Several parcels in one batch (the surface plant's step): each twist is its own cells' fit, times kept apart."""
+    angle = RNG.uniform(-np.pi, np.pi, (3, 2 * len(OFFSETS)))
+    speed = RNG.uniform(-0.3, 0.3, angle.shape)
+    grip = np.ones((2 * len(OFFSETS), 2))
+    grip[1, 0] = grip[len(OFFSETS) + 2, 1] = 0.0  # a free-wheeling cell under the first, a sliding one under the second
+    offsets = np.vstack([OFFSETS, -OFFSETS[:, ::-1]])
+    owner = np.repeat([2, 0], len(OFFSETS))  # the first cells under parcel 2, the others under parcel 0
+    own = RNG.normal(size=(3, 2))
+    own = np.column_stack([own, np.zeros(3)])
+    got = carried_twists(offsets, owner, angle, speed, grip, own)
+    for j in (0, 2):
+        mine = owner == j
+        alone = carried_twist(offsets[mine], angle[:, mine], speed[:, mine], grip[mine], own[j])
+        np.testing.assert_allclose(got[:, j], alone, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(got[:, 1], np.broadcast_to(own[1], (3, 3)), atol=1e-15)  # on no cell: its own twist
+
+
+def test_the_loads_are_the_cells_the_parcels_footprint_touches():
+    """The allocation's touched cells (DriveSet.touching) are those the footprint test finds near each parcel."""
+    plant = SurfacePlant(prepare(load_scenario("two_parcels", {"plant.kind": "surface"})))
+    poses = plant.observe()
+    plant.expect([pose[None] for pose in poses])
+    drive = plant._allocate(poses, np.zeros((len(poses), 3)))
+    centres = plant.layout.centers
+    for j, pose in enumerate(poses):
+        expected = np.flatnonzero(inside(centres, pose, plant.shapes[j], plant.cell.top_half))
+        assert expected.size >= 4  # a parcel rests on several cells
+        np.testing.assert_array_equal(np.sort(drive.touching[drive.touched_by == j]), expected)
 
 
 def test_the_figure_eight_on_omniwheels_agrees_with_the_contact_plant():

@@ -16,7 +16,7 @@ or a stuck steering's) spins at s = d · v_Q / r. What each cell can do comes fr
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import overload
 
 import numpy as np
@@ -98,6 +98,10 @@ class DriveSet:
     reach: np.ndarray
     residual: np.ndarray | None = None  # (N,) twist each parcel's rollers cannot deliver [m/s] (qp)
     solve_ms: float = 0.0  # time in the allocation QPs this step [ms]
+    # with a `touch` margin: the cells whose tops a current footprint touches, per parcel in turn (each
+    # parcel's sorted), and the parcel each is under (the surface plant's load); else empty
+    touching: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    touched_by: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
 
 
 class QpStage:
@@ -178,6 +182,7 @@ def drive_set(
     fixed_angle: np.ndarray | None = None,
     reach: float = 0.0,
     qp: QpStage | None = None,
+    touch: float = 0.0,
 ) -> DriveSet:
     """Assign rollers to parcels and compute their setpoints, looking only at cells near each parcel.
 
@@ -188,20 +193,26 @@ def drive_set(
     free-wheeling one rolls with the parcel, but never asked to spin; a cell with a fixed drive
     direction `fixed_angle` (its kind's, or a stuck steering's; NaN where it steers) spins at the part
     of the field along its direction.
-    With `reach` > 0 the cells within that distance of a current footprint come back too (`reach`).
+    With `reach` > 0 the cells within that distance of a current footprint come back too (`reach`), and
+    with `touch` > 0 (at most `reach`) those within that distance, per parcel (`touching`, `touched_by`).
     With a `qp` stage the surface velocities of the rollers under each footprint are its solution
     instead of the rigid field (the steering and spin of every roller then follow from them alike).
     """
     claims = []  # per parcel: (cells, priority, distance, owner)
     reached = []
     under = []  # per parcel: the cells beneath its footprint (qp)
+    touching = []  # per parcel: the cells within `touch` of its footprint
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
         grow = shape.radius + max(margin, reach)
         stack = np.vstack([pose[None], horizon])
         cells = layout.cells_near(stack[:, :2].min(axis=0) - grow, stack[:, :2].max(axis=0) + grow)
         pts = layout.centers[cells]
-        if reach > 0.0:
+        if touch > 0.0:  # one projection for the three margins
+            now, near, touched = inside(pts, pose, shape, margin, reach, touch)
+            reached.append(cells[near])
+            touching.append(cells[touched])
+        elif reach > 0.0:
             now, near = inside(pts, pose, shape, margin, reach)
             reached.append(cells[near])
         else:
@@ -239,6 +250,10 @@ def drive_set(
         angle[stuck] = fixed[stuck]
         spin[stuck] = (velocity[stuck, 0] * np.cos(fixed[stuck]) + velocity[stuck, 1] * np.sin(fixed[stuck])) / radius
     near = (reached[0] if len(reached) == 1 else np.unique(np.concatenate(reached))) if reached else np.zeros(0, int)
+    extra = {}
+    if touching:
+        counts = [len(c) for c in touching]
+        extra = {"touching": np.concatenate(touching), "touched_by": np.repeat(np.arange(len(touching)), counts)}
     return DriveSet(
         cells=cells,
         owner=owner,
@@ -247,6 +262,7 @@ def drive_set(
         reach=near,
         residual=residual if qp is not None else None,
         solve_ms=solve_ms,
+        **extra,
     )
 
 
@@ -266,6 +282,7 @@ class RollerAllocation:
     spin_dead: np.ndarray | None = None
     fixed_angle: np.ndarray | None = None  # (n,) drive direction of cells that cannot steer (NaN: steers)
     reach: float = 0.0  # also report the cells this close to a current footprint (pooled rollers)
+    touch: float = 0.0  # and those this close, per parcel (the surface plant's loads; at most `reach`)
     qp: QpStage | None = None  # conveyor.allocation = "qp"
 
     @classmethod
@@ -281,6 +298,7 @@ class RollerAllocation:
         reach: float = 0.0,
         method: str = "rigid",
         speed_max: float = 0.0,
+        touch: float = 0.0,
     ) -> RollerAllocation:
         """The stage for a layout of cells that deliver `drives`; it knows the faults only when told (`faults.known`).
 
@@ -313,6 +331,7 @@ class RollerAllocation:
             fixed_angle=fixed_angle,
             reach=reach,
             qp=qp,
+            touch=min(touch, reach),
         )
 
     def __call__(
@@ -333,4 +352,5 @@ class RollerAllocation:
             fixed_angle=self.fixed_angle,
             reach=self.reach,
             qp=self.qp,
+            touch=self.touch,
         )

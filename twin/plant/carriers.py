@@ -46,9 +46,10 @@ def grip_rows(offsets: np.ndarray, angle: np.ndarray) -> np.ndarray:
     """
     c, s = np.cos(angle), np.sin(angle)
     rx, ry = offsets[:, 0], offsets[:, 1]
-    along = np.stack([c, s, s * rx - c * ry], axis=-1)
-    across = np.stack([-s, c, c * rx + s * ry], axis=-1)
-    return np.stack([along, across], axis=-2).reshape(len(angle), -1, 3)
+    rows = np.empty((*angle.shape, 2, 3))  # (k, m, along / across, 3), filled in place (np.stack costs more)
+    rows[..., 0, 0], rows[..., 0, 1], rows[..., 0, 2] = c, s, s * rx - c * ry
+    rows[..., 1, 0], rows[..., 1, 1], rows[..., 1, 2] = -s, c, c * rx + s * ry
+    return rows.reshape(len(angle), -1, 3)
 
 
 def carried_twist(
@@ -59,12 +60,26 @@ def carried_twist(
     `speed` [m/s] along each cell's direction (nothing across it); `grip` (m, 2) 1 where a cell holds
     the parcel along / across its direction, else 0; `own` (3,) the parcel's twist about the origin.
     """
+    return carried_twists(offsets, np.zeros(len(offsets), dtype=int), angle, speed, grip, own[None])[:, 0]
+
+
+def carried_twists(
+    offsets: np.ndarray, owner: np.ndarray, angle: np.ndarray, speed: np.ndarray, grip: np.ndarray, own: np.ndarray
+) -> np.ndarray:
+    """`carried_twist` for several parcels at once: the twists (k, n, 3), each about its own parcel's origin.
+
+    `owner` (m,) which of the n parcels (`own` (n, 3)) each cell is under; `offsets` (m, 2) from that
+    parcel's origin. A parcel with no cells keeps its own twist.
+    """
+    belongs = (owner[None, :] == np.arange(len(own))[:, None]).astype(float)  # (n, m): the sums per parcel
     k, m = speed.shape
     held = grip.reshape(-1)  # (2m,) the gripped rows
     rows = grip_rows(offsets, angle) * held[None, :, None]  # (k, 2m, 3): free axes drop out
     target = np.zeros((k, 2 * m))
     target[:, 0::2] = speed
     target *= held
-    normal = rows.transpose(0, 2, 1) @ rows + PULL * np.eye(3)
-    rhs = (rows.transpose(0, 2, 1) @ target[..., None])[..., 0] + PULL * own
+    both = np.repeat(belongs, 2, axis=1)  # (n, 2m): each cell's two rows
+    outer = (rows[..., :, None] * rows[..., None, :]).reshape(k, 2 * m, 9)
+    normal = (both @ outer).reshape(k, len(own), 3, 3) + PULL * np.eye(3)
+    rhs = both @ (rows * target[..., None]) + PULL * own
     return np.linalg.solve(normal, rhs[..., None])[..., 0]

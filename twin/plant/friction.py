@@ -73,10 +73,11 @@ class FrictionPlant:
         self._camera: Camera | None = None
         self._frame_every = 0
 
-    def _ready(self, setup: Setup, *, reach: float) -> None:
+    def _ready(self, setup: Setup, *, reach: float, touch: float = 0.0) -> None:
         """Once the subclass set up its cells: the allocation stage, the state computed, the horizons at rest.
 
-        `reach` [m]: the allocation also reports the cells this close to a current footprint (a pool's).
+        `reach` [m]: the allocation also reports the cells this close to a current footprint (a pool's);
+        `touch` (≤ `reach`) [m]: and per parcel those this close (DriveSet.touching).
         """
         cfg = setup.scenario.conveyor
         self.allocation = RollerAllocation.of(
@@ -89,6 +90,7 @@ class FrictionPlant:
             reach=reach,
             method=cfg.allocation,
             speed_max=cfg.roller_speed_max,
+            touch=touch,
         )
         mujoco.mj_forward(self.model, self.data)
         self._predicted = [pose[None] for pose in self.observe()]
@@ -216,6 +218,8 @@ class FrictionPlant:
             return DriveSet(none, none, np.zeros(0), np.zeros(0), none, residual)
         allocation = dataclasses.replace(self.allocation, shapes=tuple(self.shapes[j] for j in on))
         drive = allocation(poses[on], u[on], [self._predicted[j] for j in on], angles)
+        if drive.touching.size:  # the slots the loads are on
+            drive = dataclasses.replace(drive, touched_by=on[drive.touched_by])
         if drive.residual is None:
             return drive
         residual = np.zeros(len(self.shapes))

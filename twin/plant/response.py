@@ -41,24 +41,46 @@ class Channel:
     def at(self, y0: np.ndarray, r0: np.ndarray, target: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Output y and rate-limited setpoint r (k, m) at times `t` (k, m) or (k, 1) [s] after (y0, r0) (m,).
 
-        With the ramp r = r0 + ρt (ρ = ±rate) until r reaches `target` at T = |target − r0|/rate:
-        y = r − ρτ + (y0 − r0 + ρτ)·e^(−t/τ) for t ≤ T, then y = target + (y(T) − target)·e^(−(t−T)/τ):
-        one expression, y(min(t, T)) decaying towards the target for the time past T.
+        The closed form is `follow`'s, which evaluates several channels at once (the surface plant's cells).
         """
-        gap = target - r0
-        if math.isinf(self.rate):
-            ramp_end, slope = np.zeros_like(gap), np.zeros_like(gap)
-        else:
-            ramp_end, slope = np.abs(gap) / self.rate, np.sign(gap) * self.rate
-        lead = slope * self.tau  # how far a lagged output trails a ramp
-        first = np.minimum(t, ramp_end)
-        ramped = r0 + slope * first - lead + (y0 - r0 + lead) * self._fade(first)
-        y = target + (ramped - target) * self._fade(t - first)
-        return y, np.where(t < ramp_end, r0 + slope * first, target)
+        return follow(y0, r0, target, t, *_terms(np.array([self.rate]), np.array([self.tau])))
 
-    def _fade(self, s: np.ndarray) -> np.ndarray:
-        """e^(−s/τ); with no lag 1 at s = 0 and 0 after."""
-        return np.exp(-s / self.tau) if self.tau > 0.0 else (s <= 0.0).astype(float)
+
+NO_LAG = 1e300  # 1/τ of a channel without lag: e^(−s/τ) is then 1 at s = 0 and 0 for any s > 0
+
+
+def _terms(rate: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """What `follow` needs of channels (`rate` inf: no rate limit, `tau` 0: no lag): ramp slope, 1/rate, τ, 1/τ."""
+    limited = np.isfinite(rate)
+    slope = np.where(limited, rate, 0.0)
+    with np.errstate(divide="ignore"):
+        return slope, np.where(limited, 1.0 / rate, 0.0), tau, np.where(tau > 0.0, 1.0 / tau, NO_LAG)
+
+
+def follow(
+    y0: np.ndarray,
+    r0: np.ndarray,
+    target: np.ndarray,
+    t: np.ndarray,
+    rate: np.ndarray,
+    inv_rate: np.ndarray,
+    tau: np.ndarray,
+    inv_tau: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """`Channel.at` for channels whose terms (`_terms`) broadcast against the states and times: (y, r).
+
+    With the ramp r = r0 + ρt (ρ = ±rate) until r reaches `target` at T = |target − r0|/rate:
+    y = r − ρτ + (y0 − r0 + ρτ)·e^(−t/τ) for t ≤ T, then y = target + (y(T) − target)·e^(−(t−T)/τ):
+    one expression, y(min(t, T)) decaying towards the target for the time past T.
+    """
+    gap = target - r0
+    ramp_end, slope = np.abs(gap) * inv_rate, np.sign(gap) * rate  # no rate limit: the ramp ends at once
+    lead = slope * tau  # how far a lagged output trails a ramp
+    first = np.minimum(t, ramp_end)
+    ramp = r0 + slope * first
+    ramped = ramp - lead + (y0 - r0 + lead) * np.exp(-first * inv_tau)
+    y = target + (ramped - target) * np.exp((first - t) * inv_tau)
+    return y, np.where(t < ramp_end, ramp, target)
 
 
 @dataclass(frozen=True)
@@ -144,31 +166,38 @@ class CellStates:
     def __init__(self, response: Response, held: np.ndarray, fixed: np.ndarray, dead: np.ndarray) -> None:
         n = len(held)
         self.response, self.fixed, self.dead = response, fixed, dead
+        self._stuck = ~np.isnan(fixed)
         self.t0 = np.zeros(n)
-        self.spin = np.zeros((3, n))  # output, rate-limited setpoint, target [rad/s]
-        start = np.where(np.isnan(fixed), held, fixed)
-        self.angle = np.tile(start, (3, 1))  # the same for the steering [rad]
+        start = np.where(self._stuck, fixed, held)
+        # channel (spin [rad/s], steering [rad]) × (output, rate-limited setpoint, target) × cell; a kind that
+        # does not steer has its direction as the steering's target, reached at once
+        self.state = np.zeros((2, 3, n))
+        self.state[1] = start
+        steer = response.steer or Channel(math.inf, 0.0)
+        terms = _terms(np.array([response.spin.rate, steer.rate]), np.array([response.spin.tau, steer.tau]))
+        self._terms = tuple(v[:, None, None] for v in terms)  # (2, 1, 1): against (channel, time, cell)
         self.angle_now = start.copy()  # every cell's direction at the end of the last step (what the allocation reads)
 
     def at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Angle, angle setpoint [rad], spin, spin setpoint [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s]."""
+        y, r = self._at(cells, t)
+        return y[1], r[1], y[0], r[0]
+
+    def _at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Both channels' outputs and setpoints (2, k, m), spin first.
+
+        A fixed direction needs no case of its own: its steering's output, setpoint and target are
+        all that direction, which the closed form keeps exactly.
+        """
         dt = np.asarray(t, dtype=float)[:, None] - self.t0[cells][None]
-        y0, r0, target = self.spin[:, cells]
-        spin, ramp = self.response.spin.at(y0, r0, target, dt)
-        if self.response.steer is None:
-            angle = np.broadcast_to(self.angle[0, cells], spin.shape)
-            return angle, angle, spin, ramp
-        y0, r0, target = self.angle[:, cells]
-        angle, aim = self.response.steer.at(y0, r0, target, dt)
-        fixed = self.fixed[cells]
-        stuck = ~np.isnan(fixed)
-        return np.where(stuck, fixed, angle), np.where(stuck, fixed, aim), spin, ramp
+        y0, r0, target = (v[:, None] for v in self.state[:, :, cells].transpose(1, 0, 2))
+        return follow(y0, r0, target, dt, *self._terms)
 
     def set(self, cells: np.ndarray, t: float, angle: np.ndarray, spin: np.ndarray) -> None:
         """From time `t` [s], `cells` aim at steering `angle` [rad] and `spin` [rad/s] (a dead cell at no spin)."""
-        y_a, r_a, y_s, r_s = (v[0] for v in self.at(cells, np.array([t])))
+        y, r = self._at(cells, np.array([t]))
         self.t0[cells] = t
-        self.angle[:2, cells] = y_a, r_a
-        self.angle[2, cells] = np.where(np.isnan(self.fixed[cells]), angle, self.fixed[cells])
-        self.spin[:2, cells] = y_s, r_s
-        self.spin[2, cells] = np.where(self.dead[cells], 0.0, spin)
+        self.state[:, 0, cells] = y[:, 0]
+        self.state[:, 1, cells] = r[:, 0]
+        self.state[0, 2, cells] = np.where(self.dead[cells], 0.0, spin)
+        self.state[1, 2, cells] = np.where(self._stuck[cells], self.fixed[cells], angle)

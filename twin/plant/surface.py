@@ -29,9 +29,8 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.conveyor.allocation import inside
 from twin.conveyor.mjcf import compiled_model, parked_position
-from twin.plant.carriers import carried_twist, cell_grip
+from twin.plant.carriers import carried_twists, cell_grip
 from twin.plant.friction import FrictionPlant
 from twin.plant.response import CellStates, measured
 from twin.plant.roller_bank import motion_guard
@@ -76,10 +75,12 @@ class SurfacePlant(FrictionPlant):
         self.response = measured(self.cell, self.dt, key=(cfg, self.dt))
         self.states = CellStates(self.response, held, fixed, faults.dead)
         self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
-        self._loads: list[tuple[int, np.ndarray, np.ndarray]] = []  # (parcel, its cells, their offsets) this step
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
+        self._on = np.zeros(0, dtype=int)  # the parcels on the surface this step
+        # the cells under them: positions in `_near`, the parcel each is under, offset from its centre [m]
+        self._under, self._owner, self._offsets = np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros((0, 2))
         self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step
-        self._ready(setup, reach=setup.cell.reach)
+        self._ready(setup, reach=setup.cell.reach, touch=self._touch)
 
     @classmethod
     def from_setup(cls, setup: Setup) -> SurfacePlant:
@@ -98,40 +99,41 @@ class SurfacePlant(FrictionPlant):
             np.concatenate([self.states.angle_now[released], drive.angle]),
             np.concatenate([np.zeros(len(released)), drive.spin]),
         )
-        near = self._near = np.union1d(np.union1d(drive.cells, drive.reach), released)
-        self._loads = []
+        near = self._near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
+        on = self._on = np.flatnonzero(self.active)
+        # the cells each parcel rests on (the allocation's footprint test, grown by the cells' top half)
+        self._under, self._owner = np.searchsorted(near, drive.touching), drive.touched_by
+        self._offsets = self.layout.centers[drive.touching] - poses[self._owner, :2]
         mocap = self.data.mocap_pos
         mocap[self._mocap] = self._parked
-        centres = self.layout.centers[near]
-        for j in np.flatnonzero(self.active):
-            pose = poses[j]
-            under = inside(centres, pose, self.shapes[j], self._touch)
-            self._loads.append((int(j), near[under], centres[under] - pose[:2]))
-            mocap[self._mocap[j]] = [pose[0], pose[1], self._top]
+        mocap[self._mocap[on], :2] = poses[on, :2]
+        mocap[self._mocap[on], 2] = self._top
         return None
 
     def _physics(self) -> None:
         """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set at a stretch's middle."""
         m, d, lengths = self.model, self.data, self._stretches
         mid = d.time + (np.cumsum(lengths) - 0.5 * lengths) * self.dt
+        end = d.time
+        for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
+            end += self.dt
+        # every cell near at the stretches' middles and at the end of the step, in one evaluation
+        angle, _, spin, _ = self.states.at(self._near, np.append(mid, end))
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
-        if self._loads:
-            vel = self.parcels.velocities(d)  # (N, 3) world (v_x, v_y, ω) of every parcel at its centre
-            cells = np.concatenate([c for _, c, _ in self._loads])
-            angle, _, spin, _ = self.states.at(cells, mid)
-            start = 0
-            for j, mine, offsets in self._loads:
-                part = slice(start, start + len(mine))
-                start += len(mine)
-                twist = carried_twist(offsets, angle[:, part], spin[:, part] * self.radius, self._grip[mine], vel[j])
-                rows[:, j, :2], rows[:, j, 5] = twist[:, :2], twist[:, 2]
+        on = self._on
+        if len(on):
+            vel = self.parcels.velocities(d)  # world (v_x, v_y, ω) of every parcel at its centre
+            loaded = self._under
+            speed = spin[:-1, loaded] * self.radius
+            grip = self._grip[self._near[loaded]]
+            twist = carried_twists(self._offsets, self._owner, angle[:-1, loaded], speed, grip, vel)
+            rows[:, on, :2], rows[:, on, 5] = twist[:, on, :2], twist[:, on, 2]
         view = m.geom_surfacevel
         for k, length in enumerate(lengths.tolist()):
             view[self._carrier] = rows[k]
             mujoco.mj_step(m, d, nstep=length)
-        angle, _, spin, _ = self.states.at(self._near, np.array([d.time]))
-        self.states.angle_now[self._near] = angle[0]
-        self._end = angle[0], spin[0]
+        self.states.angle_now[self._near] = angle[-1]
+        self._end = angle[-1], spin[-1]
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
         at = np.searchsorted(self._near, drive.cells)  # the driven cells are among those near (sorted)
