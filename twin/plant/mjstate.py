@@ -18,6 +18,7 @@ _FATAL_WARNINGS = {
     mujoco.mjtWarning.mjWARN_CNSTRFULL: "constraint buffer full",
 }
 _FATAL_INDEX = np.array([int(w) for w in _FATAL_WARNINGS])
+_XYZ_XYZW = np.array([0, 1, 2, 4, 5, 6, 3])  # a free joint's qpos (x, y, z, w, x, y, z) as position and xyzw
 
 
 class ParcelBodies:
@@ -36,17 +37,16 @@ class ParcelBodies:
     def poses(self, data: mujoco.MjData) -> np.ndarray:
         """Planar poses (N, 3) = (x, y, yaw) [m, m, rad]."""
         q = data.qpos
-        out = np.empty((len(self), 3))
-        for j, adr in enumerate(self.qpos):
-            w, x, y, z = q[adr + 3 : adr + 7]
-            out[j] = q[adr], q[adr + 1], np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-        return out
+        x, y = q[self.qpos], q[self.qpos + 1]
+        w, qx, qy, qz = (q[self.qpos + i] for i in (3, 4, 5, 6))
+        return np.column_stack([x, y, np.arctan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))])
 
-    def velocities(self, data: mujoco.MjData) -> np.ndarray:
-        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass."""
-        out = np.empty((len(self), 3))
+    def velocities(self, data: mujoco.MjData, which: np.ndarray | None = None) -> np.ndarray:
+        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass (or of parcels `which`)."""
+        dof, qpos = (self.dof, self.qpos) if which is None else (self.dof[which], self.qpos[which])
+        out = np.empty((len(dof), 3))
         rot = np.empty(9)
-        for j, (adr, qadr) in enumerate(zip(self.dof, self.qpos, strict=True)):
+        for j, (adr, qadr) in enumerate(zip(dof, qpos, strict=True)):
             mujoco.mju_quat2Mat(rot, data.qpos[qadr + 3 : qadr + 7])
             omega_world = rot.reshape(3, 3) @ data.qvel[adr + 3 : adr + 6]
             out[j] = data.qvel[adr], data.qvel[adr + 1], omega_world[2]
@@ -55,19 +55,12 @@ class ParcelBodies:
     def tilts_deg(self, data: mujoco.MjData) -> np.ndarray:
         """Angle between each parcel's z axis and the vertical [deg]."""
         q = data.qpos
-        out = np.empty(len(self))
-        for j, adr in enumerate(self.qpos):
-            x, y = q[adr + 4 : adr + 6]
-            out[j] = np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0)))
-        return out
+        x, y = q[self.qpos + 4], q[self.qpos + 5]
+        return np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0)))
 
     def body_poses(self, data: mujoco.MjData) -> np.ndarray:
         """(N, 7) parcel positions and xyzw quaternions [m]."""
-        out = np.empty((len(self), 7))
-        for j, adr in enumerate(self.qpos):
-            q = data.qpos[adr : adr + 7]
-            out[j] = *q[:3], q[4], q[5], q[6], q[3]
-        return out
+        return data.qpos[self.qpos[:, None] + _XYZ_XYZW]
 
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:

@@ -77,6 +77,7 @@ class SurfacePlant(FrictionPlant):
         self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
         self._on = np.zeros(0, dtype=int)  # the parcels on the surface this step
+        self._index = np.zeros(n, dtype=int)  # each one's place among them
         # the cells under them: positions in `_near`, the parcel each is under, offset from its centre [m]
         self._under, self._owner, self._offsets = np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros((0, 2))
         self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step
@@ -101,6 +102,7 @@ class SurfacePlant(FrictionPlant):
         )
         near = self._near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
         on = self._on = np.flatnonzero(self.active)
+        self._index[on] = np.arange(len(on))  # a slot's place among those on the surface
         # the cells each parcel rests on (the allocation's footprint test, grown by the cells' top half)
         self._under, self._owner = np.searchsorted(near, drive.touching), drive.touched_by
         self._offsets = self.layout.centers[drive.touching] - poses[self._owner, :2]
@@ -122,12 +124,12 @@ class SurfacePlant(FrictionPlant):
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
-            vel = self.parcels.velocities(d)  # world (v_x, v_y, ω) of every parcel at its centre
+            vel = self.parcels.velocities(d, on)  # world (v_x, v_y, ω) of each parcel on the surface at its centre
             loaded = self._under
             speed = spin[:-1, loaded] * self.radius
             grip = self._grip[self._near[loaded]]
-            twist = carried_twists(self._offsets, self._owner, angle[:-1, loaded], speed, grip, vel)
-            rows[:, on, :2], rows[:, on, 5] = twist[:, on, :2], twist[:, on, 2]
+            twist = carried_twists(self._offsets, self._index[self._owner], angle[:-1, loaded], speed, grip, vel)
+            rows[:, on, :2], rows[:, on, 5] = twist[..., :2], twist[..., 2]
         view = m.geom_surfacevel
         for k, length in enumerate(lengths.tolist()):
             view[self._carrier] = rows[k]
