@@ -121,7 +121,10 @@ def test_the_response_is_fitted_to_the_contact_plants_own_cell():
     assert response.spin.tau < cfg.timestep  # the speed loop's own lag is shorter than a physics step
     assert response.steer is not None
     assert response.steer.rate == pytest.approx(cfg.steer_slewmax, rel=0.1)  # the steering's setpoint slew limit
-    assert 0.005 < response.steer.tau < 0.03  # the PID's lag behind it
+    assert response.steer.tau == pytest.approx(cfg.steer_kv / cfg.steer_kp, rel=0.02)  # the PD's lag behind a ramp
+    damped = prepare(load_scenario("conveyor", {"conveyor.steer_kv": 0.4}))
+    slower = measured(damped.cell, cfg.timestep, key=("test damped", damped.scenario.conveyor)).steer
+    assert slower is not None and slower.tau == pytest.approx(0.4 / cfg.steer_kp, rel=0.02)  # twice the damping
     hexes = prepare(load_scenario("conveyor_hex"))
     wheel = measured(hexes.cell, cfg.timestep, key=("test hex", hexes.scenario.conveyor))
     assert wheel.steer is None and wheel.spin.rate > 100.0

@@ -8,10 +8,11 @@ whatever the size of the grid.
 
 The numbers are the contact plant's own: `measured(kind, dt, key=...)` builds one cell of the kind as the
 contact plant does (its PIDs, torque limits, inertias), steps its setpoints in MuJoCo and fits
-(rate, tau) to the step responses. On the default steerable roller (measured with dt = 2 ms;
+(rate, tau) to the step responses, the steering's lag measured behind a ramp (what its slew limit
+makes of every setpoint step). On the default steerable roller (measured with dt = 2 ms;
 tests/test_surface.py checks them against the physics): the spin ramps at 950 rad/s² (torque
-limit over inertia: 915; a 0.3 m/s step in 13 ms) with τ = 0.29 ms; the steering at 18.7 rad/s
-(its `steer_slewmax`: 20) with τ = 14.9 ms, and a 9 % overshoot the model leaves out.
+limit over inertia: 915; a 0.3 m/s step in 13 ms) with τ = 0.29 ms; the steering at 20.5 rad/s
+(its `steer_slewmax`: 20) with τ = 20.0 ms (its kv/kp), and a 9 % overshoot the model leaves out.
 """
 
 from __future__ import annotations
@@ -24,11 +25,14 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from twin.cells.base import CellKind
+    import mujoco
+
+    from twin.cells.base import CellJoints, CellKind
 
 STEP_SPEED = 0.3  # surface speed of the measured spin step [m/s] (the default figure-eight's peak)
 STEP_ANGLE = 0.5 * math.pi  # steering step measured [rad]: the largest the allocation ever asks
 MEASURE_S = 0.3  # how long each step response is recorded [s]
+RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], well below any slew limit
 
 
 @dataclass(frozen=True)
@@ -91,19 +95,21 @@ class Response:
     steer: Channel | None
 
 
-def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
+def fit(times: np.ndarray, y: np.ndarray, step: float, tau: float | None = None) -> Channel:
     """The (rate, tau) whose response from rest to `step` best matches `y` (k,) at `times` (k,) [s] (least squares).
 
     The rate starts from the steepest measured slope, the lag from the delay of the 50 % crossing
-    behind the pure ramp; both are then refined on a grid around those guesses.
+    behind the pure ramp; both are then refined on a grid around those guesses. Given `tau`, only
+    the rate is fitted.
     """
     slope = float(np.max(np.diff(y) / np.diff(times)))
     half = float(times[np.argmax(y >= 0.5 * step)])
     tau0 = max(half - 0.5 * step / slope, 1e-4)
+    lags = tau0 * np.geomspace(0.2, 5.0, 21) if tau is None else np.array([tau])
     best: tuple[float, Channel] | None = None
     zero = np.zeros(1)
     for rate in slope * np.linspace(0.8, 1.2, 11):
-        for tau in tau0 * np.geomspace(0.2, 5.0, 21):
+        for tau in lags:
             channel = Channel(float(rate), float(tau))
             model = channel.at(zero, zero, np.array([step]), times[:, None])[0][:, 0]
             err = float(np.sum((model - y) ** 2))
@@ -152,8 +158,31 @@ def _measure(kind: CellKind, dt: float) -> Response:
         times[k] = data.time
         spins[k] = joints.spins(data, one)[0]
         angles[k] = joints.angles(data, one)[0]
-    steers = bool(np.isnan(drives.direction).any())
-    return Response(fit(times, spins, spin_step), fit(times, angles, STEP_ANGLE) if steers else None)
+    spin = fit(times, spins, spin_step)
+    if np.isnan(drives.direction).any():  # a kind that steers
+        return Response(spin, fit(times, angles, STEP_ANGLE, tau=_steer_lag(model, data, joints, dt)))
+    return Response(spin, None)
+
+
+def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float) -> float:
+    """How far [s] the cell's steering trails a setpoint ramping at RAMP_STEER from rest, once settled.
+
+    A steering setpoint reaches the contact plant's PID as a ramp (its slew limit turns every step of
+    the allocation's into one), which the PID trails by a lag of its own: kv/kp, 20 ms on the default
+    roller. Fitted to a step's settling, which its overshoot shortens, the lag would come out at
+    14.9 ms, and the surface plant's parcels slipped a third less than the contact plant's.
+    """
+    import mujoco
+
+    mujoco.mj_resetData(model, data)
+    one = np.zeros(1, dtype=int)
+    steps = round(MEASURE_S / dt)
+    lag = np.empty(steps)
+    for k in range(steps):
+        joints.drive(data, one, np.array([RAMP_STEER * data.time]), np.zeros(1))
+        joints.advance(model, data, 1)
+        lag[k] = (RAMP_STEER * data.time - joints.angles(data, one)[0]) / RAMP_STEER
+    return float(lag[2 * steps // 3 :].mean())  # the last third, past the start's transient
 
 
 class CellStates:
