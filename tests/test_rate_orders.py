@@ -103,7 +103,7 @@ def test_a_flood_of_orders_cannot_grow_the_run_past_its_parcel_limit():
         if refused is not None:
             break
         task.set_rate(rate, 0)
-    assert refused is not None and f"at most {MAX_ARRIVALS}" in refused
+    assert refused is not None and f"at most {MAX_ARRIVALS} parcels" in refused
     assert len(task.log.records) <= MAX_ARRIVALS
 
 
@@ -129,3 +129,14 @@ def test_a_run_ordered_higher_delivers_the_new_parcels():
     assert len(setup.flow.arrivals) > own  # the order drew new parcels
     assert metrics["status"] == "ok" and metrics["collisions"] == 0
     assert metrics["delivered"] == metrics["arrived"] == len(setup.flow.arrivals) - metrics["cancelled"]
+
+
+def test_orders_per_run_are_bounded():
+    from twin.tasks.flow import MAX_RATE_ORDERS
+
+    task = flow_task("flow.duration=20")
+    for _ in range(MAX_RATE_ORDERS):
+        assert task.why_not_rate(task.rate) is None
+        task.set_rate(task.rate, 0)
+    refused = task.why_not_rate(100.0)
+    assert refused is not None and f"at most {MAX_RATE_ORDERS} per run" in refused

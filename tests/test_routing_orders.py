@@ -79,3 +79,29 @@ def test_orders_that_cannot_apply_are_refused_saying_why():
     assert task.log.records[0].status == "delivered"
     why = task.why_not_route(0, 1)
     assert why is not None and why.startswith("parcel 0 is delivered")
+
+
+def test_a_parcel_waiting_upstream_rerouted_enters_in_its_new_exits_lane():
+    """With footprint entry each exit has a lane across the infeed: a rerouted waiting parcel enters in the new one."""
+    scenario = twin.load_scenario("sort", ["plant.kind='kinematic'", "flow.duration=20", "flow.entry='footprint'"])
+    setup = twin.prepare(scenario)
+    plant = make_plant(setup)
+    task = FlowTask(setup, plant)
+    episode = Episode(setup, plant, task)
+    policy = ControllerPolicy(scenario.controller, task)
+    moved: dict[int, int] = {}
+    while not episode.done:
+        obs = episode.observe()
+        for pid in list(task.waiting):
+            if pid not in moved:
+                new = (task.planner.plans[pid].exit + 1) % 3
+                if task.why_not_route(pid, new) is None:
+                    task.route(pid, new)
+                    moved[pid] = new
+                    entry = task.planner.entries[pid]
+                    assert entry.pose[1] == pytest.approx(task._entry(setup.flow.arrivals[pid], new).pose[1])
+                    assert task.planner.plans[pid].exit == new
+        episode.advance(policy(obs))
+    metrics = episode.result(wall=1.0).metrics
+    assert moved and metrics["collisions"] == 0 and metrics["delivered"] == metrics["arrived"]
+    assert all(task.log.records[pid].exit == exit_ for pid, exit_ in moved.items())

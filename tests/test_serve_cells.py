@@ -212,3 +212,30 @@ def test_cells_that_cannot_steer_take_speeds_only(tmp_path):
         assert server.wait() == 1
     assert "SpeedCommand" in names and "AngleCommand" not in names
     assert len(steers) > 0 and not any(steers)
+
+
+def test_after_a_reset_the_cells_take_writes_again(tmp_path):
+    """A Reset's new episode has new setpoint holders: writes reach them, and the nodes show the new (zero) speeds."""
+
+    async def drive(endpoint: str) -> tuple:
+        async with Client(endpoint) as client:
+            idx = await client.get_namespace_index(NS)
+            count = await node(client, idx, "Cells.Count").read_value()
+            speed = node(client, idx, "Cells.SpeedCommand")
+            x = node(client, idx, "Parcels.0.X")
+            await speed.write_value(doubles(np.full(count, 0.2)))
+            await call(client, idx, "Step", u32(2))
+            await call(client, idx, "Reset")
+            shown = await speed.read_value()
+            start = await x.read_value()
+            await speed.write_value(doubles(np.full(count, 0.2)))
+            await call(client, idx, "Step", u32(2))
+            moved = await x.read_value() - start
+            await call(client, idx, "Shutdown")
+            return shown, moved
+
+    args = ["--plant", "kinematic", "--set", "plant.noise_variance=0", "--set", "plant.dynamics=kinematic"]
+    with served(tmp_path / "served", "conveyor", *args, "--control", "cells") as server:
+        shown, moved = asyncio.run(drive(server.endpoint))
+        assert server.wait() == 1
+    assert shown == [0.0] * len(shown) and moved == pytest.approx(2 * 0.2 * 0.05, rel=1e-6)

@@ -87,16 +87,22 @@ class Planner(Reservations):
         if pid in self.plans:
             self.done[pid] = self.plans.pop(pid)
 
-    def reroute(self, pid: int, exit_: int, k: int, states: dict[int, Motion]) -> list[int] | None:
+    def reroute(
+        self, pid: int, exit_: int, k: int, states: dict[int, Motion], entry: Motion | None = None
+    ) -> list[int] | None:
         """Send parcel `pid` to exit `exit_`: a new path from where it is at step k, or from its entry if not yet in.
 
         Clear of the plans of the parcels before it (as its first plan was), or nothing changes
         (None); the later parcels its new plan disturbs are planned again, as after a replan.
-        `states` holds the flow-frame motion of the parcels on the surface. Returns the ids planned
-        again, `pid` first.
+        `states` holds the flow-frame motion of the parcels on the surface; `entry` where a parcel
+        not yet in enters for its new exit (its own lane with flow.entry = "footprint"; None: where it
+        would have). Returns the ids planned again, `pid` first.
         """
         entering = self.plans[pid].start > k
-        motion, earliest = (self.entries[pid], self.plans[pid].start) if entering else (states[pid], k)
+        if entering:
+            motion, earliest = entry or self.entries[pid], self.plans[pid].start
+        else:
+            motion, earliest = states[pid], k
         plan, clear = search(self, pid, motion, exit_, earliest, entering=entering, fresh=True)
         if plan is None or not clear:
             return None

@@ -45,12 +45,13 @@ class SensorsConfig(Checked):
 
 @dataclass(frozen=True)
 class ServeConfig(Checked):
-    """How a served twin (`twin serve --control external`) treats a client's commands."""
+    """How a served twin (`twin serve --control external` or `cells`) treats a client's commands."""
 
     SECTION = "serve"
     watchdog: int = spec(
         10,
         lo=1,
         hi=1_000_000,
-        doc="control steps a parcel slot's command is held without a fresh write before its drives stop it",
+        doc="control steps a parcel slot's command (or the cells' setpoints) is held without a fresh write before "
+        "the drives stop",
     )

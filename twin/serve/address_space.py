@@ -243,6 +243,8 @@ class AddressSpace:
         def check(value: Any) -> ua.StatusCode | None:
             live = self.engine.flow
             assert live is not None  # made for a flow only
+            if self.engine.done:
+                return bad(ua.StatusCodes.BadInvalidState)  # the run is over: nothing is still to come
             why = live.why_not_rate(float(value)) if math.isfinite(value) else "not finite"
             if why is None:
                 return None
@@ -310,6 +312,8 @@ class AddressSpace:
             live = self.engine.flow
             if live is None:  # a tracking scenario has no exits
                 return bad(ua.StatusCodes.BadNotSupported)
+            if self.engine.done:
+                return bad(ua.StatusCodes.BadInvalidState)  # the run is over: its log is final
             why = live.why_not_route(pid, int(value))
             if why is None:
                 return None
@@ -360,11 +364,13 @@ class AddressSpace:
         if engine.control != "cells":
             return
         n, top = commands.count, commands.speed_max
-        speed = Guard(V.Double, _doubles_in(n, -top, top), commands.write_speed, array=True)
+        # late bound, as every guard: a Reset gives the engine new command holders
+        speed = Guard(V.Double, _doubles_in(n, -top, top), lambda v: self.engine.cells.write_speed(v), array=True)
         doc = "cell-level control: every cell's signed top-surface speed along its angle"
         await self._writable(cells, "Cells.SpeedCommand", commands.speed.tolist(), V.Double, speed, unit="m/s", doc=doc)
         if commands.steers.any():
-            angle = Guard(V.Double, _doubles_in(n, -2.0 * math.pi, 2.0 * math.pi), commands.write_angle, array=True)
+            turns = _doubles_in(n, -2.0 * math.pi, 2.0 * math.pi)
+            angle = Guard(V.Double, turns, lambda v: self.engine.cells.write_angle(v), array=True)
             doc = "cell-level control: every cell's steering angle (a cell that cannot steer keeps its own)"
             now = commands.angle.tolist()
             await self._writable(cells, "Cells.AngleCommand", now, V.Double, angle, unit="rad", doc=doc)
@@ -418,6 +424,9 @@ class AddressSpace:
             await self.set("Cells.Measured", np.hypot(*np.asarray(log.achieved[-1]).T).tolist())
         if engine.control == "cells":
             cells = engine.cells
+            await self.set("Cells.SpeedCommand", cells.speed.tolist())  # what the cells hold (zeros after a Reset)
+            if cells.steers.any():
+                await self.set("Cells.AngleCommand", cells.angle.tolist())
             await self.set("Cells.Held", cells.held)
             await self.set("Cells.Stopped", cells.stopped)
             await self.set("Metrics.HeldCommands", cells.held)

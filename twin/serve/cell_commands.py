@@ -4,7 +4,8 @@ A cell-level PLC program does what the allocation does in `twin run`: it decides
 setpoints itself. The twin drives the cells at exactly what was last written (`CellSetpoints`, handed
 to the plant instead of an allocation). A write since the last control step is fresh; without one
 the previous setpoints are held and counted, and after `watchdog` steps without a fresh write every
-cell stops (zero speed, angles held) until the client writes again, as the drives' watchdogs would.
+cell stops (its speed set to zero, angles held) until the client writes speeds again, as the drives'
+watchdogs would: a write of angles alone after a trip steers the stopped cells, it does not restart them.
 
 The parcel twist in the trace (and the one the kinematic plant, which has no cells, moves each parcel
 at) is the twist the written setpoints carry the parcel at with ideal cells: the least-squares field of
@@ -74,10 +75,11 @@ class CellCommands:
         """
         self.unrefreshed = 0 if self.fresh else self.unrefreshed + 1
         self.held += int(not self.fresh and len(obs.active) > 0)
-        self.trips += int(self.unrefreshed == self.watchdog + 1)
+        if self.unrefreshed == self.watchdog + 1:  # the watchdog trips: the speeds are gone, not just paused
+            self.trips += 1
+            self.speed = np.zeros(self.count)
         self.fresh = False
-        speed = np.zeros(self.count) if self.stopped else self.speed.copy()
-        cells = CellSetpoints(self.angle.copy(), speed)
+        cells = CellSetpoints(self.angle.copy(), self.speed.copy())
         u = np.zeros((len(obs.true), 3))
         for j in obs.active.tolist():
             u[j] = self.carried(cells, obs.true[j], shapes[j], twists[j])

@@ -20,9 +20,10 @@ import numpy as np
 from twin.errors import ScenarioError
 from twin.flow.arrivals import Arrival, more_arrivals
 from twin.flow.geometry import footprints_at
+from twin.flow.paths import Motion
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits, Plan
-from twin.flow.setup import MAX_ARRIVALS, free_transit
+from twin.flow.setup import MAX_ARRIVALS, MAX_PLANNED_STEPS, free_transit
 from twin.models import ParcelModel
 from twin.outputs.flow_log import CollisionEvent, FlowLog, ParcelRecord, flow_summary, flow_warnings
 from twin.planar import wrap_scalar
@@ -35,6 +36,9 @@ if TYPE_CHECKING:
     from twin.plant import Plant
     from twin.sensor import PoseSensor
     from twin.setup import Setup
+
+
+MAX_RATE_ORDERS = 1000  # flow-rate orders one run takes (each is a line of metrics.json)
 
 
 class FlowTask:
@@ -77,8 +81,9 @@ class FlowTask:
         self._last_t = 0.0  # [s] when the last parcel that arrived did
         self._time = 0.0  # [s] the step now (begin)
         self._last_measured = (0, np.zeros((slots, 6)))  # (k, the states measured at step k): a routing order's start
-        # a routing order found clear by why_not_route: (parcel, exit, the plans with it, ids planned again, k)
-        self._route: tuple[int, int, dict[int, Plan], list[int], int] | None = None
+        # a routing order found clear by why_not_route: (parcel, exit, the plans with it, ids planned again, k,
+        # where it enters if not yet in)
+        self._route: tuple[int, int, dict[int, Plan], list[int], int, Motion] | None = None
 
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
@@ -88,10 +93,7 @@ class FlowTask:
             a = self.pending.popleft()
             self._last_t = a.t
             shape = self.flow.shapes[a.id]
-            lateral = a.lateral
-            if self.cfg.entry == "footprint":  # each parcel in its exit's lane across the infeed
-                lateral = self.flow.section.lane_offset(a.exit, a.lateral, self.cfg.lateral_spread)
-            motion = self.planner.entry_motion(lateral, a.heading, shape)
+            motion = self._entry(a, a.exit)
             plan = self.planner.admit(a.id, motion, shape, a.exit, max(k, math.ceil(a.t / self.ts - 1e-9)))
             if plan is None:
                 self.log.records[a.id].status = "rejected"
@@ -143,11 +145,12 @@ class FlowTask:
             return None
         k, measured = self._last_measured
         motions = {p: self.replanning.motion(p, measured[j], k) for j, p in self.on_surface()}
+        entry = self._entry(self.flow.arrivals[pid], exit_)
         planner = self.planner
         plans, failures = dict(planner.plans), planner.failures
-        changed = planner.reroute(pid, exit_, k, motions)
+        changed = planner.reroute(pid, exit_, k, motions, entry)
         if changed is not None:
-            self._route = (pid, exit_, planner.plans, changed, k)
+            self._route = (pid, exit_, planner.plans, changed, k, entry)
         planner.plans, planner.failures = plans, failures  # the order is only carried out by route()
         if changed is None:
             return f"parcel {pid}: no path to exit {exit_} clear of the parcels before it now; it keeps its plan"
@@ -158,14 +161,27 @@ class FlowTask:
         for i, a in enumerate(self.pending):
             if a.id == pid:
                 self.pending[i] = dataclasses.replace(a, exit=exit_)
-        found, self._route = self._route, None
+        found = self._route
+        if found is None or found[:2] != (pid, exit_) or found[4] != self._last_measured[0]:
+            # not what the check just found (a step came between): found again, or the order lapses
+            found = self._route if self.why_not_route(pid, exit_) is None else None
+        self._route = None
         if found is not None and found[:2] == (pid, exit_):
-            _, _, plans, changed, k = found
+            _, _, plans, changed, k, entry = found
             self.planner.plans = plans
+            if plans[pid].start > k:  # not yet in: it enters where its new plan starts
+                self.planner.entries[pid] = entry
             self.replanning.replanned(changed, k)
             for other in changed[1:]:
                 self.log.records[other].replans += 1
         self.log.records[pid].target_exit = exit_
+
+    def _entry(self, a: Arrival, exit_: int) -> Motion:
+        """Where arrival `a` enters the section going to exit `exit_` (in that exit's lane with footprint entry)."""
+        lateral = a.lateral
+        if self.cfg.entry == "footprint":  # each parcel in its exit's lane across the infeed
+            lateral = self.flow.section.lane_offset(exit_, a.lateral, self.cfg.lateral_spread)
+        return self.planner.entry_motion(lateral, a.heading, self.flow.shapes[a.id])
 
     def on_surface(self) -> list[tuple[int, int]]:
         """(slot, parcel id) of every parcel on the surface."""
@@ -182,16 +198,21 @@ class FlowTask:
             cfg = dataclasses.replace(self.cfg, rate=rate)
         except ScenarioError as exc:
             return str(exc)
+        if len(self.rate_orders) >= MAX_RATE_ORDERS:
+            return f"flow.rate: {len(self.rate_orders)} orders so far; allowed: at most {MAX_RATE_ORDERS} per run"
         if rate <= self.rate:
             return None
-        coming = math.ceil(rate / 3600.0 * max(self.last_arrival - self._time, 0.0))
-        if len(self.log.records) + coming > MAX_ARRIVALS:  # cancelled parcels keep their records
+        # cancelled parcels keep their records, and every plan is kept for the outputs: both limits of a run hold
+        parcels = len(self.log.records) + math.ceil(rate / 3600.0 * max(self.last_arrival - self._time, 0.0))
+        transit = free_transit(dataclasses.replace(scenario, flow=cfg), self.flow.section)
+        if parcels > MAX_ARRIVALS or parcels * transit / self.ts > MAX_PLANNED_STEPS:
             return (
-                f"flow.rate = {rate:g}: would bring the run's parcels to about {len(self.log.records) + coming}; "
-                f"allowed: at most {MAX_ARRIVALS} per run (orders so far: {len(self.rate_orders)})"
+                f"flow.rate = {rate:g}: would bring the run to about {parcels} parcels of {transit / self.ts:.0f} "
+                f"planned steps each; allowed: at most {MAX_ARRIVALS} parcels and {MAX_PLANNED_STEPS:.0e} planned "
+                "steps per run"
             )
         # Little's law with the free transit time: the parcels on the surface at once, on average
-        mean = math.ceil(rate / 3600.0 * free_transit(dataclasses.replace(scenario, flow=cfg), self.flow.section))
+        mean = math.ceil(rate / 3600.0 * transit)
         if mean > self.slots:
             return (
                 f"flow.rate = {rate:g}: keeps about {mean} parcels on the surface and the twin holds {self.slots} "
