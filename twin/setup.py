@@ -12,6 +12,7 @@ The loop, the plants, the MJCF builder, `twin plot` and the sweep validation all
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -57,6 +58,11 @@ class Setup:
     def outline(self) -> np.ndarray | None:
         """The surface's outline (v, 2) [m], counter-clockwise (conveyor.outline); None: the layout's rectangle."""
         return outline_of(self.layout)
+
+    @property
+    def parcel_shapes(self) -> Sequence[ParcelShape]:
+        """Every parcel of the run by id: a flow's stream (a served rate order grows it), else the slots' parcels."""
+        return self.flow.shapes if self.flow is not None else self.shapes
 
     @property
     def start_poses(self) -> np.ndarray:

@@ -270,7 +270,12 @@ class AddressSpace:
         return [(j, tuple(np.ptp(shape.footprint, axis=0)), shape.mass, -1) for j, shape in enumerate(setup.shapes)]
 
     async def _sync_parcels(self) -> None:
-        """A node per parcel of the run: new parcels (a rate order's) get theirs, a Reset's stream drops the rest."""
+        """A node per parcel of the run: new parcels (a rate order's) get theirs, a Reset's stream drops the rest.
+
+        Ids run 0 … n − 1, so the nodes are the run's as long as there are as many (every step's check).
+        """
+        if len(self.parcel_nodes) == len(self.engine.setup.parcel_shapes):
+            return
         wanted = {pid: (size, mass, exit_) for pid, size, mass, exit_ in self._parcel_list()}
         gone = [p for p in self.parcel_nodes if p not in wanted]
         if gone:

@@ -15,6 +15,7 @@ run's slip is the same "commanded minus achieved" as under the allocation.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -68,10 +69,10 @@ class CellCommands:
         """Whether the watchdog holds every cell stopped."""
         return self.unrefreshed > self.watchdog
 
-    def command(self, obs: Observation, shapes: list[ParcelShape], twists: np.ndarray) -> Command:
+    def command(self, obs: Observation, shapes: Sequence[ParcelShape], twists: np.ndarray) -> Command:
         """The step's setpoints (held when stale, stopped when expired) and the twists they carry the parcels at.
 
-        `shapes` (slots,) what each slot holds now; `twists` (slots, 3) the parcels' parcel-frame twists.
+        `shapes` every parcel's by id (`Setup.parcel_shapes`); `twists` (slots, 3) the parcel-frame twists.
         """
         self.unrefreshed = 0 if self.fresh else self.unrefreshed + 1
         self.held += int(not self.fresh and len(obs.active) > 0)
@@ -81,8 +82,8 @@ class CellCommands:
         self.fresh = False
         cells = CellSetpoints(self.angle.copy(), self.speed.copy())
         u = np.zeros((len(obs.true), 3))
-        for j in obs.active.tolist():
-            u[j] = self.carried(cells, obs.true[j], shapes[j], twists[j])
+        for j, pid in zip(obs.active.tolist(), obs.ids, strict=True):
+            u[j] = self.carried(cells, obs.true[j], shapes[pid], twists[j])
         return Command(u, cells=cells)
 
     def carried(self, cells: CellSetpoints, pose: np.ndarray, shape: ParcelShape, twist: np.ndarray) -> np.ndarray:

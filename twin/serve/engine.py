@@ -12,7 +12,6 @@ wrote per parcel slot (`CommandSlots`); cell-level control with the setpoints it
 from __future__ import annotations
 
 import time
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -27,9 +26,6 @@ from twin.serve.photo_eyes import Edge, PhotoEyeBank, outlines, photo_eyes
 from twin.setup import Setup, prepare
 from twin.tasks import make_task
 from twin.tasks.flow import FlowTask
-
-if TYPE_CHECKING:
-    from twin.conveyor.parcels import ParcelShape
 
 
 class Engine:
@@ -92,7 +88,7 @@ class Engine:
             self.solver_failures += len(self.policy.failed)
         elif self.control == "cells":
             plant = episode.plant
-            command = self.cells.command(obs, self.slot_shapes(), plant.twists())
+            command = self.cells.command(obs, self.setup.parcel_shapes, plant.twists())
         else:
             command = self.commands.command(obs)
         k = obs.k
@@ -107,14 +103,6 @@ class Engine:
         self.obs = episode.observe()
         self.wall += time.perf_counter() - started
         return edges
-
-    def slot_shapes(self) -> list[ParcelShape]:
-        """What each parcel slot holds now (a flow's slots hold the parcels placed in them)."""
-        live = self.flow
-        if live is None:
-            return list(self.setup.shapes)
-        stream = live.flow
-        return [stream.placeholder if pid is None else stream.shapes[pid] for pid in live.parcel_in]
 
     @property
     def rms_pos(self) -> float:

@@ -90,5 +90,5 @@ class PhotoEyeBank:
 
 def outlines(setup: Setup, poses: np.ndarray, active: np.ndarray, ids: list[int]) -> list[np.ndarray]:
     """The world footprints (k, 2) of the parcels in slots `active` (holding parcels `ids`) at `poses` (slots, 3)."""
-    shapes = setup.flow.shapes if setup.flow is not None else setup.shapes
+    shapes = setup.parcel_shapes
     return [footprints_at(shapes[pid].footprint, poses[j])[0] for j, pid in zip(active.tolist(), ids, strict=True)]

@@ -79,7 +79,6 @@ class FlowTask:
         self.rate_orders: list[tuple[float, float]] = []  # (t [s], rate [1/h]) of every order so far
         self._covered = s.flow.duration  # [s] how far the stream is drawn (a Poisson stream's extension starts there)
         self._last_t = 0.0  # [s] when the last parcel that arrived did
-        self._time = 0.0  # [s] the step now (begin)
         self._last_measured = (0, np.zeros((slots, 6)))  # (k, the states measured at step k): a routing order's start
         # a routing order found clear by why_not_route: (parcel, exit, the plans with it, ids planned again, k,
         # where it enters if not yet in)
@@ -88,7 +87,7 @@ class FlowTask:
     # -- before the commands -----------------------------------------------------------------------
     def begin(self, k: int, sensor: PoseSensor) -> Outcome | None:
         """Plan the arrivals up to step k and place those whose entry has come; an outcome if it cannot."""
-        t = self._time = k * self.ts
+        t = k * self.ts
         while self.pending and self.pending[0].t <= t + 1e-9:
             a = self.pending.popleft()
             self._last_t = a.t
@@ -203,7 +202,8 @@ class FlowTask:
         if rate <= self.rate:
             return None
         # cancelled parcels keep their records, and every plan is kept for the outputs: both limits of a run hold
-        parcels = len(self.log.records) + math.ceil(rate / 3600.0 * max(self.last_arrival - self._time, 0.0))
+        now = self._last_measured[0] * self.ts
+        parcels = len(self.log.records) + math.ceil(rate / 3600.0 * max(self.last_arrival - now, 0.0))
         transit = free_transit(dataclasses.replace(scenario, flow=cfg), self.flow.section)
         if parcels > MAX_ARRIVALS or parcels * transit / self.ts > MAX_PLANNED_STEPS:
             return (
