@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+from flows import flow_episode
 
 import twin
 from twin.plant import make_plant
@@ -109,15 +110,9 @@ def test_a_flood_of_orders_cannot_grow_the_run_past_its_parcel_limit():
 
 def test_a_run_ordered_higher_delivers_the_new_parcels():
     """Through the episode core, as twin serve runs it: the order at 5 s, every parcel delivered, 0 collisions."""
-    from twin.control.policy import ControllerPolicy, flow_separation
-    from twin.episode import Episode
-
-    scenario = twin.load_scenario("singulate", ["plant.kind='kinematic'", "flow.duration=20", "flow.pool=12"])
-    setup = twin.prepare(scenario)
-    plant = make_plant(setup)
-    task = FlowTask(setup, plant)
-    episode = Episode(setup, plant, task)
-    policy = ControllerPolicy(scenario.controller, task, separation=flow_separation(setup))
+    setup, task, episode, policy = flow_episode(
+        "singulate", ["plant.kind='kinematic'", "flow.duration=20", "flow.pool=12"]
+    )
     own = len(setup.flow.arrivals)
     while not episode.done:
         obs = episode.observe()

@@ -8,22 +8,12 @@ delivers each to its new exit with no collision.
 from __future__ import annotations
 
 import pytest
-
-import twin
-from twin.control.policy import ControllerPolicy, flow_separation
-from twin.episode import Episode
-from twin.plant import make_plant
-from twin.tasks.flow import FlowTask
+from flows import flow_episode
 
 
 def sort_run(plant: str, reroute_every: int = 20):
     """A 20 s sort with every parcel, once on the surface a while, ordered to the next exit; (metrics, task, orders)."""
-    scenario = twin.load_scenario("sort", [f"plant.kind='{plant}'", "flow.duration=20"])
-    setup = twin.prepare(scenario)
-    plant_ = make_plant(setup)
-    task = FlowTask(setup, plant_)
-    episode = Episode(setup, plant_, task)
-    policy = ControllerPolicy(scenario.controller, task, separation=flow_separation(setup))
+    setup, task, episode, policy = flow_episode("sort", [f"plant.kind='{plant}'", "flow.duration=20"])
     orders: dict[int, int | None] = {}
     while not episode.done:
         obs = episode.observe()
@@ -51,12 +41,7 @@ def test_a_sort_rerouted_on_the_way_delivers_every_parcel_to_its_new_exit(plant)
 
 
 def test_asking_changes_nothing_until_the_order_is_given():
-    scenario = twin.load_scenario("sort", ["plant.kind='kinematic'", "flow.duration=10"])
-    setup = twin.prepare(scenario)
-    plant = make_plant(setup)
-    task = FlowTask(setup, plant)
-    episode = Episode(setup, plant, task)
-    policy = ControllerPolicy(scenario.controller, task)
+    _, task, episode, policy = flow_episode("sort", ["plant.kind='kinematic'", "flow.duration=10"])
     while not task.on_surface():
         episode.advance(policy(episode.observe()))
     for _ in range(5):
@@ -83,12 +68,9 @@ def test_orders_that_cannot_apply_are_refused_saying_why():
 
 def test_a_parcel_waiting_upstream_rerouted_enters_in_its_new_exits_lane():
     """With footprint entry each exit has a lane across the infeed: a rerouted waiting parcel enters in the new one."""
-    scenario = twin.load_scenario("sort", ["plant.kind='kinematic'", "flow.duration=20", "flow.entry='footprint'"])
-    setup = twin.prepare(scenario)
-    plant = make_plant(setup)
-    task = FlowTask(setup, plant)
-    episode = Episode(setup, plant, task)
-    policy = ControllerPolicy(scenario.controller, task)
+    setup, task, episode, policy = flow_episode(
+        "sort", ["plant.kind='kinematic'", "flow.duration=20", "flow.entry='footprint'"]
+    )
     moved: dict[int, int] = {}
     while not episode.done:
         obs = episode.observe()
