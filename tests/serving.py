@@ -11,13 +11,22 @@ from twin.episode import Observation
 from twin.serve.address_space import NAMESPACE as NS
 from twin.serve.launch import served
 
-__all__ = ["NS", "POSE", "call", "node", "run_with_mpc", "served", "u32"]
+__all__ = ["NS", "POSE", "call", "node", "run_with_mpc", "served", "status_of", "u32"]
 
 POSE = ("X", "Y", "Theta", "Vx", "Vy", "Omega")
 
 
 def node(client: Client, idx: int, path: str):
     return client.get_node(ua.NodeId(path, idx))
+
+
+async def status_of(request: Awaitable) -> str:
+    """The status name a request (a write, a call, a read) gets: "Good" or the Bad code's name."""
+    try:
+        await request
+    except ua.UaStatusCodeError as exc:
+        return type(exc).__name__
+    return "Good"
 
 
 async def call(client: Client, idx: int, method: str, *args: ua.Variant):

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from asyncua import Client, ua
-from serving import NS, call, node, run_with_mpc, served, u32
+from serving import NS, call, node, run_with_mpc, served, status_of, u32
 
 import twin
 from twin.control.policy import ControllerPolicy
@@ -263,23 +263,16 @@ def test_routing_orders_a_parcel_to_another_exit(tmp_path):
 def test_a_flow_rate_order_brings_new_parcels_and_a_reset_takes_them_away(tmp_path):
     """Conveyor.FlowRate written at 5 s: new parcels get nodes and are delivered; bad rates get Bad codes."""
 
-    async def code(target, value: ua.Variant) -> str:
-        try:
-            await target.write_value(value)
-        except ua.UaStatusCodeError as exc:
-            return type(exc).__name__
-        return "Good"
-
     async def drive(endpoint: str) -> dict:
         async with Client(endpoint) as client:
             idx = await client.get_namespace_index(NS)
             rate = node(client, idx, "Conveyor.FlowRate")
             got = {"rate": await rate.read_value()}
             await call(client, idx, "Step", u32(100))
-            got["negative"] = await code(rate, ua.Variant(-1.0, ua.VariantType.Double))
-            got["too many"] = await code(rate, ua.Variant(90_000.0, ua.VariantType.Double))
-            got["int"] = await code(rate, ua.Variant(4800, ua.VariantType.Int32))
-            got["order"] = await code(rate, ua.Variant(4800.0, ua.VariantType.Double))
+            got["negative"] = await status_of(rate.write_value(ua.Variant(-1.0, ua.VariantType.Double)))
+            got["too many"] = await status_of(rate.write_value(ua.Variant(90_000.0, ua.VariantType.Double)))
+            got["int"] = await status_of(rate.write_value(ua.Variant(4800, ua.VariantType.Int32)))
+            got["order"] = await status_of(rate.write_value(ua.Variant(4800.0, ua.VariantType.Double)))
             await call(client, idx, "Step", u32(1))
             got["parcels"] = len(await node(client, idx, "Parcels").get_children())
             status = node(client, idx, "Conveyor.Status")
@@ -310,11 +303,7 @@ def test_realtime_runs_by_itself_and_reports_its_pacing(tmp_path):
     async def drive(endpoint: str) -> tuple:
         async with Client(endpoint) as client:
             idx = await client.get_namespace_index(NS)
-            refused = "Good"
-            try:
-                await call(client, idx, "Step", u32(1))
-            except ua.UaStatusCodeError as exc:
-                refused = type(exc).__name__
+            refused = await status_of(call(client, idx, "Step", u32(1)))
             await call(client, idx, "Stop")
             paused = await node(client, idx, "Conveyor.StepCount").read_value()
             await asyncio.sleep(0.3)

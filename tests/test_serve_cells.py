@@ -16,7 +16,7 @@ import json
 import numpy as np
 import pytest
 from asyncua import Client, ua
-from serving import NS, call, node, run_with_mpc, served, u32
+from serving import NS, call, node, run_with_mpc, served, status_of, u32
 
 import twin
 from twin.control.policy import ControllerPolicy
@@ -165,19 +165,10 @@ def test_bad_cell_writes_get_bad_status_codes_and_change_nothing(tmp_path):
                 "scalar": (speed, ua.Variant(0.1, D)),
                 "ints": (speed, ua.Variant([0] * count, ua.VariantType.Int32)),
             }
-            codes = {}
-            for name, (target, value) in cases.items():
-                try:
-                    await target.write_value(value)
-                    codes[name] = "Good"
-                except ua.UaStatusCodeError as exc:
-                    codes[name] = type(exc).__name__
+            codes: dict = {name: await status_of(target.write_value(value)) for name, (target, value) in cases.items()}
             codes["unchanged"] = await speed.read_value() == [0.0] * count
-            try:  # external control's parcel slots are not served in cells mode
-                await node(client, idx, "Commands").read_browse_name()
-                codes["commands"] = "Good"
-            except ua.UaStatusCodeError as exc:
-                codes["commands"] = type(exc).__name__
+            # external control's parcel slots are not served in cells mode
+            codes["commands"] = await status_of(node(client, idx, "Commands").read_browse_name())
             await call(client, idx, "Shutdown")
             return codes
 

@@ -16,26 +16,14 @@ from urllib.parse import urlparse
 
 import pytest
 from asyncua import Client, ua
-from serving import NS, call, node, served, u32
+from serving import NS, call, node, served, status_of, u32
 
 D, I32, S = ua.VariantType.Double, ua.VariantType.Int32, ua.VariantType.String
 
 
 async def write(client: Client, idx: int, path: str, variant: ua.Variant) -> str:
-    """The status name a write gets ("Good" or the Bad code's name)."""
-    try:
-        await node(client, idx, path).write_value(variant)
-    except ua.UaStatusCodeError as exc:
-        return type(exc).__name__
-    return "Good"
-
-
-async def status_of(coro: Awaitable) -> str:
-    try:
-        await coro
-    except ua.UaStatusCodeError as exc:
-        return type(exc).__name__
-    return "Good"
+    """The status name a write to `path` gets."""
+    return await status_of(node(client, idx, path).write_value(variant))
 
 
 Case = Callable[[Client, int, str], Awaitable[None]]
