@@ -30,27 +30,31 @@ class ParcelBodies:
         self.dof = model.jnt_dofadr[joints]
         self.body = np.array([model.body(f"parcel{j}").id for j in range(n)], dtype=int)
         self.geom = np.array([model.geom(f"parcel{j}").id for j in range(n)], dtype=int)
+        self._qpos7 = self.qpos[:, None] + np.arange(7)  # each free joint's qpos: position, wxyz quaternion
+        self._dof6 = self.dof[:, None] + np.arange(6)  # and its dofs: linear, then body-frame angular velocity
 
     def __len__(self) -> int:
         return len(self.qpos)
 
     def poses(self, data: mujoco.MjData) -> np.ndarray:
         """Planar poses (N, 3) = (x, y, yaw) [m, m, rad]."""
-        q = data.qpos
-        x, y = q[self.qpos], q[self.qpos + 1]
-        w, qx, qy, qz = (q[self.qpos + i] for i in (3, 4, 5, 6))
-        return np.column_stack([x, y, np.arctan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))])
+        q = data.qpos[self._qpos7]  # one gather: (N, 7) position and wxyz quaternion
+        w, qx, qy, qz = q[:, 3], q[:, 4], q[:, 5], q[:, 6]
+        return np.column_stack([q[:, 0], q[:, 1], np.arctan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))])
 
     def velocities(self, data: mujoco.MjData, which: np.ndarray | None = None) -> np.ndarray:
-        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass (or of parcels `which`)."""
-        dof, qpos = (self.dof, self.qpos) if which is None else (self.dof[which], self.qpos[which])
-        out = np.empty((len(dof), 3))
-        rot = np.empty(9)
-        for j, (adr, qadr) in enumerate(zip(dof, qpos, strict=True)):
-            mujoco.mju_quat2Mat(rot, data.qpos[qadr + 3 : qadr + 7])
-            omega_world = rot.reshape(3, 3) @ data.qvel[adr + 3 : adr + 6]
-            out[j] = data.qvel[adr], data.qvel[adr + 1], omega_world[2]
-        return out
+        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass (or of parcels `which`).
+
+        The yaw rate is the world z of the body-frame angular velocity: the rotation matrix's last row
+        (from the unit quaternion) dotted with it, for every parcel at once.
+        """
+        qpos7, dof6 = (self._qpos7, self._dof6) if which is None else (self._qpos7[which], self._dof6[which])
+        q, v = data.qpos[qpos7], data.qvel[dof6]
+        w, x, y, z = q[:, 3], q[:, 4], q[:, 5], q[:, 6]
+        omega_z = (
+            2 * (x * z - w * y) * v[:, 3] + 2 * (y * z + w * x) * v[:, 4] + (w * w - x * x - y * y + z * z) * v[:, 5]
+        )
+        return np.column_stack([v[:, 0], v[:, 1], omega_z])
 
     def tilts_deg(self, data: mujoco.MjData) -> np.ndarray:
         """Angle between each parcel's z axis and the vertical [deg]."""
