@@ -1,18 +1,22 @@
-"""The surface plant's actuators: each cell's steering and spin as a rate limit followed by a first-order lag.
+"""The surface plant's actuators: each cell's spin as a rate limit and a lag, its steering as a torque-limited servo.
 
-A cell's channel (its steering angle, its spin rate) follows its setpoint as a rate-limited
-setpoint r(t) (at most `rate` per second towards the target) through a first-order lag of time
-constant `tau`: ẏ = (r − y)/τ. Both are solved in closed form, so a channel's state at any time
-follows from where it stood when its target last changed: a cell nobody drives costs nothing,
-whatever the size of the grid.
+A cell's spin follows its setpoint as a rate-limited setpoint r(t) (at most `rate` per second
+towards the target) through a first-order lag of time constant `tau`: ẏ = (r − y)/τ, solved in
+closed form, so a spin's state at any time follows from where it stood when its target last
+changed. Its steering is a position servo behind a slew-limited setpoint whose torque saturates:
+θ̈ = clip(ω²(r − θ) − ω²·lag·θ̇, ±accel), integrated per physics step for the cells near a parcel
+(a cell nobody drives costs nothing, whatever the size of the grid). A first-order steering lag
+cannot start as slowly as the torque limit lets the real hinge: on `conveyor` its cells stood
+16.5° from their setpoints after the first 50 ms against the contact plant's 22.7°, and the
+parcels slipped a third less.
 
 The numbers are the contact plant's own: `measured(kind, dt, key=...)` builds one cell of the kind as the
 contact plant does (its PIDs, torque limits, inertias), steps its setpoints in MuJoCo and fits
-(rate, tau) to the step responses, the steering's lag measured behind a ramp (what its slew limit
-makes of every setpoint step). On the default steerable roller (measured with dt = 2 ms;
-tests/test_surface.py checks them against the physics): the spin ramps at 950 rad/s² (torque
-limit over inertia: 915; a 0.3 m/s step in 13 ms) with τ = 0.29 ms; the steering at 20.5 rad/s
-(its `steer_slewmax`: 20) with τ = 20.0 ms (its kv/kp), and a 9 % overshoot the model leaves out.
+both channels to the step responses, the steering's lag measured behind a ramp. On the default
+steerable roller (measured with dt = 2 ms; tests/test_surface.py checks them against the physics):
+the spin ramps at 950 rad/s² (torque limit over inertia: 915; a 0.3 m/s step in 13 ms) with
+τ = 0.29 ms; the steering slews at 20 rad/s (its `steer_slewmax`), accelerates at most at
+≈ 435 rad/s² (its torque limit over inertia) and trails a ramp by 20.0 ms (its kv/kp).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
 
 if TYPE_CHECKING:
     import mujoco
@@ -88,11 +93,58 @@ def follow(
 
 
 @dataclass(frozen=True)
+class Servo:
+    """A steering hinge: setpoint slewed at `rate` [rad/s], θ̈ = clip(`stiffness`·(r − θ − `lag`·θ̇), ±`accel`).
+
+    `stiffness` ω² [1/s²] is the PD's gain over the inertia, `lag` [s] its damping over its gain
+    (how far it trails a ramp), `accel` [rad/s²] its torque limit over the inertia.
+    """
+
+    rate: float
+    accel: float
+    stiffness: float
+    lag: float
+
+    def advance(
+        self, angle: np.ndarray, speed: np.ndarray, setpoint: np.ndarray, target: np.ndarray, dt: float, steps: int
+    ) -> np.ndarray:
+        """Angles (steps + 1, m) [rad] at every physics step, the state's first, `steps` of `dt` [s] from (θ, θ̇, r).
+
+        The state arrays (m,) are advanced in place (semi-implicit Euler, as MuJoCo steps a hinge). The
+        parameters may be arrays (m,) too: `fit_servo` simulates every candidate at once.
+        """
+        m = len(angle)
+        params = (np.broadcast_to(np.asarray(v, dtype=float), (m,)) for v in (self.rate, self.accel, self.stiffness))
+        out = np.empty((steps + 1, m))
+        _servo_steps(angle, speed, setpoint, target, *params, self.lag, dt, out)  # type: ignore[call-arg]
+        return out
+
+
+@njit(cache=True)
+def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt, out):
+    """`Servo.advance`'s loop, compiled: a physics step per row of `out`, per cell.
+
+    In numpy, the per-call cost was 0.29 ms a control step on 20 cells, a fifth of the surface plant's step.
+    """
+    out[0] = angle
+    for i in range(len(angle)):
+        y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
+        slew, limit = rate[i] * dt, accel[i] * dt
+        gain, damping = stiffness[i] * dt, stiffness[i] * lag * dt
+        for k in range(1, out.shape[0]):
+            r += min(max(t - r, -slew), slew)
+            v += min(max(gain * (r - y) - damping * v, -limit), limit)
+            y += dt * v
+            out[k, i] = y
+        angle[i], speed[i], setpoint[i] = y, v, r
+
+
+@dataclass(frozen=True)
 class Response:
     """A cell's actuators: `spin` [rad/s] always, `steer` [rad] where the kind steers (None: a fixed direction)."""
 
     spin: Channel
-    steer: Channel | None
+    steer: Servo | None
 
 
 def fit(times: np.ndarray, y: np.ndarray, step: float, tau: float | None = None) -> Channel:
@@ -117,6 +169,34 @@ def fit(times: np.ndarray, y: np.ndarray, step: float, tau: float | None = None)
                 best = (err, channel)
     assert best is not None  # the grids are not empty
     return best[1]
+
+
+def fit_servo(angles: np.ndarray, step: float, dt: float, lag: float) -> Servo:
+    """The servo (lag given) whose response from rest to `step` best matches `angles` (k,), one per physics step `dt`.
+
+    The slew rate starts from the steepest measured slope, the acceleration limit from the largest
+    measured change of slope, the stiffness from the natural frequency of a well-damped servo of that
+    lag; all three are refined on grids around them (every candidate simulated at once).
+    """
+    speed = np.diff(np.concatenate([[0.0], angles])) / dt
+    rate0 = float(np.max(speed))
+    accel0 = float(np.max(np.diff(np.concatenate([[0.0], speed])))) / dt
+    stiffness0 = (2.0 * 0.9 / lag) ** 2  # ω for a damping ratio of 0.9 at this lag (2ζ/ω = lag)
+    grids = (
+        rate0 * np.linspace(0.9, 1.1, 9),
+        accel0 * np.linspace(0.7, 1.3, 13),
+        stiffness0 * np.geomspace(0.1, 10, 41),
+    )
+    best = None
+    for _ in range(2):  # a coarse grid, then a finer one around its best
+        rate, accel, stiffness = (g.ravel() for g in np.meshgrid(*grids, indexing="ij"))
+        servo = Servo(rate, accel, stiffness, lag)  # type: ignore[arg-type]  # arrays: every candidate at once
+        n = len(rate)
+        model = servo.advance(np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, step), dt, len(angles))[1:]
+        best = int(np.argmin(np.sum((model - angles[:, None]) ** 2, axis=0)))
+        grids = tuple(v[best] * np.linspace(0.95, 1.05, 11) for v in (rate, accel, stiffness))
+    assert best is not None
+    return Servo(float(rate[best]), float(accel[best]), float(stiffness[best]), lag)
 
 
 _MEASURED: dict[Hashable, Response] = {}
@@ -160,7 +240,7 @@ def _measure(kind: CellKind, dt: float) -> Response:
         angles[k] = joints.angles(data, one)[0]
     spin = fit(times, spins, spin_step)
     if np.isnan(drives.direction).any():  # a kind that steers
-        return Response(spin, fit(times, angles, STEP_ANGLE, tau=_steer_lag(model, data, joints, dt)))
+        return Response(spin, fit_servo(angles, STEP_ANGLE, dt, _steer_lag(model, data, joints, dt)))
     return Response(spin, None)
 
 
@@ -186,7 +266,10 @@ def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, d
 
 
 class CellStates:
-    """Every cell's two channels in closed form: the state it stood in when its targets last changed, and them.
+    """Every cell's actuators: its spin in closed form, its steering as the servo's state.
+
+    The spin follows from where it stood when its target last changed; the steering's state (angle,
+    rate, slewed setpoint, target) is advanced only for the cells near a parcel.
 
     `fixed` (n,) is the drive direction of a cell that cannot steer (its kind's, or a stuck
     steering's), NaN where it steers; `dead` (n,) cells never spin, whatever they are asked.
@@ -197,36 +280,49 @@ class CellStates:
         self.response, self.fixed, self.dead = response, fixed, dead
         self._stuck = ~np.isnan(fixed)
         self.t0 = np.zeros(n)
-        start = np.where(self._stuck, fixed, held)
-        # channel (spin [rad/s], steering [rad]) × (output, rate-limited setpoint, target) × cell; a kind that
-        # does not steer has its direction as the steering's target, reached at once
-        self.state = np.zeros((2, 3, n))
-        self.state[1] = start
-        steer = response.steer or Channel(math.inf, 0.0)
-        terms = _terms(np.array([response.spin.rate, steer.rate]), np.array([response.spin.tau, steer.tau]))
-        self._terms = tuple(v[:, None, None] for v in terms)  # (2, 1, 1): against (channel, time, cell)
-        self.angle_now = start.copy()  # every cell's direction at the end of the last step (what the allocation reads)
+        # the spin (rad/s): output, rate-limited setpoint, target
+        self.spin = np.zeros((3, n))
+        self._terms = _terms(np.array([response.spin.rate]), np.array([response.spin.tau]))
+        # the steering (rad, rad/s, rad, rad); a cell that cannot steer stands at its direction for good
+        self.angle_now = np.where(self._stuck, fixed, held)  # every cell's direction now (what the allocation reads)
+        self.rate = np.zeros(n)
+        self.setpoint, self.target = self.angle_now.copy(), self.angle_now.copy()
+        self._steers = ~self._stuck if response.steer is not None else np.zeros(n, dtype=bool)
 
-    def at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Angle, angle setpoint [rad], spin, spin setpoint [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s]."""
-        y, r = self._at(cells, t)
-        return y[1], r[1], y[0], r[0]
+    def spins(self, cells: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """Spin rates [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s]."""
+        return self._spin_at(cells, t)[0]
 
-    def _at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Both channels' outputs and setpoints (2, k, m), spin first.
-
-        A fixed direction needs no case of its own: its steering's output, setpoint and target are
-        all that direction, which the closed form keeps exactly.
-        """
+    def _spin_at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         dt = np.asarray(t, dtype=float)[:, None] - self.t0[cells][None]
-        y0, r0, target = (v[:, None] for v in self.state[:, :, cells].transpose(1, 0, 2))
+        y0, r0, target = self.spin[:, cells]
         return follow(y0, r0, target, dt, *self._terms)
+
+    def steer(self, cells: np.ndarray, dt: float, steps: int) -> np.ndarray:
+        """Directions [rad] (steps + 1, m) of `cells` (m,, sorted) now and after each of `steps` physics steps of `dt`.
+
+        Their servos advance; a cell that cannot steer keeps its direction.
+        """
+        servo = self.response.steer
+        moving = cells[self._steers[cells]]
+        if servo is None or not len(moving):
+            return np.broadcast_to(self.angle_now[cells], (steps + 1, len(cells))).copy()
+        angle, rate, setpoint = self.angle_now[moving], self.rate[moving], self.setpoint[moving]
+        out = np.broadcast_to(self.angle_now[cells], (steps + 1, len(cells))).copy()
+        out[:, self._steers[cells]] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
+        self.angle_now[moving], self.rate[moving], self.setpoint[moving] = angle, rate, setpoint
+        return out
+
+    def rest(self, cells: np.ndarray) -> None:
+        """`cells` are no longer simulated (no parcel near): they stand where they are, at rest, holding it."""
+        self.rate[cells] = 0.0
+        self.setpoint[cells] = self.target[cells] = self.angle_now[cells]
 
     def set(self, cells: np.ndarray, t: float, angle: np.ndarray, spin: np.ndarray) -> None:
         """From time `t` [s], `cells` aim at steering `angle` [rad] and `spin` [rad/s] (a dead cell at no spin)."""
-        y, r = self._at(cells, np.array([t]))
+        y, r = self._spin_at(cells, np.array([t]))
         self.t0[cells] = t
-        self.state[:, 0, cells] = y[:, 0]
-        self.state[:, 1, cells] = r[:, 0]
-        self.state[0, 2, cells] = np.where(self.dead[cells], 0.0, spin)
-        self.state[1, 2, cells] = np.where(self._stuck[cells], self.fixed[cells], angle)
+        self.spin[0, cells] = y[0]
+        self.spin[1, cells] = r[0]
+        self.spin[2, cells] = np.where(self.dead[cells], 0.0, spin)
+        self.target[cells] = np.where(self._stuck[cells], self.fixed[cells], angle)

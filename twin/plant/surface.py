@@ -4,8 +4,9 @@ Between the kinematic plant (no friction, no contacts) and the contact plant (a 
 PIDs per roller): the parcels, their masses, frictions, contacts with one another, tipping, slots
 and outfeed are the contact plant's (`twin.plant.friction`), but no cell is in the physics. Each
 cell's steering and spin follow the allocation's setpoints through the response the contact
-plant's own cell shows (`twin.plant.response`: a rate limit and a first-order lag per channel,
-measured from one simulated cell of the kind), so a setpoint change is not instantaneous; and
+plant's own cell shows (`twin.plant.response`, measured from one simulated cell of the kind: the
+spin a rate limit and a first-order lag, the steering a torque-limited servo), so a setpoint
+change is not instantaneous; and
 each parcel rests on its own carrier — a thin static-looking box under it (a mocap body placed
 under the parcel each control step, touching only that parcel) whose surface velocity
 (`geom_surfacevel`: a linear and an angular part, a rigid field) is, every physics step, the
@@ -40,8 +41,8 @@ if TYPE_CHECKING:
     from twin.setup import Setup
 
 
-# physics steps a carrier's field is held for, set at the stretch's middle: at 2 ms, 10 ms, against the steering's
-# 15 ms lag (conveyor: the same RMS as every step, 20 % faster; start_from_rest's peak slip 15 against 11 mm/s)
+# physics steps a carrier's field is held for, at the stretch's mean state: at 2 ms, 10 ms, against the steering's
+# 20 ms lag (conveyor: 1.25 mm RMS against 1.23 with the field set every step)
 FIELD_HOLD = 5
 
 
@@ -100,7 +101,9 @@ class SurfacePlant(FrictionPlant):
             np.concatenate([self.states.angle_now[released], drive.angle]),
             np.concatenate([np.zeros(len(released)), drive.spin]),
         )
-        near = self._near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
+        near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
+        self.states.rest(np.setdiff1d(self._near, near, assume_unique=True))  # far from every parcel now: at rest
+        self._near = near
         on = self._on = np.flatnonzero(self.active)
         self._index[on] = np.arange(len(on))  # a slot's place among those on the surface
         # the cells each parcel rests on (the allocation's footprint test, grown by the cells' top half)
@@ -113,14 +116,20 @@ class SurfacePlant(FrictionPlant):
         return None
 
     def _physics(self) -> None:
-        """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set at a stretch's middle."""
+        """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set for a stretch's mean state.
+
+        The steering servos advance every physics step; a stretch takes their mean direction over it
+        (the trapezoid of the step-by-step angles) and the spins at its middle.
+        """
         m, d, lengths = self.model, self.data, self._stretches
         mid = d.time + (np.cumsum(lengths) - 0.5 * lengths) * self.dt
         end = d.time
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
-        # every cell near at the stretches' middles and at the end of the step, in one evaluation
-        angle, _, spin, _ = self.states.at(self._near, np.append(mid, end))
+        spin = self.states.spins(self._near, np.append(mid, end))
+        steps = self.states.steer(self._near, self.dt, self.substeps)
+        halfway = 0.5 * (steps[:-1] + steps[1:])  # each physics step's mean direction
+        angle = np.add.reduceat(halfway, np.cumsum(lengths) - lengths, axis=0) / lengths[:, None]
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
@@ -128,14 +137,13 @@ class SurfacePlant(FrictionPlant):
             loaded = self._under
             speed = spin[:-1, loaded] * self.radius
             grip = self._grip[self._near[loaded]]
-            twist = carried_twists(self._offsets, self._index[self._owner], angle[:-1, loaded], speed, grip, vel)
+            twist = carried_twists(self._offsets, self._index[self._owner], angle[:, loaded], speed, grip, vel)
             rows[:, on, :2], rows[:, on, 5] = twist[..., :2], twist[..., 2]
         view = m.geom_surfacevel
         for k, length in enumerate(lengths.tolist()):
             view[self._carrier] = rows[k]
             mujoco.mj_step(m, d, nstep=length)
-        self.states.angle_now[self._near] = angle[-1]
-        self._end = angle[-1], spin[-1]
+        self._end = steps[-1], spin[-1]
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
         at = np.searchsorted(self._near, drive.cells)  # the driven cells are among those near (sorted)
