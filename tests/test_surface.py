@@ -12,7 +12,7 @@ import twin.envs  # noqa: F401  (registers the environments)
 from twin import load_scenario, prepare, run
 from twin.cli import main
 from twin.conveyor.allocation import inside
-from twin.plant.carriers import carried_twist, carried_twists, grip_rows
+from twin.plant.carriers import carried_twist, carried_twists
 from twin.plant.response import CellStates, Channel, Response, Servo, measured
 from twin.plant.surface import SurfacePlant
 
@@ -211,17 +211,6 @@ def _field(twist: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarr
     """Directions (1, m) and speeds (1, m) of cells that move their points at the rigid field of `twist`."""
     v = twist[:2] + twist[2] * np.column_stack([-offsets[:, 1], offsets[:, 0]])
     return np.arctan2(v[:, 1], v[:, 0])[None], np.hypot(*v.T)[None]
-
-
-def test_grip_rows_are_the_rigid_field_along_and_across_each_cell():
-    """Row · twist is the velocity of the cell's point on the moving body, projected on its two axes."""
-    angle = RNG.uniform(-np.pi, np.pi, (1, len(OFFSETS)))
-    twist = np.array([0.2, -0.1, 0.7])
-    rows = grip_rows(OFFSETS, angle)[0].reshape(-1, 2, 3)
-    point = twist[:2] + twist[2] * np.column_stack([-OFFSETS[:, 1], OFFSETS[:, 0]])
-    e = np.column_stack([np.cos(angle[0]), np.sin(angle[0])])
-    np.testing.assert_allclose(rows[:, 0] @ twist, np.einsum("ij,ij->i", point, e), atol=1e-15)
-    np.testing.assert_allclose(rows[:, 1] @ twist, np.einsum("ij,ij->i", point, e[:, ::-1] * [-1, 1]), atol=1e-15)
 
 
 def test_cells_on_a_rigid_field_carry_the_parcel_at_that_field():

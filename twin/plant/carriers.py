@@ -21,6 +21,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
 
 if TYPE_CHECKING:
     from twin.cells.base import Drives
@@ -36,20 +37,6 @@ def cell_grip(drives: Drives, freewheel: np.ndarray) -> np.ndarray:
     """
     slides = np.zeros(len(freewheel), dtype=bool) if drives.slides is None else drives.slides
     return np.column_stack([~freewheel, ~slides]).astype(float)
-
-
-def grip_rows(offsets: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rows (k, 2m, 3) mapping a twist (v_x, v_y, ω) about the origin to each cell's velocity along, across it.
-
-    `offsets` (m, 2): the cells' contact points from the origin [m]; `angle` (k, m) their drive
-    directions [rad]. Row 2i is cell i's along its direction e = (cos, sin), e · (v + ω × r); row 2i + 1 across it.
-    """
-    c, s = np.cos(angle), np.sin(angle)
-    rx, ry = offsets[:, 0], offsets[:, 1]
-    rows = np.empty((*angle.shape, 2, 3))  # (k, m, along / across, 3), filled in place (np.stack costs more)
-    rows[..., 0, 0], rows[..., 0, 1], rows[..., 0, 2] = c, s, s * rx - c * ry
-    rows[..., 1, 0], rows[..., 1, 1], rows[..., 1, 2] = -s, c, c * rx + s * ry
-    return rows.reshape(len(angle), -1, 3)
 
 
 def carried_twist(
@@ -71,15 +58,53 @@ def carried_twists(
     `owner` (m,) which of the n parcels (`own` (n, 3)) each cell is under; `offsets` (m, 2) from that
     parcel's origin. A parcel with no cells keeps its own twist.
     """
-    belongs = (owner[None, :] == np.arange(len(own))[:, None]).astype(float)  # (n, m): the sums per parcel
+    out = np.empty((speed.shape[0], len(own), 3))
+    _fit(offsets, owner, angle, speed, grip, own, out)
+    return out
+
+
+@njit(cache=True)
+def _fit(offsets, owner, angle, speed, grip, own, out):
+    """`carried_twists`' normal equations, per time and parcel a 3 × 3 solve (Cholesky: it is positive definite).
+
+    Compiled: in numpy the same fit cost 0.13 ms a control step, a tenth of the surface plant's step.
+    """
     k, m = speed.shape
-    held = grip.reshape(-1)  # (2m,) the gripped rows
-    rows = grip_rows(offsets, angle) * held[None, :, None]  # (k, 2m, 3): free axes drop out
-    target = np.zeros((k, 2 * m))
-    target[:, 0::2] = speed
-    target *= held
-    both = np.repeat(belongs, 2, axis=1)  # (n, 2m): each cell's two rows
-    outer = (rows[..., :, None] * rows[..., None, :]).reshape(k, 2 * m, 9)
-    normal = (both @ outer).reshape(k, len(own), 3, 3) + PULL * np.eye(3)
-    rhs = both @ (rows * target[..., None]) + PULL * own
-    return np.linalg.solve(normal, rhs[..., None])[..., 0]
+    n = own.shape[0]
+    for t in range(k):
+        for p in range(n):
+            a = np.zeros((3, 3))
+            b = np.zeros(3)
+            for d in range(3):
+                a[d, d] = PULL
+                b[d] = PULL * own[p, d]
+            for i in range(m):
+                if owner[i] != p:
+                    continue
+                c, s = np.cos(angle[t, i]), np.sin(angle[t, i])
+                rx, ry = offsets[i, 0], offsets[i, 1]
+                # a twist's velocity at the cell's point, v + ω ẑ × r, along its direction e and across it
+                along = (c, s, s * rx - c * ry)
+                across = (-s, c, c * rx + s * ry)
+                for r in range(3):
+                    for q in range(3):
+                        a[r, q] += grip[i, 0] * along[r] * along[q] + grip[i, 1] * across[r] * across[q]
+                    b[r] += grip[i, 0] * speed[t, i] * along[r]
+            # Cholesky: a = L Lᵀ, then L y = b, Lᵀ x = y
+            for r in range(3):
+                for q in range(r + 1):
+                    acc = a[r, q]
+                    for c2 in range(q):
+                        acc -= a[r, c2] * a[q, c2]
+                    a[r, q] = np.sqrt(acc) if r == q else acc / a[q, q]
+            for r in range(3):
+                acc = b[r]
+                for c2 in range(r):
+                    acc -= a[r, c2] * b[c2]
+                b[r] = acc / a[r, r]
+            for r in range(2, -1, -1):
+                acc = b[r]
+                for c2 in range(r + 1, 3):
+                    acc -= a[c2, r] * b[c2]
+                b[r] = acc / a[r, r]
+            out[t, p] = b
