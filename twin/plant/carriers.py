@@ -59,7 +59,16 @@ def carried_twists(
     parcel's origin. A parcel with no cells keeps its own twist.
     """
     out = np.empty((speed.shape[0], len(own), 3))
-    _fit(offsets, owner, angle, speed, grip, own, out)
+    c = np.ascontiguousarray  # one memory layout, so the compiled fit has one signature (compiled once)
+    _fit(
+        c(offsets, dtype=float),
+        c(owner, dtype=np.int64),
+        c(angle, dtype=float),
+        c(speed, dtype=float),
+        c(grip, dtype=float),
+        c(own, dtype=float),
+        out,
+    )
     return out
 
 

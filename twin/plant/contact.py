@@ -55,7 +55,7 @@ class ContactPlant(FrictionPlant):
         if fault is not None:
             return fault
         # rollers driven last step and not now hold their angle (those that left the pool are parked)
-        released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
+        released = self._without(self.driven, drive.cells)
         self.rollers.hold(d, self.bank.bodies(self.bank.placed(released)))
         self.rollers.drive(d, self.bank.bodies(drive.cells), drive.angle, drive.spin)
         return None

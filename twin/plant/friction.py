@@ -64,6 +64,7 @@ class FrictionPlant:
         self._drives = self.cell.drives(self.layout)
         self.radius = self._drives.radius
         self.driven = np.zeros(0, dtype=int)
+        self._marked = np.zeros(len(self.layout.centers), dtype=bool)  # scratch for `_without`, all False between calls
         self._predicted: list[np.ndarray] = []
         self.outcome: Outcome = OK
         self.log = StepLog(actuated=True)
@@ -173,6 +174,13 @@ class FrictionPlant:
         angle = np.where(np.isnan(direction), toward, direction)
         spin = cells.speed[drive.cells] / self.radius
         return dataclasses.replace(drive, angle=angle, spin=spin, residual=None, solve_ms=0.0)
+
+    def _without(self, cells: np.ndarray, others: np.ndarray) -> np.ndarray:
+        """`cells` not among `others`, in their order (np.setdiff1d's answer, a tenth of its 65 µs)."""
+        self._marked[others] = True
+        kept = cells[~self._marked[cells]]
+        self._marked[others] = False
+        return kept
 
     def enable_camera(self, fps: float) -> None:
         """Render a frame every 1/fps simulated seconds (rounded to whole control steps)."""

@@ -113,11 +113,20 @@ class Servo:
         The state arrays (m,) are advanced in place (semi-implicit Euler, as MuJoCo steps a hinge). The
         parameters may be arrays (m,) too: `fit_servo` simulates every candidate at once.
         """
-        m = len(angle)
-        params = (np.broadcast_to(np.asarray(v, dtype=float), (m,)) for v in (self.rate, self.accel, self.stiffness))
-        out = np.empty((steps + 1, m))
-        _servo_steps(angle, speed, setpoint, target, *params, self.lag, dt, out)  # type: ignore[call-arg]
+        out = np.empty((steps + 1, len(angle)))
+        _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), self.lag, dt, out)
         return out
+
+    def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Rate, accel and stiffness as arrays (m,), as the compiled loop takes them (writable, contiguous: one type).
+
+        The fit's first call compiles the loop for every later one, before any run's clock starts.
+        """
+        rate, accel, stiffness = (
+            np.array(np.broadcast_to(v, (m,)), dtype=float)
+            for v in (self.rate, self.accel, self.stiffness)
+        )
+        return rate, accel, stiffness
 
 
 @njit(cache=True)
@@ -304,12 +313,19 @@ class CellStates:
         Their servos advance; a cell that cannot steer keeps its direction.
         """
         servo = self.response.steer
-        moving = cells[self._steers[cells]]
-        if servo is None or not len(moving):
-            return np.broadcast_to(self.angle_now[cells], (steps + 1, len(cells))).copy()
+        steers = self._steers[cells]
+        out = np.empty((steps + 1, len(cells)))
+        if servo is None or not steers.any():
+            out[:] = self.angle_now[cells]
+            return out
+        moving = cells if steers.all() else cells[steers]
         angle, rate, setpoint = self.angle_now[moving], self.rate[moving], self.setpoint[moving]
-        out = np.broadcast_to(self.angle_now[cells], (steps + 1, len(cells))).copy()
-        out[:, self._steers[cells]] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
+        turned = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
+        if moving is cells:
+            out = turned
+        else:
+            out[:] = self.angle_now[cells]
+            out[:, steers] = turned
         self.angle_now[moving], self.rate[moving], self.setpoint[moving] = angle, rate, setpoint
         return out
 

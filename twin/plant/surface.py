@@ -83,6 +83,15 @@ class SurfacePlant(FrictionPlant):
         self._under, self._owner, self._offsets = np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros((0, 2))
         self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step
         self._ready(setup, reach=setup.cell.reach, touch=self._touch)
+        # the carriers' fit compiles on its first call: here, before the run's clock starts (cached on disk after)
+        carried_twists(
+            np.zeros((1, 2)),
+            np.zeros(1, dtype=int),
+            np.zeros((1, 1)),
+            np.zeros((1, 1)),
+            np.ones((1, 2)),
+            np.zeros((1, 3)),
+        )
 
     @classmethod
     def from_setup(cls, setup: Setup) -> SurfacePlant:
@@ -94,7 +103,7 @@ class SurfacePlant(FrictionPlant):
     def _actuate(self, drive: DriveSet, poses: np.ndarray) -> str | None:
         """The driven cells aim at their setpoints, the released ones hold and stop; carriers go under their parcels."""
         t = self.data.time
-        released = np.setdiff1d(self.driven, drive.cells, assume_unique=True)
+        released = self._without(self.driven, drive.cells)
         self.states.set(
             np.concatenate([released, drive.cells]),
             t,
@@ -102,7 +111,7 @@ class SurfacePlant(FrictionPlant):
             np.concatenate([np.zeros(len(released)), drive.spin]),
         )
         near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
-        self.states.rest(np.setdiff1d(self._near, near, assume_unique=True))  # far from every parcel now: at rest
+        self.states.rest(self._without(self._near, near))  # far from every parcel now: at rest
         self._near = near
         on = self._on = np.flatnonzero(self.active)
         self._index[on] = np.arange(len(on))  # a slot's place among those on the surface
