@@ -20,13 +20,14 @@ from dataclasses import dataclass, field
 from typing import overload
 
 import numpy as np
+from numba import njit
 
 from twin.cells.base import Drives, Layout
 from twin.conveyor.faults import RollerFaults
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
 from twin.models import scale_into
-from twin.planar import rigid_field, to_world, twist_to_world
+from twin.planar import rigid_field, twist_to_world
 
 STILL_SPEED = 1e-6  # below this roller surface speed [m/s] the steering angle is held
 # The QP's pull towards the rollers' last velocities (QpAllocator's default is 1e-2): at 1e-2 the twist
@@ -61,16 +62,47 @@ def inside(
 
     Given several margins, one mask (n,) per margin comes back, in a tuple (one projection serves them all).
     """
-    poses = np.atleast_2d(pose)
+    poses = np.ascontiguousarray(np.atleast_2d(pose), dtype=float)
     normals, offsets = shape.halfplanes
-    # edge normals turned into the world frame, for every pose at once: (k, edges, 2)
-    world = to_world(normals[None], poses[:, 2:3])
-    along = np.einsum("ked,kd->ke", world, poses[:, :2])
-    projected = np.einsum("ked,nd->kne", world, points)
-    masks = tuple(
-        np.any(np.all(projected <= (offsets + margin + along)[:, None, :], axis=2), axis=0) for margin in margins
-    )  # n·(p − P) ≤ d + margin
-    return masks if len(masks) > 1 else masks[0]
+    masks = np.empty((len(margins), len(points)), dtype=np.bool_)
+    c = np.ascontiguousarray  # one memory layout: the compiled test has one signature
+    _inside(
+        c(points, dtype=float),
+        poses,
+        c(normals, dtype=float),
+        c(offsets, dtype=float),
+        np.array(margins, dtype=float),
+        masks,
+    )
+    return tuple(masks) if len(masks) > 1 else masks[0]
+
+
+@njit(cache=True)
+def _inside(points, poses, normals, offsets, margins, masks):
+    """`inside`'s test, compiled: n·(p − P) ≤ d + margin on every edge, the edge normals n turned to each pose.
+
+    The arithmetic is numpy's, term for term (R(θ)n, then n·P and n·p, then (d + margin) + n·P), so the masks are
+    the same bits as the vectorised test's; that cost 0.13 ms a parcel and control step, most of the allocation.
+    """
+    edges, count = normals.shape[0], points.shape[0]
+    wx, wy, along = np.empty(edges), np.empty(edges), np.empty(edges)
+    masks[:] = False
+    for k in range(poses.shape[0]):
+        c, s = np.cos(poses[k, 2]), np.sin(poses[k, 2])
+        for e in range(edges):
+            wx[e] = c * normals[e, 0] - s * normals[e, 1]
+            wy[e] = s * normals[e, 0] + c * normals[e, 1]
+            along[e] = wx[e] * poses[k, 0] + wy[e] * poses[k, 1]
+        for i in range(count):
+            for q in range(margins.shape[0]):
+                if masks[q, i]:
+                    continue
+                under = True
+                for e in range(edges):
+                    if not (wx[e] * points[i, 0] + wy[e] * points[i, 1] <= offsets[e] + margins[q] + along[e]):
+                        under = False
+                        break
+                masks[q, i] = under
 
 
 def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray, margin: float = 0.0) -> np.ndarray:
@@ -304,6 +336,8 @@ class RollerAllocation:
 
         `method` = "qp" solves for the surface velocities (within `speed_max` [m/s], 0: none).
         """
+        if shapes:  # the compiled footprint test compiles on its first call: here, before the run's clock starts
+            inside(layout.centers[:1], np.zeros(3), shapes[0], margin)
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = drives.direction.copy()
         if faults.known:

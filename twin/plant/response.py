@@ -123,8 +123,7 @@ class Servo:
         The fit's first call compiles the loop for every later one, before any run's clock starts.
         """
         rate, accel, stiffness = (
-            np.array(np.broadcast_to(v, (m,)), dtype=float)
-            for v in (self.rate, self.accel, self.stiffness)
+            np.array(np.broadcast_to(v, (m,)), dtype=float) for v in (self.rate, self.accel, self.stiffness)
         )
         return rate, accel, stiffness
 
