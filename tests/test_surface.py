@@ -13,7 +13,7 @@ from twin import load_scenario, prepare, run
 from twin.cli import main
 from twin.conveyor.allocation import inside
 from twin.plant.carriers import carried_twist, carried_twists
-from twin.plant.response import CellStates, Channel, Response, Servo, measured
+from twin.plant.response import CellStates, Channel, Response, Servo, cell, measured, steer_step
 from twin.plant.surface import SurfacePlant
 
 SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
@@ -131,6 +131,20 @@ def test_a_saturated_servo_starts_as_a_parabola_then_trails_a_ramp_by_its_lag():
     assert trail[-1] == pytest.approx(0.02 - dt, rel=1e-9)
 
 
+@pytest.mark.parametrize("step", [math.pi / 2, 0.3, 0.05, 0.005])
+def test_the_fitted_servo_steps_as_the_contact_plants_cell_large_or_small(step):
+    """A 90° step is slew- and torque-limited, a small one linear: the one servo reproduces the hinge at both."""
+    setup = prepare(load_scenario("conveyor"))
+    dt = setup.scenario.conveyor.timestep
+    servo = measured(setup.cell, dt, key=("test", setup.scenario.conveyor)).steer
+    assert servo is not None
+    model, data, joints = cell(setup.cell, dt)
+    physics = steer_step(model, data, joints, step, 150)
+    model_angles = servo.advance(np.zeros(1), np.zeros(1), np.zeros(1), np.array([step]), dt, 150)[1:, 0]
+    assert np.sqrt(np.mean((model_angles - physics) ** 2)) < 0.005 * step  # within 0.5 % of the step, RMS
+    assert np.max(model_angles) == pytest.approx(np.max(physics), rel=0.01)  # the overshoot too
+
+
 def test_a_target_changed_midway_continues_from_where_the_cell_stood():
     states = CellStates(
         Response(Channel(100.0, 0.005), Servo(10.0, 200.0, 1e4, 0.01)),
@@ -166,7 +180,8 @@ def test_the_response_is_fitted_to_the_contact_plants_own_cell():
     assert response.steer.rate == pytest.approx(cfg.steer_slewmax, rel=0.05)  # the steering's setpoint slew limit
     assert response.steer.lag == pytest.approx(cfg.steer_kv / cfg.steer_kp, rel=0.02)  # the PD's lag behind a ramp
     turning = cfg.armature + 1e-5 + cfg.roller_mass * (3 * cfg.roller_radius**2 + cfg.roller_length**2) / 12
-    assert response.steer.accel == pytest.approx(cfg.steer_torque / turning, rel=0.1)  # its torque limit
+    assert response.steer.accel == pytest.approx(cfg.steer_torque / turning, rel=0.05)  # its torque limit
+    assert response.steer.stiffness == pytest.approx(cfg.steer_kp / turning, rel=0.05)  # its gain
     damped = prepare(load_scenario("conveyor", {"conveyor.steer_kv": 0.4}))
     slower = measured(damped.cell, cfg.timestep, key=("test damped", damped.scenario.conveyor)).steer
     assert slower is not None and slower.lag == pytest.approx(0.4 / cfg.steer_kp, rel=0.02)  # twice the damping
@@ -179,12 +194,13 @@ def test_the_response_is_fitted_to_the_contact_plants_own_cell():
 
 
 def test_the_figure_eight_agrees_with_the_contact_plant():
-    """Issue 23's agreement targets on `conveyor`: slip RMS within 30 % (met), RMS within 0.5 mm (missed: 0.62).
+    """Issue 23's agreement targets on `conveyor`: slip RMS within 30 % (met), RMS within 0.5 mm (missed: 0.58).
 
     The slip is its first step's (the cells turning from rest), a little lower than the contact
     plant's: its most loaded hinges turn slower than the unloaded cell the servo is fitted to. The RMS
-    is held apart by a sideways creep the surface plant shows in steady tracking (0.76 mm/s against
-    0.10, 0.79 mm RMS against 0.27 after 10 s), whatever the actuator model.
+    is held apart mostly by the start (4.6 against 7.9 mm over the first second), then by a sideways
+    creep in the turns (0.76 mm/s against 0.10: MuJoCo's soft friction holding the centripetal
+    acceleration; docs/models.md).
     """
     surface = run(load_scenario("conveyor", {"plant.kind": "surface"})).metrics
     contact = run(load_scenario("conveyor", {"plant.kind": "contact"})).metrics

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from twin.cells.base import CellKind, Layout
+from twin.compiled import warm_up
 from twin.conveyor.faults import RollerFaults, roller_faults
 from twin.conveyor.outline import footprint_clearance
 from twin.conveyor.outlined import outline_of, surface_layout
@@ -101,6 +102,13 @@ def cell_kind(scenario: Scenario) -> CellKind:
 
 def prepare(scenario: Scenario) -> Setup:
     """Build and check everything the run of `scenario` needs; raise ScenarioError if it cannot run."""
+    setup = _checked(scenario)
+    warm_up()  # the compiled loops, once the input is known good and before any run's clock starts
+    return setup
+
+
+def _checked(scenario: Scenario) -> Setup:
+    """`prepare`'s work: the references, shapes, cells, faults and flow of `scenario`, every check made."""
     ctrl = scenario.controller
     cell = cell_kind(scenario)
     layout = surface_layout(cell, scenario.conveyor)

@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 from typing import overload
 
 import numpy as np
-from numba import njit
 
 from twin.cells.base import Drives, Layout
+from twin.compiled import jit, warm_with
 from twin.conveyor.faults import RollerFaults
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
@@ -77,12 +77,14 @@ def inside(
     return tuple(masks) if len(masks) > 1 else masks[0]
 
 
-@njit(cache=True)
+@jit
 def _inside(points, poses, normals, offsets, margins, masks):
     """`inside`'s test, compiled: n·(p − P) ≤ d + margin on every edge, the edge normals n turned to each pose.
 
-    The arithmetic is numpy's, term for term (R(θ)n, then n·P and n·p, then (d + margin) + n·P), so the masks are
-    the same bits as the vectorised test's; that cost 0.13 ms a parcel and control step, most of the allocation.
+    The arithmetic is the vectorised test's, term for term (R(θ)n, then n·P and n·p, then (d + margin) + n·P),
+    and on the machines tested (AMD EPYC) its masks came out bit for bit (every baseline unchanged; numpy's
+    AVX-512 sine and cosine might differ by an ulp, which moves only a point exactly on an edge). The numpy
+    test cost 0.13 ms a parcel and control step, most of the allocation.
     """
     edges, count = normals.shape[0], points.shape[0]
     wx, wy, along = np.empty(edges), np.empty(edges), np.empty(edges)
@@ -103,6 +105,13 @@ def _inside(points, poses, normals, offsets, margins, masks):
                         under = False
                         break
                 masks[q, i] = under
+
+
+warm_with(
+    lambda: _inside(
+        np.zeros((1, 2)), np.zeros((1, 3)), np.ones((1, 2)), np.ones(1), np.zeros(1), np.empty((1, 1), bool)
+    )
+)
 
 
 def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray, margin: float = 0.0) -> np.ndarray:
@@ -336,8 +345,6 @@ class RollerAllocation:
 
         `method` = "qp" solves for the surface velocities (within `speed_max` [m/s], 0: none).
         """
-        if shapes:  # the compiled footprint test compiles on its first call: here, before the run's clock starts
-            inside(layout.centers[:1], np.zeros(3), shapes[0], margin)
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = drives.direction.copy()
         if faults.known:

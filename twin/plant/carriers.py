@@ -21,7 +21,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit
+
+from twin.compiled import jit, warm_with
 
 if TYPE_CHECKING:
     from twin.cells.base import Drives
@@ -72,7 +73,7 @@ def carried_twists(
     return out
 
 
-@njit(cache=True)
+@jit
 def _fit(offsets, owner, angle, speed, grip, own, out):
     """`carried_twists`' normal equations, per time and parcel a 3 × 3 solve (Cholesky: it is positive definite).
 
@@ -117,3 +118,10 @@ def _fit(offsets, owner, angle, speed, grip, own, out):
                     acc -= a[c2, r] * b[c2]
                 b[r] = acc / a[r, r]
             out[t, p] = b
+
+
+warm_with(
+    lambda: carried_twists(
+        np.zeros((1, 2)), np.zeros(1, int), np.zeros((1, 1)), np.zeros((1, 1)), np.ones((1, 2)), np.zeros((1, 3))
+    )
+)

@@ -22,12 +22,13 @@ the spin ramps at 950 rad/s² (torque limit over inertia: 915; a 0.3 m/s step in
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit
+
+from twin.compiled import jit, warm_with
 
 if TYPE_CHECKING:
     import mujoco
@@ -37,7 +38,8 @@ if TYPE_CHECKING:
 STEP_SPEED = 0.3  # surface speed of the measured spin step [m/s] (the default figure-eight's peak)
 STEP_ANGLE = 0.5 * math.pi  # steering step measured [rad]: the largest the allocation ever asks
 MEASURE_S = 0.3  # how long each step response is recorded [s]
-RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], well below any slew limit
+SMALL_ANGLE = 0.05  # a small steering step [rad], where the servo is linear (its stiffness shows)
+RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], at most half the slew limit
 
 
 @dataclass(frozen=True)
@@ -50,7 +52,7 @@ class Channel:
     def at(self, y0: np.ndarray, r0: np.ndarray, target: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Output y and rate-limited setpoint r (k, m) at times `t` (k, m) or (k, 1) [s] after (y0, r0) (m,).
 
-        The closed form is `follow`'s, which evaluates several channels at once (the surface plant's cells).
+        The closed form is `follow`'s, which evaluates many cells' channels at once (the surface plant's spins).
         """
         return follow(y0, r0, target, t, *_terms(np.array([self.rate]), np.array([self.tau])))
 
@@ -110,25 +112,23 @@ class Servo:
     ) -> np.ndarray:
         """Angles (steps + 1, m) [rad] at every physics step, the state's first, `steps` of `dt` [s] from (θ, θ̇, r).
 
-        The state arrays (m,) are advanced in place (semi-implicit Euler, as MuJoCo steps a hinge). The
-        parameters may be arrays (m,) too: `fit_servo` simulates every candidate at once.
+        The state arrays (m,) are advanced in place, the damping implicit (as MuJoCo's implicitfast
+        integrates a PID's velocity term: stable whatever the gains), the change of rate clipped at the
+        torque limit. The parameters may be arrays (m,) too: `fit_servo` simulates every candidate at once.
         """
         out = np.empty((steps + 1, len(angle)))
         _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), self.lag, dt, out)
         return out
 
     def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Rate, accel and stiffness as arrays (m,), as the compiled loop takes them (writable, contiguous: one type).
-
-        The fit's first call compiles the loop for every later one, before any run's clock starts.
-        """
+        """Rate, accel and stiffness as arrays (m,), as the compiled loop takes them (writable, contiguous)."""
         rate, accel, stiffness = (
             np.array(np.broadcast_to(v, (m,)), dtype=float) for v in (self.rate, self.accel, self.stiffness)
         )
         return rate, accel, stiffness
 
 
-@njit(cache=True)
+@jit
 def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt, out):
     """`Servo.advance`'s loop, compiled: a physics step per row of `out`, per cell.
 
@@ -138,13 +138,16 @@ def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt
     for i in range(len(angle)):
         y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
         slew, limit = rate[i] * dt, accel[i] * dt
-        gain, damping = stiffness[i] * dt, stiffness[i] * lag * dt
+        gain, damped = stiffness[i] * dt, 1.0 + stiffness[i] * lag * dt
         for k in range(1, out.shape[0]):
             r += min(max(t - r, -slew), slew)
-            v += min(max(gain * (r - y) - damping * v, -limit), limit)
+            v += min(max((v + gain * (r - y)) / damped - v, -limit), limit)
             y += dt * v
             out[k, i] = y
         angle[i], speed[i], setpoint[i] = y, v, r
+
+
+warm_with(lambda: Servo(1.0, 1.0, 1.0, 0.01).advance(np.zeros(1), np.zeros(1), np.zeros(1), np.ones(1), 0.001, 1))
 
 
 @dataclass(frozen=True)
@@ -155,17 +158,16 @@ class Response:
     steer: Servo | None
 
 
-def fit(times: np.ndarray, y: np.ndarray, step: float, tau: float | None = None) -> Channel:
+def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
     """The (rate, tau) whose response from rest to `step` best matches `y` (k,) at `times` (k,) [s] (least squares).
 
     The rate starts from the steepest measured slope, the lag from the delay of the 50 % crossing
-    behind the pure ramp; both are then refined on a grid around those guesses. Given `tau`, only
-    the rate is fitted.
+    behind the pure ramp; both are then refined on a grid around those guesses.
     """
     slope = float(np.max(np.diff(y) / np.diff(times)))
     half = float(times[np.argmax(y >= 0.5 * step)])
     tau0 = max(half - 0.5 * step / slope, 1e-4)
-    lags = tau0 * np.geomspace(0.2, 5.0, 21) if tau is None else np.array([tau])
+    lags = tau0 * np.geomspace(0.2, 5.0, 21)
     best: tuple[float, Channel] | None = None
     zero = np.zeros(1)
     for rate in slope * np.linspace(0.8, 1.2, 11):
@@ -179,31 +181,36 @@ def fit(times: np.ndarray, y: np.ndarray, step: float, tau: float | None = None)
     return best[1]
 
 
-def fit_servo(angles: np.ndarray, step: float, dt: float, lag: float) -> Servo:
-    """The servo (lag given) whose response from rest to `step` best matches `angles` (k,), one per physics step `dt`.
+def fit_servo(steps: Sequence[tuple[float, np.ndarray]], dt: float, lag: float) -> Servo:
+    """The servo (lag given) best matching `steps`: responses from rest, (step [rad], angles (k,) per physics step dt).
 
-    The slew rate starts from the steepest measured slope, the acceleration limit from the largest
-    measured change of slope, the stiffness from the natural frequency of a well-damped servo of that
-    lag; all three are refined on grids around them (every candidate simulated at once).
+    The first step is a large one (the slew and the torque limit show), a later one small (the
+    linear servo shows: its stiffness); each step's squared error counts relative to its size. The
+    slew rate starts from the steepest measured slope (and may come out infinite: no slew limit),
+    the acceleration limit from the largest measured change of slope, the stiffness from a
+    well-damped servo of that lag; all are refined on grids around them, every candidate simulated at once.
     """
+    angles = steps[0][1]
     speed = np.diff(np.concatenate([[0.0], angles])) / dt
     rate0 = float(np.max(speed))
     accel0 = float(np.max(np.diff(np.concatenate([[0.0], speed])))) / dt
     stiffness0 = (2.0 * 0.9 / lag) ** 2  # ω for a damping ratio of 0.9 at this lag (2ζ/ω = lag)
     grids = (
-        rate0 * np.linspace(0.9, 1.1, 9),
+        np.append(rate0 * np.linspace(0.9, 1.1, 9), math.inf),
         accel0 * np.linspace(0.7, 1.3, 13),
         stiffness0 * np.geomspace(0.1, 10, 41),
     )
-    best = None
+    best = 0
     for _ in range(2):  # a coarse grid, then a finer one around its best
         rate, accel, stiffness = (g.ravel() for g in np.meshgrid(*grids, indexing="ij"))
-        servo = Servo(rate, accel, stiffness, lag)  # type: ignore[arg-type]  # arrays: every candidate at once
+        servo = Servo(rate, accel, stiffness, lag)  # arrays: every candidate at once
         n = len(rate)
-        model = servo.advance(np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, step), dt, len(angles))[1:]
-        best = int(np.argmin(np.sum((model - angles[:, None]) ** 2, axis=0)))
-        grids = tuple(v[best] * np.linspace(0.95, 1.05, 11) for v in (rate, accel, stiffness))
-    assert best is not None
+        err = np.zeros(n)
+        for step, measured_angles in steps:
+            model = servo.advance(np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, step), dt, len(measured_angles))
+            err += np.sum((model[1:] - measured_angles[:, None]) ** 2, axis=0) / step**2
+        best = int(np.argmin(err))
+        grids = tuple(v[best] * np.linspace(0.95, 1.05, 11) for v in (rate, accel, stiffness))  # inf stays inf
     return Servo(float(rate[best]), float(accel[best]), float(stiffness[best]), lag)
 
 
@@ -221,20 +228,8 @@ def measured(kind: CellKind, dt: float, *, key: Hashable) -> Response:
 
 
 def _measure(kind: CellKind, dt: float) -> Response:
-    """Step one cell's spin (to STEP_SPEED) and steering (by STEP_ANGLE) from rest and fit both channels."""
-    import mujoco
-
-    from twin.cells.base import CellBuild
-
-    spec = mujoco.MjSpec()
-    spec.option.timestep = dt
-    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as the contact plant integrates
-    row = mujoco.MjSpec()
-    kind.add_cell(row, CellBuild("c", (0.0, 0.0, kind.mount_height)), sleep=False)
-    spec.attach(row, frame=spec.worldbody.add_frame(), prefix="m")
-    model = spec.compile()
-    data = mujoco.MjData(model)
-    joints = kind.joints(model, ["mc"])
+    """Step one cell's spin (to STEP_SPEED) and steering (by STEP_ANGLE, then by SMALL_ANGLE) from rest; fit both."""
+    model, data, joints = cell(kind, dt)
     one = np.zeros(1, dtype=int)
     drives = kind.drives(kind.layout())
     spin_step = STEP_SPEED / drives.radius
@@ -247,13 +242,46 @@ def _measure(kind: CellKind, dt: float) -> Response:
         spins[k] = joints.spins(data, one)[0]
         angles[k] = joints.angles(data, one)[0]
     spin = fit(times, spins, spin_step)
-    if np.isnan(drives.direction).any():  # a kind that steers
-        return Response(spin, fit_servo(angles, STEP_ANGLE, dt, _steer_lag(model, data, joints, dt)))
-    return Response(spin, None)
+    if not np.isnan(drives.direction).any():  # a kind that does not steer
+        return Response(spin, None)
+    ramp = min(RAMP_STEER, 0.5 * float(np.max(np.diff(angles)) / dt))  # well below the slew limit
+    lag = max(_steer_lag(model, data, joints, dt, ramp), dt)  # an undamped servo still trails by a step
+    small = (SMALL_ANGLE, steer_step(model, data, joints, SMALL_ANGLE, steps))
+    return Response(spin, fit_servo([(STEP_ANGLE, angles), small], dt, lag))
 
 
-def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float) -> float:
-    """How far [s] the cell's steering trails a setpoint ramping at RAMP_STEER from rest, once settled.
+def cell(kind: CellKind, dt: float) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
+    """One cell of `kind` built as the contact plant builds its cells (PIDs, limits, inertias, implicitfast at `dt`)."""
+    import mujoco
+
+    from twin.cells.base import CellBuild
+
+    spec = mujoco.MjSpec()
+    spec.option.timestep = dt
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as the contact plant integrates
+    row = mujoco.MjSpec()
+    kind.add_cell(row, CellBuild("c", (0.0, 0.0, kind.mount_height)), sleep=False)
+    spec.attach(row, frame=spec.worldbody.add_frame(), prefix="m")
+    model = spec.compile()
+    return model, mujoco.MjData(model), kind.joints(model, ["mc"])
+
+
+def steer_step(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, angle: float, steps: int) -> np.ndarray:
+    """The cell's steering angles over `steps` physics steps from rest after a step of its setpoint to `angle`."""
+    import mujoco
+
+    mujoco.mj_resetData(model, data)
+    one = np.zeros(1, dtype=int)
+    joints.drive(data, one, np.array([angle]), np.zeros(1))
+    out = np.empty(steps)
+    for k in range(steps):
+        joints.advance(model, data, 1)
+        out[k] = joints.angles(data, one)[0]
+    return out
+
+
+def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float, ramp: float) -> float:
+    """How far [s] the cell's steering trails a setpoint ramping at `ramp` [rad/s] from rest, once settled.
 
     A steering setpoint reaches the contact plant's PID as a ramp (its slew limit turns every step of
     the allocation's into one), which the PID trails by a lag of its own: kv/kp, 20 ms on the default
@@ -267,9 +295,9 @@ def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, d
     steps = round(MEASURE_S / dt)
     lag = np.empty(steps)
     for k in range(steps):
-        joints.drive(data, one, np.array([RAMP_STEER * data.time]), np.zeros(1))
+        joints.drive(data, one, np.array([ramp * data.time]), np.zeros(1))
         joints.advance(model, data, 1)
-        lag[k] = (RAMP_STEER * data.time - joints.angles(data, one)[0]) / RAMP_STEER
+        lag[k] = (ramp * data.time - joints.angles(data, one)[0]) / ramp
     return float(lag[2 * steps // 3 :].mean())  # the last third, past the start's transient
 
 

@@ -6,12 +6,12 @@ and outfeed are the contact plant's (`twin.plant.friction`), but no cell is in t
 cell's steering and spin follow the allocation's setpoints through the response the contact
 plant's own cell shows (`twin.plant.response`, measured from one simulated cell of the kind: the
 spin a rate limit and a first-order lag, the steering a torque-limited servo), so a setpoint
-change is not instantaneous; and
-each parcel rests on its own carrier — a thin static-looking box under it (a mocap body placed
-under the parcel each control step, touching only that parcel) whose surface velocity
-(`geom_surfacevel`: a linear and an angular part, a rigid field) is, every physics step, the
-twist the cells under the parcel move it at (`twin.plant.carriers`: where they agree, their field;
-where they do not, the least-slip twist of quasi-static Coulomb sliding on the axes each cell grips).
+change is not instantaneous; and each parcel rests on its own carrier — a thin static-looking
+box under it (a mocap body placed under the parcel each control step, touching only that parcel)
+whose surface velocity (`geom_surfacevel`: a linear and an angular part, a rigid field) is, for
+every FIELD_HOLD physics steps, the twist the cells under the parcel move it at
+(`twin.plant.carriers`: where they agree, their field; where they do not, the least-squares fit
+of their velocities on the axes each cell grips).
 
 Why a carrier, not a top per cell: a parcel on the cells' own tops had a dozen contacts whose
 collision and constraint cost (46 µs a physics step on `conveyor`) matched the contact plant's
@@ -20,7 +20,7 @@ contacts, a few µs, whatever the grid. Left out with it: the load each cell car
 under a parcel weighs the same in the fit; a parcel partly over an edge is carried whole, where
 the contact plant holds it by the part still on the cells), the rollers' load (a parcel
 accelerating on the rollers slows them in the contact plant, never here), the rollers'
-curvature and rolling resistance, the response's overshoot and the free-wheeling cells' inertia.
+curvature and rolling resistance, and the free-wheeling cells' inertia.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 
 
 # physics steps a carrier's field is held for, at the stretch's mean state: at 2 ms, 10 ms, against the steering's
-# 20 ms lag (conveyor: 1.25 mm RMS against 1.23 with the field set every step)
+# 20 ms lag (conveyor: 1.29 mm RMS against 1.27 with the field set every step)
 FIELD_HOLD = 5
 
 

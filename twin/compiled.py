@@ -1,0 +1,53 @@
+"""The package's compiled loops (numba): cached on disk where it can write, compiled before any run's clock starts.
+
+A kernel is a plain function under `jit`, and registers beside it (`warm_with`) a call with tiny
+arguments of the types the plants pass. `warm_up()`, called by `twin.setup.prepare`, makes every
+registered call once per process, so no run's first control step, served step or environment step
+waits for numba: compiling them all takes about 4 s the first time, loading them from the disk
+cache 0.3 s.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+from collections.abc import Callable
+from typing import TypeVar
+
+from numba import njit
+
+F = TypeVar("F", bound=Callable[..., object])
+log = logging.getLogger("twin")
+KERNELS = ("twin.conveyor.allocation", "twin.plant.carriers", "twin.plant.response")  # the modules that have some
+_WARM_UPS: list[Callable[[], object]] = []
+_warm = False
+
+
+def jit(fn: F) -> F:
+    """`fn` compiled, its machine code cached beside its source or in numba's user cache (`NUMBA_CACHE_DIR`).
+
+    Where neither can be written (a read-only install without a home), numba refuses to cache: then
+    it is compiled once per process instead.
+    """
+    try:
+        return njit(cache=True)(fn)  # type: ignore[return-value]
+    except RuntimeError:
+        log.debug("numba cannot cache %s here: compiled once per process", fn.__name__)
+        return njit(fn)  # type: ignore[return-value]
+
+
+def warm_with(call: Callable[[], object]) -> None:
+    """Register `call` (a kernel's use with tiny arguments of its usual types) for `warm_up`."""
+    _WARM_UPS.append(call)
+
+
+def warm_up() -> None:
+    """Compile (or load) every kernel of the package, once per process."""
+    global _warm
+    if _warm:
+        return
+    for module in KERNELS:
+        importlib.import_module(module)
+    for call in _WARM_UPS:
+        call()
+    _warm = True
