@@ -24,9 +24,10 @@ _warm = False
 
 
 def jit(fn: F) -> F:
-    """`fn` compiled, its machine code cached beside its source or in numba's user cache (`NUMBA_CACHE_DIR`).
+    """`fn` compiled, its machine code cached where numba can write.
 
-    Where neither can be written (a read-only install without a home), numba refuses to cache: then
+    That is `NUMBA_CACHE_DIR`, else beside its source, else the user's cache (~/.cache/numba). Where
+    none can be written (a read-only install without a writable home), numba refuses to cache: then
     it is compiled once per process instead.
     """
     try:

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from twin.compiled import warm_up
 from twin.control.base import Controller, make_controller
 from twin.control.policy import ControllerPolicy, flow_separation
 from twin.episode import Episode, Result
@@ -81,6 +82,7 @@ def run(
         if not isinstance(scenario, Setup):
             stage("preparing (references, parcels, checks)")
         setup = scenario if isinstance(scenario, Setup) else prepare(scenario)
+        warm_up()  # a Setup made elsewhere (another process, a pickle) has not loaded the compiled loops here
         for message in setup.warnings:
             warnings.warn(message, TwinWarning, stacklevel=2)
         cfg = setup.scenario.controller

@@ -4,8 +4,9 @@ A cell's spin follows its setpoint as a rate-limited setpoint r(t) (at most `rat
 towards the target) through a first-order lag of time constant `tau`: ẏ = (r − y)/τ, solved in
 closed form, so a spin's state at any time follows from where it stood when its target last
 changed. Its steering is a position servo behind a slew-limited setpoint whose torque saturates:
-θ̈ = clip(ω²(r − θ) − ω²·lag·θ̇, ±accel), integrated per physics step for the cells near a parcel
-(a cell nobody drives costs nothing, whatever the size of the grid). A first-order steering lag
+θ̈ = clip(ω²(r − θ) − ω²·lag·θ̇, ±accel), integrated per physics step as MuJoCo's implicitfast
+integrates the contact plant's hinge, for the cells near a parcel (a cell nobody drives costs
+nothing, whatever the size of the grid). A first-order steering lag
 cannot start as slowly as the torque limit lets the real hinge: on `conveyor` its cells stood
 16.5° from their setpoints after the first 50 ms against the contact plant's 22.7°, and the
 parcels slipped a third less.
@@ -98,6 +99,8 @@ def follow(
 class Servo:
     """A steering hinge: setpoint slewed at `rate` [rad/s], θ̈ = clip(`stiffness`·(r − θ − `lag`·θ̇), ±`accel`).
 
+    Stepped as MuJoCo's implicitfast steps it (`advance`: the damping taken implicitly while unclamped).
+
     `stiffness` ω² [1/s²] is the PD's gain over the inertia, `lag` [s] its damping over its gain
     (how far it trails a ramp), `accel` [rad/s²] its torque limit over the inertia.
     """
@@ -112,9 +115,11 @@ class Servo:
     ) -> np.ndarray:
         """Angles (steps + 1, m) [rad] at every physics step, the state's first, `steps` of `dt` [s] from (θ, θ̇, r).
 
-        The state arrays (m,) are advanced in place, the damping implicit (as MuJoCo's implicitfast
-        integrates a PID's velocity term: stable whatever the gains), the change of rate clipped at the
-        torque limit. The parameters may be arrays (m,) too: `fit_servo` simulates every candidate at once.
+        The state arrays (m,) are advanced in place as MuJoCo's implicitfast steps the contact plant's
+        hinge: the PD's pull f = ω²(r − θ) − ω²·lag·θ̇ with its damping taken implicitly, Δθ̇ =
+        dt·f/(1 + dt·ω²·lag) (stable whatever the gains), or ±accel·dt where |f| is beyond the torque
+        limit (a clamped force has no velocity term). The parameters may be arrays (m,) too:
+        `fit_servo` simulates every candidate at once.
         """
         out = np.empty((steps + 1, len(angle)))
         _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), self.lag, dt, out)
@@ -138,10 +143,14 @@ def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt
     for i in range(len(angle)):
         y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
         slew, limit = rate[i] * dt, accel[i] * dt
-        gain, damped = stiffness[i] * dt, 1.0 + stiffness[i] * lag * dt
+        damping = stiffness[i] * lag
         for k in range(1, out.shape[0]):
             r += min(max(t - r, -slew), slew)
-            v += min(max((v + gain * (r - y)) / damped - v, -limit), limit)
+            pull = stiffness[i] * (r - y) - damping * v  # the PD's force over the inertia
+            if abs(pull) > accel[i]:  # clamped at the torque limit: no velocity term left to take implicitly
+                v += limit if pull > 0 else -limit
+            else:
+                v += dt * pull / (1.0 + dt * damping)
             y += dt * v
             out[k, i] = y
         angle[i], speed[i], setpoint[i] = y, v, r
@@ -192,26 +201,37 @@ def fit_servo(steps: Sequence[tuple[float, np.ndarray]], dt: float, lag: float) 
     """
     angles = steps[0][1]
     speed = np.diff(np.concatenate([[0.0], angles])) / dt
-    rate0 = float(np.max(speed))
+    rate0 = float(np.max(speed))  # above the slew limit by the hinge's own overshoot of speed
     accel0 = float(np.max(np.diff(np.concatenate([[0.0], speed])))) / dt
     stiffness0 = (2.0 * 0.9 / lag) ** 2  # ω for a damping ratio of 0.9 at this lag (2ζ/ω = lag)
-    grids = (
-        np.append(rate0 * np.linspace(0.9, 1.1, 9), math.inf),
-        accel0 * np.linspace(0.7, 1.3, 13),
-        stiffness0 * np.geomspace(0.1, 10, 41),
-    )
-    best = 0
-    for _ in range(2):  # a coarse grid, then a finer one around its best
+    grids = [
+        np.append(rate0 * np.linspace(0.6, 1.1, 11), math.inf),
+        accel0 * np.linspace(0.5, 1.5, 11),
+        stiffness0 * np.geomspace(0.01, 100, 41),
+    ]
+    spread = np.array([0.1, 0.1, 0.5])  # then ± these (relative; the stiffness's geometric) around the best
+    for _ in range(8):
         rate, accel, stiffness = (g.ravel() for g in np.meshgrid(*grids, indexing="ij"))
-        servo = Servo(rate, accel, stiffness, lag)  # arrays: every candidate at once
-        n = len(rate)
-        err = np.zeros(n)
-        for step, measured_angles in steps:
-            model = servo.advance(np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, step), dt, len(measured_angles))
-            err += np.sum((model[1:] - measured_angles[:, None]) ** 2, axis=0) / step**2
-        best = int(np.argmin(err))
-        grids = tuple(v[best] * np.linspace(0.95, 1.05, 11) for v in (rate, accel, stiffness))  # inf stays inf
-    return Servo(float(rate[best]), float(accel[best]), float(stiffness[best]), lag)
+        best = int(np.argmin(_misfit(Servo(rate, accel, stiffness, lag), steps, dt)))  # arrays: every candidate
+        at = np.array([rate[best], accel[best], stiffness[best]])
+        edge = [g[0] < g[-1] and v in (g[0], g[-1]) for g, v in zip(grids, at, strict=True)]
+        spread = np.where(edge, spread, 0.5 * spread)  # a best on a grid's edge: re-centre at the same spread
+        grids = [
+            at[0] * np.linspace(1 - spread[0], 1 + spread[0], 11),
+            at[1] * np.linspace(1 - spread[1], 1 + spread[1], 11),
+            at[2] * np.geomspace(1 / (1 + spread[2]), 1 + spread[2], 11),
+        ]
+    return Servo(float(at[0]), float(at[1]), float(at[2]), lag)
+
+
+def _misfit(servo: Servo, steps: Sequence[tuple[float, np.ndarray]], dt: float) -> np.ndarray:
+    """Each candidate's (the servo's parameters are arrays) squared error over `steps`, each relative to its size."""
+    n = len(np.atleast_1d(servo.rate))
+    err = np.zeros(n)
+    for step, measured_angles in steps:
+        model = servo.advance(np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, step), dt, len(measured_angles))
+        err += np.sum((model[1:] - measured_angles[:, None]) ** 2, axis=0) / step**2
+    return err
 
 
 _MEASURED: dict[Hashable, Response] = {}
@@ -245,9 +265,15 @@ def _measure(kind: CellKind, dt: float) -> Response:
     if not np.isnan(drives.direction).any():  # a kind that does not steer
         return Response(spin, None)
     ramp = min(RAMP_STEER, 0.5 * float(np.max(np.diff(angles)) / dt))  # well below the slew limit
-    lag = max(_steer_lag(model, data, joints, dt, ramp), dt)  # an undamped servo still trails by a step
-    small = (SMALL_ANGLE, steer_step(model, data, joints, SMALL_ANGLE, steps))
-    return Response(spin, fit_servo([(STEP_ANGLE, angles), small], dt, lag))
+    lag = _steer_lag(model, data, joints, dt, ramp, steps)
+    window = steps
+    while 10 * lag > window * dt and window < 20 * steps:  # a slow servo: record it for ten of its lags
+        window = min(round(10 * lag / dt) + 1, 20 * steps)
+        lag = _steer_lag(model, data, joints, dt, ramp, window)
+    lag = max(lag, dt)  # an undamped servo still trails by a step
+    big = angles if window == steps else steer_step(model, data, joints, STEP_ANGLE, window)
+    small = steer_step(model, data, joints, SMALL_ANGLE, window)
+    return Response(spin, fit_servo([(STEP_ANGLE, big), (SMALL_ANGLE, small)], dt, lag))
 
 
 def cell(kind: CellKind, dt: float) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
@@ -280,7 +306,9 @@ def steer_step(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, a
     return out
 
 
-def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float, ramp: float) -> float:
+def _steer_lag(
+    model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float, ramp: float, steps: int
+) -> float:
     """How far [s] the cell's steering trails a setpoint ramping at `ramp` [rad/s] from rest, once settled.
 
     A steering setpoint reaches the contact plant's PID as a ramp (its slew limit turns every step of
@@ -292,7 +320,6 @@ def _steer_lag(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, d
 
     mujoco.mj_resetData(model, data)
     one = np.zeros(1, dtype=int)
-    steps = round(MEASURE_S / dt)
     lag = np.empty(steps)
     for k in range(steps):
         joints.drive(data, one, np.array([ramp * data.time]), np.zeros(1))

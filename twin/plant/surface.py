@@ -83,15 +83,6 @@ class SurfacePlant(FrictionPlant):
         self._under, self._owner, self._offsets = np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros((0, 2))
         self._end = (np.zeros(0), np.zeros(0))  # their directions [rad] and spins [rad/s] at the end of the step
         self._ready(setup, reach=setup.cell.reach, touch=self._touch)
-        # the carriers' fit compiles on its first call: here, before the run's clock starts (cached on disk after)
-        carried_twists(
-            np.zeros((1, 2)),
-            np.zeros(1, dtype=int),
-            np.zeros((1, 1)),
-            np.zeros((1, 1)),
-            np.ones((1, 2)),
-            np.zeros((1, 3)),
-        )
 
     @classmethod
     def from_setup(cls, setup: Setup) -> SurfacePlant:
