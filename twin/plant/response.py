@@ -368,18 +368,12 @@ class CellStates:
         """
         servo = self.response.steer
         steers = self._steers[cells]
-        out = np.empty((steps + 1, len(cells)))
+        out = np.tile(self.angle_now[cells], (steps + 1, 1))
         if servo is None or not steers.any():
-            out[:] = self.angle_now[cells]
             return out
-        moving = cells if steers.all() else cells[steers]
+        moving = cells[steers]
         angle, rate, setpoint = self.angle_now[moving], self.rate[moving], self.setpoint[moving]
-        turned = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
-        if moving is cells:
-            out = turned
-        else:
-            out[:] = self.angle_now[cells]
-            out[:, steers] = turned
+        out[:, steers] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
         self.angle_now[moving], self.rate[moving], self.setpoint[moving] = angle, rate, setpoint
         return out
 
