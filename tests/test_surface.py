@@ -13,7 +13,7 @@ from twin import load_scenario, prepare, run
 from twin.cli import main
 from twin.conveyor.allocation import inside
 from twin.plant.carriers import carried_twist, carried_twists
-from twin.plant.response import CellStates, Channel, Response, Servo, cell, measured, steer_step
+from twin.plant.response import RAMP_STEER, CellStates, Channel, Response, Servo, cell, measured, steer_step
 from twin.plant.surface import SurfacePlant
 
 SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
@@ -98,7 +98,7 @@ def test_a_rate_limited_channel_ramps_then_lags_by_its_time_constant():
 def test_the_first_steps_steering_is_the_contact_plants():
     """From rest, the cells under the parcel turn as the contact plant's hinges do (a first-order lag was 6° ahead).
 
-    The contact plant's most loaded hinges trail by up to 4.5° more: the model is an unloaded cell's.
+    Each at its load: a cell under more of the parcel's weight turns slower (its contacts' friction).
     """
     from twin.episode import held_rollout
     from twin.plant.contact import ContactPlant
@@ -191,22 +191,74 @@ def test_the_response_is_fitted_to_the_contact_plants_own_cell():
     assert wheel.steer is None and wheel.spin.rate > 100.0
 
 
+@pytest.fixture(scope="module")
+def loaded():
+    """The default cell measured carrying 8 and 16 N of friction load (a 5 kg parcel on six cells: 8.2 N)."""
+    setup = prepare(load_scenario("conveyor"))
+    cfg = setup.scenario.conveyor
+    return setup, measured(setup.cell, cfg.timestep, key=("test", cfg), loads=(8.0, 16.0), friction=cfg.friction)
+
+
+@pytest.mark.parametrize("load", [4.0, 8.0, 16.0])  # between the measured loads, and at each
+def test_a_loaded_cell_trails_by_its_contacts_friction_and_steps_as_its_fitted_servo(loaded, load):
+    """A cell under a parcel's share: its lag behind a ramp grows by the kinetic friction torque μ·N·ℓ over kp.
+
+    ℓ: a capsule roller touches a flat bottom at its caps' centres, length/2 − radius from its own.
+    The servo for the load (fitted where measured, interpolated between) steps as the loaded cell does.
+    """
+    setup, response = loaded
+    cfg = setup.scenario.conveyor
+    servo = response.steering(np.array([load]))
+    lever = 0.5 * cfg.roller_length - cfg.roller_radius
+    assert servo.lag - response.steer.lag == pytest.approx(load * lever / cfg.steer_kp / RAMP_STEER, rel=0.05)
+    model, data, joints = cell(setup.cell, cfg.timestep, load=load, friction=cfg.friction)
+    for step in (math.pi / 2, 0.05):
+        physics = steer_step(model, data, joints, step, 150)
+        errors = [
+            np.sqrt(np.mean((s.advance(*np.zeros((3, 1)), np.array([step]), cfg.timestep, 150)[1:, 0] - physics) ** 2))
+            for s in (servo, response.steer)
+        ]
+        assert errors[0] < 0.015 * step  # within 1.5 % of the step, RMS
+        assert errors[0] < errors[1]  # closer than the unloaded servo
+
+
+def test_at_no_load_the_steering_is_the_unloaded_cells(loaded):
+    _, response = loaded
+    servo = response.steering(np.zeros(2))
+    for name in ("rate", "accel", "stiffness", "lag"):
+        np.testing.assert_array_equal(getattr(servo, name), getattr(response.steer, name))
+
+
+def test_each_parcels_weight_is_borne_by_the_cells_centred_beneath_it():
+    """The friction loads on the cells sum to μ·m·g of the parcel, on the cells whose centres its footprint covers."""
+    plant = _plant()
+    shape = plant.shapes[0]
+    assert shape.area == pytest.approx(0.3 * 0.2)  # the default parcel's footprint
+    pose = plant.observe()[0]  # where the step's loads are found
+    _hold(plant, [0.2, 0.0, 0.0], 1)
+    weight = min(load_scenario("conveyor").conveyor.friction, shape.friction) * shape.mass * 9.81
+    assert plant._load.sum() == pytest.approx(weight)
+    beneath = inside(plant.layout.centers[plant._near], pose, shape, 0.0)
+    loaded_cells = plant._load > 0.0
+    assert loaded_cells.sum() >= 4  # a parcel rests on several cells
+    np.testing.assert_array_equal(loaded_cells, beneath)
+    np.testing.assert_allclose(plant._load[loaded_cells], weight / loaded_cells.sum())
+
+
 # --- the same cells, the same scenarios, as the contact plant ---
 
 
 def test_the_figure_eight_agrees_with_the_contact_plant():
-    """Issue 23's agreement targets on `conveyor`: slip RMS within 30 % (met), RMS within 0.5 mm (missed: 0.58).
+    """Issue 23's agreement targets on `conveyor`: slip RMS within 30 %, RMS within 0.5 mm (measured: 0.44).
 
     The slip is its first step's (the cells turning from rest), a little lower than the contact
-    plant's: its most loaded hinges turn slower than the unloaded cell the servo is fitted to. The RMS
-    is held apart mostly by the start (4.6 against 7.9 mm over the first second), then by a sideways
-    creep in the turns (0.76 mm/s against 0.10: MuJoCo's soft friction holding the centripetal
-    acceleration; docs/models.md).
+    plant's. What is left of the RMS's gap is mostly the start, then a sideways creep in the turns
+    (0.76 mm/s against 0.10: MuJoCo's soft friction holding the centripetal acceleration; docs/models.md).
     """
     surface = run(load_scenario("conveyor", {"plant.kind": "surface"})).metrics
     contact = run(load_scenario("conveyor", {"plant.kind": "contact"})).metrics
     assert surface["status"] == contact["status"] == "ok" and surface["plant"] == "surface"
-    assert abs(surface["rms_pos"] - contact["rms_pos"]) < 7.5e-4
+    assert abs(surface["rms_pos"] - contact["rms_pos"]) < 5e-4
     assert 0.7 * contact["slip_rms"] < surface["slip_rms"] < contact["slip_rms"]
     for key in ("physics_us_per_step", "rollers", "roller_bodies", "tilt_max_deg", "roller_speed_error_rms"):
         assert key in surface

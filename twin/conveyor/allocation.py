@@ -140,9 +140,11 @@ class DriveSet:
     residual: np.ndarray | None = None  # (N,) twist each parcel's rollers cannot deliver [m/s] (qp)
     solve_ms: float = 0.0  # time in the allocation QPs this step [ms]
     # with a `touch` margin: the cells whose tops a current footprint touches, per parcel in turn (each
-    # parcel's sorted), and the parcel each is under (the surface plant's load); else empty
+    # parcel's sorted), the parcel each is under and whether it bears its weight (the surface plant's
+    # carrier fit and load); else empty
     touching: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     touched_by: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    bearing: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))  # touching cells centred beneath it
 
 
 class QpStage:
@@ -243,16 +245,18 @@ def drive_set(
     reached = []
     under = []  # per parcel: the cells beneath its footprint (qp)
     touching = []  # per parcel: the cells within `touch` of its footprint
+    bearing = []  # per parcel: which of those have their centres beneath it
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
         grow = shape.radius + max(margin, reach)
         stack = np.vstack([pose[None], horizon])
         cells = layout.cells_near(stack[:, :2].min(axis=0) - grow, stack[:, :2].max(axis=0) + grow)
         pts = layout.centers[cells]
-        if touch > 0.0:  # one projection for the three margins
-            now, near, touched = inside(pts, pose, shape, margin, reach, touch)
+        if touch > 0.0:  # one projection for the four margins
+            now, near, touched, beneath = inside(pts, pose, shape, margin, reach, touch, 0.0)
             reached.append(cells[near])
             touching.append(cells[touched])
+            bearing.append(beneath[touched])
         elif reach > 0.0:
             now, near = inside(pts, pose, shape, margin, reach)
             reached.append(cells[near])
@@ -294,7 +298,11 @@ def drive_set(
     extra = {}
     if touching:
         counts = [len(c) for c in touching]
-        extra = {"touching": np.concatenate(touching), "touched_by": np.repeat(np.arange(len(touching)), counts)}
+        extra = {
+            "touching": np.concatenate(touching),
+            "touched_by": np.repeat(np.arange(len(touching)), counts),
+            "bearing": np.concatenate(bearing),
+        }
     return DriveSet(
         cells=cells,
         owner=owner,

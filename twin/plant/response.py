@@ -17,7 +17,10 @@ both channels to the step responses, the steering's lag measured behind a ramp. 
 steerable roller (measured with dt = 2 ms; tests/test_surface.py checks them against the physics):
 the spin ramps at 950 rad/s² (torque limit over inertia: 915; a 0.3 m/s step in 13 ms) with
 τ = 0.29 ms; the steering slews at 20 rad/s (its `steer_slewmax`), accelerates at most at
-≈ 435 rad/s² (its torque limit over inertia) and trails a ramp by 20.0 ms (its kv/kp).
+≈ 435 rad/s² (its torque limit over inertia) and trails a ramp by 20.0 ms (its kv/kp). Carrying a
+parcel's share, the steering is slower: measured under friction loads μ·N (a plate pressing on the
+cell), it trails a ramp longer by the friction torque of its contacts, μ·N·ℓ, over kp (4.1 ms at
+8.2 N), and each cell is stepped with the servo of its own load (`Response.steering`).
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from twin.compiled import jit, warm_with
+from twin.models import GRAVITY
 
 if TYPE_CHECKING:
     import mujoco
@@ -41,6 +45,7 @@ STEP_ANGLE = 0.5 * math.pi  # steering step measured [rad]: the largest the allo
 MEASURE_S = 0.3  # how long each step response is recorded [s]
 SMALL_ANGLE = 0.05  # a small steering step [rad], where the servo is linear (its stiffness shows)
 RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], at most half the slew limit
+PLATE_HALF = 0.01  # half thickness of the plate a loaded cell is measured under [m]
 
 
 @dataclass(frozen=True)
@@ -102,13 +107,14 @@ class Servo:
     Stepped as MuJoCo's implicitfast steps it (`advance`: the damping taken implicitly while unclamped).
 
     `stiffness` ω² [1/s²] is the PD's gain over the inertia, `lag` [s] its damping over its gain
-    (how far it trails a ramp), `accel` [rad/s²] its torque limit over the inertia.
+    (how far it trails a ramp), `accel` [rad/s²] its torque limit over the inertia. Each may be an
+    array (m,) instead: one servo per fitted candidate, or per cell at its load.
     """
 
-    rate: float
-    accel: float
-    stiffness: float
-    lag: float
+    rate: float | np.ndarray
+    accel: float | np.ndarray
+    stiffness: float | np.ndarray
+    lag: float | np.ndarray
 
     def advance(
         self, angle: np.ndarray, speed: np.ndarray, setpoint: np.ndarray, target: np.ndarray, dt: float, steps: int
@@ -119,18 +125,18 @@ class Servo:
         hinge: the PD's pull f = ω²(r − θ) − ω²·lag·θ̇ with its damping taken implicitly, Δθ̇ =
         dt·f/(1 + dt·ω²·lag) (stable whatever the gains), or ±accel·dt where |f| is beyond the torque
         limit (a clamped force has no velocity term). The parameters may be arrays (m,) too:
-        `fit_servo` simulates every candidate at once.
+        `fit_servo` simulates every candidate at once, the surface plant every cell at its own load.
         """
         out = np.empty((steps + 1, len(angle)))
-        _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), self.lag, dt, out)
+        _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), dt, out)
         return out
 
-    def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Rate, accel and stiffness as arrays (m,), as the compiled loop takes them (writable, contiguous)."""
-        rate, accel, stiffness = (
-            np.array(np.broadcast_to(v, (m,)), dtype=float) for v in (self.rate, self.accel, self.stiffness)
+    def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Rate, accel, stiffness and lag as arrays (m,), as the compiled loop takes them (writable, contiguous)."""
+        rate, accel, stiffness, lag = (
+            np.array(np.broadcast_to(v, (m,)), dtype=float) for v in (self.rate, self.accel, self.stiffness, self.lag)
         )
-        return rate, accel, stiffness
+        return rate, accel, stiffness, lag
 
 
 @jit
@@ -143,7 +149,7 @@ def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt
     for i in range(len(angle)):
         y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
         slew, limit = rate[i] * dt, accel[i] * dt
-        damping = stiffness[i] * lag
+        damping = stiffness[i] * lag[i]
         for k in range(1, out.shape[0]):
             r += min(max(t - r, -slew), slew)
             pull = stiffness[i] * (r - y) - damping * v  # the PD's force over the inertia
@@ -161,10 +167,32 @@ warm_with(lambda: Servo(1.0, 1.0, 1.0, 0.01).advance(np.zeros(1), np.zeros(1), n
 
 @dataclass(frozen=True)
 class Response:
-    """A cell's actuators: `spin` [rad/s] always, `steer` [rad] where the kind steers (None: a fixed direction)."""
+    """A cell's actuators: `spin` [rad/s] always, `steer` [rad] where the kind steers (None: a fixed direction).
+
+    `loaded`: the steering servos fitted to the cell carrying friction loads (μ·N [N], ascending, the
+    first at no load), or none measured; `steering` interpolates between them.
+    """
 
     spin: Channel
     steer: Servo | None
+    loaded: tuple[tuple[float, Servo], ...] = ()
+
+    def steering(self, load: np.ndarray) -> Servo:
+        """The steering servo of cells carrying friction loads `load` (m,) [N], one parameter set per cell.
+
+        Each parameter interpolated linearly in the load between the measured ones (the slew limit
+        as its inverse, so an unlimited slew is 0), held at the last beyond it.
+        """
+        assert self.steer is not None and self.loaded  # a kind that steers, measured under loads
+        at = np.array([point for point, _ in self.loaded])
+        servos = [servo for _, servo in self.loaded]
+
+        def field(name: str) -> np.ndarray:
+            return np.interp(load, at, [getattr(servo, name) for servo in servos])
+
+        with np.errstate(divide="ignore"):
+            rate = 1.0 / np.interp(load, at, [1.0 / servo.rate for servo in servos])
+        return Servo(rate, field("accel"), field("stiffness"), field("lag"))
 
 
 def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
@@ -237,18 +265,27 @@ def _misfit(servo: Servo, steps: Sequence[tuple[float, np.ndarray]], dt: float) 
 _MEASURED: dict[Hashable, Response] = {}
 
 
-def measured(kind: CellKind, dt: float, *, key: Hashable) -> Response:
-    """The response of one unloaded cell of `kind` as the contact plant simulates it at physics step `dt` [s].
+def measured(
+    kind: CellKind, dt: float, *, key: Hashable, loads: Sequence[float] = (), friction: float = 1.0
+) -> Response:
+    """The response of one cell of `kind` as the contact plant simulates it at physics step `dt` [s].
 
-    `key` names the kind's settings (the conveyor table): a kind measured once is not measured again.
+    `loads` [N]: friction loads μ·N (μ = `friction`) its steering is also measured carrying (a
+    parcel's share pressing on it), for `Response.steering`. `key` names the kind's settings (the
+    conveyor table): a kind measured once at the same loads is not measured again.
     """
-    if key not in _MEASURED:
-        _MEASURED[key] = _measure(kind, dt)
-    return _MEASURED[key]
+    full = (key, tuple(loads), friction)
+    if full not in _MEASURED:
+        _MEASURED[full] = _measure(kind, dt, tuple(loads), friction)
+    return _MEASURED[full]
 
 
-def _measure(kind: CellKind, dt: float) -> Response:
-    """Step one cell's spin (to STEP_SPEED) and steering (by STEP_ANGLE, then by SMALL_ANGLE) from rest; fit both."""
+def _measure(kind: CellKind, dt: float, loads: tuple[float, ...], friction: float) -> Response:
+    """Step one cell's spin (to STEP_SPEED) and steering (by STEP_ANGLE, then by SMALL_ANGLE) from rest; fit both.
+
+    The steering is measured unloaded, then carrying each of `loads`, the spin standing still: a
+    parcel that moves with its cells slides over them only as they turn under it.
+    """
     model, data, joints = cell(kind, dt)
     one = np.zeros(1, dtype=int)
     drives = kind.drives(kind.layout())
@@ -264,6 +301,22 @@ def _measure(kind: CellKind, dt: float) -> Response:
     spin = fit(times, spins, spin_step)
     if not np.isnan(drives.direction).any():  # a kind that does not steer
         return Response(spin, None)
+    steer = _fit_steering(model, data, joints, dt, angles)
+    if not loads:
+        return Response(spin, steer)
+    carrying = []
+    for load in loads:
+        model, data, joints = cell(kind, dt, load=load, friction=friction)
+        first = steer_step(model, data, joints, STEP_ANGLE, steps)
+        carrying.append((load, _fit_steering(model, data, joints, dt, first)))
+    return Response(spin, steer, ((0.0, steer), *carrying))
+
+
+def _fit_steering(
+    model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, dt: float, angles: np.ndarray
+) -> Servo:
+    """The servo fitted to the cell's steering, `angles` its first STEP_ANGLE step's (per physics step)."""
+    steps = len(angles)
     ramp = min(RAMP_STEER, 0.5 * float(np.max(np.diff(angles)) / dt))  # well below the slew limit
     lag = _steer_lag(model, data, joints, dt, ramp, steps)
     window = steps
@@ -273,11 +326,18 @@ def _measure(kind: CellKind, dt: float) -> Response:
     lag = max(lag, dt)  # an undamped servo still trails by a step
     big = angles if window == steps else steer_step(model, data, joints, STEP_ANGLE, window)
     small = steer_step(model, data, joints, SMALL_ANGLE, window)
-    return Response(spin, fit_servo([(STEP_ANGLE, big), (SMALL_ANGLE, small)], dt, lag))
+    return fit_servo([(STEP_ANGLE, big), (SMALL_ANGLE, small)], dt, lag)
 
 
-def cell(kind: CellKind, dt: float) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
-    """One cell of `kind` built as the contact plant builds its cells (PIDs, limits, inertias, implicitfast at `dt`)."""
+def cell(
+    kind: CellKind, dt: float, *, load: float = 0.0, friction: float = 1.0
+) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
+    """One cell of `kind` built as the contact plant builds its cells (PIDs, limits, inertias, implicitfast at `dt`).
+
+    With a `load` [N]: a plate resting on its top, free only to rise and fall, pressing on it with
+    load/`friction` (the cell's contacts can then carry friction forces summing to `load`), touching
+    it as a parcel does (condim 3, `friction`); the model starts with the plate settled.
+    """
     import mujoco
 
     from twin.cells.base import CellBuild
@@ -285,11 +345,31 @@ def cell(kind: CellKind, dt: float) -> tuple[mujoco.MjModel, mujoco.MjData, Cell
     spec = mujoco.MjSpec()
     spec.option.timestep = dt
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST  # as the contact plant integrates
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     row = mujoco.MjSpec()
     kind.add_cell(row, CellBuild("c", (0.0, 0.0, kind.mount_height)), sleep=False)
     spec.attach(row, frame=spec.worldbody.add_frame(), prefix="m")
+    if load > 0.0:
+        plate = spec.worldbody.add_body(name="plate", pos=[0.0, 0.0, kind.top + PLATE_HALF])
+        plate.add_joint(name="plate", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
+        side = 2.0 * kind.reach
+        plate.add_geom(
+            name="plate",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=[side, side, PLATE_HALF],
+            mass=load / (friction * GRAVITY),
+            contype=0,
+            conaffinity=0,
+        )
+        spec.add_pair(geomname1="plate", geomname2="mc", condim=3, friction=[friction] * 2 + [0.005, 0.0001, 0.0001])
     model = spec.compile()
-    return model, mujoco.MjData(model), kind.joints(model, ["mc"])
+    data = mujoco.MjData(model)
+    joints = kind.joints(model, ["mc"])
+    if load > 0.0:  # settle the plate on the cell, and start every measurement from there
+        mujoco.mj_step(model, data, nstep=round(MEASURE_S / dt))
+        model.qpos0[:] = data.qpos
+        mujoco.mj_resetData(model, data)
+    return model, data, joints
 
 
 def steer_step(model: mujoco.MjModel, data: mujoco.MjData, joints: CellJoints, angle: float, steps: int) -> np.ndarray:
@@ -361,16 +441,19 @@ class CellStates:
         y0, r0, target = self.spin[:, cells]
         return follow(y0, r0, target, dt, *self._terms)
 
-    def steer(self, cells: np.ndarray, dt: float, steps: int) -> np.ndarray:
+    def steer(self, cells: np.ndarray, dt: float, steps: int, load: np.ndarray | None = None) -> np.ndarray:
         """Directions [rad] (steps + 1, m) of `cells` (m,, sorted) now and after each of `steps` physics steps of `dt`.
 
-        Their servos advance; a cell that cannot steer keeps its direction.
+        Their servos advance, each at its friction `load` (m,) [N] where the response was measured
+        under loads (`Response.steering`); a cell that cannot steer keeps its direction.
         """
         servo = self.response.steer
         steers = self._steers[cells]
         out = np.tile(self.angle_now[cells], (steps + 1, 1))
         if servo is None or not steers.any():
             return out
+        if load is not None and self.response.loaded:
+            servo = self.response.steering(load[steers])
         moving = cells[steers]
         angle, rate, setpoint = self.angle_now[moving], self.rate[moving], self.setpoint[moving]
         out[:, steers] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)

@@ -16,21 +16,24 @@ of their velocities on the axes each cell grips).
 Why a carrier, not a top per cell: a parcel on the cells' own tops had a dozen contacts whose
 collision and constraint cost (46 µs a physics step on `conveyor`) matched the contact plant's
 pooled, sleeping rollers (50 µs), so the tier was no faster; a carrier is one box–box pair, four
-contacts, a few µs, whatever the grid. Left out with it: the load each cell carries (every cell
-under a parcel weighs the same in the fit; a parcel partly over an edge is carried whole, where
-the contact plant holds it by the part still on the cells), the rollers' load (a parcel
-accelerating on the rollers slows them in the contact plant, never here), the rollers'
-curvature and rolling resistance, and the free-wheeling cells' inertia.
+contacts, a few µs, whatever the grid. Left out with it: how unevenly the cells bear a parcel (in
+the fit every cell under it counts the same, and the cells centred beneath it share its weight
+evenly, which slows their steering as their contacts' friction does the contact plant's; a parcel
+partly over an edge is carried whole, where the contact plant holds it by the part still on the
+cells), the load on the spins (a parcel accelerating on the rollers slows them in the contact
+plant, never here), the rollers' curvature and rolling resistance, and the free-wheeling cells' inertia.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
 from twin.conveyor.mjcf import compiled_model, parked_position
+from twin.models import GRAVITY
 from twin.plant.carriers import carried_twists, cell_grip
 from twin.plant.friction import FrictionPlant
 from twin.plant.response import CellStates, measured
@@ -38,6 +41,7 @@ from twin.plant.roller_bank import motion_guard
 
 if TYPE_CHECKING:
     from twin.conveyor.allocation import DriveSet
+    from twin.conveyor.parcels import ParcelShape
     from twin.setup import Setup
 
 
@@ -46,10 +50,24 @@ if TYPE_CHECKING:
 FIELD_HOLD = 5
 
 
+def steering_loads(shapes: Sequence[ParcelShape], friction: float, pitch: float) -> tuple[float, float]:
+    """Friction loads [N] to measure the steering under: up to twice the heaviest flat parcel's share of a cell.
+
+    A parcel lying flat rests on about area/pitch² cells; one partly off the surface or on few
+    cells loads them more, up to the last measured load (`Response.steering` holds it beyond).
+    """
+    share = max(min(friction, s.friction) * s.mass * GRAVITY * pitch**2 / s.area for s in shapes)
+    return share, 2.0 * share
+
+
+def every_shape(setup: Setup) -> tuple[ParcelShape, ...]:
+    """Every parcel the run may carry: its own and, in a flow, every one the flow may bring."""
+    return tuple(setup.shapes) if setup.flow is None else (*setup.shapes, *setup.flow.shapes)
+
+
 def carrier_half(setup: Setup) -> float:
     """Half side of a parcel's carrier [m]: the largest parcel at any heading, wherever it moves within a step."""
-    shapes = setup.shapes if setup.flow is None else (*setup.shapes, *setup.flow.shapes)
-    return max(shape.radius for shape in shapes) + motion_guard(setup)
+    return max(shape.radius for shape in every_shape(setup)) + motion_guard(setup)
 
 
 class SurfacePlant(FrictionPlant):
@@ -73,7 +91,17 @@ class SurfacePlant(FrictionPlant):
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = np.where(stuck, faults.stuck_angle, drives.direction)
         held = np.where(np.isnan(fixed), 0.0, fixed)
-        self.response = measured(self.cell, self.dt, key=(cfg, self.dt))
+        self.response = measured(
+            self.cell,
+            self.dt,
+            key=(cfg, self.dt),
+            loads=steering_loads(every_shape(setup), cfg.friction, self.layout.pitch),
+            friction=cfg.friction,
+        )
+        self._friction = cfg.friction
+        self._weight = np.zeros(n)  # the friction load μ·m·g each parcel slot's parcel puts on its cells [N]
+        self.shapes_changed()
+        self._load: np.ndarray = np.zeros(0)  # the friction load on each of `_near` this step [N]
         self.states = CellStates(self.response, held, fixed, faults.dead)
         self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
@@ -87,6 +115,10 @@ class SurfacePlant(FrictionPlant):
     @classmethod
     def from_setup(cls, setup: Setup) -> SurfacePlant:
         return cls(setup)
+
+    def shapes_changed(self) -> None:
+        mu = np.array([min(self._friction, shape.friction) for shape in self.shapes])
+        self._weight = mu * np.array([shape.mass for shape in self.shapes]) * GRAVITY
 
     def cell_angles(self) -> np.ndarray:
         return self.states.angle_now
@@ -109,6 +141,11 @@ class SurfacePlant(FrictionPlant):
         # the cells each parcel rests on (the allocation's footprint test, grown by the cells' top half)
         self._under, self._owner = np.searchsorted(near, drive.touching), drive.touched_by
         self._offsets = self.layout.centers[drive.touching] - poses[self._owner, :2]
+        # each parcel's weight borne evenly by the cells centred beneath it (a roller's contacts are near its centre)
+        bearing = drive.bearing
+        count = np.bincount(self._owner[bearing], minlength=len(self.shapes))[self._owner]
+        share = np.where(bearing, self._weight[self._owner] / np.maximum(count, 1), 0.0)
+        self._load = np.bincount(self._under, weights=share, minlength=len(near))
         mocap = self.data.mocap_pos
         mocap[self._mocap] = self._parked
         mocap[self._mocap[on], :2] = poses[on, :2]
@@ -127,7 +164,7 @@ class SurfacePlant(FrictionPlant):
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
         spin = self.states.spins(self._near, np.append(mid, end))
-        steps = self.states.steer(self._near, self.dt, self.substeps)
+        steps = self.states.steer(self._near, self.dt, self.substeps, self._load)
         halfway = 0.5 * (steps[:-1] + steps[1:])  # each physics step's mean direction
         angle = np.add.reduceat(halfway, np.cumsum(lengths) - lengths, axis=0) / lengths[:, None]
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
