@@ -73,6 +73,7 @@ class FrictionPlant:
         self._warnings = warning_counts(self.data)
         self._camera: Camera | None = None
         self._frame_every = 0
+        self._read: tuple[np.ndarray, np.ndarray] | None = None  # `_state`'s, until the state changes
 
     def _ready(self, setup: Setup, *, reach: float, touch: float = 0.0) -> None:
         """Once the subclass set up its cells: the allocation stage, the state computed, the horizons at rest.
@@ -94,15 +95,27 @@ class FrictionPlant:
             touch=touch,
         )
         mujoco.mj_forward(self.model, self.data)
+        self._read = None
         self._predicted = [pose[None] for pose in self.observe()]
         self._warnings = warning_counts(self.data)
 
     def observe(self) -> np.ndarray:
-        return self.parcels.poses(self.data)
+        return self._state()[0].copy()
 
     def twists(self) -> np.ndarray:
         """Parcel-frame (v_x, v_y, ω) of every parcel, from MuJoCo's velocities."""
-        return twist_to_body(self.parcels.velocities(self.data), self.observe()[:, 2])
+        poses, velocities = self._state()
+        return twist_to_body(velocities, poses[:, 2])
+
+    def _state(self) -> tuple[np.ndarray, np.ndarray]:
+        """The parcels' poses and world velocities (N, 3), read from MuJoCo once per state.
+
+        A control step reads them four times (the sensor, the allocation, the log, the carriers);
+        they change only in the physics and where a slot is placed or parked, which forget them.
+        """
+        if self._read is None:
+            self._read = (self.parcels.poses(self.data), self.parcels.velocities(self.data))
+        return self._read
 
     def expect(self, predicted: Sequence[np.ndarray]) -> None:
         """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
@@ -153,6 +166,7 @@ class FrictionPlant:
         self.driven = drive.cells
         start = time.perf_counter()
         self._physics()
+        self._read = None  # the physics moved the parcels
         self._physics_s += time.perf_counter() - start
         self._physics_steps += self.substeps
         self._measure(u, drive, start_pose)
@@ -189,8 +203,7 @@ class FrictionPlant:
 
     def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
-        vel = self.parcels.velocities(self.data)
-        poses = self.observe()
+        poses, vel = self._state()
         commanded = to_world(u[:, :2], poses[:, 2])
         log = self.log
         log.body_pose.append(start_pose)
@@ -237,6 +250,7 @@ class FrictionPlant:
     def place(self, j: int, shape: ParcelShape, pose: np.ndarray, twist: np.ndarray, limits: np.ndarray) -> None:
         """Put parcel slot j (a box) on the cells at `pose` moving with parcel-frame `twist` (a flow's arrival)."""
         self.slots.place(j, shape, pose, twist)
+        self._read = None
         self.active[j] = True
         self.shapes_changed()
 
@@ -246,6 +260,7 @@ class FrictionPlant:
     def park(self, j: int, pose: np.ndarray) -> None:
         """Take slot j off the surface to `pose`, at rest, floating without contacts (held by gravity compensation)."""
         self.slots.park(j, pose)
+        self._read = None
         self.active[j] = False
 
     def parcel_contacts(self, slots: np.ndarray) -> set[tuple[int, int]]:

@@ -28,6 +28,7 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -56,48 +57,67 @@ class Channel:
     tau: float
 
     def at(self, y0: np.ndarray, r0: np.ndarray, target: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Output y and rate-limited setpoint r (k, m) at times `t` (k, m) or (k, 1) [s] after (y0, r0) (m,).
-
-        The closed form is `follow`'s, which evaluates many cells' channels at once (the surface plant's spins).
-        """
-        return follow(y0, r0, target, t, *_terms(np.array([self.rate]), np.array([self.tau])))
+        """Output y and rate-limited setpoint r (k, m) at times `t` (k,) [s] after (y0, r0) (m,) (`follow`)."""
+        return follow(y0, r0, target, np.zeros(len(y0)), np.ravel(t), _terms(self.rate, self.tau))
 
 
 NO_LAG = 1e300  # 1/τ of a channel without lag: e^(−s/τ) is then 1 at s = 0 and 0 for any s > 0
 
 
-def _terms(rate: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """What `follow` needs of channels (`rate` inf: no rate limit, `tau` 0: no lag): ramp slope, 1/rate, τ, 1/τ."""
-    limited = np.isfinite(rate)
-    slope = np.where(limited, rate, 0.0)
-    with np.errstate(divide="ignore"):
-        return slope, np.where(limited, 1.0 / rate, 0.0), tau, np.where(tau > 0.0, 1.0 / tau, NO_LAG)
+def _terms(rate: float, tau: float) -> tuple[float, float, float, float]:
+    """What `follow` needs of a channel (`rate` inf: no rate limit, `tau` 0: no lag): ramp slope, 1/rate, τ, 1/τ."""
+    limited = math.isfinite(rate)
+    return (rate if limited else 0.0), (1.0 / rate if limited else 0.0), tau, (1.0 / tau if tau > 0.0 else NO_LAG)
 
 
 def follow(
     y0: np.ndarray,
     r0: np.ndarray,
     target: np.ndarray,
-    t: np.ndarray,
-    rate: np.ndarray,
-    inv_rate: np.ndarray,
-    tau: np.ndarray,
-    inv_tau: np.ndarray,
+    t0: np.ndarray,
+    times: np.ndarray,
+    terms: tuple[float, float, float, float],
 ) -> tuple[np.ndarray, np.ndarray]:
-    """`Channel.at` for channels whose terms (`_terms`) broadcast against the states and times: (y, r).
+    """Output y and setpoint r (k, m) at `times` (k,) [s] of channels that stood at (y0, r0) (m,) at `t0` (m,).
 
     With the ramp r = r0 + ρt (ρ = ±rate) until r reaches `target` at T = |target − r0|/rate:
     y = r − ρτ + (y0 − r0 + ρτ)·e^(−t/τ) for t ≤ T, then y = target + (y(T) − target)·e^(−(t−T)/τ):
-    one expression, y(min(t, T)) decaying towards the target for the time past T.
+    one expression, y(min(t, T)) decaying towards the target for the time past T. `terms`: `_terms`'s.
     """
-    gap = target - r0
-    ramp_end, slope = np.abs(gap) * inv_rate, np.sign(gap) * rate  # no rate limit: the ramp ends at once
-    lead = slope * tau  # how far a lagged output trails a ramp
-    first = np.minimum(t, ramp_end)
-    ramp = r0 + slope * first
-    ramped = ramp - lead + (y0 - r0 + lead) * np.exp(-first * inv_tau)
-    y = target + (ramped - target) * np.exp((first - t) * inv_tau)
-    return y, np.where(t < ramp_end, ramp, target)
+    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
+    y, r = np.empty((len(times), len(y0))), np.empty((len(times), len(y0)))
+    _follow(
+        c(y0, dtype=float),
+        c(r0, dtype=float),
+        c(target, dtype=float),
+        c(t0, dtype=float),
+        c(times, dtype=float),
+        *terms,
+        y,
+        r,
+    )
+    return y, r
+
+
+@jit
+def _follow(y0, r0, target, t0, times, rate, inv_rate, tau, inv_tau, y, r):
+    """`follow`'s closed form, compiled: in numpy it cost 20 µs a call on 20 cells, twice a control step."""
+    for i in range(len(y0)):
+        gap = target[i] - r0[i]
+        ramp_end = abs(gap) * inv_rate  # no rate limit: the ramp ends at once
+        slope = rate if gap > 0.0 else (-rate if gap < 0.0 else 0.0)
+        lead = slope * tau  # how far a lagged output trails a ramp
+        start = y0[i] - r0[i] + lead
+        for k in range(len(times)):
+            t = times[k] - t0[i]
+            first = min(t, ramp_end)
+            ramp = r0[i] + slope * first
+            ramped = ramp - lead + start * math.exp(-first * inv_tau)
+            y[k, i] = target[i] + (ramped - target[i]) * math.exp((first - t) * inv_tau)
+            r[k, i] = ramp if t < ramp_end else target[i]
+
+
+warm_with(lambda: follow(np.zeros(1), np.zeros(1), np.ones(1), np.zeros(1), np.ones(1), _terms(1.0, 0.01)))
 
 
 @dataclass(frozen=True)
@@ -132,9 +152,10 @@ class Servo:
         return out
 
     def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Rate, accel, stiffness and lag as arrays (m,), as the compiled loop takes them (writable, contiguous)."""
+        """Rate, accel, stiffness and lag as float arrays (m,), contiguous, as the compiled loop takes them."""
         rate, accel, stiffness, lag = (
-            np.array(np.broadcast_to(v, (m,)), dtype=float) for v in (self.rate, self.accel, self.stiffness, self.lag)
+            np.full(m, v) if np.ndim(v) == 0 else np.ascontiguousarray(v, dtype=float)
+            for v in (self.rate, self.accel, self.stiffness, self.lag)
         )
         return rate, accel, stiffness, lag
 
@@ -183,16 +204,17 @@ class Response:
         Each parameter interpolated linearly in the load between the measured ones (the slew limit
         as its inverse, so an unlimited slew is 0), held at the last beyond it.
         """
-        assert self.steer is not None and self.loaded  # a kind that steers, measured under loads
-        at = np.array([point for point, _ in self.loaded])
-        servos = [servo for _, servo in self.loaded]
-
-        def field(name: str) -> np.ndarray:
-            return np.interp(load, at, [getattr(servo, name) for servo in servos])
-
+        at, inv_rate, accel, stiffness, lag = self._table
         with np.errstate(divide="ignore"):
-            rate = 1.0 / np.interp(load, at, [1.0 / servo.rate for servo in servos])
-        return Servo(rate, field("accel"), field("stiffness"), field("lag"))
+            rate = 1.0 / np.interp(load, at, inv_rate)
+        return Servo(rate, np.interp(load, at, accel), np.interp(load, at, stiffness), np.interp(load, at, lag))
+
+    @cached_property
+    def _table(self) -> np.ndarray:
+        """The loaded servos as rows: load, 1/rate, accel, stiffness, lag (one column per measured load)."""
+        assert self.steer is not None and self.loaded  # a kind that steers, measured under loads
+        rows = [(load, 1.0 / s.rate, s.accel, s.stiffness, s.lag) for load, s in self.loaded]
+        return np.array(rows, dtype=float).T
 
 
 def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
@@ -210,7 +232,7 @@ def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
     for rate in slope * np.linspace(0.8, 1.2, 11):
         for tau in lags:
             channel = Channel(float(rate), float(tau))
-            model = channel.at(zero, zero, np.array([step]), times[:, None])[0][:, 0]
+            model = channel.at(zero, zero, np.array([step]), times)[0][:, 0]
             err = float(np.sum((model - y) ** 2))
             if best is None or err < best[0]:
                 best = (err, channel)
@@ -425,7 +447,7 @@ class CellStates:
         self.t0 = np.zeros(n)
         # the spin (rad/s): output, rate-limited setpoint, target
         self.spin = np.zeros((3, n))
-        self._terms = _terms(np.array([response.spin.rate]), np.array([response.spin.tau]))
+        self._terms = _terms(response.spin.rate, response.spin.tau)
         # the steering (rad, rad/s, rad, rad); a cell that cannot steer stands at its direction for good
         self.angle_now = np.where(self._stuck, fixed, held)  # every cell's direction now (what the allocation reads)
         self.rate = np.zeros(n)
@@ -437,9 +459,8 @@ class CellStates:
         return self._spin_at(cells, t)[0]
 
     def _spin_at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        dt = np.asarray(t, dtype=float)[:, None] - self.t0[cells][None]
         y0, r0, target = self.spin[:, cells]
-        return follow(y0, r0, target, dt, *self._terms)
+        return follow(y0, r0, target, self.t0[cells], t, self._terms)
 
     def steer(self, cells: np.ndarray, dt: float, steps: int, load: np.ndarray | None = None) -> np.ndarray:
         """Directions [rad] (steps + 1, m) of `cells` (m,, sorted) now and after each of `steps` physics steps of `dt`.

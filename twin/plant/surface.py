@@ -86,7 +86,11 @@ class SurfacePlant(FrictionPlant):
         self._touch = setup.cell.top_half
         self.dt = cfg.timestep
         count = -(-self.substeps // FIELD_HOLD)  # stretches of at most FIELD_HOLD physics steps, near equal
-        self._stretches = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
+        lengths = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
+        self._stretches = lengths.tolist()
+        self._stretch_mids = (np.cumsum(lengths) - 0.5 * lengths) * self.dt  # after the step's start [s]
+        self._stretch_starts = np.cumsum(lengths) - lengths  # each stretch's first physics step
+        self._stretch_lengths = lengths[:, None].astype(float)
         faults, drives = setup.faults, self._drives
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = np.where(stuck, faults.stuck_angle, drives.direction)
@@ -159,25 +163,24 @@ class SurfacePlant(FrictionPlant):
         (the trapezoid of the step-by-step angles) and the spins at its middle.
         """
         m, d, lengths = self.model, self.data, self._stretches
-        mid = d.time + (np.cumsum(lengths) - 0.5 * lengths) * self.dt
         end = d.time
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
-        spin = self.states.spins(self._near, np.append(mid, end))
+        spin = self.states.spins(self._near, np.append(d.time + self._stretch_mids, end))
         steps = self.states.steer(self._near, self.dt, self.substeps, self._load)
         halfway = 0.5 * (steps[:-1] + steps[1:])  # each physics step's mean direction
-        angle = np.add.reduceat(halfway, np.cumsum(lengths) - lengths, axis=0) / lengths[:, None]
+        angle = np.add.reduceat(halfway, self._stretch_starts, axis=0) / self._stretch_lengths
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
-            vel = self.parcels.velocities(d, on)  # world (v_x, v_y, ω) of each parcel on the surface at its centre
+            vel = self._state()[1][on]  # world (v_x, v_y, ω) of each parcel on the surface at its centre
             loaded = self._under
             speed = spin[:-1, loaded] * self.radius
             grip = self._grip[self._near[loaded]]
             twist = carried_twists(self._offsets, self._index[self._owner], angle[:, loaded], speed, grip, vel)
             rows[:, on, :2], rows[:, on, 5] = twist[..., :2], twist[..., 2]
         view = m.geom_surfacevel
-        for k, length in enumerate(lengths.tolist()):
+        for k, length in enumerate(lengths):
             view[self._carrier] = rows[k]
             mujoco.mj_step(m, d, nstep=length)
         self._end = steps[-1], spin[-1]
