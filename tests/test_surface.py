@@ -13,7 +13,7 @@ from twin import load_scenario, prepare, run
 from twin.cli import main
 from twin.conveyor.allocation import inside
 from twin.plant.carriers import carried_twist, carried_twists
-from twin.plant.response import RAMP_STEER, CellStates, Channel, Response, Servo, cell, measured, steer_step
+from twin.plant.response import CellStates, Channel, Response, Servo, cell, measured, steer_step
 from twin.plant.surface import SurfacePlant
 
 SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
@@ -113,8 +113,8 @@ def test_the_first_steps_steering_is_the_contact_plants():
     (cells, surface), (contact_cells, contact) = angles
     np.testing.assert_array_equal(cells, contact_cells)
     assert 0.4 < contact.mean() < 0.7  # still turning towards the field (0.93 rad) at the end of the first 50 ms
-    assert abs(surface.mean() - contact.mean()) < np.radians(2.0)
-    np.testing.assert_allclose(surface, contact, atol=np.radians(5.0))
+    assert abs(surface.mean() - contact.mean()) < np.radians(0.5)  # measured 0.1° (without the drag: 1.1°)
+    np.testing.assert_allclose(surface, contact, atol=np.radians(3.5))  # measured 2.3° (4.7°)
 
 
 def test_a_saturated_servo_starts_as_a_parabola_then_trails_a_ramp_by_its_lag():
@@ -192,57 +192,72 @@ def test_the_response_is_fitted_to_the_contact_plants_own_cell():
 
 
 @pytest.fixture(scope="module")
-def loaded():
-    """The default cell measured carrying 8 and 16 N of friction load (a 5 kg parcel on six cells: 8.2 N)."""
+def default_cell():
     setup = prepare(load_scenario("conveyor"))
     cfg = setup.scenario.conveyor
-    return setup, measured(setup.cell, cfg.timestep, key=("test", cfg), loads=(8.0, 16.0), friction=cfg.friction)
+    return setup, measured(setup.cell, cfg.timestep, key=("test", cfg), friction=cfg.friction)
 
 
-@pytest.mark.parametrize("load", [4.0, 8.0, 16.0])  # between the measured loads, and at each
-def test_a_loaded_cell_trails_by_its_contacts_friction_and_steps_as_its_fitted_servo(loaded, load):
-    """A cell under a parcel's share: its lag behind a ramp grows by the kinetic friction torque μ·N·ℓ over kp.
-
-    ℓ: a capsule roller touches a flat bottom at its caps' centres, length/2 − radius from its own.
-    The servo for the load (fitted where measured, interpolated between) steps as the loaded cell does.
-    """
-    setup, response = loaded
+def test_the_steering_drag_is_the_friction_torque_of_the_contacts(default_cell):
+    """Past its knee the drag is μ·N·ℓ/J: ℓ = length/2 − radius (a capsule's contacts at its caps' centres)."""
+    setup, response = default_cell
     cfg = setup.scenario.conveyor
-    servo = response.steering(np.array([load]))
-    lever = 0.5 * cfg.roller_length - cfg.roller_radius
-    assert servo.lag - response.steer.lag == pytest.approx(load * lever / cfg.steer_kp / RAMP_STEER, rel=0.05)
-    model, data, joints = cell(setup.cell, cfg.timestep, load=load, friction=cfg.friction)
-    for step in (math.pi / 2, 0.05):
+    turning = cfg.armature + 1e-5 + cfg.roller_mass * (3 * cfg.roller_radius**2 + cfg.roller_length**2) / 12
+    drag = response.drag
+    assert drag is not None
+    assert drag.lever == pytest.approx((0.5 * cfg.roller_length - cfg.roller_radius) / turning, rel=0.01)
+    assert drag.relax == pytest.approx(2.0 / (0.95 * 0.02))  # MuJoCo's b at the default solref and solimp
+    assert drag.viscous * 10.0 / drag.relax == pytest.approx(0.43, abs=0.05)  # 10 N weigh like 43 % more inertia
+
+
+@pytest.mark.parametrize(("normal", "mu"), [(4.0, 1.0), (8.2, 1.0), (16.4, 1.0), (8.2, 0.6), (16.4, 0.5)])
+def test_a_cell_under_a_load_steps_as_its_servo_braked_by_the_drag(default_cell, normal, mu):
+    """A cell pressed by N with friction μ, measured at 10 N and μ 1: within 1 % of a 90° step, 2 % of a small one.
+
+    The same servo without the drag misses it by more (by 2.8 % of the 90° step at 16.4 N).
+    """
+    setup, response = default_cell
+    dt = setup.scenario.conveyor.timestep
+    assert response.steer is not None and response.drag is not None
+    model, data, joints = cell(setup.cell, dt, normal=normal, friction=mu)
+    braking = response.drag.on(np.array([normal]), np.array([mu * normal]))
+    for step, bound in ((math.pi / 2, 0.01), (0.05, 0.02), (0.005, 0.02)):
         physics = steer_step(model, data, joints, step, 150)
         errors = [
-            np.sqrt(np.mean((s.advance(*np.zeros((3, 1)), np.array([step]), cfg.timestep, 150)[1:, 0] - physics) ** 2))
-            for s in (servo, response.steer)
+            np.sqrt(
+                np.mean((response.steer.advance(*np.zeros((3, 1)), np.array([step]), dt, 150, d)[1:, 0] - physics) ** 2)
+            )
+            for d in (braking, None)
         ]
-        assert errors[0] < 0.015 * step  # within 1.5 % of the step, RMS
-        assert errors[0] < errors[1]  # closer than the unloaded servo
-
-
-def test_at_no_load_the_steering_is_the_unloaded_cells(loaded):
-    _, response = loaded
-    servo = response.steering(np.zeros(2))
-    for name in ("rate", "accel", "stiffness", "lag"):
-        np.testing.assert_array_equal(getattr(servo, name), getattr(response.steer, name))
+        assert errors[0] < bound * step
+        assert errors[0] < errors[1]
 
 
 def test_each_parcels_weight_is_borne_by_the_cells_centred_beneath_it():
-    """The friction loads on the cells sum to μ·m·g of the parcel, on the cells whose centres its footprint covers."""
+    """The loads on the cells sum to the parcel's m·g and μ·m·g, on the cells whose centres its footprint covers."""
     plant = _plant()
     shape = plant.shapes[0]
-    assert shape.area == pytest.approx(0.3 * 0.2)  # the default parcel's footprint
     pose = plant.observe()[0]  # where the step's loads are found
     _hold(plant, [0.2, 0.0, 0.0], 1)
-    weight = min(load_scenario("conveyor").conveyor.friction, shape.friction) * shape.mass * 9.81
-    assert plant._load.sum() == pytest.approx(weight)
+    weight = shape.mass * 9.81
+    normal, friction = plant._loads
+    assert normal.sum() == pytest.approx(weight)
+    mu = min(load_scenario("conveyor").conveyor.friction, shape.friction)
+    np.testing.assert_allclose(friction, mu * normal)
     beneath = inside(plant.layout.centers[plant._near], pose, shape, 0.0)
-    loaded_cells = plant._load > 0.0
+    loaded_cells = normal > 0.0
     assert loaded_cells.sum() >= 4  # a parcel rests on several cells
     np.testing.assert_array_equal(loaded_cells, beneath)
-    np.testing.assert_allclose(plant._load[loaded_cells], weight / loaded_cells.sum())
+    np.testing.assert_allclose(normal[loaded_cells], weight / loaded_cells.sum())
+
+
+def test_a_parcel_with_no_cell_centred_beneath_it_rests_on_every_cell_it_touches():
+    plant = _plant()
+    plant._owner, plant._under = np.array([0, 0, 0]), np.array([0, 1, 2])
+    normal, _ = plant._bearing_loads(np.zeros(3, dtype=bool), 4)
+    np.testing.assert_allclose(normal, [plant.shapes[0].mass * 9.81 / 3] * 3 + [0.0])
+    normal, _ = plant._bearing_loads(np.array([False, True, False]), 4)
+    np.testing.assert_allclose(normal, [0.0, plant.shapes[0].mass * 9.81, 0.0, 0.0])
 
 
 # --- the same cells, the same scenarios, as the contact plant ---

@@ -225,16 +225,21 @@ def build_spec(
                 geomname1=f"parcel{j}",
                 geomname2=name,
                 condim=3,
-                friction=[min(cfg.friction, shapes[j].friction)] * 2 + [0.005, 0.0001, 0.0001],
+                friction=pair_friction(min(cfg.friction, shapes[j].friction)),
             )
         for k in range(j):
             spec.add_pair(
                 geomname1=f"parcel{k}",
                 geomname2=f"parcel{j}",
                 condim=3,
-                friction=[min(shapes[j].friction, shapes[k].friction)] * 2 + [0.005, 0.0001, 0.0001],
+                friction=pair_friction(min(shapes[j].friction, shapes[k].friction)),
             )
     return spec
+
+
+def pair_friction(mu: float) -> list[float]:
+    """A parcel contact pair's friction: sliding `mu` both ways, MuJoCo's default torsional and rolling ones."""
+    return [mu, mu, 0.005, 0.0001, 0.0001]
 
 
 def _add_outfeed(spec: mujoco.MjSpec, half: np.ndarray, top: float, parcels: int) -> None:

@@ -31,12 +31,6 @@ class ParcelShape:
     faces: np.ndarray | None  # mesh triangles (m, 3)
 
     @property
-    def area(self) -> float:
-        """The footprint's area [m²] (the shoelace formula over its polygon)."""
-        x, y = self.footprint.T
-        return 0.5 * abs(float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
-
-    @property
     def radius(self) -> float:
         """Largest footprint distance from the centre of mass."""
         return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))

@@ -18,9 +18,8 @@ steerable roller (measured with dt = 2 ms; tests/test_surface.py checks them aga
 the spin ramps at 950 rad/s² (torque limit over inertia: 915; a 0.3 m/s step in 13 ms) with
 τ = 0.29 ms; the steering slews at 20 rad/s (its `steer_slewmax`), accelerates at most at
 ≈ 435 rad/s² (its torque limit over inertia) and trails a ramp by 20.0 ms (its kv/kp). Carrying a
-parcel's share, the steering is slower: measured under friction loads μ·N (a plate pressing on the
-cell), it trails a ramp longer by the friction torque of its contacts, μ·N·ℓ, over kp (4.1 ms at
-8.2 N), and each cell is stepped with the servo of its own load (`Response.steering`).
+parcel's share, the steering is slower: its contacts' friction brakes the hinge (`HingeDrag`,
+measured on the cell pressed by a plate), and each cell is stepped under its own load.
 """
 
 from __future__ import annotations
@@ -28,7 +27,6 @@ from __future__ import annotations
 import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
-from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -47,6 +45,8 @@ MEASURE_S = 0.3  # how long each step response is recorded [s]
 SMALL_ANGLE = 0.05  # a small steering step [rad], where the servo is linear (its stiffness shows)
 RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], at most half the slew limit
 PLATE_HALF = 0.01  # half thickness of the plate a loaded cell is measured under [m]
+DRAG_LOAD = 10.0  # the normal load the steering's drag is measured under [N] (a 5 kg parcel on five cells)
+DRAG_RAMPS = (0.3, 4.0)  # steering ramps [rad/s] below and past the drag's knee (about 1 rad/s, a 5 mm/s slide)
 
 
 @dataclass(frozen=True)
@@ -137,7 +137,14 @@ class Servo:
     lag: float | np.ndarray
 
     def advance(
-        self, angle: np.ndarray, speed: np.ndarray, setpoint: np.ndarray, target: np.ndarray, dt: float, steps: int
+        self,
+        angle: np.ndarray,
+        speed: np.ndarray,
+        setpoint: np.ndarray,
+        target: np.ndarray,
+        dt: float,
+        steps: int,
+        drag: tuple[np.ndarray, np.ndarray, float] | None = None,
     ) -> np.ndarray:
         """Angles (steps + 1, m) [rad] at every physics step, the state's first, `steps` of `dt` [s] from (θ, θ̇, r).
 
@@ -145,10 +152,15 @@ class Servo:
         hinge: the PD's pull f = ω²(r − θ) − ω²·lag·θ̇ with its damping taken implicitly, Δθ̇ =
         dt·f/(1 + dt·ω²·lag) (stable whatever the gains), or ±accel·dt where |f| is beyond the torque
         limit (a clamped force has no velocity term). The parameters may be arrays (m,) too:
-        `fit_servo` simulates every candidate at once, the surface plant every cell at its own load.
+        `fit_servo` simulates every candidate at once. `drag`: what a load adds to each hinge
+        (`HingeDrag.on`: added inertia (m,), cap [rad/s²] (m,), the contacts' relaxation rate [1/s]).
         """
-        out = np.empty((steps + 1, len(angle)))
-        _servo_steps(angle, speed, setpoint, target, *self._params(len(angle)), dt, out)
+        m = len(angle)
+        inertia, cap, relax = drag if drag is not None else (np.zeros(m), np.zeros(m), 0.0)
+        out = np.empty((steps + 1, m))
+        c = np.ascontiguousarray
+        loaded = (c(inertia, dtype=float), c(cap, dtype=float), float(relax))
+        _servo_steps(angle, speed, setpoint, target, *self._params(m), *loaded, dt, out)
         return out
 
     def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -161,23 +173,36 @@ class Servo:
 
 
 @jit
-def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, dt, out):
+def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, inertia, cap, relax, dt, out):
     """`Servo.advance`'s loop, compiled: a physics step per row of `out`, per cell.
 
     In numpy, the per-call cost was 0.29 ms a control step on 20 cells, a fifth of the surface plant's step.
+    A loaded hinge (`cap` > 0) steps as `HingeDrag` says, implicitly in its new speed; past the cap
+    the drag takes at most the speed there is, so it never turns the hinge back.
     """
     out[0] = angle
     for i in range(len(angle)):
         y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
         slew, limit = rate[i] * dt, accel[i] * dt
         damping = stiffness[i] * lag[i]
+        a = inertia[i]
         for k in range(1, out.shape[0]):
             r += min(max(t - r, -slew), slew)
             pull = stiffness[i] * (r - y) - damping * v  # the PD's force over the inertia
-            if abs(pull) > accel[i]:  # clamped at the torque limit: no velocity term left to take implicitly
-                v += limit if pull > 0 else -limit
+            clamped = abs(pull) > accel[i]  # at the torque limit: no velocity term left to take implicitly
+            free = v + (limit if pull > 0 else -limit) if clamped else v + dt * pull / (1.0 + dt * damping)
+            if cap[i] > 0.0:  # under a load: (1 + a)·θ̈ = PD − a·relax·θ̇ while the contacts stick
+                drive = (accel[i] if pull > 0 else -accel[i]) if clamped else stiffness[i] * (r - y)
+                held = (1.0 + a) / dt + a * relax + (0.0 if clamped else damping)
+                stuck = ((1.0 + a) * v / dt + drive) / held
+                if a * abs((stuck - v) / dt + relax * stuck) <= cap[i]:
+                    v = stuck
+                elif abs(free) <= dt * cap[i]:  # sliding: braked at the cap, not turned back
+                    v = 0.0
+                else:
+                    v = free - (dt * cap[i] if free > 0 else -dt * cap[i])
             else:
-                v += dt * pull / (1.0 + dt * damping)
+                v = free
             y += dt * v
             out[k, i] = y
         angle[i], speed[i], setpoint[i] = y, v, r
@@ -187,34 +212,36 @@ warm_with(lambda: Servo(1.0, 1.0, 1.0, 0.01).advance(np.zeros(1), np.zeros(1), n
 
 
 @dataclass(frozen=True)
+class HingeDrag:
+    """How a parcel's contacts brake a steering hinge turning under them, per newton of load.
+
+    A roller turning under a parcel slides its contacts sideways (a capsule's two, at its caps'
+    centres, ℓ = length/2 − radius from its own). MuJoCo's soft friction holds a contact's slip to
+    a reference acceleration −`relax`·slip (relax = 2/(dmax·timeconst) of the pair's solref and
+    solimp) while it can, and that makes the hinge as if heavier by a share a = `viscous`·N/relax of
+    its inertia, and damped by a·relax (the extra trail behind a slow ramp: viscous·N/ω²); the force
+    is at most μ·N, so the drag at most μ·N·ℓ/J = `lever`·μ·N.
+    """
+
+    viscous: float  # [1/(s·N)]
+    lever: float  # ℓ/J [1/(kg·m)]: rad/s² per newton of friction load μ·N
+    relax: float  # [1/s]
+
+    def on(self, normal: np.ndarray, friction_load: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        """What hinges under normal loads `normal` and friction loads μ·N `friction_load` [N] get (`Servo.advance`)."""
+        return self.viscous * normal / self.relax, self.lever * friction_load, self.relax
+
+
+@dataclass(frozen=True)
 class Response:
     """A cell's actuators: `spin` [rad/s] always, `steer` [rad] where the kind steers (None: a fixed direction).
 
-    `loaded`: the steering servos fitted to the cell carrying friction loads (μ·N [N], ascending, the
-    first at no load), or none measured; `steering` interpolates between them.
+    `drag`: how a parcel's weight on the cell brakes its steering (None where it does not steer).
     """
 
     spin: Channel
     steer: Servo | None
-    loaded: tuple[tuple[float, Servo], ...] = ()
-
-    def steering(self, load: np.ndarray) -> Servo:
-        """The steering servo of cells carrying friction loads `load` (m,) [N], one parameter set per cell.
-
-        Each parameter interpolated linearly in the load between the measured ones (the slew limit
-        as its inverse, so an unlimited slew is 0), held at the last beyond it.
-        """
-        at, inv_rate, accel, stiffness, lag = self._table
-        with np.errstate(divide="ignore"):
-            rate = 1.0 / np.interp(load, at, inv_rate)
-        return Servo(rate, np.interp(load, at, accel), np.interp(load, at, stiffness), np.interp(load, at, lag))
-
-    @cached_property
-    def _table(self) -> np.ndarray:
-        """The loaded servos as rows: load, 1/rate, accel, stiffness, lag (one column per measured load)."""
-        assert self.steer is not None and self.loaded  # a kind that steers, measured under loads
-        rows = [(load, 1.0 / s.rate, s.accel, s.stiffness, s.lag) for load, s in self.loaded]
-        return np.array(rows, dtype=float).T
+    drag: HingeDrag | None = None
 
 
 def fit(times: np.ndarray, y: np.ndarray, step: float) -> Channel:
@@ -287,26 +314,22 @@ def _misfit(servo: Servo, steps: Sequence[tuple[float, np.ndarray]], dt: float) 
 _MEASURED: dict[Hashable, Response] = {}
 
 
-def measured(
-    kind: CellKind, dt: float, *, key: Hashable, loads: Sequence[float] = (), friction: float = 1.0
-) -> Response:
+def measured(kind: CellKind, dt: float, *, key: Hashable, friction: float = 1.0) -> Response:
     """The response of one cell of `kind` as the contact plant simulates it at physics step `dt` [s].
 
-    `loads` [N]: friction loads μ·N (μ = `friction`) its steering is also measured carrying (a
-    parcel's share pressing on it), for `Response.steering`. `key` names the kind's settings (the
-    conveyor table): a kind measured once at the same loads is not measured again.
+    Its steering's drag is measured under a parcel of friction `friction` (the rollers'). `key`
+    names the kind's settings (the conveyor table): a kind measured once is not measured again.
     """
-    full = (key, tuple(loads), friction)
+    full = (key, friction)
     if full not in _MEASURED:
-        _MEASURED[full] = _measure(kind, dt, tuple(loads), friction)
+        _MEASURED[full] = _measure(kind, dt, friction)
     return _MEASURED[full]
 
 
-def _measure(kind: CellKind, dt: float, loads: tuple[float, ...], friction: float) -> Response:
+def _measure(kind: CellKind, dt: float, friction: float) -> Response:
     """Step one cell's spin (to STEP_SPEED) and steering (by STEP_ANGLE, then by SMALL_ANGLE) from rest; fit both.
 
-    The steering is measured unloaded, then carrying each of `loads`, the spin standing still: a
-    parcel that moves with its cells slides over them only as they turn under it.
+    Then the steering's drag, from the same cell pressed by DRAG_LOAD (`_drag`).
     """
     model, data, joints = cell(kind, dt)
     one = np.zeros(1, dtype=int)
@@ -324,14 +347,30 @@ def _measure(kind: CellKind, dt: float, loads: tuple[float, ...], friction: floa
     if not np.isnan(drives.direction).any():  # a kind that does not steer
         return Response(spin, None)
     steer = _fit_steering(model, data, joints, dt, angles)
-    if not loads:
-        return Response(spin, steer)
-    carrying = []
-    for load in loads:
-        model, data, joints = cell(kind, dt, load=load, friction=friction)
-        first = steer_step(model, data, joints, STEP_ANGLE, steps)
-        carrying.append((load, _fit_steering(model, data, joints, dt, first)))
-    return Response(spin, steer, ((0.0, steer), *carrying))
+    loaded = cell(kind, dt, normal=DRAG_LOAD, friction=friction)
+    return Response(spin, steer, _drag((model, data, joints), loaded, dt, steer, friction))
+
+
+def _drag(
+    free: tuple[mujoco.MjModel, mujoco.MjData, CellJoints],
+    loaded: tuple[mujoco.MjModel, mujoco.MjData, CellJoints],
+    dt: float,
+    steer: Servo,
+    friction: float,
+) -> HingeDrag:
+    """The drag of DRAG_LOAD on the hinge, from how much longer the loaded cell trails two ramps.
+
+    A ramp at θ̇ is trailed by lag + drag(θ̇)/(ω²·θ̇) (the servo's balance), so the extra trail gives
+    the drag: behind a slow ramp (the contacts held) its slope, behind a fast one (sliding) its cap.
+    """
+    steps = round(MEASURE_S / dt)
+    extra = [_steer_lag(*loaded, dt, ramp, steps) - _steer_lag(*free, dt, ramp, steps) for ramp in DRAG_RAMPS]
+    stiffness = float(steer.stiffness)
+    slope = stiffness * extra[0]
+    cap = stiffness * extra[1] * DRAG_RAMPS[1]
+    model = loaded[0]
+    relax = 2.0 / (float(model.pair_solimp[0, 1]) * float(model.pair_solref[0, 0]))  # MuJoCo's b = 2/(dmax·timeconst)
+    return HingeDrag(viscous=slope / DRAG_LOAD, lever=cap / (friction * DRAG_LOAD), relax=relax)
 
 
 def _fit_steering(
@@ -352,17 +391,18 @@ def _fit_steering(
 
 
 def cell(
-    kind: CellKind, dt: float, *, load: float = 0.0, friction: float = 1.0
+    kind: CellKind, dt: float, *, normal: float = 0.0, friction: float = 1.0
 ) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
     """One cell of `kind` built as the contact plant builds its cells (PIDs, limits, inertias, implicitfast at `dt`).
 
-    With a `load` [N]: a plate resting on its top, free only to rise and fall, pressing on it with
-    load/`friction` (the cell's contacts can then carry friction forces summing to `load`), touching
-    it as a parcel does (condim 3, `friction`); the model starts with the plate settled.
+    With a `normal` load [N]: a plate resting on its top, free only to rise and fall, pressing on it
+    with that weight and touching it as a parcel does (condim 3, `friction`); the model starts (and
+    every reset restarts) with the plate settled on it.
     """
     import mujoco
 
     from twin.cells.base import CellBuild
+    from twin.conveyor.mjcf import pair_friction
 
     spec = mujoco.MjSpec()
     spec.option.timestep = dt
@@ -371,25 +411,26 @@ def cell(
     row = mujoco.MjSpec()
     kind.add_cell(row, CellBuild("c", (0.0, 0.0, kind.mount_height)), sleep=False)
     spec.attach(row, frame=spec.worldbody.add_frame(), prefix="m")
-    if load > 0.0:
+    if normal > 0.0:
         plate = spec.worldbody.add_body(name="plate", pos=[0.0, 0.0, kind.top + PLATE_HALF])
         plate.add_joint(name="plate", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
-        side = 2.0 * kind.reach
+        half = 2.0 * kind.reach  # wider than any top the cell can turn
         plate.add_geom(
             name="plate",
             type=mujoco.mjtGeom.mjGEOM_BOX,
-            size=[side, side, PLATE_HALF],
-            mass=load / (friction * GRAVITY),
+            size=[half, half, PLATE_HALF],
+            mass=normal / GRAVITY,
             contype=0,
             conaffinity=0,
         )
-        spec.add_pair(geomname1="plate", geomname2="mc", condim=3, friction=[friction] * 2 + [0.005, 0.0001, 0.0001])
+        spec.add_pair(geomname1="plate", geomname2="mc", condim=3, friction=pair_friction(friction))
     model = spec.compile()
     data = mujoco.MjData(model)
     joints = kind.joints(model, ["mc"])
-    if load > 0.0:  # settle the plate on the cell, and start every measurement from there
+    if normal > 0.0:  # settle the plate, then move its body there: a reset puts it back settled
         mujoco.mj_step(model, data, nstep=round(MEASURE_S / dt))
-        model.qpos0[:] = data.qpos
+        slide = model.joint("plate")
+        model.body_pos[slide.bodyid[0], 2] += data.qpos[slide.qposadr[0]] - model.qpos0[slide.qposadr[0]]
         mujoco.mj_resetData(model, data)
     return model, data, joints
 
@@ -462,22 +503,27 @@ class CellStates:
         y0, r0, target = self.spin[:, cells]
         return follow(y0, r0, target, self.t0[cells], t, self._terms)
 
-    def steer(self, cells: np.ndarray, dt: float, steps: int, load: np.ndarray | None = None) -> np.ndarray:
+    def steer(
+        self,
+        cells: np.ndarray,
+        dt: float,
+        steps: int,
+        loads: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> np.ndarray:
         """Directions [rad] (steps + 1, m) of `cells` (m,, sorted) now and after each of `steps` physics steps of `dt`.
 
-        Their servos advance, each at its friction `load` (m,) [N] where the response was measured
-        under loads (`Response.steering`); a cell that cannot steer keeps its direction.
+        Their servos advance, braked by what they carry: `loads` (normal [N], friction μ·N [N]) (m,)
+        each (`HingeDrag`); a cell that cannot steer keeps its direction.
         """
-        servo = self.response.steer
+        servo, drag = self.response.steer, self.response.drag
         steers = self._steers[cells]
         out = np.tile(self.angle_now[cells], (steps + 1, 1))
         if servo is None or not steers.any():
             return out
-        if load is not None and self.response.loaded:
-            servo = self.response.steering(load[steers])
+        braking = None if loads is None or drag is None else drag.on(loads[0][steers], loads[1][steers])
         moving = cells[steers]
         angle, rate, setpoint = self.angle_now[moving], self.rate[moving], self.setpoint[moving]
-        out[:, steers] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps)
+        out[:, steers] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps, braking)
         self.angle_now[moving], self.rate[moving], self.setpoint[moving] = angle, rate, setpoint
         return out
 

@@ -26,7 +26,6 @@ plant, never here), the rollers' curvature and rolling resistance, and the free-
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import mujoco
@@ -46,18 +45,8 @@ if TYPE_CHECKING:
 
 
 # physics steps a carrier's field is held for, at the stretch's mean state: at 2 ms, 10 ms, against the steering's
-# 20 ms lag (conveyor: 1.29 mm RMS against 1.27 with the field set every step)
+# 20 ms lag (conveyor, before the steering's drag: 1.29 mm RMS against 1.27 with the field set every step)
 FIELD_HOLD = 5
-
-
-def steering_loads(shapes: Sequence[ParcelShape], friction: float, pitch: float) -> tuple[float, float]:
-    """Friction loads [N] to measure the steering under: up to twice the heaviest flat parcel's share of a cell.
-
-    A parcel lying flat rests on about area/pitch² cells; one partly off the surface or on few
-    cells loads them more, up to the last measured load (`Response.steering` holds it beyond).
-    """
-    share = max(min(friction, s.friction) * s.mass * GRAVITY * pitch**2 / s.area for s in shapes)
-    return share, 2.0 * share
 
 
 def every_shape(setup: Setup) -> tuple[ParcelShape, ...]:
@@ -95,17 +84,10 @@ class SurfacePlant(FrictionPlant):
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = np.where(stuck, faults.stuck_angle, drives.direction)
         held = np.where(np.isnan(fixed), 0.0, fixed)
-        self.response = measured(
-            self.cell,
-            self.dt,
-            key=(cfg, self.dt),
-            loads=steering_loads(every_shape(setup), cfg.friction, self.layout.pitch),
-            friction=cfg.friction,
-        )
+        self.response = measured(self.cell, self.dt, key=(cfg, self.dt), friction=cfg.friction)
         self._friction = cfg.friction
-        self._weight = np.zeros(n)  # the friction load μ·m·g each parcel slot's parcel puts on its cells [N]
-        self.shapes_changed()
-        self._load: np.ndarray = np.zeros(0)  # the friction load on each of `_near` this step [N]
+        self.shapes_changed()  # each slot's parcel's weight and friction load μ·m·g [N] (2, n)
+        self._loads = (np.zeros(0), np.zeros(0))  # the normal and friction loads on each of `_near` this step [N]
         self.states = CellStates(self.response, held, fixed, faults.dead)
         self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
@@ -121,8 +103,9 @@ class SurfacePlant(FrictionPlant):
         return cls(setup)
 
     def shapes_changed(self) -> None:
+        weight = np.array([shape.mass for shape in self.shapes]) * GRAVITY
         mu = np.array([min(self._friction, shape.friction) for shape in self.shapes])
-        self._weight = mu * np.array([shape.mass for shape in self.shapes]) * GRAVITY
+        self._weight = np.stack([weight, mu * weight])
 
     def cell_angles(self) -> np.ndarray:
         return self.states.angle_now
@@ -145,16 +128,27 @@ class SurfacePlant(FrictionPlant):
         # the cells each parcel rests on (the allocation's footprint test, grown by the cells' top half)
         self._under, self._owner = np.searchsorted(near, drive.touching), drive.touched_by
         self._offsets = self.layout.centers[drive.touching] - poses[self._owner, :2]
-        # each parcel's weight borne evenly by the cells centred beneath it (a roller's contacts are near its centre)
-        bearing = drive.bearing
-        count = np.bincount(self._owner[bearing], minlength=len(self.shapes))[self._owner]
-        share = np.where(bearing, self._weight[self._owner] / np.maximum(count, 1), 0.0)
-        self._load = np.bincount(self._under, weights=share, minlength=len(near))
+        if self.response.drag is not None:
+            self._loads = self._bearing_loads(drive.bearing, len(near))
         mocap = self.data.mocap_pos
         mocap[self._mocap] = self._parked
         mocap[self._mocap[on], :2] = poses[on, :2]
         mocap[self._mocap[on], 2] = self._top
         return None
+
+    def _bearing_loads(self, bearing: np.ndarray, near: int) -> tuple[np.ndarray, np.ndarray]:
+        """The normal and friction loads [N] on each of the `near` cells: the parcels' weights where they rest.
+
+        A parcel's weight is borne evenly by the cells centred beneath its footprint (a roller's
+        contacts are near its centre), or by all it touches where none is; shares of two parcels add.
+        """
+        owner, n = self._owner, len(self.shapes)
+        beneath = np.bincount(owner[bearing], minlength=n)
+        bears = bearing | (beneath[owner] == 0)  # a parcel no cell centre is beneath rests on all it touches
+        count = np.bincount(owner[bears], minlength=n)[owner]
+        share = np.where(bears, 1.0 / np.maximum(count, 1), 0.0)
+        normal, friction = (np.bincount(self._under, weights=w[owner] * share, minlength=near) for w in self._weight)
+        return normal, friction
 
     def _physics(self) -> None:
         """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set for a stretch's mean state.
@@ -167,7 +161,7 @@ class SurfacePlant(FrictionPlant):
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
         spin = self.states.spins(self._near, np.append(d.time + self._stretch_mids, end))
-        steps = self.states.steer(self._near, self.dt, self.substeps, self._load)
+        steps = self.states.steer(self._near, self.dt, self.substeps, self._loads)
         halfway = 0.5 * (steps[:-1] + steps[1:])  # each physics step's mean direction
         angle = np.add.reduceat(halfway, self._stretch_starts, axis=0) / self._stretch_lengths
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
