@@ -169,6 +169,27 @@ def test_a_target_changed_midway_continues_from_where_the_cell_stood():
     assert states.steer(cells[1:], 0.002, 5)[-1, 0] == later[-1, 1]
 
 
+def test_a_steps_stretches_are_the_trapezoid_of_its_physics_steps_angles(default_cell):
+    """`CellStates.advance` (the plant's one compiled loop) against `steer`'s angle at every physics step."""
+    _, response = default_cell
+    cells = np.arange(3)
+    twins = [CellStates(response, np.zeros(3), np.array([np.nan, np.nan, 0.3]), np.zeros(3, bool)) for _ in range(2)]
+    for states in twins:
+        states.set(cells, 0.0, np.array([1.2, -0.4, 1.0]), np.array([10.0, 5.0, 2.0]))
+    loads = (np.array([8.0, 0.0, 8.0]), np.array([8.0, 0.0, 8.0]))
+    lengths = np.array([5, 5, 4, 5, 5])
+    times = np.array([0.005, 0.015, 0.024, 0.033, 0.043, 0.048])
+    spins, mean = twins[0].advance(cells, times, 0.002, lengths, loads)
+    steps = twins[1].steer(cells, 0.002, int(lengths.sum()), loads)
+    halfway = 0.5 * (steps[:-1] + steps[1:])
+    trapezoid = np.add.reduceat(halfway, np.cumsum(lengths) - lengths, axis=0) / lengths[:, None]
+    np.testing.assert_allclose(mean, trapezoid, rtol=1e-14, atol=1e-16)  # numpy sums in its own order
+    np.testing.assert_array_equal(spins, twins[1].spins(cells, times))
+    for name in ("angle_now", "rate", "setpoint", "target"):
+        np.testing.assert_array_equal(getattr(twins[0], name), getattr(twins[1], name))
+    assert mean[-1, 2] == 0.3 and mean[-1, 0] > 0.2 and mean[-1, 1] < -0.2  # the stuck cell stays, the others turn
+
+
 def test_the_response_is_fitted_to_the_contact_plants_own_cell():
     """The fitted channels reproduce what one simulated contact-plant roller does, and the physics behind them."""
     setup = prepare(load_scenario("conveyor"))

@@ -103,18 +103,21 @@ def follow(
 def _follow(y0, r0, target, t0, times, rate, inv_rate, tau, inv_tau, y, r):
     """`follow`'s closed form, compiled: in numpy it cost 20 µs a call on 20 cells, twice a control step."""
     for i in range(len(y0)):
-        gap = target[i] - r0[i]
-        ramp_end = abs(gap) * inv_rate  # no rate limit: the ramp ends at once
-        slope = rate if gap > 0.0 else (-rate if gap < 0.0 else 0.0)
-        lead = slope * tau  # how far a lagged output trails a ramp
-        start = y0[i] - r0[i] + lead
         for k in range(len(times)):
-            t = times[k] - t0[i]
-            first = min(t, ramp_end)
-            ramp = r0[i] + slope * first
-            ramped = ramp - lead + start * math.exp(-first * inv_tau)
-            y[k, i] = target[i] + (ramped - target[i]) * math.exp((first - t) * inv_tau)
-            r[k, i] = ramp if t < ramp_end else target[i]
+            y[k, i], r[k, i] = _follow_at(y0[i], r0[i], target[i], times[k] - t0[i], rate, inv_rate, tau, inv_tau)
+
+
+@jit
+def _follow_at(y0, r0, target, t, rate, inv_rate, tau, inv_tau):
+    """One channel's (y, r) a time `t` after it stood at (y0, r0) aiming at `target` (`follow`)."""
+    gap = target - r0
+    ramp_end = abs(gap) * inv_rate  # no rate limit: the ramp ends at once
+    slope = rate if gap > 0.0 else (-rate if gap < 0.0 else 0.0)
+    lead = slope * tau  # how far a lagged output trails a ramp
+    first = min(t, ramp_end)
+    ramp = r0 + slope * first
+    ramped = ramp - lead + (y0 - r0 + lead) * math.exp(-first * inv_tau)
+    return target + (ramped - target) * math.exp((first - t) * inv_tau), (ramp if t < ramp_end else target)
 
 
 warm_with(lambda: follow(np.zeros(1), np.zeros(1), np.ones(1), np.zeros(1), np.ones(1), _terms(1.0, 0.01)))
@@ -177,38 +180,81 @@ def _servo_steps(angle, speed, setpoint, target, rate, accel, stiffness, lag, in
     """`Servo.advance`'s loop, compiled: a physics step per row of `out`, per cell.
 
     In numpy, the per-call cost was 0.29 ms a control step on 20 cells, a fifth of the surface plant's step.
-    A loaded hinge (`cap` > 0) steps as `HingeDrag` says, implicitly in its new speed; past the cap
-    the drag takes at most the speed there is, so it never turns the hinge back.
     """
     out[0] = angle
     for i in range(len(angle)):
-        y, v, r, t = angle[i], speed[i], setpoint[i], target[i]
-        slew, limit = rate[i] * dt, accel[i] * dt
-        damping = stiffness[i] * lag[i]
-        a = inertia[i]
+        y, v, r = angle[i], speed[i], setpoint[i]
         for k in range(1, out.shape[0]):
-            r += min(max(t - r, -slew), slew)
-            pull = stiffness[i] * (r - y) - damping * v  # the PD's force over the inertia
-            clamped = abs(pull) > accel[i]  # at the torque limit: no velocity term left to take implicitly
-            free = v + (limit if pull > 0 else -limit) if clamped else v + dt * pull / (1.0 + dt * damping)
-            if cap[i] > 0.0:  # under a load: (1 + a)·θ̈ = PD − a·relax·θ̇ while the contacts stick
-                drive = (accel[i] if pull > 0 else -accel[i]) if clamped else stiffness[i] * (r - y)
-                held = (1.0 + a) / dt + a * relax + (0.0 if clamped else damping)
-                stuck = ((1.0 + a) * v / dt + drive) / held
-                if a * abs((stuck - v) / dt + relax * stuck) <= cap[i]:
-                    v = stuck
-                elif abs(free) <= dt * cap[i]:  # sliding: braked at the cap, not turned back
-                    v = 0.0
-                else:
-                    v = free - (dt * cap[i] if free > 0 else -dt * cap[i])
-            else:
-                v = free
-            y += dt * v
+            y, v, r = _hinge_step(
+                y, v, r, target[i], rate[i], accel[i], stiffness[i], lag[i], inertia[i], cap[i], relax, dt
+            )
             out[k, i] = y
         angle[i], speed[i], setpoint[i] = y, v, r
 
 
+@jit
+def _hinge_step(y, v, r, target, rate, accel, stiffness, lag, inertia, cap, relax, dt):
+    """One physics step of a steering hinge (`Servo.advance`): its angle, speed and slewed setpoint after it.
+
+    A loaded hinge (`cap` > 0) steps as `HingeDrag` says, implicitly in its new speed; past the cap
+    the drag takes at most the speed there is, so it never turns the hinge back.
+    """
+    slew, damping = rate * dt, stiffness * lag
+    r += min(max(target - r, -slew), slew)
+    pull = stiffness * (r - y) - damping * v  # the PD's force over the inertia
+    clamped = abs(pull) > accel  # at the torque limit: no velocity term left to take implicitly
+    free = v + (accel * dt if pull > 0 else -accel * dt) if clamped else v + dt * pull / (1.0 + dt * damping)
+    if cap > 0.0:  # under a load: (1 + a)·θ̈ = PD − a·relax·θ̇ while the contacts stick
+        a = inertia
+        drive = (accel if pull > 0 else -accel) if clamped else stiffness * (r - y)
+        held = (1.0 + a) / dt + a * relax + (0.0 if clamped else damping)
+        stuck = ((1.0 + a) * v / dt + drive) / held
+        if a * abs((stuck - v) / dt + relax * stuck) <= cap:
+            v = stuck
+        elif abs(free) <= dt * cap:  # sliding: braked at the cap, not turned back
+            v = 0.0
+        else:
+            v = free - (dt * cap if free > 0 else -dt * cap)
+    else:
+        v = free
+    return y + dt * v, v, r
+
+
+@jit
+def _stretches(cells, steers, spin, t0, spin_terms, times, state, servo, inertia, cap, relax, dt, lengths, spins, mean):
+    """`CellStates.advance`'s loop, compiled: each of `cells`' spins at `times`, its stretches' mean directions.
+
+    `state` (4, n): the steering's angle, speed, setpoint and target, advanced in place for the
+    cells that steer; `servo` (rate, accel, stiffness, lag). A stretch's mean direction is the mean
+    over its physics steps of each step's mean (the trapezoid of the step-by-step angles).
+    """
+    rate, inv_rate, tau, inv_tau = spin_terms
+    for i in range(len(cells)):
+        c = cells[i]
+        for k in range(len(times)):
+            spins[k, i] = _follow_at(
+                spin[0, c], spin[1, c], spin[2, c], times[k] - t0[c], rate, inv_rate, tau, inv_tau
+            )[0]
+        y, v, r = state[0, c], state[1, c], state[2, c]
+        for j in range(len(lengths)):
+            total = 0.0
+            for _ in range(lengths[j]):
+                before = y
+                if steers[c]:
+                    y, v, r = _hinge_step(
+                        y, v, r, state[3, c], servo[0], servo[1], servo[2], servo[3], inertia[i], cap[i], relax, dt
+                    )
+                total += 0.5 * (before + y)
+            mean[j, i] = total / lengths[j]
+        state[0, c], state[1, c], state[2, c] = y, v, r
+
+
 warm_with(lambda: Servo(1.0, 1.0, 1.0, 0.01).advance(np.zeros(1), np.zeros(1), np.zeros(1), np.ones(1), 0.001, 1))
+warm_with(
+    lambda: CellStates(
+        Response(Channel(1.0, 0.01), Servo(1.0, 1.0, 1.0, 0.01)), np.zeros(1), np.full(1, np.nan), np.zeros(1, bool)
+    ).advance(np.zeros(1, dtype=np.int64), np.ones(1), 0.001, np.ones(1, dtype=np.int64))
+)
 
 
 @dataclass(frozen=True)
@@ -489,11 +535,15 @@ class CellStates:
         # the spin (rad/s): output, rate-limited setpoint, target
         self.spin = np.zeros((3, n))
         self._terms = _terms(response.spin.rate, response.spin.tau)
-        # the steering (rad, rad/s, rad, rad); a cell that cannot steer stands at its direction for good
-        self.angle_now = np.where(self._stuck, fixed, held)  # every cell's direction now (what the allocation reads)
-        self.rate = np.zeros(n)
-        self.setpoint, self.target = self.angle_now.copy(), self.angle_now.copy()
+        # the steering (rad, rad/s, rad, rad), one array the compiled loop advances, its rows by name; a
+        # cell that cannot steer stands at its direction for good
+        now = np.where(self._stuck, fixed, held)
+        self._steering = np.stack([now, np.zeros(n), now, now])
+        self.angle_now = self._steering[0]  # every cell's direction now (what the allocation reads)
+        self.rate, self.setpoint, self.target = self._steering[1], self._steering[2], self._steering[3]
         self._steers = ~self._stuck if response.steer is not None else np.zeros(n, dtype=bool)
+        steer = response.steer
+        self._servo = np.zeros(4) if steer is None else np.array([steer.rate, steer.accel, steer.stiffness, steer.lag])
 
     def spins(self, cells: np.ndarray, t: np.ndarray) -> np.ndarray:
         """Spin rates [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s]."""
@@ -526,6 +576,30 @@ class CellStates:
         out[:, steers] = servo.advance(angle, rate, setpoint, self.target[moving], dt, steps, braking)
         self.angle_now[moving], self.rate[moving], self.setpoint[moving] = angle, rate, setpoint
         return out
+
+    def advance(
+        self,
+        cells: np.ndarray,
+        times: np.ndarray,
+        dt: float,
+        lengths: np.ndarray,
+        loads: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """`cells`' (m,) spins [rad/s] at `times` (k,) and mean directions [rad] over stretches of physics steps.
+
+        Their steering advances by sum(`lengths`) physics steps of `dt`, braked by what each
+        carries (`loads` as in `steer`); each stretch's mean direction is the trapezoid of its
+        steps' angles. One compiled loop: the surface plant's whole step of actuators.
+        """
+        m, drag = len(cells), self.response.drag
+        braking = (np.zeros(m), np.zeros(m), 0.0) if loads is None or drag is None else drag.on(*loads)
+        inertia, cap, relax = braking
+        spins, mean = np.empty((len(times), m)), np.empty((len(lengths), m))
+        _stretches(
+            cells, self._steers, self.spin, self.t0, self._terms, times, self._steering, self._servo,
+            inertia, cap, float(relax), dt, lengths, spins, mean,
+        )  # fmt: skip
+        return spins, mean
 
     def rest(self, cells: np.ndarray) -> None:
         """`cells` are no longer simulated (no parcel near): they stand where they are, at rest, holding it."""

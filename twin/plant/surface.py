@@ -78,8 +78,8 @@ class SurfacePlant(FrictionPlant):
         lengths = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
         self._stretches = lengths.tolist()
         self._stretch_mids = (np.cumsum(lengths) - 0.5 * lengths) * self.dt  # after the step's start [s]
-        self._stretch_starts = np.cumsum(lengths) - lengths  # each stretch's first physics step
-        self._stretch_lengths = lengths[:, None].astype(float)
+        self._stretch_lengths = lengths.astype(np.int64)
+        self._times = np.zeros(count + 1)  # the stretches' middles and the step's end [s]
         faults, drives = setup.faults, self._drives
         stuck = ~np.isnan(faults.stuck_angle)
         fixed = np.where(stuck, faults.stuck_angle, drives.direction)
@@ -160,10 +160,11 @@ class SurfacePlant(FrictionPlant):
         end = d.time
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
-        spin = self.states.spins(self._near, np.append(d.time + self._stretch_mids, end))
-        steps = self.states.steer(self._near, self.dt, self.substeps, self._loads)
-        halfway = 0.5 * (steps[:-1] + steps[1:])  # each physics step's mean direction
-        angle = np.add.reduceat(halfway, self._stretch_starts, axis=0) / self._stretch_lengths
+        times = self._times
+        times[:-1] = d.time + self._stretch_mids
+        times[-1] = end
+        loads = self._loads if self.response.drag is not None else None
+        spin, angle = self.states.advance(self._near, times, self.dt, self._stretch_lengths, loads)
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
@@ -177,7 +178,7 @@ class SurfacePlant(FrictionPlant):
         for k, length in enumerate(lengths):
             view[self._carrier] = rows[k]
             mujoco.mj_step(m, d, nstep=length)
-        self._end = steps[-1], spin[-1]
+        self._end = self.states.angle_now[self._near], spin[-1]
 
     def achieved(self, drive: DriveSet) -> tuple[np.ndarray, np.ndarray]:
         at = np.searchsorted(self._near, drive.cells)  # the driven cells are among those near (sorted)
