@@ -13,7 +13,7 @@ from twin import load_scenario, prepare, run
 from twin.cli import main
 from twin.conveyor.allocation import inside
 from twin.plant.carriers import carried_twist, carried_twists
-from twin.plant.response import CellStates, Channel, Response, Servo, cell, measured, steer_step
+from twin.plant.response import CellStates, Channel, Response, Servo, _steer_lag, cell, measured, steer_step
 from twin.plant.surface import SurfacePlant
 
 SHORT = {"reference.points": 60, "reference.laps": 0.15}  # 3 s of the default path, at its speed
@@ -176,7 +176,7 @@ def test_a_steps_stretches_are_the_trapezoid_of_its_physics_steps_angles(default
     twins = [CellStates(response, np.zeros(3), np.array([np.nan, np.nan, 0.3]), np.zeros(3, bool)) for _ in range(2)]
     for states in twins:
         states.set(cells, 0.0, np.array([1.2, -0.4, 1.0]), np.array([10.0, 5.0, 2.0]))
-    loads = (np.array([8.0, 0.0, 8.0]), np.array([8.0, 0.0, 8.0]))
+    loads = (np.array([2.0, 0.0, 2.0]), np.array([8.0, 0.0, 8.0]))
     lengths = np.array([5, 5, 4, 5, 5])
     times = np.array([0.005, 0.015, 0.024, 0.033, 0.043, 0.048])
     spins, mean = twins[0].advance(cells, times, 0.002, lengths, loads)
@@ -228,26 +228,44 @@ def test_the_steering_drag_is_the_friction_torque_of_the_contacts(default_cell):
     assert drag is not None
     assert drag.lever == pytest.approx((0.5 * cfg.roller_length - cfg.roller_radius) / turning, rel=0.01)
     assert drag.relax == pytest.approx(2.0 / (0.95 * 0.02))  # MuJoCo's b at the default solref and solimp
-    assert drag.viscous * 10.0 / drag.relax == pytest.approx(0.43, abs=0.05)  # 10 N weigh like 43 % more inertia
+    assert drag.share(np.array([1 / 5.0]))[0] == pytest.approx(2.06, abs=0.1)  # under a 5 kg parcel: 3x the inertia
 
 
-@pytest.mark.parametrize(("normal", "mu"), [(4.0, 1.0), (8.2, 1.0), (16.4, 1.0), (8.2, 0.6), (16.4, 0.5)])
-def test_a_cell_under_a_load_steps_as_its_servo_braked_by_the_drag(default_cell, normal, mu):
-    """A cell pressed by N with friction μ, measured at 10 N and μ 1: within 1 % of a 90° step, 2 % of a small one.
+def _ramp_trail(servo, ramp: float, dt: float, drag=None) -> float:
+    """How far the servo trails a setpoint ramping at `ramp` [rad/s] from rest, once settled [s]."""
+    slewed = Servo(ramp, servo.accel, servo.stiffness, servo.lag)
+    steps = 150
+    angles = slewed.advance(*np.zeros((3, 1)), np.array([1e3]), dt, steps, drag)[1:, 0]
+    trail = (ramp * dt * np.arange(1, steps + 1) - angles) / ramp
+    return float(trail[2 * steps // 3 :].mean())
 
-    The same servo without the drag misses it by more (by 2.8 % of the 90° step at 16.4 N).
+
+LOADS = [(8.2, 1.0, None), (8.2, 1.0, 5.0), (16.4, 1.0, 5.0), (8.2, 0.5, 5.0), (6.1, 1.0, 2.0)]
+
+
+@pytest.mark.parametrize(("normal", "mu", "mass"), LOADS)
+def test_a_cell_under_a_parcel_trails_and_steps_as_its_servo_braked_by_the_drag(default_cell, normal, mu, mass):
+    """A cell pressed by N (friction μ) under a body of `mass`, against the drag measured at 10 N, μ 1, 5 kg.
+
+    Behind a slow ramp (the contacts stick: the added inertia follows the body's mass, not N) and a
+    fast one (they slide: μ·N·ℓ/J) it trails as the model does, and it steps as the model within
+    0.5 % of a 90° step and 1.5 % of small ones; the unloaded servo misses it by more.
     """
     setup, response = default_cell
     dt = setup.scenario.conveyor.timestep
-    assert response.steer is not None and response.drag is not None
-    model, data, joints = cell(setup.cell, dt, normal=normal, friction=mu)
-    braking = response.drag.on(np.array([normal]), np.array([mu * normal]))
-    for step, bound in ((math.pi / 2, 0.01), (0.05, 0.02), (0.005, 0.02)):
+    servo, drag = response.steer, response.drag
+    assert servo is not None and drag is not None
+    model, data, joints = cell(setup.cell, dt, normal=normal, friction=mu, mass=mass)
+    weight = model.body_invweight0[model.geom("plate").bodyid[0], 0]
+    braking = drag.on(drag.share(np.array([weight])), np.array([mu * normal]))
+    free = cell(setup.cell, dt)
+    for ramp, rel in ((0.05, 0.06), (10.0, 0.03)):  # the added inertia: within 5 % from 0.8 to 5 kg
+        rig = _steer_lag(model, data, joints, dt, ramp, 150) - _steer_lag(*free, dt, ramp, 150)
+        assert _ramp_trail(servo, ramp, dt, braking) - _ramp_trail(servo, ramp, dt) == pytest.approx(rig, rel=rel)
+    for step, bound in ((math.pi / 2, 0.005), (0.05, 0.015), (0.005, 0.015)):
         physics = steer_step(model, data, joints, step, 150)
         errors = [
-            np.sqrt(
-                np.mean((response.steer.advance(*np.zeros((3, 1)), np.array([step]), dt, 150, d)[1:, 0] - physics) ** 2)
-            )
+            np.sqrt(np.mean((servo.advance(*np.zeros((3, 1)), np.array([step]), dt, 150, d)[1:, 0] - physics) ** 2))
             for d in (braking, None)
         ]
         assert errors[0] < bound * step
@@ -255,30 +273,35 @@ def test_a_cell_under_a_load_steps_as_its_servo_braked_by_the_drag(default_cell,
 
 
 def test_each_parcels_weight_is_borne_by_the_cells_centred_beneath_it():
-    """The loads on the cells sum to the parcel's m·g and μ·m·g, on the cells whose centres its footprint covers."""
+    """The friction loads sum to the parcel's μ·m·g, on the cells its footprint covers the centres of, evenly.
+
+    Their hinges' added inertia is the parcel's (its mass's), whatever share each bears.
+    """
     plant = _plant()
     shape = plant.shapes[0]
     pose = plant.observe()[0]  # where the step's loads are found
     _hold(plant, [0.2, 0.0, 0.0], 1)
-    weight = shape.mass * 9.81
-    normal, friction = plant._loads
-    assert normal.sum() == pytest.approx(weight)
+    inertia, friction = plant._loads
     mu = min(load_scenario("conveyor").conveyor.friction, shape.friction)
-    np.testing.assert_allclose(friction, mu * normal)
+    assert friction.sum() == pytest.approx(mu * shape.mass * 9.81)
     beneath = inside(plant.layout.centers[plant._near], pose, shape, 0.0)
-    loaded_cells = normal > 0.0
+    loaded_cells = friction > 0.0
     assert loaded_cells.sum() >= 4  # a parcel rests on several cells
     np.testing.assert_array_equal(loaded_cells, beneath)
-    np.testing.assert_allclose(normal[loaded_cells], weight / loaded_cells.sum())
+    np.testing.assert_allclose(friction[loaded_cells], mu * shape.mass * 9.81 / loaded_cells.sum())
+    assert plant.response.drag is not None
+    np.testing.assert_allclose(inertia[loaded_cells], plant.response.drag.share(np.array([1.0 / shape.mass]))[0])
+    assert not inertia[~loaded_cells].any()
 
 
 def test_a_parcel_with_no_cell_centred_beneath_it_rests_on_every_cell_it_touches():
     plant = _plant()
+    weight = plant.shapes[0].mass * 9.81 * min(1.0, plant.shapes[0].friction)
     plant._owner, plant._under = np.array([0, 0, 0]), np.array([0, 1, 2])
-    normal, _ = plant._bearing_loads(np.zeros(3, dtype=bool), 4)
-    np.testing.assert_allclose(normal, [plant.shapes[0].mass * 9.81 / 3] * 3 + [0.0])
-    normal, _ = plant._bearing_loads(np.array([False, True, False]), 4)
-    np.testing.assert_allclose(normal, [0.0, plant.shapes[0].mass * 9.81, 0.0, 0.0])
+    _, friction = plant._bearing_loads(np.zeros(3, dtype=bool), 4)
+    np.testing.assert_allclose(friction, [weight / 3] * 3 + [0.0])
+    _, friction = plant._bearing_loads(np.array([False, True, False]), 4)
+    np.testing.assert_allclose(friction, [0.0, weight, 0.0, 0.0])
 
 
 # --- the same cells, the same scenarios, as the contact plant ---

@@ -46,7 +46,9 @@ SMALL_ANGLE = 0.05  # a small steering step [rad], where the servo is linear (it
 RAMP_STEER = 1.0  # the steering ramp its lag is measured on [rad/s], at most half the slew limit
 PLATE_HALF = 0.01  # half thickness of the plate a loaded cell is measured under [m]
 DRAG_LOAD = 10.0  # the normal load the steering's drag is measured under [N] (a 5 kg parcel on five cells)
-DRAG_RAMPS = (0.3, 4.0)  # steering ramps [rad/s] below and past the drag's knee (about 1 rad/s, a 5 mm/s slide)
+DRAG_MASS = 5.0  # the mass of the plate pressing with it [kg] (the default parcel's)
+DRAG_SLOW = 0.05  # a steering ramp where a loaded cell's contacts stick [rad/s] (the default roller's knee: 0.2)
+DRAG_FAST = 10.0  # and one where they slide [rad/s], at most half the slew limit
 
 
 @dataclass(frozen=True)
@@ -209,12 +211,13 @@ def _hinge_step(y, v, r, target, rate, accel, stiffness, lag, inertia, cap, rela
         drive = (accel if pull > 0 else -accel) if clamped else stiffness * (r - y)
         held = (1.0 + a) / dt + a * relax + (0.0 if clamped else damping)
         stuck = ((1.0 + a) * v / dt + drive) / held
+        brake = dt * cap if clamped else dt * cap / (1.0 + dt * damping)  # implicit as the PD's damping is
         if a * abs((stuck - v) / dt + relax * stuck) <= cap:
             v = stuck
-        elif abs(free) <= dt * cap:  # sliding: braked at the cap, not turned back
+        elif abs(free) <= brake:  # sliding: braked at the cap, not turned back
             v = 0.0
         else:
-            v = free - (dt * cap if free > 0 else -dt * cap)
+            v = free - (brake if free > 0 else -brake)
     else:
         v = free
     return y + dt * v, v, r
@@ -259,23 +262,30 @@ warm_with(
 
 @dataclass(frozen=True)
 class HingeDrag:
-    """How a parcel's contacts brake a steering hinge turning under them, per newton of load.
+    """How a parcel's contacts brake a steering hinge turning under them.
 
     A roller turning under a parcel slides its contacts sideways (a capsule's two, at its caps'
-    centres, ℓ = length/2 − radius from its own). MuJoCo's soft friction holds a contact's slip to
-    a reference acceleration −`relax`·slip (relax = 2/(dmax·timeconst) of the pair's solref and
-    solimp) while it can, and that makes the hinge as if heavier by a share a = `viscous`·N/relax of
-    its inertia, and damped by a·relax (the extra trail behind a slow ramp: viscous·N/ω²); the force
-    is at most μ·N, so the drag at most μ·N·ℓ/J = `lever`·μ·N.
+    centres, ℓ = length/2 − radius from its own). In MuJoCo's soft friction a contact's force is
+    f = −(ṡ + relax·s)/R while it sticks (relax = 2/(dmax·timeconst) of the pair's solref and
+    solimp), R the regularisation, which follows MuJoCo's estimate of the pair's inverse weight
+    (`body_invweight0` of the parcel plus the roller's). So while the contacts stick, the hinge
+    moves as if heavier by a share a = `stick`/(w_parcel + `cell_weight`) of its inertia and damped
+    by a·relax: it depends on the parcel's mass, not on the weight the cell bears. Once they slide
+    the force is μ·N, and the drag the friction torque μ·N·ℓ over the inertia J: `lever`·μ·N.
     """
 
-    viscous: float  # [1/(s·N)]
+    stick: float  # a·(w_parcel + w_cell) [1/kg]
+    cell_weight: float  # the roller's own inverse weight w_cell [1/kg]
     lever: float  # ℓ/J [1/(kg·m)]: rad/s² per newton of friction load μ·N
     relax: float  # [1/s]
 
-    def on(self, normal: np.ndarray, friction_load: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
-        """What hinges under normal loads `normal` and friction loads μ·N `friction_load` [N] get (`Servo.advance`)."""
-        return self.viscous * normal / self.relax, self.lever * friction_load, self.relax
+    def share(self, parcel_weight: np.ndarray) -> np.ndarray:
+        """The added inertia share a of a hinge under parcels of inverse weights `parcel_weight` [1/kg]."""
+        return self.stick / (parcel_weight + self.cell_weight)
+
+    def on(self, inertia: np.ndarray, friction_load: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        """What hinges with added inertia shares `inertia` and friction loads μ·N [N] get (`Servo.advance`)."""
+        return inertia, self.lever * friction_load, self.relax
 
 
 @dataclass(frozen=True)
@@ -393,7 +403,7 @@ def _measure(kind: CellKind, dt: float, friction: float) -> Response:
     if not np.isnan(drives.direction).any():  # a kind that does not steer
         return Response(spin, None)
     steer = _fit_steering(model, data, joints, dt, angles)
-    loaded = cell(kind, dt, normal=DRAG_LOAD, friction=friction)
+    loaded = cell(kind, dt, normal=DRAG_LOAD, friction=friction, mass=DRAG_MASS)
     return Response(spin, steer, _drag((model, data, joints), loaded, dt, steer, friction))
 
 
@@ -404,19 +414,39 @@ def _drag(
     steer: Servo,
     friction: float,
 ) -> HingeDrag:
-    """The drag of DRAG_LOAD on the hinge, from how much longer the loaded cell trails two ramps.
+    """The drag on the hinge under DRAG_LOAD, from how much longer the loaded cell trails two ramps.
 
     A ramp at θ̇ is trailed by lag + drag(θ̇)/(ω²·θ̇) (the servo's balance), so the extra trail gives
-    the drag: behind a slow ramp (the contacts held) its slope, behind a fast one (sliding) its cap.
+    the drag: behind a slow ramp (the contacts stick) a·relax/ω², behind a fast one (they slide)
+    μ·N·ℓ/(J·ω²·θ̇). The slow ramp is made a quarter of the knee or less, the fast one is at most
+    half the slew limit.
     """
+    import mujoco
+
     steps = round(MEASURE_S / dt)
-    extra = [_steer_lag(*loaded, dt, ramp, steps) - _steer_lag(*free, dt, ramp, steps) for ramp in DRAG_RAMPS]
+
+    def extra(ramp: float) -> float:
+        return _steer_lag(*loaded, dt, ramp, steps) - _steer_lag(*free, dt, ramp, steps)
+
     stiffness = float(steer.stiffness)
-    slope = stiffness * extra[0]
-    cap = stiffness * extra[1] * DRAG_RAMPS[1]
     model = loaded[0]
-    relax = 2.0 / (float(model.pair_solimp[0, 1]) * float(model.pair_solref[0, 0]))  # MuJoCo's b = 2/(dmax·timeconst)
-    return HingeDrag(viscous=slope / DRAG_LOAD, lever=cap / (friction * DRAG_LOAD), relax=relax)
+    timeconst, dmax = float(model.pair_solref[0, 0]), float(model.pair_solimp[0, 1])
+    if not model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_REFSAFE:
+        timeconst = max(timeconst, 2.0 * dt)  # MuJoCo's own floor on a time constant
+    relax = 2.0 / (dmax * timeconst)  # MuJoCo's b
+    fast = min(DRAG_FAST, 0.5 * float(steer.rate))
+    cap = stiffness * extra(fast) * fast
+    slow = DRAG_SLOW
+    for _ in range(4):  # the slow ramp well below the knee cap/(a·b), which a longer lever lowers
+        inertia = stiffness * extra(slow) / relax
+        knee = cap / max(inertia * relax, 1e-12)
+        if slow <= 0.25 * knee:
+            break
+        slow = 0.1 * knee
+    plate, roller = (int(model.geom(name).bodyid[0]) for name in ("plate", "mc"))
+    cell_weight = float(model.body_invweight0[roller, 0])
+    stick = inertia * (float(model.body_invweight0[plate, 0]) + cell_weight)
+    return HingeDrag(stick=stick, cell_weight=cell_weight, lever=cap / (friction * DRAG_LOAD), relax=relax)
 
 
 def _fit_steering(
@@ -437,13 +467,14 @@ def _fit_steering(
 
 
 def cell(
-    kind: CellKind, dt: float, *, normal: float = 0.0, friction: float = 1.0
+    kind: CellKind, dt: float, *, normal: float = 0.0, friction: float = 1.0, mass: float | None = None
 ) -> tuple[mujoco.MjModel, mujoco.MjData, CellJoints]:
     """One cell of `kind` built as the contact plant builds its cells (PIDs, limits, inertias, implicitfast at `dt`).
 
     With a `normal` load [N]: a plate resting on its top, free only to rise and fall, pressing on it
-    with that weight and touching it as a parcel does (condim 3, `friction`); the model starts (and
-    every reset restarts) with the plate settled on it.
+    with that weight and touching it as a parcel does (condim 3, `friction`); the plate weighs
+    `mass` [kg] (default normal/g), held up by gravity compensation for the rest. The model starts
+    (and every reset restarts) with the plate settled on it.
     """
     import mujoco
 
@@ -459,13 +490,15 @@ def cell(
     spec.attach(row, frame=spec.worldbody.add_frame(), prefix="m")
     if normal > 0.0:
         plate = spec.worldbody.add_body(name="plate", pos=[0.0, 0.0, kind.top + PLATE_HALF])
+        plate_mass = normal / GRAVITY if mass is None else mass
+        plate.gravcomp = 1.0 - normal / (plate_mass * GRAVITY)
         plate.add_joint(name="plate", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0.0, 0.0, 1.0])
         half = 2.0 * kind.reach  # wider than any top the cell can turn
         plate.add_geom(
             name="plate",
             type=mujoco.mjtGeom.mjGEOM_BOX,
             size=[half, half, PLATE_HALF],
-            mass=normal / GRAVITY,
+            mass=plate_mass,
             contype=0,
             conaffinity=0,
         )
@@ -562,8 +595,8 @@ class CellStates:
     ) -> np.ndarray:
         """Directions [rad] (steps + 1, m) of `cells` (m,, sorted) now and after each of `steps` physics steps of `dt`.
 
-        Their servos advance, braked by what they carry: `loads` (normal [N], friction μ·N [N]) (m,)
-        each (`HingeDrag`); a cell that cannot steer keeps its direction.
+        Their servos advance, braked by what they carry: `loads` (added inertia share, friction
+        load μ·N [N]) (m,) each (`HingeDrag`); a cell that cannot steer keeps its direction.
         """
         servo, drag = self.response.steer, self.response.drag
         steers = self._steers[cells]

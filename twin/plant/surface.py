@@ -86,8 +86,9 @@ class SurfacePlant(FrictionPlant):
         held = np.where(np.isnan(fixed), 0.0, fixed)
         self.response = measured(self.cell, self.dt, key=(cfg, self.dt), friction=cfg.friction)
         self._friction = cfg.friction
-        self.shapes_changed()  # each slot's parcel's weight and friction load μ·m·g [N] (2, n)
-        self._loads = (np.zeros(0), np.zeros(0))  # the normal and friction loads on each of `_near` this step [N]
+        self._sticking = np.zeros(n)  # the added inertia share of a hinge under each slot's parcel
+        self.shapes_changed()  # and each one's weight and friction load μ·m·g [N] (2, n)
+        self._loads = (np.zeros(0), np.zeros(0))  # the near cells' added inertia shares and friction loads
         self.states = CellStates(self.response, held, fixed, faults.dead)
         self._grip = cell_grip(drives, faults.dead & (faults.dead_mode != "stuck"))
         self._near = np.zeros(0, dtype=int)  # the cells driven, near a parcel or slowing down this step
@@ -106,6 +107,8 @@ class SurfacePlant(FrictionPlant):
         weight = np.array([shape.mass for shape in self.shapes]) * GRAVITY
         mu = np.array([min(self._friction, shape.friction) for shape in self.shapes])
         self._weight = np.stack([weight, mu * weight])
+        if self.response.drag is not None:  # how much each slot's parcel makes a hinge under it stick
+            self._sticking = self.response.drag.share(self.model.body_invweight0[self.parcels.body, 0])
 
     def cell_angles(self) -> np.ndarray:
         return self.states.angle_now
@@ -137,10 +140,11 @@ class SurfacePlant(FrictionPlant):
         return None
 
     def _bearing_loads(self, bearing: np.ndarray, near: int) -> tuple[np.ndarray, np.ndarray]:
-        """The normal and friction loads [N] on each of the `near` cells: the parcels' weights where they rest.
+        """What the `near` cells carry: their hinges' added inertia shares and friction loads μ·N [N].
 
         A parcel's weight is borne evenly by the cells centred beneath its footprint (a roller's
-        contacts are near its centre), or by all it touches where none is; shares of two parcels add.
+        contacts are near its centre), or by all it touches where none is; shares of two parcels
+        add, and a cell under two has the mean of their added inertias, weighted by what each bears.
         """
         owner, n = self._owner, len(self.shapes)
         beneath = np.bincount(owner[bearing], minlength=n)
@@ -148,7 +152,11 @@ class SurfacePlant(FrictionPlant):
         count = np.bincount(owner[bears], minlength=n)[owner]
         share = np.where(bears, 1.0 / np.maximum(count, 1), 0.0)
         normal, friction = (np.bincount(self._under, weights=w[owner] * share, minlength=near) for w in self._weight)
-        return normal, friction
+        weighted = np.bincount(
+            self._under, weights=self._weight[0, owner] * share * self._sticking[owner], minlength=near
+        )
+        inertia = np.divide(weighted, normal, out=np.zeros(near), where=normal > 0.0)
+        return inertia, friction
 
     def _physics(self) -> None:
         """The step's physics in stretches of FIELD_HOLD steps, each carrier's field set for a stretch's mean state.
