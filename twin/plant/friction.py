@@ -215,8 +215,9 @@ class FrictionPlant:
         log.driven.append(drive.cells)
         log.roller_angle.append(angle)
         log.roller_spin.append(spin)
-        log.commanded.append(self.surface_velocity(drive.angle, drive.spin))
-        log.achieved.append(self.surface_velocity(angle, spin))
+        both = self.surface_velocity(np.concatenate([drive.angle, angle]), np.concatenate([drive.spin, spin]))
+        log.commanded.append(both[: len(angle)])
+        log.achieved.append(both[len(angle) :])
         # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
         healthy = self._healthy[drive.cells]
         spin_err = (drive.spin - spin)[healthy] * self.radius

@@ -117,13 +117,17 @@ class SurfacePlant(FrictionPlant):
         """The driven cells aim at their setpoints, the released ones hold and stop; carriers go under their parcels."""
         t = self.data.time
         released = self._without(self.driven, drive.cells)
-        self.states.set(
-            np.concatenate([released, drive.cells]),
-            t,
-            np.concatenate([self.states.angle_now[released], drive.angle]),
-            np.concatenate([np.zeros(len(released)), drive.spin]),
-        )
-        near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
+        if len(released):
+            self.states.set(
+                np.concatenate([released, drive.cells]),
+                t,
+                np.concatenate([self.states.angle_now[released], drive.angle]),
+                np.concatenate([np.zeros(len(released)), drive.spin]),
+            )
+            near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
+        else:  # most steps: the same cells, or more
+            self.states.set(drive.cells, t, drive.angle, drive.spin)
+            near = np.unique(np.concatenate([drive.cells, drive.reach]))
         self.states.rest(self._without(self._near, near))  # far from every parcel now: at rest
         self._near = near
         on = self._on = np.flatnonzero(self.active)
