@@ -18,7 +18,12 @@ from numba import njit
 
 F = TypeVar("F", bound=Callable[..., object])
 log = logging.getLogger("twin")
-KERNELS = ("twin.conveyor.allocation", "twin.plant.carriers", "twin.plant.response")  # the modules that have some
+KERNELS = (
+    "twin.conveyor.allocation",
+    "twin.plant.carriers",
+    "twin.plant.response",
+    "twin.plant.surface",
+)  # the modules that have some
 _WARM_UPS: list[Callable[[], object]] = []
 _warm = False
 

@@ -224,6 +224,20 @@ def _hinge_step(y, v, r, target, rate, accel, stiffness, lag, inertia, cap, rela
 
 
 @jit
+def _aim(cells, t, angle, spin, spins, t0, spin_terms, dead, stuck, fixed, steering):
+    """`CellStates.set`, compiled: each cell's spin restarts from where it stands at `t`, towards its new target."""
+    rate, inv_rate, tau, inv_tau = spin_terms
+    for i in range(len(cells)):
+        c = cells[i]
+        spins[0, c], spins[1, c] = _follow_at(
+            spins[0, c], spins[1, c], spins[2, c], t - t0[c], rate, inv_rate, tau, inv_tau
+        )
+        t0[c] = t
+        spins[2, c] = 0.0 if dead[c] else spin[i]
+        steering[3, c] = fixed[c] if stuck[c] else angle[i]
+
+
+@jit
 def _stretches(cells, steers, spin, t0, spin_terms, times, state, servo, inertia, cap, relax, dt, lengths, spins, mean):
     """`CellStates.advance`'s loop, compiled: each of `cells`' spins at `times`, its stretches' mean directions.
 
@@ -253,11 +267,6 @@ def _stretches(cells, steers, spin, t0, spin_terms, times, state, servo, inertia
 
 
 warm_with(lambda: Servo(1.0, 1.0, 1.0, 0.01).advance(np.zeros(1), np.zeros(1), np.zeros(1), np.ones(1), 0.001, 1))
-warm_with(
-    lambda: CellStates(
-        Response(Channel(1.0, 0.01), Servo(1.0, 1.0, 1.0, 0.01)), np.zeros(1), np.full(1, np.nan), np.zeros(1, bool)
-    ).advance(np.zeros(1, dtype=np.int64), np.ones(1), 0.001, np.ones(1, dtype=np.int64))
-)
 
 
 @dataclass(frozen=True)
@@ -640,10 +649,20 @@ class CellStates:
         self.setpoint[cells] = self.target[cells] = self.angle_now[cells]
 
     def set(self, cells: np.ndarray, t: float, angle: np.ndarray, spin: np.ndarray) -> None:
-        """From time `t` [s], `cells` aim at steering `angle` [rad] and `spin` [rad/s] (a dead cell at no spin)."""
-        y, r = self._spin_at(cells, np.array([t]))
-        self.t0[cells] = t
-        self.spin[0, cells] = y[0]
-        self.spin[1, cells] = r[0]
-        self.spin[2, cells] = np.where(self.dead[cells], 0.0, spin)
-        self.target[cells] = np.where(self._stuck[cells], self.fixed[cells], angle)
+        """From time `t` [s], `cells` (distinct) aim at steering `angle` [rad] and `spin` [rad/s] (dead: no spin)."""
+        c = np.ascontiguousarray
+        _aim(
+            c(cells, dtype=np.int64), float(t), c(angle, dtype=float), c(spin, dtype=float), self.spin, self.t0,
+            self._terms, self.dead, self._stuck, self.fixed, self._steering,
+        )  # fmt: skip
+
+
+def _warm_cells() -> None:
+    """Run CellStates' compiled loops once (`twin.compiled.warm_up`)."""
+    response = Response(Channel(1.0, 0.01), Servo(1.0, 1.0, 1.0, 0.01))
+    states = CellStates(response, np.zeros(1), np.full(1, np.nan), np.zeros(1, bool))
+    states.set(np.zeros(1, dtype=np.int64), 0.0, np.ones(1), np.ones(1))
+    states.advance(np.zeros(1, dtype=np.int64), np.ones(1), 0.001, np.ones(1, dtype=np.int64))
+
+
+warm_with(_warm_cells)

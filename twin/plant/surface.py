@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+from twin.compiled import jit, warm_with
 from twin.conveyor.mjcf import compiled_model, parked_position
 from twin.models import GRAVITY
 from twin.plant.carriers import carried_twists, cell_grip
@@ -57,6 +58,40 @@ def every_shape(setup: Setup) -> tuple[ParcelShape, ...]:
 def carrier_half(setup: Setup) -> float:
     """Half side of a parcel's carrier [m]: the largest parcel at any heading, wherever it moves within a step."""
     return max(shape.radius for shape in every_shape(setup)) + motion_guard(setup)
+
+
+@jit
+def _bear(owner, under, bearing, weight, sticking, inertia, friction):
+    """`SurfacePlant._bearing_loads`, compiled (in numpy, 21 µs a control step): each entry's share, summed per cell."""
+    n = weight.shape[1]
+    beneath, count = np.zeros(n, np.int64), np.zeros(n, np.int64)
+    for e in range(len(owner)):
+        beneath[owner[e]] += bearing[e]
+    for e in range(len(owner)):
+        count[owner[e]] += bearing[e] or beneath[owner[e]] == 0  # none centred beneath: all it touches
+    normal = np.zeros(len(inertia))
+    for e in range(len(owner)):
+        j = owner[e]
+        if bearing[e] or beneath[j] == 0:
+            share = weight[0, j] / count[j]
+            normal[under[e]] += share
+            friction[under[e]] += weight[1, j] / count[j]
+            inertia[under[e]] += share * sticking[j]
+    for i in range(len(inertia)):
+        if normal[i] > 0.0:
+            inertia[i] /= normal[i]
+
+
+warm_with(
+    lambda: _bear(
+        np.zeros(1, np.int64),
+        np.zeros(1, np.int64),
+        np.ones(1, np.bool_),
+        np.ones((2, 1)),
+        np.ones(1),
+        *np.zeros((2, 1)),
+    )
+)
 
 
 class SurfacePlant(FrictionPlant):
@@ -150,16 +185,8 @@ class SurfacePlant(FrictionPlant):
         contacts are near its centre), or by all it touches where none is; shares of two parcels
         add, and a cell under two has the mean of their added inertias, weighted by what each bears.
         """
-        owner, n = self._owner, len(self.shapes)
-        beneath = np.bincount(owner[bearing], minlength=n)
-        bears = bearing | (beneath[owner] == 0)  # a parcel no cell centre is beneath rests on all it touches
-        count = np.bincount(owner[bears], minlength=n)[owner]
-        share = np.where(bears, 1.0 / np.maximum(count, 1), 0.0)
-        normal, friction = (np.bincount(self._under, weights=w[owner] * share, minlength=near) for w in self._weight)
-        weighted = np.bincount(
-            self._under, weights=self._weight[0, owner] * share * self._sticking[owner], minlength=near
-        )
-        inertia = np.divide(weighted, normal, out=np.zeros(near), where=normal > 0.0)
+        inertia, friction = np.zeros(near), np.zeros(near)
+        _bear(self._owner, self._under, bearing, self._weight, self._sticking, inertia, friction)
         return inertia, friction
 
     def _physics(self) -> None:
