@@ -74,6 +74,7 @@ class FrictionPlant:
         self._camera: Camera | None = None
         self._frame_every = 0
         self._read: tuple[np.ndarray, np.ndarray] | None = None  # `_state`'s, until the state changes
+        self._read_at = 0.0  # the simulated time they were read at [s]
 
     def _ready(self, setup: Setup, *, reach: float, touch: float = 0.0) -> None:
         """Once the subclass set up its cells: the allocation stage, the state computed, the horizons at rest.
@@ -111,10 +112,12 @@ class FrictionPlant:
         """The parcels' poses and world velocities (N, 3), read from MuJoCo once per state.
 
         A control step reads them four times (the sensor, the allocation, the log, the carriers);
-        they change only in the physics and where a slot is placed or parked, which forget them.
+        they change only in the physics (which moves the clock too) and where a slot is placed or
+        parked, which forget them.
         """
-        if self._read is None:
+        if self._read is None or self._read_at != self.data.time:
             self._read = (self.parcels.poses(self.data), self.parcels.velocities(self.data))
+            self._read_at = self.data.time
         return self._read
 
     def expect(self, predicted: Sequence[np.ndarray]) -> None:

@@ -133,7 +133,7 @@ class Servo:
 
     `stiffness` ω² [1/s²] is the PD's gain over the inertia, `lag` [s] its damping over its gain
     (how far it trails a ramp), `accel` [rad/s²] its torque limit over the inertia. Each may be an
-    array (m,) instead: one servo per fitted candidate, or per cell at its load.
+    array (m,) instead: one servo per candidate `fit_servo` tries.
     """
 
     rate: float | np.ndarray
@@ -171,7 +171,7 @@ class Servo:
     def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Rate, accel, stiffness and lag as float arrays (m,), contiguous, as the compiled loop takes them."""
         rate, accel, stiffness, lag = (
-            np.full(m, v) if np.ndim(v) == 0 else np.ascontiguousarray(v, dtype=float)
+            np.full(m, v, dtype=float) if np.ndim(v) == 0 else np.ascontiguousarray(v, dtype=float)
             for v in (self.rate, self.accel, self.stiffness, self.lag)
         )
         return rate, accel, stiffness, lag
@@ -581,19 +581,31 @@ class CellStates:
         # cell that cannot steer stands at its direction for good
         now = np.where(self._stuck, fixed, held)
         self._steering = np.stack([now, np.zeros(n), now, now])
-        self.angle_now = self._steering[0]  # every cell's direction now (what the allocation reads)
-        self.rate, self.setpoint, self.target = self._steering[1], self._steering[2], self._steering[3]
         self._steers = ~self._stuck if response.steer is not None else np.zeros(n, dtype=bool)
         steer = response.steer
         self._servo = np.zeros(4) if steer is None else np.array([steer.rate, steer.accel, steer.stiffness, steer.lag])
 
-    def spins(self, cells: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """Spin rates [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s]."""
-        return self._spin_at(cells, t)[0]
+    @property
+    def angle_now(self) -> np.ndarray:
+        """Every cell's direction now [rad] (what the allocation reads); a view of the steering's state."""
+        return self._steering[0]
 
-    def _spin_at(self, cells: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    @property
+    def rate(self) -> np.ndarray:
+        return self._steering[1]
+
+    @property
+    def setpoint(self) -> np.ndarray:
+        return self._steering[2]
+
+    @property
+    def target(self) -> np.ndarray:
+        return self._steering[3]
+
+    def spins(self, cells: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """Spin rates [rad/s] (k, m) of `cells` (m,) at times `t` (k,) [s] (`advance` computes them on its own)."""
         y0, r0, target = self.spin[:, cells]
-        return follow(y0, r0, target, self.t0[cells], t, self._terms)
+        return follow(y0, r0, target, self.t0[cells], t, self._terms)[0]
 
     def steer(
         self,
@@ -636,10 +648,14 @@ class CellStates:
         m, drag = len(cells), self.response.drag
         braking = (np.zeros(m), np.zeros(m), 0.0) if loads is None or drag is None else drag.on(*loads)
         inertia, cap, relax = braking
+        if len(inertia) != m or len(cap) != m:
+            raise ValueError(f"loads for {len(inertia)} cells, {m} cells to advance")
+        c = np.ascontiguousarray  # one signature for the compiled loop, whatever the caller passes
         spins, mean = np.empty((len(times), m)), np.empty((len(lengths), m))
         _stretches(
-            cells, self._steers, self.spin, self.t0, self._terms, times, self._steering, self._servo,
-            inertia, cap, float(relax), dt, lengths, spins, mean,
+            c(cells, dtype=np.int64), self._steers, self.spin, self.t0, self._terms, c(times, dtype=float),
+            self._steering, self._servo, c(inertia, dtype=float), c(cap, dtype=float), float(relax), float(dt),
+            c(lengths, dtype=np.int64), spins, mean,
         )  # fmt: skip
         return spins, mean
 

@@ -73,9 +73,10 @@ def _bear(owner, under, bearing, weight, sticking, inertia, friction):
     for e in range(len(owner)):
         j = owner[e]
         if bearing[e] or beneath[j] == 0:
-            share = weight[0, j] / count[j]
+            each = 1.0 / count[j]
+            share = weight[0, j] * each
             normal[under[e]] += share
-            friction[under[e]] += weight[1, j] / count[j]
+            friction[under[e]] += weight[1, j] * each
             inertia[under[e]] += share * sticking[j]
     for i in range(len(inertia)):
         if normal[i] > 0.0:
@@ -111,7 +112,7 @@ class SurfacePlant(FrictionPlant):
         self.dt = cfg.timestep
         count = -(-self.substeps // FIELD_HOLD)  # stretches of at most FIELD_HOLD physics steps, near equal
         lengths = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
-        self._stretches = lengths.tolist()
+        self._stretch_steps = lengths.tolist()  # for the physics loop
         self._stretch_mids = (np.cumsum(lengths) - 0.5 * lengths) * self.dt  # after the step's start [s]
         self._stretch_lengths = lengths.astype(np.int64)
         self._times = np.zeros(count + 1)  # the stretches' middles and the step's end [s]
@@ -195,15 +196,14 @@ class SurfacePlant(FrictionPlant):
         The steering servos advance every physics step; a stretch takes their mean direction over it
         (the trapezoid of the step-by-step angles) and the spins at its middle.
         """
-        m, d, lengths = self.model, self.data, self._stretches
+        m, d, lengths = self.model, self.data, self._stretch_steps
         end = d.time
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
         times = self._times
         times[:-1] = d.time + self._stretch_mids
         times[-1] = end
-        loads = self._loads if self.response.drag is not None else None
-        spin, angle = self.states.advance(self._near, times, self.dt, self._stretch_lengths, loads)
+        spin, angle = self.states.advance(self._near, times, self.dt, self._stretch_lengths, self._loads)
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
