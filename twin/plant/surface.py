@@ -41,7 +41,6 @@ from twin.plant.roller_bank import motion_guard
 
 if TYPE_CHECKING:
     from twin.conveyor.allocation import DriveSet
-    from twin.conveyor.parcels import ParcelShape
     from twin.setup import Setup
 
 
@@ -50,14 +49,10 @@ if TYPE_CHECKING:
 FIELD_HOLD = 5
 
 
-def every_shape(setup: Setup) -> tuple[ParcelShape, ...]:
-    """Every parcel the run may carry: its own and, in a flow, every one the flow may bring."""
-    return tuple(setup.shapes) if setup.flow is None else (*setup.shapes, *setup.flow.shapes)
-
-
 def carrier_half(setup: Setup) -> float:
     """Half side of a parcel's carrier [m]: the largest parcel at any heading, wherever it moves within a step."""
-    return max(shape.radius for shape in every_shape(setup)) + motion_guard(setup)
+    shapes = setup.shapes if setup.flow is None else (*setup.shapes, *setup.flow.shapes)
+    return max(shape.radius for shape in shapes) + motion_guard(setup)
 
 
 @jit
@@ -111,10 +106,9 @@ class SurfacePlant(FrictionPlant):
         self._touch = setup.cell.top_half
         self.dt = cfg.timestep
         count = -(-self.substeps // FIELD_HOLD)  # stretches of at most FIELD_HOLD physics steps, near equal
-        lengths = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)])
-        self._stretch_steps = lengths.tolist()  # for the physics loop
+        lengths = np.array([len(part) for part in np.array_split(np.arange(self.substeps), count)], dtype=np.int64)
+        self._stretch_lengths = lengths
         self._stretch_mids = (np.cumsum(lengths) - 0.5 * lengths) * self.dt  # after the step's start [s]
-        self._stretch_lengths = lengths.astype(np.int64)
         self._times = np.zeros(count + 1)  # the stretches' middles and the step's end [s]
         faults, drives = setup.faults, self._drives
         stuck = ~np.isnan(faults.stuck_angle)
@@ -153,17 +147,13 @@ class SurfacePlant(FrictionPlant):
         """The driven cells aim at their setpoints, the released ones hold and stop; carriers go under their parcels."""
         t = self.data.time
         released = self._without(self.driven, drive.cells)
-        if len(released):
-            self.states.set(
-                np.concatenate([released, drive.cells]),
-                t,
-                np.concatenate([self.states.angle_now[released], drive.angle]),
-                np.concatenate([np.zeros(len(released)), drive.spin]),
-            )
-            near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
-        else:  # most steps: the same cells, or more
-            self.states.set(drive.cells, t, drive.angle, drive.spin)
-            near = np.unique(np.concatenate([drive.cells, drive.reach]))
+        self.states.set(
+            np.concatenate([released, drive.cells]),
+            t,
+            np.concatenate([self.states.angle_now[released], drive.angle]),
+            np.concatenate([np.zeros(len(released)), drive.spin]),
+        )
+        near = np.unique(np.concatenate([drive.cells, drive.reach, released]))
         self.states.rest(self._without(self._near, near))  # far from every parcel now: at rest
         self._near = near
         on = self._on = np.flatnonzero(self.active)
@@ -196,14 +186,14 @@ class SurfacePlant(FrictionPlant):
         The steering servos advance every physics step; a stretch takes their mean direction over it
         (the trapezoid of the step-by-step angles) and the spins at its middle.
         """
-        m, d, lengths = self.model, self.data, self._stretch_steps
+        m, d, lengths = self.model, self.data, self._stretch_lengths
         end = d.time
         for _ in range(self.substeps):  # the time MuJoCo's steps will have summed to
             end += self.dt
         times = self._times
         times[:-1] = d.time + self._stretch_mids
         times[-1] = end
-        spin, angle = self.states.advance(self._near, times, self.dt, self._stretch_lengths, self._loads)
+        spin, angle = self.states.advance(self._near, times, self.dt, lengths, self._loads)
         rows = np.zeros((len(lengths), len(self._carrier), 6))  # the carriers' surfacevel rows: linear, angular
         on = self._on
         if len(on):
@@ -214,7 +204,7 @@ class SurfacePlant(FrictionPlant):
             twist = carried_twists(self._offsets, self._index[self._owner], angle[:, loaded], speed, grip, vel)
             rows[:, on, :2], rows[:, on, 5] = twist[..., :2], twist[..., 2]
         view = m.geom_surfacevel
-        for k, length in enumerate(lengths):
+        for k, length in enumerate(lengths.tolist()):
             view[self._carrier] = rows[k]
             mujoco.mj_step(m, d, nstep=length)
         self._end = self.states.angle_now[self._near], spin[-1]
