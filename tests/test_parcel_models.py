@@ -72,6 +72,25 @@ def test_lmpc_prediction_matches_the_nonlinear_model_to_first_order(model):
     assert np.abs(predicted - exact).max() < 10 * deviation**2 + 1e-9
 
 
+def test_parcels_of_other_friction_limits_share_one_condensing_and_keep_their_own_bounds():
+    """A flow's parcels differ in μ, mass and size: one CasADi function serves them all, fed each one's limits."""
+    cfg = _cfg("controller.lmpc.formulation=tracking")
+    models = [ParcelModel("unicycle", "friction", accel_max=a, alpha_max=26.0) for a in (0.5, 1.0, 60.0)]
+    ctrls = [LinearMPC(cfg, m) for m in models]
+    assert all(c._fn is ctrls[0]._fn for c in ctrls)
+    states, twist = LANE.window(60, 5)
+    x = np.r_[states[0] + [-0.05, 0.0, 0.0], 0.0, 0.0]  # behind the reference, from rest
+    first = []
+    for model, ctrl in zip(models, ctrls, strict=True):
+        qp = ctrl.build_qp(x, states, twist)
+        sol, _ = ctrl.solve_qp(qp)
+        u = (sol + qp.u_nominal).reshape(-1, 2)
+        assert abs(u[0, 0]) <= model.accel_max * 0.05 + 1e-9  # from rest: |v| ≤ a·Ts
+        first.append(u[0, 0])
+    assert first[0] == pytest.approx(0.5 * 0.05, rel=1e-6) and first[1] == pytest.approx(1.0 * 0.05, rel=1e-6)
+    assert first[2] < 60.0 * 0.05 - 1.0  # the loosest is not held by its bound
+
+
 @pytest.mark.parametrize("model", [HOLONOMIC, HOLONOMIC_FRICTION], ids=lambda m: m.dynamics)
 def test_holonomic_qp_keeps_the_speed_octagon_and_backends_agree(model):
     ctrl = LinearMPC(_cfg("controller.v_max=0.2", "controller.lmpc.formulation=tracking"), model)

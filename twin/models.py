@@ -136,17 +136,20 @@ class ParcelModel:
             return unicycle_rates(x[2], u[0], u[1], lib)
         return twist_rates(x[2], u[0], u[1], u[2], lib)
 
-    def step_function(self, ts: float, method: str = "euler", substeps: int = 1) -> Any:
+    def step_function(self, ts: float, method: str = "euler", substeps: int = 1, *, limits_input: bool = False) -> Any:
         """CasADi F(x, u) → x⁺ over one control step: Euler (the paper's Eq. 2) or `substeps` RK4 steps.
 
         With friction dynamics the pose moves under the twist the friction ramp gives on average
-        over the step, and the twist becomes the command (see the module docstring).
+        over the step, and the twist becomes the command (see the module docstring). With
+        `limits_input` it is F(x, u, limits), the rate limits (nu,) an input in place of
+        `rate_limits(ts)`: one function then serves every parcel's.
         """
         import casadi as ca
 
         x, u = ca.SX.sym("x", self.nx), ca.SX.sym("u", self.nu)
+        limits = ca.SX.sym("limits", self.nu) if limits_input else None
         pose = x[:NX]
-        drive = self._ramp_mean(x[NX:], u, ts, ca) if self.dynamics == "friction" else u
+        drive = self._ramp_mean(x[NX:], u, ts, ca, limits) if self.dynamics == "friction" else u
 
         def f(p: Any) -> Any:
             return ca.vertcat(*self.pose_rates(p, drive, ca))
@@ -164,15 +167,17 @@ class ParcelModel:
                 nxt = nxt + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
         if self.dynamics == "friction":
             nxt = ca.vertcat(nxt, u)
-        return ca.Function("F", [x, u], [nxt])
+        return ca.Function("F", [x, u] if limits is None else [x, u, limits], [nxt])
 
-    def _ramp_mean(self, nu: Any, u: Any, ts: float, lib: Any) -> Any:
+    def _ramp_mean(self, nu: Any, u: Any, ts: float, lib: Any, limits: Any = None) -> Any:
         """The mean twist u − Δ|Δ|/(2 a Ts) over a step in which friction ramps the parcel from ν to u.
 
-        Written once over `lib` (CasADi for the controllers, numpy for the estimator's prediction).
+        Written once over `lib` (CasADi for the controllers, numpy for the estimator's prediction);
+        `limits` replace `rate_limits(ts)` (see `step_function`).
         """
         change = u - nu
-        lin, ang = self.rate_limits(ts)[0], self.rate_limits(ts)[-1]
+        lim = self.rate_limits(ts) if limits is None else limits
+        lin, ang = lim[0], lim[-1]
         tiny = 1e-12  # keeps |Δ| differentiable at Δ = 0
         if self.kind == "holonomic":
             size = lib.sqrt(change[0] ** 2 + change[1] ** 2 + tiny)

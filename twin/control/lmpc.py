@@ -31,6 +31,8 @@ same build took ~50 µs, more than the solve (tests check it against the textboo
 
 from __future__ import annotations
 
+import functools
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -64,7 +66,9 @@ class CondensedQP:
         return self.free + (self.gamma @ u_tilde).reshape(len(self.free), -1)
 
 
-def speed_rows(vx: ca.SX, vy: ca.SX, radius: float, *, exact: bool = False) -> list[tuple[ca.SX, float]]:
+def speed_rows(
+    vx: ca.SX, vy: ca.SX, radius: ca.SX | float, *, exact: bool = False
+) -> list[tuple[ca.SX, ca.SX | float]]:
     """|(vx, vy)| ≤ radius as (expression ≤ bound) rows.
 
     The exact disc (one nonlinear row, the NMPC's) or the regular octagon inscribed in it,
@@ -77,23 +81,32 @@ def speed_rows(vx: ca.SX, vy: ca.SX, radius: float, *, exact: bool = False) -> l
 
 
 def input_rows(
-    model: ParcelModel, cfg: ControllerConfig, u: ca.SX, state: ca.SX, *, exact: bool = False
-) -> list[tuple[ca.SX, float]]:
+    model: ParcelModel,
+    cfg: ControllerConfig,
+    u: ca.SX,
+    state: ca.SX,
+    *,
+    exact: bool = False,
+    limits: ca.SX | None = None,
+) -> list[tuple[ca.SX, ca.SX | float]]:
     """The (expression ≤ bound) rows one stage adds beyond the input box: speed bound, friction limits.
 
-    `exact` bounds planar speeds by their disc (the NMPC) instead of its octagon (the LMPC).
+    `exact` bounds planar speeds by their disc (the NMPC) instead of its octagon (the LMPC). `limits`
+    (nu,) stand for the model's rate limits in the bounds; which rows there are still follows the
+    model's own (a row for each finite one).
     """
-    rows = []
+    rows: list[tuple[ca.SX, ca.SX | float]] = []
     if model.kind == "holonomic":
         rows += speed_rows(u[0], u[1], cfg.v_max, exact=exact)
     if model.dynamics == "friction":
         change = u - state[NX:]
-        lim = model.rate_limits(cfg.ts)
-        if np.isfinite(lim[0]) and model.kind == "holonomic":
+        finite = np.isfinite(model.rate_limits(cfg.ts))
+        lim = model.rate_limits(cfg.ts) if limits is None else limits
+        if finite[0] and model.kind == "holonomic":
             rows += speed_rows(change[0], change[1], lim[0], exact=exact)
-        elif np.isfinite(lim[0]):
+        elif finite[0]:
             rows += [(change[0], lim[0]), (-change[0], lim[0])]
-        if np.isfinite(lim[-1]):
+        if finite[-1]:
             rows += [(change[-1], lim[-1]), (-change[-1], lim[-1])]
     return rows
 
@@ -127,32 +140,46 @@ def bind_buffers(
 
 
 def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None) -> ca.Function:
-    """qp(x0, x_lin, u_prev, x_ref, u_ref) → (P, q, lb, ub, ū, free, Γ[, G, h]) for `cfg.lmpc.formulation`.
+    """qp(x0, x_lin, u_prev, x_ref, u_ref, limits) → (P, q, lb, ub, ū, free, Γ[, G, h]) for `cfg.lmpc.formulation`.
 
     x0 is the measured state (heading already next to θ_ref), (x_lin, u_prev) the previous state and
-    input, x_ref (nx, H+1) and u_ref (nu, H) the reference window, all column-major.
+    input, x_ref (nx, H+1) and u_ref (nu, H) the reference window, all column-major; `limits` the
+    model's rate limits (`rate_limits(ts)`; any value where one is infinite). They are an argument so
+    that the parcels of a flow, whose limits differ, share one function: building one takes ~10 ms,
+    a parcel's whole share of a step's work many times over.
     """
     model = model or ParcelModel()
-    nx, nu = model.nx, model.nu
+    finite = tuple(bool(f) for f in np.isfinite(model.rate_limits(cfg.ts)))
+    return _condensing_function(cfg, ParcelModel(model.kind, model.dynamics), finite)
+
+
+@functools.lru_cache(maxsize=32)
+def _condensing_function(cfg: ControllerConfig, shape: ParcelModel, finite: tuple[bool, ...]) -> ca.Function:
+    """`condensing_function` of the models of kind and dynamics `shape` with rate limits finite where `finite` says."""
+    nx, nu = shape.nx, shape.nu
+    # a model with limits exactly where these are finite: the rows it has are the rows every such model has
+    model = ParcelModel(shape.kind, shape.dynamics, *(1.0 if f else math.inf for f in (finite[0], finite[-1])))
     h, form = cfg.horizon, cfg.lmpc.formulation
     if form == "paper" and model.dynamics == "friction":
         form = "tracking"  # see the module docstring
     x0, x_lin, u_prev = ca.SX.sym("x0", nx), ca.SX.sym("x_lin", nx), ca.SX.sym("u_prev", nu)
     x_ref, u_ref = ca.SX.sym("x_ref", nx, h + 1), ca.SX.sym("u_ref", nu, h)
+    limits = ca.SX.sym("limits", nu)
+    used = ca.vertcat(*(limits[i] if f else ca.SX(math.inf) for i, f in enumerate(finite)))
     xs, us = ca.SX.sym("x", nx), ca.SX.sym("u", nu)
-    f = model.step_function(cfg.ts, "euler")(xs, us)  # the Euler step (Eq. 2)
-    jac = ca.Function("euler_jacobians", [xs, us], [f, ca.jacobian(f, xs), ca.jacobian(f, us)])
+    f = model.step_function(cfg.ts, "euler", limits_input=True)(xs, us, used)  # the Euler step (Eq. 2)
+    jac = ca.Function("euler_jacobians", [xs, us, limits], [f, ca.jacobian(f, xs), ca.jacobian(f, us)])
     u_tilde = ca.SX.sym("u_tilde", nu * h)
     if form == "paper":
         x_nom = ca.repmat(x_lin, 1, h + 1)
         u_nom = ca.repmat(u_prev, 1, h)
-        f_r, a_r, b_r = jac(x_lin, u_prev)
+        f_r, a_r, b_r = jac(x_lin, u_prev, limits)
         stages = [(a_r, b_r, f_r - x_lin)] * h
     else:
         x_nom, u_nom = x_ref, u_ref
         stages = []
         for i in range(h):
-            f_i, a_i, b_i = jac(x_ref[:, i], u_ref[:, i])
+            f_i, a_i, b_i = jac(x_ref[:, i], u_ref[:, i], limits)
             stages.append((a_i, b_i, f_i - x_ref[:, i + 1]))
     delta = x0 - x_nom[:, 0]
     predicted = [x0]
@@ -161,7 +188,7 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
     u_abs = ca.vec(u_nom) + u_tilde
     rows = []
     for i, (a_i, b_i, c_i) in enumerate(stages):
-        rows += input_rows(model, cfg, u_abs[nu * i : nu * (i + 1)], predicted[-1])
+        rows += input_rows(model, cfg, u_abs[nu * i : nu * (i + 1)], predicted[-1], limits=used)
         delta = a_i @ delta + b_i @ u_tilde[nu * i : nu * (i + 1)] + c_i
         x_i = x_nom[:, i + 1] + delta
         predicted.append(x_i)
@@ -192,12 +219,16 @@ def condensing_function(cfg: ControllerConfig, model: ParcelModel | None = None)
     names = ["P", "q", "lb", "ub", "u_nom", "free", "gamma_t"]
     if rows:
         g = ca.vertcat(*(expr for expr, _ in rows))
-        bound = ca.DM([limit for _, limit in rows])
+        bound = ca.vertcat(*(limit for _, limit in rows))
         # Gᵀ, so that the column-major buffer holds G row by row (the C order the solvers take)
         outputs += [ca.densify(ca.jacobian(g, u_tilde).T), ca.densify(bound - ca.substitute(g, u_tilde, zero))]
         names += ["G_t", "h"]
     return ca.Function(
-        "lmpc_qp", [x0, x_lin, u_prev, x_ref, u_ref], outputs, ["x0", "x_lin", "u_prev", "x_ref", "u_ref"], names
+        "lmpc_qp",
+        [x0, x_lin, u_prev, x_ref, u_ref, limits],
+        outputs,
+        ["x0", "x_lin", "u_prev", "x_ref", "u_ref", "limits"],
+        names,
     )
 
 
@@ -236,8 +267,10 @@ class LinearMPC:
         self._uses_previous_pose = cfg.lmpc.formulation == "paper" and self._kinematic
         self._inputs = model.twist_slice
         self._nu = nu
+        limits = model.rate_limits(cfg.ts)
+        self._limits = np.where(np.isfinite(limits), limits, 0.0)  # an infinite one's rows are not there
         self._buffer, self._eval = bind_buffers(
-            self._fn, (self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref), self._out
+            self._fn, (self._x0, self._x_lin, self._u_prev_buf, self._x_ref, self._u_ref, self._limits), self._out
         )
         self.reset()
 

@@ -162,7 +162,7 @@ class NonlinearMPC:
                 cost += cfg.ts * ca.bilin(r_change, change, change)
             for expr, bound in input_rows(model, cfg, us[i], xs[i], exact=True):
                 g.append(expr)
-                upper.append(bound)
+                upper.append(float(bound))  # numbers: no `limits` were given
                 equality.append(False)
             g.append(xs[i + 1] - step(xs[i], us[i]))  # gap-closing form fatrop detects
             upper += [0.0] * nx
