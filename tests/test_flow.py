@@ -13,7 +13,7 @@ from twin.cli import main
 from twin.errors import ScenarioError
 from twin.flow.arrivals import arrivals
 from twin.flow.config import FlowConfig
-from twin.flow.geometry import distance, footprints_at, overlapping
+from twin.flow.geometry import distance, footprints_at, least_distance, overlapping
 from twin.flow.paths import speed_profile
 from twin.flow.planner import Planner, planning_accel
 from twin.flow.reservations import Limits
@@ -163,6 +163,21 @@ def test_polygon_distance_agrees_with_dense_sampling():
         exact = distance(a, b)[0]
         if not overlapping(a, b)[0]:
             assert exact <= sampled + 1e-12 and sampled - exact < 2e-3
+
+
+def test_least_distance_is_the_least_pairwise_distance_of_outlines_of_any_size():
+    rng = np.random.default_rng(1)
+    box = np.array([[-0.3, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.3, 0.2]])
+    triangle = np.array([[0.0, -0.25], [0.2, 0.15], [-0.2, 0.15]])
+    hexagon = 0.2 * np.column_stack([np.cos(np.arange(6) * np.pi / 3), np.sin(np.arange(6) * np.pi / 3)])
+    for _ in range(10):
+        shapes = [box, triangle, hexagon, box]
+        outlines = [footprints_at(s, rng.uniform(-1.5, 1.5, 3))[0] for s in shapes]
+        pairwise = min(distance(outlines[i][None], outlines[j][None])[0] for i in range(4) for j in range(i + 1, 4))
+        assert least_distance(outlines) == pairwise
+    assert least_distance(outlines[:1]) == math.inf
+    apart = [footprints_at(box, np.array([x, 0.0, 0.0]))[0] for x in (0.0, 1.0, 3.0)]
+    assert least_distance(apart) == pytest.approx(0.4)  # 1.0 between centres less two half-lengths of 0.3
 
 
 # -- speed profiles and the planner ---------------------------------------------------------------

@@ -20,9 +20,11 @@ F = TypeVar("F", bound=Callable[..., object])
 log = logging.getLogger("twin")
 KERNELS = (
     "twin.conveyor.allocation",
+    "twin.flow.geometry",
     "twin.plant.carriers",
     "twin.plant.response",
     "twin.plant.surface",
+    "twin.tasks.crossings",
 )  # the modules that have some
 _WARM_UPS: list[Callable[[], object]] = []
 _warm = False

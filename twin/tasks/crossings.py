@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from twin.compiled import jit, warm_with
 from twin.flow.section import Crossings
 from twin.planar import wrap_scalar
 
@@ -36,14 +37,38 @@ class _Track:
     centre: dict[str, tuple[np.ndarray, float]] = field(default_factory=dict)
 
 
+@jit
+def _past(outline, pose, normals, lines, before, now):
+    """Signed distances (edges, 3) past each edge line of the front, centre and rear into `now`; whether any crossed.
+
+    A quantity crossed its edge's line when it was at most 0 `before` and is past it now. (In numpy,
+    25 µs a parcel and step: a flow's bookkeeping's largest part.)
+    """
+    crossed = False
+    for e in range(len(lines)):
+        front, rear = -np.inf, np.inf
+        for v in range(len(outline)):
+            d = outline[v, 0] * normals[e, 0] + outline[v, 1] * normals[e, 1] - lines[e]
+            front, rear = max(front, d), min(rear, d)
+        now[e, 0], now[e, 2] = front, rear
+        now[e, 1] = normals[e, 0] * pose[0] + normals[e, 1] * pose[1] - lines[e]
+        for q in range(3):
+            crossed = crossed or (before[e, q] <= 0.0 and now[e, q] > 0.0)
+    return crossed
+
+
+warm_with(lambda: _past(np.zeros((4, 2)), np.zeros(3), np.ones((4, 2)), np.ones(4), np.ones((4, 3)), np.empty((4, 3))))
+
+
 class EdgeCrossings:
     """The crossings of every parcel on the surface of a section across its edges (`Section.crossings`)."""
 
     def __init__(self, edges: Crossings, ts: float) -> None:
         self.ts = ts
         self._names = edges.names
-        self._normals = edges.normals
-        self._lines = edges.lines
+        self._normals = np.ascontiguousarray(edges.normals, dtype=float)
+        self._lines = np.ascontiguousarray(edges.lines, dtype=float)
+        self._never = np.ones((len(edges.names), 3))  # a first step's "before": no line crossed
         self._segments = edges.segments
         self._tracks: dict[int, _Track] = {}
 
@@ -54,28 +79,32 @@ class EdgeCrossings:
     def update(self, pid: int, pose: np.ndarray, outline: np.ndarray, t: float) -> Exit | None:
         """Parcel `pid` is at `pose` with footprint `outline` (corners, 2) at time t: its exit, once its rear is out."""
         track = self._tracks[pid]
-        along = outline @ self._normals.T - self._lines  # (corners, edges)
-        centre = self._normals @ pose[:2] - self._lines
-        now = np.column_stack([along.max(axis=0), centre, along.min(axis=0)])  # (4 edges, front/centre/rear)
-        if track.prev is not None and track.prev_pose is not None:
-            for e, edge in enumerate(self._names):
-                before, after = track.prev[e], now[e]
-                # the fraction of the step at which the front, centre and rear crossed this edge's line
-                share = -before / np.where(after != before, after - before, 1.0)
-                crossed = (before <= 0.0) & (after > 0.0)
-                at = t - self.ts + share * self.ts
-                if crossed[0]:
-                    track.front_t[edge] = float(at[0])
-                if crossed[1]:
-                    step = pose - track.prev_pose
+        now = np.empty((len(self._names), 3))  # (edges, front/centre/rear)
+        before, before_pose = track.prev, track.prev_pose
+        c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
+        pose = c(pose, dtype=float)
+        moved = _past(
+            c(outline, dtype=float), pose, self._normals, self._lines, self._never if before is None else before, now
+        )
+        if moved and before is not None and before_pose is not None:
+            crossed = (before <= 0.0) & (now > 0.0)
+            # the fraction of the step at which the front, centre and rear crossed each edge's line
+            share = -before / np.where(now != before, now - before, 1.0)
+            at = t - self.ts + share * self.ts
+            for e in np.flatnonzero(crossed.any(axis=1)).tolist():  # most steps: none
+                edge = self._names[e]
+                if crossed[e, 0]:
+                    track.front_t[edge] = float(at[e, 0])
+                if crossed[e, 1]:
+                    step = pose - before_pose
                     step[2] = wrap_scalar(step[2])  # a heading read in (−π, π] may wrap
-                    centre_pose = track.prev_pose + share[1] * step
+                    centre_pose = before_pose + share[e, 1] * step
                     if self._between_ends(e, centre_pose[:2]):
-                        track.centre[edge] = (centre_pose, float(at[1]))
-                if crossed[2] and (self._segments is None or edge in track.centre):
+                        track.centre[edge] = (centre_pose, float(at[e, 1]))
+                if crossed[e, 2] and (self._segments is None or edge in track.centre):
                     del self._tracks[pid]
-                    where, _ = track.centre.get(edge, (track.prev_pose, float(at[2])))
-                    return Exit(edge, float(at[2]), where, track.front_t.get(edge, math.nan))
+                    where, _ = track.centre.get(edge, (before_pose, float(at[e, 2])))
+                    return Exit(edge, float(at[e, 2]), where, track.front_t.get(edge, math.nan))
         track.prev, track.prev_pose = now, pose.copy()
         return None
 

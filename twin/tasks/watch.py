@@ -10,7 +10,7 @@ import numpy as np
 from twin.cells.base import Layout
 from twin.conveyor.allocation import cells_under
 from twin.conveyor.parcels import ParcelShape
-from twin.flow.geometry import distance
+from twin.flow.geometry import least_distance
 from twin.plant.base import StepLog
 
 
@@ -37,8 +37,4 @@ class FlowWatch:
 
 def least_clearance(outlines: Sequence[np.ndarray]) -> float:
     """The least distance between two of the footprints (corners, 2) [m]; NaN for fewer than two."""
-    if len(outlines) < 2:
-        return math.nan
-    a, b = np.triu_indices(len(outlines), 1)
-    stack = np.array(outlines)
-    return float(np.min(distance(stack[a], stack[b])))
+    return least_distance(outlines) if len(outlines) >= 2 else math.nan
