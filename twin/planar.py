@@ -60,8 +60,9 @@ def twist_to_body(velocity: np.ndarray, theta: np.ndarray | float) -> np.ndarray
 def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
     """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under its twist (3,).
 
-    Paper Eq. 4: v_Q = v_P + ω ẑ × (Q − P), v_P the centre's world velocity.
+    Paper Eq. 4: v_Q = v_P + ω ẑ × (Q − P), v_P the centre's world velocity. `pose` and `twist` may
+    also be one per point (n, 3): the fields of several parcels, each point with its own, at once.
     """
-    v_p, omega = to_world(twist[:2], pose[2]), twist[2]
-    rel = points - pose[:2]
-    return np.column_stack([v_p[0] - omega * rel[:, 1], v_p[1] + omega * rel[:, 0]])
+    v_p, omega = to_world(twist[..., :2], pose[..., 2]), twist[..., 2]
+    rel = points - pose[..., :2]
+    return np.stack([v_p[..., 0] - omega * rel[:, 1], v_p[..., 1] + omega * rel[:, 0]], axis=-1)

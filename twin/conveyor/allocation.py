@@ -275,12 +275,11 @@ def drive_set(
         cells, owner = cells[order], owner[order]
         _, first = np.unique(cells, return_index=True)
         cells, owner = cells[first], owner[first]
-    velocity = np.zeros((len(cells), 2))
+    velocity = rigid_field(layout.centers[cells], poses[owner], commands[owner])  # every parcel's at once
     residual, solve_ms = np.zeros(len(shapes)), 0.0
-    for j in range(len(shapes)):
-        mine = owner == j
-        velocity[mine] = rigid_field(layout.centers[cells[mine]], poses[j], commands[j])
-        if qp is not None:
+    if qp is not None:  # the QP's solution replaces the field under each footprint
+        for j in range(len(shapes)):
+            mine = owner == j
             beneath = np.isin(cells[mine], under[j], assume_unique=True)
             velocity[mine], residual[j], ms = qp.solve(
                 cells[mine], beneath, poses[j], commands[j], shapes[j], velocity[mine]

@@ -30,7 +30,7 @@ class ParcelShape:
     vertices: np.ndarray | None  # mesh vertices (n, 3) about the centre of mass
     faces: np.ndarray | None  # mesh triangles (m, 3)
 
-    @property
+    @functools.cached_property
     def radius(self) -> float:
         """Largest footprint distance from the centre of mass."""
         return float(np.max(np.hypot(self.footprint[:, 0], self.footprint[:, 1])))
