@@ -21,6 +21,7 @@ log = logging.getLogger("twin")
 KERNELS = (
     "twin.conveyor.allocation",
     "twin.flow.geometry",
+    "twin.planar",
     "twin.plant.carriers",
     "twin.plant.response",
     "twin.plant.surface",

@@ -1,6 +1,6 @@
 """The plane's maths, once: angles wrapped, vectors turned between a parcel's frame and the world's, rigid fields.
 
-A leaf module (numpy only): the plants, the allocation, the references, the flows and the outputs
+A leaf module (numpy, and one compiled loop): the plants, the allocation, the references, the flows and the outputs
 all turn vectors by a heading θ, and each does it here. Poses are (x, y, θ); twists are parcel-frame
 (v_x, v_y, ω); world velocities (ẋ, ẏ, ω).
 """
@@ -11,6 +11,8 @@ import math
 from typing import overload
 
 import numpy as np
+
+from twin.compiled import jit, warm_with
 
 
 @overload
@@ -57,12 +59,32 @@ def twist_to_body(velocity: np.ndarray, theta: np.ndarray | float) -> np.ndarray
     return np.concatenate([to_body(v[..., :2], theta), v[..., 2:3]], axis=-1)
 
 
-def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray) -> np.ndarray:
+def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray, owner: np.ndarray | None = None) -> np.ndarray:
     """Velocities (n, 2) [m/s] of `points` (n, 2) moving with a parcel at `pose` (3,) under its twist (3,).
 
-    Paper Eq. 4: v_Q = v_P + ω ẑ × (Q − P), v_P the centre's world velocity. `pose` and `twist` may
-    also be one per point (n, 3): the fields of several parcels, each point with its own, at once.
+    Paper Eq. 4: v_Q = v_P + ω ẑ × (Q − P), v_P the centre's world velocity. With `owner` (n,),
+    `pose` and `twist` are several parcels' (N, 3) and point i moves with parcel owner[i]: the
+    allocation's field of every parcel at once.
     """
-    v_p, omega = to_world(twist[..., :2], pose[..., 2]), twist[..., 2]
-    rel = points - pose[..., :2]
-    return np.stack([v_p[..., 0] - omega * rel[:, 1], v_p[..., 1] + omega * rel[:, 0]], axis=-1)
+    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
+    poses, twists = c(np.atleast_2d(pose), dtype=float), c(np.atleast_2d(twist), dtype=float)
+    points = c(points, dtype=float)
+    which = np.zeros(len(points), dtype=np.int64) if owner is None else c(owner, dtype=np.int64)
+    out = np.empty((len(points), 2))
+    _rigid(points, which, poses, twists, out)
+    return out
+
+
+@jit
+def _rigid(points, owner, poses, twists, out):
+    """`rigid_field`'s loop: R(θ)(v_x, v_y), then v_P ∓ ω·(Q − P) turned by 90°, as the vectorised arithmetic had it."""
+    for i in range(len(points)):
+        j = owner[i]
+        c, s = np.cos(poses[j, 2]), np.sin(poses[j, 2])
+        vx = c * twists[j, 0] - s * twists[j, 1]
+        vy = s * twists[j, 0] + c * twists[j, 1]
+        out[i, 0] = vx - twists[j, 2] * (points[i, 1] - poses[j, 1])
+        out[i, 1] = vy + twists[j, 2] * (points[i, 0] - poses[j, 0])
+
+
+warm_with(lambda: _rigid(np.zeros((1, 2)), np.zeros(1, np.int64), np.zeros((1, 3)), np.zeros((1, 3)), np.empty((1, 2))))

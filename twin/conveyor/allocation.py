@@ -38,15 +38,31 @@ CHANGE_WEIGHT = 1e-4
 
 def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
     """Steer angles and spin rates [rad, rad/s] for surface velocities (n, 2), nearest to the current angles."""
-    speed = np.hypot(velocity[:, 0], velocity[:, 1])
+    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
+    velocity, current_angle = c(velocity, dtype=float), c(current_angle, dtype=float)
+    # numpy's vectorised arctan2 (a compiled one, libm's, differs from it in the last bit of one value in 14)
     heading = np.arctan2(velocity[:, 1], velocity[:, 0])
-    # the equivalent of `heading` (mod π) within ±π/2 of the current angle
-    turn = np.mod(heading - current_angle + 0.5 * np.pi, np.pi) - 0.5 * np.pi
-    angle = current_angle + turn
-    flipped = np.abs(np.mod(angle - heading + np.pi, 2 * np.pi) - np.pi) > 0.5 * np.pi
-    spin = np.where(flipped, -speed, speed) / radius
-    still = speed < STILL_SPEED
-    return np.where(still, current_angle, angle), np.where(still, 0.0, spin)
+    angle, spin = np.empty(len(velocity)), np.empty(len(velocity))
+    _setpoints(velocity, heading, current_angle, float(radius), angle, spin)
+    return angle, spin
+
+
+@jit
+def _setpoints(velocity, heading, current, radius, angle, spin):
+    """`roller_setpoints`' loop, numpy's arithmetic term for term (in numpy: 12 µs a control step)."""
+    for i in range(len(velocity)):
+        speed = np.hypot(velocity[i, 0], velocity[i, 1])
+        if speed < STILL_SPEED:  # no direction to steer to: held
+            angle[i], spin[i] = current[i], 0.0
+            continue
+        # the equivalent of the heading (mod π) within ±π/2 of the current angle
+        turn = np.mod(heading[i] - current[i] + 0.5 * np.pi, np.pi) - 0.5 * np.pi
+        angle[i] = current[i] + turn
+        flipped = np.abs(np.mod(angle[i] - heading[i] + np.pi, 2 * np.pi) - np.pi) > 0.5 * np.pi
+        spin[i] = (-speed if flipped else speed) / radius
+
+
+warm_with(lambda: _setpoints(np.ones((1, 2)), np.zeros(1), np.zeros(1), 1.0, np.empty(1), np.empty(1)))
 
 
 @overload
@@ -275,7 +291,7 @@ def drive_set(
         cells, owner = cells[order], owner[order]
         _, first = np.unique(cells, return_index=True)
         cells, owner = cells[first], owner[first]
-    velocity = rigid_field(layout.centers[cells], poses[owner], commands[owner])  # every parcel's at once
+    velocity = rigid_field(layout.centers[cells], poses, commands, owner)  # every parcel's at once
     residual, solve_ms = np.zeros(len(shapes)), 0.0
     if qp is not None:  # the QP's solution replaces the field under each footprint
         for j in range(len(shapes)):
