@@ -73,7 +73,7 @@ class FrictionPlant:
         self._warnings = warning_counts(self.data)
         self._camera: Camera | None = None
         self._frame_every = 0
-        self._read: tuple[np.ndarray, np.ndarray] | None = None  # `_state`'s, until the state changes
+        self._read: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # `_state`'s, until the state changes
         self._read_at = 0.0  # the simulated time they were read at [s]
 
     def _ready(self, setup: Setup, *, reach: float, touch: float = 0.0) -> None:
@@ -105,18 +105,18 @@ class FrictionPlant:
 
     def twists(self) -> np.ndarray:
         """Parcel-frame (v_x, v_y, ω) of every parcel, from MuJoCo's velocities."""
-        poses, velocities = self._state()
+        poses, velocities, _ = self._state()
         return twist_to_body(velocities, poses[:, 2])
 
-    def _state(self) -> tuple[np.ndarray, np.ndarray]:
-        """The parcels' poses and world velocities (N, 3), read from MuJoCo once per state.
+    def _state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The parcels' poses and world velocities (N, 3) and tilts (N,) [deg], read from MuJoCo once per state.
 
         A control step reads them four times (the sensor, the allocation, the log, the carriers);
         they change only in the physics (which moves the clock too) and where a slot is placed or
         parked, which forget them.
         """
         if self._read is None or self._read_at != self.data.time:
-            self._read = (self.parcels.poses(self.data), self.parcels.velocities(self.data))
+            self._read = self.parcels.state(self.data)
             self._read_at = self.data.time
         return self._read
 
@@ -206,7 +206,7 @@ class FrictionPlant:
 
     def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
-        poses, vel = self._state()
+        poses, vel, tilt = self._state()
         commanded = to_world(u[:, :2], poses[:, 2])
         log = self.log
         log.body_pose.append(start_pose)
@@ -227,7 +227,6 @@ class FrictionPlant:
         log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
         steer_err = wrap_angle(drive.angle - angle)[healthy]
         log.steer_error.append(float(np.sqrt(np.mean(steer_err**2))) if steer_err.size else np.nan)
-        tilt = self.parcels.tilts_deg(self.data)
         log.tilt_max_deg.append(float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from twin.compiled import jit, warm_with
+
 _FATAL_WARNINGS = {
     mujoco.mjtWarning.mjWARN_BADQACC: "physics unstable (bad qacc)",
     mujoco.mjtWarning.mjWARN_BADQVEL: "physics unstable (bad qvel)",
@@ -30,41 +32,66 @@ class ParcelBodies:
         self.dof = model.jnt_dofadr[joints]
         self.body = np.array([model.body(f"parcel{j}").id for j in range(n)], dtype=int)
         self.geom = np.array([model.geom(f"parcel{j}").id for j in range(n)], dtype=int)
-        self._qpos7 = self.qpos[:, None] + np.arange(7)  # each free joint's qpos: position, wxyz quaternion
-        self._dof6 = self.dof[:, None] + np.arange(6)  # and its dofs: linear, then body-frame angular velocity
 
     def __len__(self) -> int:
         return len(self.qpos)
 
-    def poses(self, data: mujoco.MjData) -> np.ndarray:
-        """Planar poses (N, 3) = (x, y, yaw) [m, m, rad]."""
-        q = data.qpos[self._qpos7]  # one gather: (N, 7) position and wxyz quaternion
-        w, qx, qy, qz = q[:, 3], q[:, 4], q[:, 5], q[:, 6]
-        return np.column_stack([q[:, 0], q[:, 1], np.arctan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))])
-
-    def velocities(self, data: mujoco.MjData, which: np.ndarray | None = None) -> np.ndarray:
-        """World-frame planar velocity and yaw rate (N, 3) of each parcel's centre of mass (or of parcels `which`).
+    def state(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Planar poses (N, 3) = (x, y, yaw), world velocities (N, 3) = (ẋ, ẏ, ω) at the centres, tilts (N,) [deg].
 
         The yaw rate is the world z of the body-frame angular velocity: the rotation matrix's last row
-        (from the unit quaternion) dotted with it, for every parcel at once.
+        (from the unit quaternion) dotted with it. The tilt is the angle between the parcel's z axis
+        and the vertical. One compiled read for all three (a control step's plant log needs each).
         """
-        qpos7, dof6 = (self._qpos7, self._dof6) if which is None else (self._qpos7[which], self._dof6[which])
-        q, v = data.qpos[qpos7], data.qvel[dof6]
-        w, x, y, z = q[:, 3], q[:, 4], q[:, 5], q[:, 6]
-        omega_z = (
-            2 * (x * z - w * y) * v[:, 3] + 2 * (y * z + w * x) * v[:, 4] + (w * w - x * x - y * y + z * z) * v[:, 5]
-        )
-        return np.column_stack([v[:, 0], v[:, 1], omega_z])
+        n = len(self.qpos)
+        poses, velocities, yaw, tilt = np.empty((n, 3)), np.empty((n, 3)), np.empty((2, n)), np.empty(n)
+        _read(data.qpos, data.qvel, self.qpos, self.dof, poses, velocities, yaw, tilt)
+        # numpy's vectorised arctan2 and arccos: the compiled ones (libm's) differ from them in the last bit
+        poses[:, 2] = np.arctan2(yaw[0], yaw[1])
+        return poses, velocities, np.degrees(np.arccos(tilt))
 
-    def tilts_deg(self, data: mujoco.MjData) -> np.ndarray:
-        """Angle between each parcel's z axis and the vertical [deg]."""
-        q = data.qpos
-        x, y = q[self.qpos + 4], q[self.qpos + 5]
-        return np.degrees(np.arccos(np.clip(1 - 2 * (x * x + y * y), -1.0, 1.0)))
+    def velocities(self, data: mujoco.MjData) -> np.ndarray:
+        """The world velocities of `state` alone."""
+        return self.state(data)[1]
 
     def body_poses(self, data: mujoco.MjData) -> np.ndarray:
         """(N, 7) parcel positions and xyzw quaternions [m]."""
         return data.qpos[self.qpos[:, None] + _XYZ_XYZW]
+
+
+@jit
+def _read(qpos, qvel, adr, dof, poses, velocities, yaw, tilt):
+    """`ParcelBodies.state`'s arithmetic per free joint (qpos: position, wxyz quaternion; dofs: linear, body angular).
+
+    Left for numpy: yaw = arctan2(yaw[0], yaw[1]) and tilt = arccos(tilt), the cosine of the tilt clipped to ±1.
+    """
+    for j in range(len(adr)):
+        a, d = adr[j], dof[j]
+        w, x, y, z = qpos[a + 3], qpos[a + 4], qpos[a + 5], qpos[a + 6]
+        poses[j, 0], poses[j, 1] = qpos[a], qpos[a + 1]
+        yaw[0, j] = 2 * (w * z + x * y)
+        yaw[1, j] = 1 - 2 * (y * y + z * z)
+        velocities[j, 0], velocities[j, 1] = qvel[d], qvel[d + 1]
+        velocities[j, 2] = (
+            2 * (x * z - w * y) * qvel[d + 3]
+            + 2 * (y * z + w * x) * qvel[d + 4]
+            + (w * w - x * x - y * y + z * z) * qvel[d + 5]
+        )
+        tilt[j] = min(max(1 - 2 * (x * x + y * y), -1.0), 1.0)
+
+
+warm_with(
+    lambda: _read(
+        np.zeros(7),
+        np.zeros(6),
+        np.zeros(1, np.int32),
+        np.zeros(1, np.int32),
+        np.empty((1, 3)),
+        np.empty((1, 3)),
+        np.empty((2, 1)),
+        np.empty(1),
+    )
+)
 
 
 def warning_counts(data: mujoco.MjData) -> np.ndarray:
