@@ -23,6 +23,7 @@ KERNELS = (
     "twin.flow.geometry",
     "twin.planar",
     "twin.plant.carriers",
+    "twin.plant.friction",
     "twin.plant.response",
     "twin.plant.surface",
     "twin.tasks.crossings",

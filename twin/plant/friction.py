@@ -20,8 +20,9 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+from twin.compiled import jit, warm_with
 from twin.conveyor.allocation import DriveSet, RollerAllocation
-from twin.planar import to_world, twist_to_body, wrap_angle
+from twin.planar import twist_to_body, wrap_angle
 from twin.plant.base import CellSetpoints, Scene, StepLog, left_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
@@ -37,6 +38,51 @@ log = logging.getLogger("twin")
 # MuJoCo's own warnings go to our log, not to MUJOCO_LOG.TXT in the current folder: the plant reads
 # the warning counters itself and stops a run that diverges
 mujoco.set_mju_user_warning(lambda message: log.debug("MuJoCo: %s", message))
+
+
+@jit
+def _record(u, poses, velocities, cmd_angle, cmd_spin, angle, spin, healthy, radius, slip, commanded, achieved, errors):
+    """A finished step's log in one loop (in numpy, ~20 calls a control step): slip, cell velocities, tracking errors.
+
+    slip (N,): |R(θ)(u_x, u_y) − v| per parcel; commanded and achieved (m, 2): the top-of-cell velocities
+    (spin·r)(cos φ, sin φ) of the setpoints and of what the cells reached; errors (2,): the RMS spin
+    error [m/s] and steering error [rad] (wrapped as `wrap_angle` does) of the healthy cells (a faulty
+    one cannot follow by definition), 0 and NaN when there are none.
+    """
+    for j in range(len(u)):
+        c, s = np.cos(poses[j, 2]), np.sin(poses[j, 2])
+        slip[j] = np.hypot(c * u[j, 0] - s * u[j, 1] - velocities[j, 0], s * u[j, 0] + c * u[j, 1] - velocities[j, 1])
+    spin_sq, steer_sq, count = 0.0, 0.0, 0
+    for i in range(len(angle)):
+        commanded[i, 0] = cmd_spin[i] * radius * np.cos(cmd_angle[i])
+        commanded[i, 1] = cmd_spin[i] * radius * np.sin(cmd_angle[i])
+        achieved[i, 0] = spin[i] * radius * np.cos(angle[i])
+        achieved[i, 1] = spin[i] * radius * np.sin(angle[i])
+        if healthy[i]:
+            spin_err = (cmd_spin[i] - spin[i]) * radius
+            steer_err = np.pi - np.mod(np.pi - (cmd_angle[i] - angle[i]), 2.0 * np.pi)
+            spin_sq, steer_sq, count = spin_sq + spin_err * spin_err, steer_sq + steer_err * steer_err, count + 1
+    errors[0] = np.sqrt(spin_sq / count) if count else 0.0
+    errors[1] = np.sqrt(steer_sq / count) if count else np.nan
+
+
+warm_with(
+    lambda: _record(
+        np.zeros((1, 3)),
+        np.zeros((1, 3)),
+        np.zeros((1, 3)),
+        np.zeros(1),
+        np.zeros(1),
+        np.zeros(1),
+        np.zeros(1),
+        np.ones(1, np.bool_),
+        1.0,
+        np.empty(1),
+        np.empty((1, 2)),
+        np.empty((1, 2)),
+        np.empty(2),
+    )
+)
 
 
 class FrictionPlant:
@@ -124,10 +170,6 @@ class FrictionPlant:
         """The MPC horizons (H+1, 3) per parcel: rollers under them are pre-steered in the next step."""
         self._predicted = list(predicted)
 
-    def surface_velocity(self, angle: np.ndarray, spin: np.ndarray) -> np.ndarray:
-        """Top-of-roller velocities (m, 2) [m/s] of rollers at steer `angle` [rad] spinning at `spin` [rad/s]."""
-        return (spin * self.radius)[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
-
     def scene(self) -> Scene:
         """The surface read back from the compiled model, every cell (pooled or not) drawn where it is."""
         parcels = [self.slots.geometry(j) for j in range(len(self.shapes))]
@@ -207,26 +249,38 @@ class FrictionPlant:
     def _measure(self, u: np.ndarray, drive: DriveSet, start_pose: np.ndarray) -> None:
         """Log the finished step (all StepLog lists grow together) and check for faults."""
         poses, vel, tilt = self._state()
-        commanded = to_world(u[:, :2], poses[:, 2])
         log = self.log
         log.body_pose.append(start_pose)
-        log.slip.append(np.hypot(*(commanded - vel[:, :2]).T))
         if drive.residual is not None:
             log.residual.append(drive.residual)
             log.allocation_ms.append(drive.solve_ms / len(self.shapes))
         angle, spin = self.achieved(drive)
+        n = len(angle)
+        slip, commanded, achieved, errors = np.empty(len(u)), np.empty((n, 2)), np.empty((n, 2)), np.empty(2)
+        c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
+        _record(
+            c(u, dtype=float),
+            poses,
+            vel,
+            c(drive.angle, dtype=float),
+            c(drive.spin, dtype=float),
+            c(angle, dtype=float),
+            c(spin, dtype=float),
+            self._healthy[drive.cells],
+            float(self.radius),
+            slip,
+            commanded,
+            achieved,
+            errors,
+        )
+        log.slip.append(slip)
         log.driven.append(drive.cells)
         log.roller_angle.append(angle)
         log.roller_spin.append(spin)
-        both = self.surface_velocity(np.concatenate([drive.angle, angle]), np.concatenate([drive.spin, spin]))
-        log.commanded.append(both[: len(angle)])
-        log.achieved.append(both[len(angle) :])
-        # tracking errors of the actuators that work (a faulty roller cannot follow by definition)
-        healthy = self._healthy[drive.cells]
-        spin_err = (drive.spin - spin)[healthy] * self.radius
-        log.roller_error.append(float(np.sqrt(np.mean(spin_err**2))) if spin_err.size else 0.0)
-        steer_err = wrap_angle(drive.angle - angle)[healthy]
-        log.steer_error.append(float(np.sqrt(np.mean(steer_err**2))) if steer_err.size else np.nan)
+        log.commanded.append(commanded)
+        log.achieved.append(achieved)
+        log.roller_error.append(float(errors[0]))
+        log.steer_error.append(float(errors[1]))
         log.tilt_max_deg.append(float(tilt.max()))
         self.outcome = self._check(poses, tilt)
 
