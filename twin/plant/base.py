@@ -81,13 +81,18 @@ def planar_body_pose(poses: np.ndarray) -> np.ndarray:
     return np.column_stack([poses[:, 0], poses[:, 1], zeros, zeros, zeros, np.sin(half), np.cos(half)])
 
 
-def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray, outline: np.ndarray | None = None) -> str | None:
-    """Why parcel j ends a run when its centre is past the surface's edge (a plant fault), else None.
+def off_surface(poses: np.ndarray, half_extent: np.ndarray, outline: np.ndarray | None = None) -> np.ndarray:
+    """Which of the parcels at `poses` (…, 3) have their centre past the surface's edge (…).
 
     On an `outline` (v, 2) the surface is the polygon: a parcel whose centre of mass is off it falls.
     """
-    off = not contains(outline, pose[:2]) if outline is not None else np.any(np.abs(pose[:2]) > half_extent)
-    if off:
+    xy = poses[..., :2]
+    return ~contains(outline, xy) if outline is not None else np.any(np.abs(xy) > half_extent, axis=-1)
+
+
+def left_surface(j: int, pose: np.ndarray, half_extent: np.ndarray, outline: np.ndarray | None = None) -> str | None:
+    """Why parcel j ends a run when its centre is past the surface's edge (a plant fault), else None."""
+    if off_surface(pose, half_extent, outline):
         return f"parcel {j} left the surface at ({pose[0]:.3f}, {pose[1]:.3f}) m"
     return None
 

@@ -23,7 +23,7 @@ import numpy as np
 from twin.compiled import jit, warm_with
 from twin.conveyor.allocation import DriveSet, RollerAllocation
 from twin.planar import twist_to_body, wrap_angle
-from twin.plant.base import CellSetpoints, Scene, StepLog, left_surface
+from twin.plant.base import CellSetpoints, Scene, StepLog, left_surface, off_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
 from twin.plant.parcel_slots import ParcelSlots
@@ -328,15 +328,12 @@ class FrictionPlant:
         fault = physics_fault(self.data, self._warnings)
         if fault is None:
             fault = self.bare_cells(poses)
-        if fault is None:
+        if fault is None:  # the first parcel on the surface that left it (a flow's leave by design) or tipped
             half = self.layout.half_extent
-            for j in np.flatnonzero(self.active):
-                pose = poses[j]
-                fault = None if self.open_edges else left_surface(int(j), pose, half, self.outline)
-                if fault is None and tilt[j] > MAX_TILT_DEG:
-                    fault = f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
-                if fault:
-                    break
+            off = np.zeros(len(poses), dtype=bool) if self.open_edges else off_surface(poses, half, self.outline)
+            for j in np.flatnonzero(self.active & (off | (tilt > MAX_TILT_DEG)))[:1].tolist():
+                fault = left_surface(j, poses[j], half, self.outline) if off[j] else None
+                fault = fault or f"parcel {j} tipped over ({tilt[j]:.0f}° tilt)"
         return OK if fault is None else Outcome(RunStatus.PLANT_FAULT, fault)
 
     def physics_seconds(self) -> tuple[float, int]:

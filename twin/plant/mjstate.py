@@ -101,10 +101,7 @@ def warning_counts(data: mujoco.MjData) -> np.ndarray:
 
 def physics_fault(data: mujoco.MjData, baseline: np.ndarray) -> str | None:
     """Why the simulation cannot go on (a non-finite state or a new fatal warning), or None."""
-    if not np.all(np.isfinite(data.qpos)):
+    if not np.isfinite(data.qpos).all():
         return "physics diverged (non-finite state)"
-    counts = warning_counts(data)
-    for message, count, before in zip(_FATAL_WARNINGS.values(), counts, baseline, strict=True):
-        if count > before:
-            return message
-    return None
+    new = warning_counts(data) > baseline
+    return next((message for message, fired in zip(_FATAL_WARNINGS.values(), new.tolist(), strict=True) if fired), None)
