@@ -31,7 +31,7 @@ def _hold(plant, u, steps: int) -> np.ndarray:
         plant.expect([plant.observe()[0][None]])
         plant.step(np.array([u], dtype=float))
         assert plant.outcome.ok, plant.outcome
-        out.append(plant.parcels.velocities(plant.data)[0])
+        out.append(plant.parcels.state(plant.data)[1][0])
     return np.array(out)
 
 

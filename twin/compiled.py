@@ -14,7 +14,9 @@ import logging
 from collections.abc import Callable
 from typing import TypeVar
 
+import numpy as np
 from numba import njit
+from numpy.typing import ArrayLike, DTypeLike
 
 F = TypeVar("F", bound=Callable[..., object])
 log = logging.getLogger("twin")
@@ -24,6 +26,7 @@ KERNELS = (
     "twin.planar",
     "twin.plant.carriers",
     "twin.plant.friction",
+    "twin.plant.mjstate",
     "twin.plant.response",
     "twin.plant.surface",
     "twin.tasks.crossings",
@@ -44,6 +47,15 @@ def jit(fn: F) -> F:
     except RuntimeError:
         log.debug("numba cannot cache %s here: compiled once per process", fn.__name__)
         return njit(fn)  # type: ignore[return-value]
+
+
+def arg(values: ArrayLike, dtype: DTypeLike = float) -> np.ndarray:
+    """`values` as a kernel's array argument: of `dtype`, C-ordered and writeable (copied only if not already).
+
+    numba compiles one signature per type, and a read-only array (a scenario's frozen reference, say)
+    or a strided view is another type: so every caller's array arrives as the one the warm-up compiled.
+    """
+    return np.require(values, dtype, ("C", "W"))
 
 
 def warm_with(call: Callable[[], object]) -> None:

@@ -12,7 +12,7 @@ from typing import overload
 
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 
 
 @overload
@@ -66,13 +66,19 @@ def rigid_field(points: np.ndarray, pose: np.ndarray, twist: np.ndarray, owner: 
     `pose` and `twist` are several parcels' (N, 3) and point i moves with parcel owner[i]: the
     allocation's field of every parcel at once.
     """
-    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
-    poses, twists = c(np.atleast_2d(pose), dtype=float), c(np.atleast_2d(twist), dtype=float)
-    points = c(points, dtype=float)
-    which = np.zeros(len(points), dtype=np.int64) if owner is None else c(owner, dtype=np.int64)
+    poses, twists = arg(np.atleast_2d(pose)), arg(np.atleast_2d(twist))
+    points = arg(points)
+    which = np.zeros(len(points), dtype=np.int64) if owner is None else arg(owner, np.int64)
     out = np.empty((len(points), 2))
     _rigid(points, which, poses, twists, out)
     return out
+
+
+@jit
+def turned(theta, x, y):
+    """R(θ)(x, y) for one vector, in compiled loops: `to_world`'s arithmetic (c·x − s·y, s·x + c·y)."""
+    c, s = np.cos(theta), np.sin(theta)
+    return c * x - s * y, s * x + c * y
 
 
 @jit
@@ -80,9 +86,7 @@ def _rigid(points, owner, poses, twists, out):
     """`rigid_field`'s loop: R(θ)(v_x, v_y), then v_P ∓ ω·(Q − P) turned by 90°, as the vectorised arithmetic had it."""
     for i in range(len(points)):
         j = owner[i]
-        c, s = np.cos(poses[j, 2]), np.sin(poses[j, 2])
-        vx = c * twists[j, 0] - s * twists[j, 1]
-        vy = s * twists[j, 0] + c * twists[j, 1]
+        vx, vy = turned(poses[j, 2], twists[j, 0], twists[j, 1])
         out[i, 0] = vx - twists[j, 2] * (points[i, 1] - poses[j, 1])
         out[i, 1] = vy + twists[j, 2] * (points[i, 0] - poses[j, 0])
 

@@ -100,8 +100,9 @@ def input_rows(
         rows += speed_rows(u[0], u[1], cfg.v_max, exact=exact)
     if model.dynamics == "friction":
         change = u - state[NX:]
-        finite = np.isfinite(model.rate_limits(cfg.ts))
-        lim = model.rate_limits(cfg.ts) if limits is None else limits
+        own = model.rate_limits(cfg.ts)
+        finite = np.isfinite(own)
+        lim = own if limits is None else limits
         if finite[0] and model.kind == "holonomic":
             rows += speed_rows(change[0], change[1], lim[0], exact=exact)
         elif finite[0]:

@@ -22,7 +22,7 @@ from typing import overload
 import numpy as np
 
 from twin.cells.base import Drives, Layout
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 from twin.conveyor.faults import RollerFaults
 from twin.conveyor.parcels import ParcelShape
 from twin.conveyor.qp_allocation import QpAllocator
@@ -38,8 +38,7 @@ CHANGE_WEIGHT = 1e-4
 
 def roller_setpoints(velocity: np.ndarray, current_angle: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
     """Steer angles and spin rates [rad, rad/s] for surface velocities (n, 2), nearest to the current angles."""
-    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
-    velocity, current_angle = c(velocity, dtype=float), c(current_angle, dtype=float)
+    velocity, current_angle = arg(velocity), arg(current_angle)
     # numpy's vectorised arctan2 (a compiled one, libm's, differs from it in the last bit of one value in 14)
     heading = np.arctan2(velocity[:, 1], velocity[:, 0])
     angle, spin = np.empty(len(velocity)), np.empty(len(velocity))
@@ -78,15 +77,14 @@ def inside(
 
     Given several margins, one mask (n,) per margin comes back, in a tuple (one projection serves them all).
     """
-    poses = np.ascontiguousarray(np.atleast_2d(pose), dtype=float)
+    poses = arg(np.atleast_2d(pose))
     normals, offsets = shape.halfplanes
     masks = np.empty((len(margins), len(points)), dtype=np.bool_)
-    c = np.ascontiguousarray  # one memory layout: the compiled test has one signature
     _inside(
-        c(points, dtype=float),
+        arg(points),
         poses,
-        c(normals, dtype=float),
-        c(offsets, dtype=float),
+        arg(normals),
+        arg(offsets),
         np.array(margins, dtype=float),
         masks,
     )

@@ -1,7 +1,7 @@
 """Footprints in the plane: where a parcel's outline is at a pose, and how far apart two outlines are.
 
-Vectorised over time (or pairs): the planner checks whole planned trajectories against each other,
-and the flow loop measures the clearance of every pair on the surface every step.
+Over many rows at once (times or pairs), compiled: the planner checks whole planned trajectories
+against each other, and the flow loop measures the clearance of every pair on the surface every step.
 """
 
 from __future__ import annotations
@@ -10,15 +10,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 
 
 def footprints_at(footprint: np.ndarray, poses: np.ndarray) -> np.ndarray:
     """The body-frame polygon `footprint` (k, 2) placed at `poses` (T, 3): world outlines (T, k, 2) [m]."""
-    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
-    poses = c(np.atleast_2d(poses), dtype=float)
+    poses = arg(np.atleast_2d(poses))
     out = np.empty((len(poses), len(footprint), 2))
-    _place(c(footprint, dtype=float), poses, out)
+    _place(arg(footprint), poses, out)
     return out
 
 
@@ -48,6 +47,8 @@ def _apart_along(poly, a, b):
         nx = poly[(i + 1) % k, 1] - poly[i, 1]
         ny = poly[i, 0] - poly[(i + 1) % k, 0]
         size = np.sqrt(nx * nx + ny * ny)
+        if size == 0.0:  # a repeated vertex: no edge, no axis (numpy's NaN normal separated nothing either)
+            continue
         nx, ny = nx / size, ny / size
         a_lo, a_hi, b_lo, b_hi = np.inf, -np.inf, np.inf, -np.inf
         for v in range(len(a)):
@@ -119,8 +120,11 @@ def _least(points, starts):
 
 
 def _pairs(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """a and b as float arrays (T, k, 2), C-ordered: the kernels' one signature."""
-    return np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float)
+    """a and b as the kernels' arguments, refused unless they hold as many polygons (rows T) each."""
+    a, b = arg(a), arg(b)
+    if a.ndim != 3 or b.ndim != 3 or len(a) != len(b):
+        raise ValueError(f"polygons (T, k, 2) and (T, m, 2) pair by row; got shapes {a.shape} and {b.shape}")
+    return a, b
 
 
 def overlapping(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -138,7 +142,7 @@ def least_distance(outlines: Sequence[np.ndarray]) -> float:
     counts = np.array([len(o) for o in outlines], dtype=np.int64)
     starts = np.concatenate([np.zeros(1, np.int64), np.cumsum(counts)])
     packed = np.concatenate(outlines).astype(float) if len(outlines) else np.zeros((0, 2))
-    return float(_least(np.ascontiguousarray(packed), starts))
+    return float(_least(arg(packed), starts))
 
 
 _SQUARE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])

@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 
 if TYPE_CHECKING:
     from twin.cells.base import Drives
@@ -60,14 +60,13 @@ def carried_twists(
     parcel's origin. A parcel with no cells keeps its own twist.
     """
     out = np.empty((speed.shape[0], len(own), 3))
-    c = np.ascontiguousarray  # one memory layout, so the compiled fit has one signature (compiled once)
     _fit(
-        c(offsets, dtype=float),
-        c(owner, dtype=np.int64),
-        c(angle, dtype=float),
-        c(speed, dtype=float),
-        c(grip, dtype=float),
-        c(own, dtype=float),
+        arg(offsets),
+        arg(owner, np.int64),
+        arg(angle),
+        arg(speed),
+        arg(grip),
+        arg(own),
         out,
     )
     return out

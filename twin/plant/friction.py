@@ -20,9 +20,9 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 from twin.conveyor.allocation import DriveSet, RollerAllocation
-from twin.planar import twist_to_body, wrap_angle
+from twin.planar import turned, twist_to_body, wrap_angle
 from twin.plant.base import CellSetpoints, Scene, StepLog, left_surface, off_surface
 from twin.plant.camera import Camera
 from twin.plant.mjstate import ParcelBodies, physics_fault, warning_counts
@@ -50,8 +50,8 @@ def _record(u, poses, velocities, cmd_angle, cmd_spin, angle, spin, healthy, rad
     one cannot follow by definition), 0 and NaN when there are none.
     """
     for j in range(len(u)):
-        c, s = np.cos(poses[j, 2]), np.sin(poses[j, 2])
-        slip[j] = np.hypot(c * u[j, 0] - s * u[j, 1] - velocities[j, 0], s * u[j, 0] + c * u[j, 1] - velocities[j, 1])
+        wx, wy = turned(poses[j, 2], u[j, 0], u[j, 1])
+        slip[j] = np.hypot(wx - velocities[j, 0], wy - velocities[j, 1])
     spin_sq, steer_sq, count = 0.0, 0.0, 0
     for i in range(len(angle)):
         commanded[i, 0] = cmd_spin[i] * radius * np.cos(cmd_angle[i])
@@ -257,15 +257,14 @@ class FrictionPlant:
         angle, spin = self.achieved(drive)
         n = len(angle)
         slip, commanded, achieved, errors = np.empty(len(u)), np.empty((n, 2)), np.empty((n, 2)), np.empty(2)
-        c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
         _record(
-            c(u, dtype=float),
+            arg(u),
             poses,
             vel,
-            c(drive.angle, dtype=float),
-            c(drive.spin, dtype=float),
-            c(angle, dtype=float),
-            c(spin, dtype=float),
+            arg(drive.angle),
+            arg(drive.spin),
+            arg(angle),
+            arg(spin),
             self._healthy[drive.cells],
             float(self.radius),
             slip,

@@ -50,10 +50,6 @@ class ParcelBodies:
         poses[:, 2] = np.arctan2(yaw[0], yaw[1])
         return poses, velocities, np.degrees(np.arccos(tilt))
 
-    def velocities(self, data: mujoco.MjData) -> np.ndarray:
-        """The world velocities of `state` alone."""
-        return self.state(data)[1]
-
     def body_poses(self, data: mujoco.MjData) -> np.ndarray:
         """(N, 7) parcel positions and xyzw quaternions [m]."""
         return data.qpos[self.qpos[:, None] + _XYZ_XYZW]

@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 from twin.models import GRAVITY
 
 if TYPE_CHECKING:
@@ -86,14 +86,13 @@ def follow(
     y = r − ρτ + (y0 − r0 + ρτ)·e^(−t/τ) for t ≤ T, then y = target + (y(T) − target)·e^(−(t−T)/τ):
     one expression, y(min(t, T)) decaying towards the target for the time past T. `terms`: `_terms`'s.
     """
-    c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
     y, r = np.empty((len(times), len(y0))), np.empty((len(times), len(y0)))
     _follow(
-        c(y0, dtype=float),
-        c(r0, dtype=float),
-        c(target, dtype=float),
-        c(t0, dtype=float),
-        c(times, dtype=float),
+        arg(y0),
+        arg(r0),
+        arg(target),
+        arg(t0),
+        arg(times),
         *terms,
         y,
         r,
@@ -163,15 +162,14 @@ class Servo:
         m = len(angle)
         inertia, cap, relax = drag if drag is not None else (np.zeros(m), np.zeros(m), 0.0)
         out = np.empty((steps + 1, m))
-        c = np.ascontiguousarray
-        loaded = (c(inertia, dtype=float), c(cap, dtype=float), float(relax))
+        loaded = (arg(inertia), arg(cap), float(relax))
         _servo_steps(angle, speed, setpoint, target, *self._params(m), *loaded, dt, out)
         return out
 
     def _params(self, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Rate, accel, stiffness and lag as float arrays (m,), contiguous, as the compiled loop takes them."""
         rate, accel, stiffness, lag = (
-            np.full(m, v, dtype=float) if np.ndim(v) == 0 else np.ascontiguousarray(v, dtype=float)
+            np.full(m, v, dtype=float) if np.ndim(v) == 0 else arg(v)
             for v in (self.rate, self.accel, self.stiffness, self.lag)
         )
         return rate, accel, stiffness, lag
@@ -650,12 +648,11 @@ class CellStates:
         inertia, cap, relax = braking
         if len(inertia) != m or len(cap) != m:
             raise ValueError(f"loads for {len(inertia)} cells, {m} cells to advance")
-        c = np.ascontiguousarray  # one signature for the compiled loop, whatever the caller passes
         spins, mean = np.empty((len(times), m)), np.empty((len(lengths), m))
         _stretches(
-            c(cells, dtype=np.int64), self._steers, self.spin, self.t0, self._terms, c(times, dtype=float),
-            self._steering, self._servo, c(inertia, dtype=float), c(cap, dtype=float), float(relax), float(dt),
-            c(lengths, dtype=np.int64), spins, mean,
+            arg(cells, np.int64), self._steers, self.spin, self.t0, self._terms, arg(times),
+            self._steering, self._servo, arg(inertia), arg(cap), float(relax), float(dt),
+            arg(lengths, np.int64), spins, mean,
         )  # fmt: skip
         return spins, mean
 
@@ -666,9 +663,8 @@ class CellStates:
 
     def set(self, cells: np.ndarray, t: float, angle: np.ndarray, spin: np.ndarray) -> None:
         """From time `t` [s], `cells` (distinct) aim at steering `angle` [rad] and `spin` [rad/s] (dead: no spin)."""
-        c = np.ascontiguousarray
         _aim(
-            c(cells, dtype=np.int64), float(t), c(angle, dtype=float), c(spin, dtype=float), self.spin, self.t0,
+            arg(cells, np.int64), float(t), arg(angle), arg(spin), self.spin, self.t0,
             self._terms, self.dead, self._stuck, self.fixed, self._steering,
         )  # fmt: skip
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.compiled import jit, warm_with
+from twin.compiled import arg, jit, warm_with
 from twin.flow.section import Crossings
 from twin.planar import wrap_scalar
 
@@ -66,8 +66,8 @@ class EdgeCrossings:
     def __init__(self, edges: Crossings, ts: float) -> None:
         self.ts = ts
         self._names = edges.names
-        self._normals = np.ascontiguousarray(edges.normals, dtype=float)
-        self._lines = np.ascontiguousarray(edges.lines, dtype=float)
+        self._normals = arg(edges.normals)
+        self._lines = arg(edges.lines)
         self._never = np.ones((len(edges.names), 3))  # a first step's "before": no line crossed
         self._segments = edges.segments
         self._tracks: dict[int, _Track] = {}
@@ -81,11 +81,8 @@ class EdgeCrossings:
         track = self._tracks[pid]
         now = np.empty((len(self._names), 3))  # (edges, front/centre/rear)
         before, before_pose = track.prev, track.prev_pose
-        c = np.ascontiguousarray  # one memory layout: the compiled loop has one signature
-        pose = c(pose, dtype=float)
-        moved = _past(
-            c(outline, dtype=float), pose, self._normals, self._lines, self._never if before is None else before, now
-        )
+        pose = arg(pose)
+        moved = _past(arg(outline), pose, self._normals, self._lines, self._never if before is None else before, now)
         if moved and before is not None and before_pose is not None:
             crossed = (before <= 0.0) & (now > 0.0)
             # the fraction of the step at which the front, centre and rear crossed each edge's line
