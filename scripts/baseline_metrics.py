@@ -4,7 +4,7 @@
     python scripts/baseline_metrics.py --flows tests/data/baseline_flows.json
 
 Recorded once before the 2026-12 redesign (the flows before the episode core of issue 20; the
-surface plant's cases when it moved to carriers, issue 23); tests/test_baseline.py checks every
+surface plant's cases when it moved to carriers, issue 23; `start_from_rest` later); tests/test_baseline.py checks every
 run still gives them. Run it again only when a change of results is intended, and say so in the
 commit; `--only NAME ...` records just those cases into the file, keeping the others as they are.
 """
@@ -27,6 +27,9 @@ CASES = {
     "conveyor-lmpc-kinematic": ("conveyor", ["controller.kind=lmpc", "plant.kind=kinematic"]),
     "conveyor-lmpc-surface": ("conveyor", ["controller.kind=lmpc", "plant.kind=surface"]),  # added with the carriers
     "two_parcels-lmpc-contact": ("two_parcels", []),
+    # the friction-dynamics LMPC, added when its condensing took the rate limits as an argument (1e-14 apart)
+    "start_from_rest-contact": ("start_from_rest", []),
+    "start_from_rest-surface": ("start_from_rest", ["plant.kind=surface"]),
     "two_parcels-nmpc-kinematic": ("two_parcels", ["controller.kind=nmpc", "plant.kind=kinematic"]),
     "conveyor-faults-contact": (
         "conveyor",
