@@ -19,6 +19,8 @@ import numpy as np
 if TYPE_CHECKING:
     import mujoco
 
+Corner = np.ndarray | tuple[float, float]  # a box corner (x, y) [m]: an array, or two floats (the allocation's)
+
 
 @dataclass(frozen=True)
 class Drives:
@@ -75,7 +77,7 @@ class Layout(Protocol):
     def half_extent(self) -> np.ndarray:
         """Half width and half height of the surface covered by cells (2,) [m]."""
 
-    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    def cells_near(self, lo: Corner, hi: Corner) -> np.ndarray:
         """Indices of the cells whose centres lie in the axis-aligned box [lo, hi], sorted."""
 
     def named_rows(self) -> list[tuple[str, list[tuple[str, int]]]]:

@@ -128,6 +128,20 @@ warm_with(
 )
 
 
+@jit
+def _bounds(pose, horizon, grow):
+    """The box (x0, y0, x1, y1) around a parcel's centre now and along its horizon (k, 3), grown by `grow` [m]."""
+    x0 = x1 = pose[0]
+    y0 = y1 = pose[1]
+    for k in range(len(horizon)):
+        x0, x1 = min(x0, horizon[k, 0]), max(x1, horizon[k, 0])
+        y0, y1 = min(y0, horizon[k, 1]), max(y1, horizon[k, 1])
+    return x0 - grow, y0 - grow, x1 + grow, y1 + grow
+
+
+warm_with(lambda: _bounds(np.zeros(3), np.zeros((1, 3)), 0.1))
+
+
 def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray, margin: float = 0.0) -> np.ndarray:
     """The cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3), grown by `margin` [m]."""
     cells = []
@@ -262,9 +276,8 @@ def drive_set(
     bearing = []  # per parcel: which of those have their centres beneath it
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
-        grow = shape.radius + max(margin, reach)
-        stack = np.vstack([pose[None], horizon])
-        cells = layout.cells_near(stack[:, :2].min(axis=0) - grow, stack[:, :2].max(axis=0) + grow)
+        x0, y0, x1, y1 = _bounds(arg(pose), arg(horizon), float(shape.radius + max(margin, reach)))
+        cells = layout.cells_near((x0, y0), (x1, y1))
         pts = layout.centers[cells]
         if touch > 0.0:  # one projection for the four margins
             now, near, touched, beneath = inside(pts, pose, shape, margin, reach, touch, 0.0)

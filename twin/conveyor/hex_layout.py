@@ -15,10 +15,14 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from twin.errors import ScenarioError
+
+if TYPE_CHECKING:
+    from twin.cells.base import Corner
 
 WHEELS = 3  # per module
 WHEEL_ANGLES = np.radians([0.0, 120.0, 240.0])  # where each wheel stands, seen from its module's centre
@@ -73,7 +77,7 @@ class HexLayout:
         height = (self.rows - 1) * 1.5 * self.side + 2.0 * self.side
         return 0.5 * np.array([width, height])
 
-    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    def cells_near(self, lo: Corner, hi: Corner) -> np.ndarray:
         """Indices of the wheels whose centres lie in the box [lo, hi], sorted; only the modules near it are read."""
         a, step = self.side, math.sqrt(3.0) * self.side
         reach = 0.5 * a  # a wheel stands this far from its module's centre

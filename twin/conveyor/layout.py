@@ -12,6 +12,7 @@ import numpy as np
 from twin.errors import ScenarioError
 
 if TYPE_CHECKING:
+    from twin.cells.base import Corner
     from twin.scenario.schema import ConveyorConfig
 
 
@@ -36,16 +37,27 @@ class GridLayout:
         """Half width and half height of the surface covered by cells [m]."""
         return 0.5 * self.pitch * np.array([self.cols, self.rows])
 
-    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    def cells_near(self, lo: Corner, hi: Corner) -> np.ndarray:
         """Indices of the cells whose centres lie in the axis-aligned box [lo, hi], row-major (no scan of the grid)."""
-        hx, hy = self.half_extent
+        hx, hy = self._half
         c0 = max(math.floor((lo[0] + hx) / self.pitch - 0.5), 0)
         r0 = max(math.floor((lo[1] + hy) / self.pitch - 0.5), 0)
         c1 = min(math.ceil((hi[0] + hx) / self.pitch - 0.5), self.cols - 1)
         r1 = min(math.ceil((hi[1] + hy) / self.pitch - 0.5), self.rows - 1)
         if c0 > c1 or r0 > r1:
             return np.zeros(0, dtype=int)
-        return (np.arange(r0, r1 + 1)[:, None] * self.cols + np.arange(c0, c1 + 1)).ravel()
+        return self._indices[r0 : r1 + 1, c0 : c1 + 1].ravel()
+
+    @functools.cached_property
+    def _half(self) -> tuple[float, float]:
+        """`half_extent` as two floats (the allocation asks for the cells near each parcel every step)."""
+        hx, hy = self.half_extent.tolist()
+        return hx, hy
+
+    @functools.cached_property
+    def _indices(self) -> np.ndarray:
+        """Every cell's row-major index, (rows, cols): a box of cells is a slice of it."""
+        return np.arange(self.rows * self.cols).reshape(self.rows, self.cols)
 
     def named_rows(self) -> list[tuple[str, list[tuple[str, int]]]]:
         """Row r{row} holds cells c{col}: the full model's cell r{row}c{col} is cell row · cols + col."""

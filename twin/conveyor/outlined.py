@@ -19,7 +19,7 @@ from twin.conveyor.outline import boundary_distance, contains, outline_vertices
 from twin.errors import ScenarioError
 
 if TYPE_CHECKING:
-    from twin.cells.base import CellKind, Layout
+    from twin.cells.base import CellKind, Corner, Layout
     from twin.scenario.schema import ConveyorConfig
 
 _TOUCH = 1e-9  # a cell whose footprint touches the outline from inside still counts as wholly inside [m]
@@ -83,7 +83,7 @@ class OutlinedLayout:
         """The inner layout's half extents [m]: a box that holds the outline and every kept cell."""
         return self.inner.half_extent
 
-    def cells_near(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    def cells_near(self, lo: Corner, hi: Corner) -> np.ndarray:
         """The kept cells the inner layout finds in [lo, hi], in kept indices (sorted, as the map is increasing)."""
         mapped = self._index_of[self.inner.cells_near(lo, hi)]
         return mapped[mapped >= 0]
