@@ -18,6 +18,7 @@ import sys
 import time
 import warnings
 
+CHUNK = 50  # env steps a plant runs before the next plant's turn (env_rate)
 PLANTS = ("kinematic", "surface", "contact")
 KEYS = ("status", "rms_pos", "max_pos", "slip_rms", "slip_max", "tilt_max_deg", "delivered", "collisions")
 KEYS += ("gap_error_rms", "physics_us_per_step")
@@ -50,7 +51,9 @@ def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int,
     """Steps per second of `env_id` on each plant (median of `reps`), the policy's time included.
 
     `policy` "mpc": the scenario's own controller through the env (`MpcPolicy`: the parcels move as
-    in `twin run`); "random": the same seeded random actions on every plant.
+    in `twin run`); "random": the same seeded random actions on every plant. The plants' envs run side
+    by side in turns of CHUNK steps, so a drift of the machine's speed (it swings by ±10 % over
+    minutes here) falls on all three alike instead of on whichever ran during it.
     """
     import gymnasium
 
@@ -58,19 +61,24 @@ def env_rate(env_id: str, scenario: str, overrides: dict, steps: int, reps: int,
 
     rates: dict[str, list[float]] = {p: [] for p in PLANTS}
     for _ in range(reps):
+        envs, acts, obs, count, wall = {}, {}, {}, dict.fromkeys(PLANTS, 0), dict.fromkeys(PLANTS, 0.0)
         for plant in PLANTS:
-            env = gymnasium.make(env_id, scenario=scenario, plant=plant, overrides=dict(overrides))
-            obs, _ = env.reset(seed=0)
+            env = envs[plant] = gymnasium.make(env_id, scenario=scenario, plant=plant, overrides=dict(overrides))
+            obs[plant], _ = env.reset(seed=0)
             env.action_space.seed(0)
             space = env.action_space
-            act = MpcPolicy(env) if policy == "mpc" else (lambda _, space=space: space.sample())
-            count, start = 0, time.perf_counter()
-            while count < steps:
-                obs, _, term, trunc, _ = env.step(act(obs))
-                count += 1
-                if term or trunc:
-                    obs, _ = env.reset(seed=count)
-            rates[plant].append(count / (time.perf_counter() - start))
+            acts[plant] = MpcPolicy(env) if policy == "mpc" else (lambda _, space=space: space.sample())
+        while min(count.values()) < steps:
+            for plant, env in envs.items():
+                start = time.perf_counter()
+                for _ in range(CHUNK):
+                    obs[plant], _, term, trunc, _ = env.step(acts[plant](obs[plant]))
+                    count[plant] += 1
+                    if term or trunc:
+                        obs[plant], _ = env.reset(seed=count[plant])
+                wall[plant] += time.perf_counter() - start
+        for plant, env in envs.items():
+            rates[plant].append(count[plant] / wall[plant])
             env.close()
     out = {p: statistics.median(r) for p, r in rates.items()}
     out["surface_over_contact"] = out["surface"] / out["contact"]

@@ -142,6 +142,35 @@ def _bounds(pose, horizon, grow):
 warm_with(lambda: _bounds(np.zeros(3), np.zeros((1, 3)), 0.1))
 
 
+@jit
+def _claim(points, pose, horizon, normals, offsets, margins, masks, dist):
+    """One parcel's claim on the cells at `points`: `inside`'s masks and the distances (n,) from its centre.
+
+    masks (5, n): under the footprint at `pose` (1, 3) grown by each of the four `margins` (drive,
+    reach, touch, 0: beneath), then under it now or anywhere along `horizon` (k, 3) at the drive margin.
+    """
+    _inside(points, pose, normals, offsets, margins, masks[:4])
+    along = np.empty((1, len(points)), dtype=np.bool_)
+    _inside(points, horizon, normals, offsets, margins[:1], along)
+    for i in range(len(points)):
+        masks[4, i] = masks[0, i] or along[0, i]
+        dist[i] = np.hypot(points[i, 0] - pose[0, 0], points[i, 1] - pose[0, 1])
+
+
+warm_with(
+    lambda: _claim(
+        np.zeros((1, 2)),
+        np.zeros((1, 3)),
+        np.zeros((1, 3)),
+        np.ones((1, 2)),
+        np.ones(1),
+        np.zeros(4),
+        np.empty((5, 1), bool),
+        np.empty(1),
+    )
+)
+
+
 def cells_under(layout: Layout, shapes: Sequence[ParcelShape], poses: np.ndarray, margin: float = 0.0) -> np.ndarray:
     """The cells (m,) whose centres lie under the footprints of `shapes` at `poses` (n, 3), grown by `margin` [m]."""
     cells = []
@@ -274,26 +303,32 @@ def drive_set(
     under = []  # per parcel: the cells beneath its footprint (qp)
     touching = []  # per parcel: the cells within `touch` of its footprint
     bearing = []  # per parcel: which of those have their centres beneath it
+    grown = np.array([margin, reach, touch, 0.0])  # the footprint's margins, one projection for all
     for j, (shape, pose) in enumerate(zip(shapes, poses, strict=True)):
         horizon = predicted[j][1:] if lookahead else np.zeros((0, 3))
         x0, y0, x1, y1 = _bounds(arg(pose), arg(horizon), float(shape.radius + max(margin, reach)))
         cells = layout.cells_near((x0, y0), (x1, y1))
-        pts = layout.centers[cells]
-        if touch > 0.0:  # one projection for the four margins
-            now, near, touched, beneath = inside(pts, pose, shape, margin, reach, touch, 0.0)
-            reached.append(cells[near])
+        normals, offsets = shape.halfplanes
+        masks, dist = np.empty((5, len(cells)), dtype=np.bool_), np.empty(len(cells))
+        _claim(
+            arg(layout.centers[cells]),
+            arg(poses[j : j + 1]),
+            arg(horizon),
+            arg(normals),
+            arg(offsets),
+            grown,
+            masks,
+            dist,
+        )
+        now, near, touched, beneath, keep = masks
+        if touch > 0.0:
             touching.append(cells[touched])
             bearing.append(beneath[touched])
-        elif reach > 0.0:
-            now, near = inside(pts, pose, shape, margin, reach)
+        if reach > 0.0:
             reached.append(cells[near])
-        else:
-            now = inside(pts, pose, shape, margin)
-        keep = now | inside(pts, horizon, shape, margin) if len(horizon) else now
-        dist = np.hypot(pts[keep, 0] - pose[0], pts[keep, 1] - pose[1])
-        claims.append((cells[keep], (~now[keep]).astype(int), dist, np.full(int(keep.sum()), j)))
+        claims.append((cells[keep], (~now[keep]).astype(int), dist[keep], np.full(int(keep.sum()), j)))
         if qp is not None:
-            under.append(cells[inside(pts, pose, shape, 0.0)])
+            under.append(cells[beneath])
     if len(claims) == 1:  # one parcel: its cells are sorted and unique already
         cells, owner = claims[0][0], claims[0][3]
     else:
