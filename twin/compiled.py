@@ -31,6 +31,7 @@ KERNELS = (
     "twin.plant.surface",
     "twin.tasks.crossings",
 )  # the modules that have some
+_FLOAT = np.dtype(float)
 _WARM_UPS: list[Callable[[], object]] = []
 _warm = False
 
@@ -55,7 +56,11 @@ def arg(values: ArrayLike, dtype: DTypeLike = float) -> np.ndarray:
     numba compiles one signature per type, and a read-only array (a scenario's frozen reference, say)
     or a strided view is another type: so every caller's array arrives as the one the warm-up compiled.
     """
-    return np.require(values, dtype, ("C", "W"))
+    want = _FLOAT if dtype is float else np.dtype(dtype)
+    flags = getattr(values, "flags", None)
+    if flags is not None and flags.c_contiguous and flags.writeable and values.dtype == want:  # type: ignore[union-attr]
+        return values  # type: ignore[return-value]
+    return np.require(values, want, ("C", "W"))  # 0.8 µs, ten times the check: most arrays pass as they are
 
 
 def warm_with(call: Callable[[], object]) -> None:

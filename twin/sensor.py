@@ -20,13 +20,14 @@ class PoseSensor:
 
     def __init__(self, faults: FaultsConfig, seed: int) -> None:
         self._sigma = np.array(faults.pose_noise)
+        self._noisy = bool(self._sigma.any())
         self._rng = np.random.default_rng([seed, 1])
         self._queue: deque[np.ndarray] = deque(maxlen=faults.pose_delay + 1)
 
     def measure(self, poses: np.ndarray, twists: np.ndarray) -> np.ndarray:
         """What the controllers receive this step: (N, 6) pose and parcel-frame twist (v_x, v_y, ω)."""
-        measured = np.hstack([poses, twists]).astype(float)
-        if self._sigma.any():
+        measured = np.concatenate([poses, twists], axis=1, dtype=float)
+        if self._noisy:
             measured[:, :3] += self._sigma * self._rng.standard_normal(poses.shape)
         self._queue.append(measured)
         return self._queue[0]
