@@ -110,6 +110,8 @@ def main() -> None:
     parser.add_argument("--policy", choices=("mpc", "random"), default="mpc", help="what acts in the envs")
     parser.add_argument("--sections", nargs="*", default=["grid", "envs", "ladder"], choices=["grid", "envs", "ladder"])
     args = parser.parse_args()
+    if args.env_steps < 1 or args.reps < 1:
+        parser.error("--env-steps and --reps: allowed: 1 or more")
     warnings.simplefilter("ignore")
     result: dict = {}
     if "grid" in args.sections:

@@ -57,9 +57,8 @@ def arg(values: ArrayLike, dtype: DTypeLike = float) -> np.ndarray:
     or a strided view is another type: so every caller's array arrives as the one the warm-up compiled.
     """
     want = _FLOAT if dtype is float else np.dtype(dtype)
-    flags = getattr(values, "flags", None)
-    if flags is not None and flags.c_contiguous and flags.writeable and values.dtype == want:  # type: ignore[union-attr]
-        return values  # type: ignore[return-value]
+    if isinstance(values, np.ndarray) and values.flags.c_contiguous and values.flags.writeable and values.dtype == want:
+        return values
     return np.require(values, want, ("C", "W"))  # 0.8 µs, ten times the check: most arrays pass as they are
 
 

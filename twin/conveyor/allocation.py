@@ -324,7 +324,7 @@ def drive_set(
         if touch > 0.0:
             touching.append(cells[touched])
             bearing.append(beneath[touched])
-        if reach > 0.0:
+        if reach > 0.0 or touch > 0.0:  # touch without reach: the cells beneath, as before
             reached.append(cells[near])
         claims.append((cells[keep], (~now[keep]).astype(int), dist[keep], np.full(int(keep.sum()), j)))
         if qp is not None:

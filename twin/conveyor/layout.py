@@ -56,8 +56,10 @@ class GridLayout:
 
     @functools.cached_property
     def _indices(self) -> np.ndarray:
-        """Every cell's row-major index, (rows, cols): a box of cells is a slice of it."""
-        return np.arange(self.rows * self.cols).reshape(self.rows, self.cols)
+        """Every cell's row-major index, (rows, cols): a box of cells is a slice of it (read-only: shared)."""
+        indices = np.arange(self.rows * self.cols).reshape(self.rows, self.cols)
+        indices.flags.writeable = False  # cells_near may hand out a view of it
+        return indices
 
     def named_rows(self) -> list[tuple[str, list[tuple[str, int]]]]:
         """Row r{row} holds cells c{col}: the full model's cell r{row}c{col} is cell row · cols + col."""
