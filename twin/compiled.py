@@ -3,8 +3,8 @@
 A kernel is a plain function under `jit`, and registers beside it (`warm_with`) a call with tiny
 arguments of the types the plants pass. `warm_up()`, called by `twin.setup.prepare`, makes every
 registered call once per process, so no run's first control step, served step or environment step
-waits for numba: compiling them all takes about 4 s the first time, loading them from the disk
-cache 0.3 s.
+waits for numba: compiling them all takes about 10 s the first time (2026-12-25, 2-core AMD EPYC;
+numba's own start is 2 s of it), loading them from the disk cache 0.5 s.
 """
 
 from __future__ import annotations
