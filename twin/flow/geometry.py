@@ -97,14 +97,20 @@ def _distance(a, b):
 
 
 @jit
-def _rows(a, b, distances):
-    """Per row of polygons a (T, k, 2) and b (T, m, 2): their distance, or (not `distances`) 1.0 where they overlap."""
+def _overlaps(a, b):
+    """Per row of polygons a (T, k, 2) and b (T, m, 2): whether they overlap."""
+    out = np.empty(len(a), dtype=np.bool_)
+    for t in range(len(a)):
+        out[t] = _overlap(a[t], b[t])
+    return out
+
+
+@jit
+def _distances(a, b):
+    """Per row of polygons a (T, k, 2) and b (T, m, 2): their distance."""
     out = np.empty(len(a))
     for t in range(len(a)):
-        if distances:
-            out[t] = _distance(a[t], b[t])
-        else:
-            out[t] = 1.0 if _overlap(a[t], b[t]) else 0.0
+        out[t] = _distance(a[t], b[t])
     return out
 
 
@@ -129,23 +135,24 @@ def _pairs(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def overlapping(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Whether convex polygons a (T, k, 2) and b (T, m, 2) overlap, per row (T,): no separating edge normal."""
-    return _rows(*_pairs(a, b), False) > 0.5
+    return _overlaps(*_pairs(a, b))
 
 
 def distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Euclidean distance (T,) between convex polygons a (T, k, 2) and b (T, m, 2); 0 where they overlap."""
-    return _rows(*_pairs(a, b), True)
+    return _distances(*_pairs(a, b))
 
 
 def least_distance(outlines: Sequence[np.ndarray]) -> float:
     """The least distance between two of the convex polygons `outlines` (each (k_i, 2)); inf for fewer than two."""
     counts = np.array([len(o) for o in outlines], dtype=np.int64)
     starts = np.concatenate([np.zeros(1, np.int64), np.cumsum(counts)])
-    packed = np.concatenate(outlines).astype(float) if len(outlines) else np.zeros((0, 2))
+    packed = np.concatenate(outlines) if len(outlines) else np.zeros((0, 2))
     return float(_least(arg(packed), starts))
 
 
 _SQUARE = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
 warm_with(lambda: _place(_SQUARE, np.zeros((1, 3)), np.empty((1, 4, 2))))
-warm_with(lambda: _rows(_SQUARE[None], _SQUARE[None], True))
+warm_with(lambda: _overlaps(_SQUARE[None], _SQUARE[None]))
+warm_with(lambda: _distances(_SQUARE[None], _SQUARE[None]))
 warm_with(lambda: _least(_SQUARE, np.array([0, 2, 4], dtype=np.int64)))
